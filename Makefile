@@ -1,0 +1,34 @@
+# Two entry points for a fresh machine (see README):
+#   make serve  -> set up, build and serve the textbook on http://127.0.0.1:8000
+#   make test   -> set up and run every test (what CI runs)
+PY ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+
+.PHONY: setup serve build test lint bench clean
+
+$(BIN)/python:
+	$(PY) -m venv $(VENV)
+
+setup: $(BIN)/python
+	$(BIN)/pip install -q --disable-pip-version-check -e '.[docs,test]'
+
+serve: setup
+	$(BIN)/mkdocs serve --dev-addr 127.0.0.1:8000
+
+build: setup
+	$(BIN)/mkdocs build --strict
+
+lint: setup
+	$(BIN)/ruff check fourbar tests scripts
+
+test: setup
+	$(BIN)/ruff check fourbar tests scripts
+	$(BIN)/python -m pytest -n 2 -q
+
+bench: $(BIN)/python
+	$(BIN)/pip install -q --disable-pip-version-check -e '.[docs,test,bench]'
+	$(BIN)/python scripts/bench.py
+
+clean:
+	rm -rf site .cache build

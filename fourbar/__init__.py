@@ -1,0 +1,30 @@
+"""fourbar: velocity and acceleration kinematics of planar 4R linkages.
+
+The package behind the course textbook on Hayes et al. (2021), *Algebraic Differential
+Kinematics of Planar 4R Linkages*. Degrees at every interface a person sees, radians inside.
+
+>>> from fourbar import Linkage, analyze
+>>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
+>>> round(st.theta[4], 4), round(st.ratios[4, 1], 4)
+(20.5445, 1.0657)
+"""
+
+from fourbar.errors import FourbarError, OutOfRangeError, SingularPoseError
+from fourbar.kinematics.position import Pose, solve
+from fourbar.kinematics.state import State, Sweep, analyze, sweep
+from fourbar.linkage import Linkage
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "FourbarError",
+    "Linkage",
+    "OutOfRangeError",
+    "Pose",
+    "SingularPoseError",
+    "State",
+    "Sweep",
+    "analyze",
+    "solve",
+    "sweep",
+]

@@ -1,0 +1,264 @@
+"""Extremes, found as roots of polynomials rather than by sampling: the extreme velocity ratios
+theta4'/theta1' (Eq. 32, Table III), the poses where the ratio is 1 because the coupler is
+parallel to the ground (Table II, Eqs. 33-38), and the extremes of theta4'' at constant theta1'
+(Table IV).
+
+Method. Along the motion the angles obey Freudenstein's equation (Eq. 1), written here as
+F(t1, t4) = K + 2 a3 a4 cos t4 - 2 a1 a4 cos t1 - 2 a1 a3 cos(t4 - t1) = 0. Each condition is a
+trigonometric polynomial g(t1, t4) of degree (p, q) (the numerator of dP13/dt1, of P13's
+denominator, or of theta4''' once cleared of F4 = dF/dt4). Substituting v = tan(t/2) turns both
+into polynomials; eliminating v4 leaves one polynomial in v1, the resultant
+
+    R(v1) = (A v1^2 + C)^(2q) * prod over the two roots v4 of Eq. (5) of G(v1, v4),
+
+of degree at most 4(p + q). R is evaluated at roots of unity (the two v4 roots by the quadratic
+formula) and its coefficients recovered exactly by an FFT; its real roots are the critical v1.
+Each is then assigned to the assembly mode in which g vanishes and polished by a few secant
+steps on g itself, so the result is as exact as the floating-point evaluation of g.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from fourbar.errors import FourbarError
+from fourbar.kinematics.position import MODES, angles, mode_sign
+from fourbar.linkage import Linkage
+
+Trig = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+
+class _Freudenstein:
+    """Freudenstein's equation (Eq. 1 times 2 a1 a3) and its partials up to third order."""
+
+    def __init__(self, lk: Linkage):
+        a1, a2, a3, a4 = lk.a
+        self.a = lk.a
+        self.K = a1 * a1 - a2 * a2 + a3 * a3 + a4 * a4
+        self.p, self.q, self.r = 2 * a3 * a4, 2 * a1 * a4, 2 * a1 * a3
+
+    def partials(self, t1, t4):
+        p, q, r = self.p, self.q, self.r
+        s1, c1, s4, c4 = np.sin(t1), np.cos(t1), np.sin(t4), np.cos(t4)
+        sd, cd = np.sin(t4 - t1), np.cos(t4 - t1)
+        return {
+            "1": q * s1 - r * sd,
+            "4": -p * s4 + r * sd,
+            "11": q * c1 + r * cd,
+            "14": -r * cd,
+            "44": -p * c4 + r * cd,
+            "111": -q * s1 + r * sd,
+            "114": -r * sd,
+            "144": r * sd,
+            "444": p * s4 - r * sd,
+        }
+
+    def derivatives(self, t1, t4):
+        """theta4', theta4'', theta4''' with respect to theta1 along the motion (implicit
+        differentiation of Eq. 1; theta4'' is theta4'' / theta1'^2 at constant theta1')."""
+        f = self.partials(t1, t4)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            d1 = -f["1"] / f["4"]
+            d2 = -(f["11"] + 2 * f["14"] * d1 + f["44"] * d1**2) / f["4"]
+            d3 = -(
+                f["111"]
+                + 3 * f["114"] * d1
+                + 3 * f["144"] * d1**2
+                + f["444"] * d1**3
+                + 3 * (f["14"] + f["44"] * d1) * d2
+            ) / f["4"]
+        return d1, d2, d3
+
+    # -- the conditions, as trigonometric polynomials in (t1, t4) ------------------------------
+
+    def p13_parts(self, t1, t4):
+        """P13's x-coordinate Xn/Xd (coupler line meets ground line) and their partials."""
+        a1, _, a3, a4 = self.a
+        s1, c1, s4, c4 = np.sin(t1), np.cos(t1), np.sin(t4), np.cos(t4)
+        sd, cd = np.sin(t4 - t1), np.cos(t4 - t1)
+        xn = a1 * a3 * sd - a1 * a4 * s1
+        xd = a3 * s4 - a1 * s1
+        return xn, xd, -a1 * a3 * cd - a1 * a4 * c1, a1 * a3 * cd, -a1 * c1, a3 * c4
+
+    def g_p13(self, t1, t4):
+        """Numerator of dP13/dtheta1 along the motion (Eq. 32), degree (3, 3)."""
+        f = self.partials(t1, t4)
+        xn, xd, xn1, xn4, xd1, xd4 = self.p13_parts(t1, t4)
+        return (xn1 * f["4"] - xn4 * f["1"]) * xd - xn * (xd1 * f["4"] - xd4 * f["1"])
+
+    def g_parallel(self, t1, t4):
+        """a3 sin t4 - a1 sin t1: zero when the coupler is parallel to x0 (Eq. 36), degree (1, 1)."""
+        return self.p13_parts(t1, t4)[1]
+
+    def g_jerk(self, t1, t4):
+        """theta4''' times -F4^4 (zero at the extremes of theta4''), degree (5, 5)."""
+        f = self.partials(t1, t4)
+        f1, f4 = f["1"], f["4"]
+        # theta4''' F4^4 with d1 = -F1/F4 and d2 = -N/F4^3, N = F11 F4^2 - 2 F14 F1 F4 + F44 F1^2
+        n = f["11"] * f4**2 - 2 * f["14"] * f1 * f4 + f["44"] * f1**2
+        cubic = f["111"] * f4**3 - 3 * f["114"] * f1 * f4**2 + 3 * f["144"] * f1**2 * f4
+        cubic = cubic - f["444"] * f1**3
+        return cubic * f4 - 3 * (f["14"] * f4 - f["44"] * f1) * n
+
+    def resultant_roots(self, g: Trig, deg: tuple[int, int]) -> np.ndarray:
+        """Real roots v1 of R(v1) = Res_v4(Eq. 5, G) where G = g (1+v1^2)^p (1+v4^2)^q."""
+        a1, a2, a3, a4 = self.a
+        A = (a1 - a2 - a3 + a4) * (a1 + a2 - a3 + a4)
+        B = (a1 - a2 + a3 + a4) * (a1 + a2 + a3 + a4)
+        C = (a1 - a2 + a3 - a4) * (a1 + a2 + a3 - a4)
+        D = (a1 + a2 - a3 - a4) * (a1 - a2 - a3 - a4)
+        p, q = deg
+        n = 1 << math.ceil(math.log2(4 * (p + q) + 1))
+        # Sample on a circle |v1| = rad that avoids v1 = +-i (the half-angle poles) and the
+        # zeros of A v1^2 + C (where a root v4 runs off to infinity).
+        bad = math.sqrt(abs(C / A)) if A != 0 else math.inf
+        rad = max((0.9, 1.1, 0.8, 1.25), key=lambda r: abs(math.log(r / bad)))
+        z = rad * np.exp(2j * np.pi * np.arange(n) / n)
+        lead, mid, const = A * z * z + C, -8 * a1 * a3 * z, B * z * z + D
+        disc = np.sqrt(mid * mid - 4 * lead * const)
+        t1 = 2 * np.arctan(z)
+        res = lead ** (2 * q)
+        for sgn in (1.0, -1.0):
+            v4 = (-mid + sgn * disc) / (2 * lead)
+            t4 = 2 * np.arctan(v4)
+            res = res * g(t1, t4) * (1 + z * z) ** p * (1 + v4 * v4) ** q
+        coef = np.real(np.fft.fft(res)) / n / rad ** np.arange(n)  # coef[k] multiplies v1^k
+        coef[np.abs(coef) < 1e-13 * np.max(np.abs(coef))] = 0.0
+        nz = np.nonzero(coef)[0]
+        if nz.size == 0:
+            return np.array([])
+        roots = np.roots(coef[: nz[-1] + 1][::-1])
+        keep = np.abs(roots.imag) <= 1e-6 * (1 + np.abs(roots))
+        return np.sort(roots[keep].real)
+
+
+def _polish(fn: Callable[[float], float], t0: float, step: float = 1e-6) -> float:
+    """Secant iterations on a smooth scalar function from t0 (radians)."""
+    x0, x1 = t0, t0 + step
+    f0, f1 = fn(x0), fn(x1)
+    for _ in range(30):
+        if f1 == f0 or not np.isfinite(f1):
+            break
+        x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
+        if abs(x2 - x1) < 1e-15 * max(1.0, abs(x1)):
+            x1 = x2
+            break
+        x0, f0, x1, f1 = x1, f1, x2, fn(x2)
+    return x1
+
+
+def _branch(lk: Linkage, sigma: int):
+    """theta4 of theta1 (radians) on one branch, or None outside the range."""
+
+    def t4_of(t1: float) -> float | None:
+        try:
+            return float(angles(lk.a, np.array([t1]), 1, sigma)[0, 3])
+        except FourbarError:
+            return None
+
+    return t4_of
+
+
+def _critical(
+    lk: Linkage, fr: _Freudenstein, g: Trig, deg: tuple[int, int], power: int, sigma: int
+) -> list[float]:
+    """theta1 values (radians, sorted, in (-pi, pi]) on branch sigma where g vanishes."""
+    t4_of = _branch(lk, sigma)
+    cands = list(2 * np.arctan(fr.resultant_roots(g, deg)))
+    cands.append(math.pi)  # v1 = infinity is not a root of R: test it directly
+    found: list[float] = []
+    for t1 in cands:
+        t4 = t4_of(t1)
+        if t4 is None:
+            continue
+        scale = lk.scale**power
+        if abs(float(g(np.array(t1), np.array(t4)))) > 1e-5 * scale:
+            continue
+
+        def along(x: float) -> float:
+            y = t4_of(x)
+            return math.nan if y is None else float(g(np.array(x), np.array(y)))
+
+        x = _polish(along, t1) if t1 != math.pi else t1
+        x = math.remainder(x, 2 * math.pi)
+        if x <= -math.pi:
+            x += 2 * math.pi
+        y = t4_of(x)
+        if y is None or abs(along(x)) > 1e-8 * scale:
+            continue
+        if all(abs(math.remainder(x - f, 2 * math.pi)) > 1e-9 for f in found):
+            found.append(x)
+    return sorted(found)
+
+
+def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
+    """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1'.
+
+    Parameters
+    ----------
+    linkage : Linkage
+    omega1 : float
+        The constant input rate theta1' in rad/s (scales omega4 by omega1, alpha4 by omega1^2).
+
+    Returns
+    -------
+    dict
+        ``{"modes": [{"mode", "ratio_extrema": [{"theta1", "ratio", "P13", "kind"}],
+        "unit_ratio": [{"theta1", "theta4"}], "alpha4_extrema": [{"theta1", "omega4",
+        "alpha4", "kind"}]}, ...]}`` with angles in degrees in (-180, 180], P13 the x-coordinate
+        of the centre on the ground line, and kind "max" or "min".
+
+    Examples
+    --------
+    >>> ex = extrema(Linkage(5, 6, 8, 2), omega1=10.0)
+    >>> [round(e["theta1"], 4) for e in ex["modes"][0]["ratio_extrema"]]
+    [-154.3136, -11.7026]
+    """
+    w = float(omega1)
+    if not math.isfinite(w):
+        raise FourbarError("omega1 must be finite")
+    fr = _Freudenstein(linkage)
+    out = []
+    for mode in MODES:
+        sigma = mode_sign(mode)
+        ratio_ex = []
+        for t1 in _critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma):
+            t4 = _branch(linkage, sigma)(t1)
+            d1, d2, d3 = fr.derivatives(np.array(t1), np.array(t4))
+            xn, xd, *_ = fr.p13_parts(t1, t4)
+            ratio_ex.append(
+                {
+                    "theta1": math.degrees(t1),
+                    "ratio": float(d1),
+                    "P13": float(xn / xd) if xd != 0 else None,
+                    "kind": "max" if d3 < 0 else "min",
+                }
+            )
+        unit = []
+        for t1 in _critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma):
+            t4 = _branch(linkage, sigma)(t1)
+            unit.append({"theta1": math.degrees(t1), "theta4": math.degrees(t4)})
+        acc_ex = []
+        for t1 in _critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma):
+            t4 = _branch(linkage, sigma)(t1)
+            d1, d2, _ = fr.derivatives(np.array(t1), np.array(t4))
+            # max or min: the sign of a central second difference of theta4''
+            h = 1e-3
+            side = [
+                fr.derivatives(np.array(x), np.array(_branch(linkage, sigma)(x)))[1]
+                for x in (t1 - h, t1 + h)
+            ]
+            acc_ex.append(
+                {
+                    "theta1": math.degrees(t1),
+                    "omega4": float(d1) * w,
+                    "alpha4": float(d2) * w * w,
+                    "kind": "max" if side[0] + side[1] < 2 * d2 else "min",
+                }
+            )
+        out.append({"mode": mode, "ratio_extrema": ratio_ex, "unit_ratio": unit,
+                    "alpha4_extrema": acc_ex})
+    return {"linkage": list(linkage.a), "omega1": w, "modes": out}

@@ -1,0 +1,1 @@
+"""Numeric kinematics on numpy arrays: positions, rates, instant centres, extrema."""

@@ -1,0 +1,150 @@
+"""Instant centres of velocity (ICVs), the Aronhold-Kennedy lines, and the velocity ratios they
+give (Freudenstein's theorem 1 and its generalisation, Eqs. 21, 24-26).
+
+Points are kept in homogeneous coordinates ``(X, Y, W)`` so that a centre at infinity (P13 when
+the coupler is parallel to the ground, P24 when a1 and a3 are parallel) is exact: ``W = 0``,
+never a huge number. Lines through two points and the meet of two lines are cross products.
+
+Directed distances: each Aronhold-Kennedy line is given the direction whose x-component is
+positive (positive y if the line is vertical), and ``d_XY`` is the coordinate of Y minus that of
+X along it. This reproduces the signs of the paper's Table I.
+
+The ratios, derived by equating the velocity of the shared centre as a point of both bodies:
+
+* line P13-P14-P34 (bodies 1, 3, ground):  theta4'/theta1' = d_P13P14 / d_P13P34   (Eq. 21)
+* line P12-P14-P24 (bodies 1, 2, ground):  theta1'/theta2' = d_P24P12 / d_P14P24   (Eq. 24*)
+* line P12-P13-P23 (bodies 1, 3, coupler): theta3'/theta2' = d_P12P13 / d_P13P23   (Eq. 25*)
+* line P23-P24-P34 (bodies 2, 3, ground):  theta4'/theta3' = d_P24P23 / d_P24P34   (Eq. 26)
+
+(*) The paper prints Eqs. (24) and (25) without the minus sign that these forms carry: with
+d_P14P24 = d_P14P12 + d_P12P24, Eq. (24) reads theta1'/theta2' = -d_P24P12/(d_P24P12 + d_P12P14),
+and Eq. (25) reads theta3'/theta2' = -d_P13P12/(d_P13P12 + d_P12P23). See the verification page.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+#: A homogeneous point whose W, relative to the lines that meet there, is below this is at
+#: infinity (the two lines are parallel to within about 1e-12 rad).
+PARALLEL_TOL = 1e-12
+
+ICV_NAMES = ("P12", "P13", "P14", "P23", "P24", "P34")
+
+#: The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
+#: ratio (i, j) = theta_i'/theta_j' each gives.
+KENNEDY_LINES = {
+    "P13-P14-P34": (("P13", "P14", "P34"), (4, 1)),
+    "P24-P12-P14": (("P24", "P12", "P14"), (1, 2)),
+    "P13-P12-P23": (("P13", "P12", "P23"), (3, 2)),
+    "P24-P23-P34": (("P24", "P23", "P34"), (4, 3)),
+}
+
+
+def _cross(p: NDArray, q: NDArray) -> NDArray:
+    return np.cross(p, q)
+
+
+def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
+    """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``."""
+    a1, a2, _, a4 = a
+    t1, t2 = th[..., 0], th[..., 1]
+    one = np.ones_like(t1)
+    zero = np.zeros_like(t1)
+    bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
+    cx, cy = bx + a2 * np.cos(t1 + t2), by + a2 * np.sin(t1 + t2)
+    return {
+        "P14": np.stack([zero, zero, one], -1),
+        "P34": np.stack([a4 * one, zero, one], -1),
+        "P12": np.stack([bx, by, one], -1),
+        "P23": np.stack([cx, cy, one], -1),
+    }
+
+
+def _meet(p: NDArray, q: NDArray, r: NDArray, s: NDArray) -> NDArray:
+    """Intersection of line pq with line rs; W set to exactly 0 when they are parallel."""
+    l1, l2 = _cross(p, q), _cross(r, s)
+    x = _cross(l1, l2)
+    norm = np.hypot(l1[..., 0], l1[..., 1]) * np.hypot(l2[..., 0], l2[..., 1])
+    w = np.where(np.abs(x[..., 2]) <= PARALLEL_TOL * norm, 0.0, x[..., 2])
+    return np.concatenate([x[..., :2], w[..., None]], axis=-1)
+
+
+def icv_homogeneous(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
+    """All six ICVs as homogeneous points ``(X, Y, W)`` (W = 0 at infinity).
+
+    P13 is where the coupler line P12-P23 meets the ground line P14-P34; P24 is where the input
+    line P14-P12 meets the output line P34-P23 (Aronhold-Kennedy).
+    """
+    j = joints(a, th)
+    j["P13"] = _meet(j["P12"], j["P23"], j["P14"], j["P34"])
+    j["P24"] = _meet(j["P14"], j["P12"], j["P34"], j["P23"])
+    return {k: j[k] for k in ICV_NAMES}
+
+
+def icv(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
+    """All six ICVs as Cartesian points ``(..., 2)``; ``nan`` rows where a centre is at infinity
+    (use :func:`icv_homogeneous` to tell, or the public :func:`fourbar.analyze`, which reports
+    such a centre as ``None``)."""
+    out = {}
+    for k, p in icv_homogeneous(a, th).items():
+        w = p[..., 2:3]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out[k] = np.where(w == 0.0, np.nan, p[..., :2] / w)
+    return out
+
+
+def line_direction(p: NDArray, q: NDArray) -> NDArray:
+    """Unit direction of the line through homogeneous points p, q, oriented to positive x
+    (positive y if vertical): the convention of the signed distances d_XY."""
+    ln = _cross(p, q)  # (l0, l1, l2): l0 x + l1 y + l2 w = 0, direction (l1, -l0)
+    dx, dy = ln[..., 1], -ln[..., 0]
+    flip = (dx < 0) | ((dx == 0) & (dy < 0))
+    dx, dy = np.where(flip, -dx, dx), np.where(flip, -dy, dy)
+    n = np.hypot(dx, dy)
+    return np.stack([dx / n, dy / n], axis=-1)
+
+
+def signed_distance(p: NDArray, q: NDArray, u: NDArray) -> NDArray:
+    """d_PQ: coordinate of Q minus that of P along the unit direction u (finite points only)."""
+    return (q[..., 0] / q[..., 2] - p[..., 0] / p[..., 2]) * u[..., 0] + (
+        q[..., 1] / q[..., 2] - p[..., 1] / p[..., 2]
+    ) * u[..., 1]
+
+
+def kennedy_ratio(p: NDArray, q: NDArray, r: NDArray, u: NDArray) -> NDArray:
+    """(t_q - t_p) / (t_r - t_p) for points p, q, r on a line with coordinates t along u.
+
+    Computed in homogeneous form, t = T / W, so that it stays exact when p is at infinity
+    (W_p = 0 gives 1) and q, r are finite (the primary centres always are).
+    """
+    tp = p[..., 0] * u[..., 0] + p[..., 1] * u[..., 1]  # T_p; t_p = T_p / W_p
+    tq = (q[..., 0] * u[..., 0] + q[..., 1] * u[..., 1]) / q[..., 2]
+    tr = (r[..., 0] * u[..., 0] + r[..., 1] * u[..., 1]) / r[..., 2]
+    wp = p[..., 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (tq * wp - tp) / (tr * wp - tp)
+
+
+def ratios_from_centres(a: tuple[float, float, float, float], th: NDArray) -> dict[tuple, NDArray]:
+    """The four velocity ratios of the generalised theorem 1 (Eqs. 21, 24-26, corrected signs),
+    from the positions of the instant centres alone.
+
+    Returns ``{(4, 1): theta4'/theta1', (1, 2): theta1'/theta2', (3, 2): theta3'/theta2',
+    (4, 3): theta4'/theta3'}``.
+    """
+    c = icv_homogeneous(a, th)
+    out = {}
+    # Eq. 21: d_P13P14 / d_P13P34 ; Eq. 26: d_P24P23 / d_P24P34 (ratios with the far centre p).
+    u = line_direction(c["P14"], c["P34"])
+    out[(4, 1)] = kennedy_ratio(c["P13"], c["P14"], c["P34"], u)
+    u = line_direction(c["P23"], c["P34"])
+    out[(4, 3)] = kennedy_ratio(c["P24"], c["P23"], c["P34"], u)
+    # Eq. 24*: d_P24P12 / d_P14P24 = -(t12 - t24)/(t14 - t24)
+    u = line_direction(c["P14"], c["P12"])
+    out[(1, 2)] = -kennedy_ratio(c["P24"], c["P12"], c["P14"], u)
+    # Eq. 25*: d_P12P13 / d_P13P23 = -(t12 - t13)/(t23 - t13)
+    u = line_direction(c["P12"], c["P23"])
+    out[(3, 2)] = -kennedy_ratio(c["P13"], c["P12"], c["P23"], u)
+    return out

@@ -1,0 +1,204 @@
+"""Positions: all four joint angles from any one of them, in either assembly mode.
+
+The chain closes by intersecting two circles. Which joint drives fixes the diagonal of the
+quadrilateral opposite it; the triangle of the other three joints can be folded two ways about
+that diagonal, and these are the two assembly modes. A mode is named by the orientation of that
+triangle, its joints taken in loop order P14 -> P12 -> P23 -> P34:
+
+* ``"minus"``: clockwise (the paper's Table I and Eq. (23) poses, whichever joint drives);
+* ``"plus"``: counter-clockwise.
+
+In angles: driving theta1 the mode is the sign of sin(theta3); driving theta2, of -sin(theta4);
+driving theta3, of -sin(theta1); driving theta4, of sin(theta2). Along a sweep of the driver in
+one mode that triangle never flips except at the ends of a rocker's range (a toggle, where both
+modes meet), so a sweep never jumps branch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fourbar.errors import FourbarError, OutOfRangeError
+from fourbar.linkage import REL_TOL, Linkage, _check_joint
+
+MODES = ("minus", "plus")
+_MODE_ALIASES = {"minus": -1, "-": -1, "-1": -1, "plus": 1, "+": 1, "+1": 1, "1": 1}
+TWO_PI = 2.0 * np.pi
+
+
+def mode_sign(mode: object) -> int:
+    """The sign sigma = -1 (``"minus"``) or +1 (``"plus"``) of an assembly-mode name."""
+    if isinstance(mode, (int, np.integer)) and not isinstance(mode, bool) and mode in (-1, 1):
+        return int(mode)
+    key = str(mode).strip().lower()
+    if key not in _MODE_ALIASES:
+        raise FourbarError(f"unknown assembly mode {mode!r}: use 'minus' or 'plus'")
+    return _MODE_ALIASES[key]
+
+
+def mode_name(sigma: int) -> str:
+    """``"minus"`` for sigma < 0, ``"plus"`` otherwise."""
+    return "minus" if sigma < 0 else "plus"
+
+
+def _apex(px, py, r1, qx, qy, r2, side, scale):
+    """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
+    (+1: left of P->Q). Returns x, y and the triangle's doubled area over the base (height h,
+    0 at a toggle). Heron's factored form keeps h accurate near the ends of the range."""
+    dx, dy = qx - px, qy - py
+    d = np.hypot(dx, dy)
+    h2 = (d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (r1 + r2 - d)
+    tol = REL_TOL * scale**4
+    bad = h2 < -tol
+    if np.any(bad):
+        raise OutOfRangeError("the chain cannot close at this driving angle")
+    h = np.sqrt(np.maximum(h2, 0.0)) / (2.0 * d)
+    x = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d)
+    ux, uy = dx / d, dy / d
+    return px + x * ux - side * h * uy, py + x * uy + side * h * ux, h
+
+
+def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int) -> NDArray:
+    """Kernel: joint angles (radians, shape ``th.shape + (4,)``) from the driver's angle ``th``.
+
+    No validation beyond closure: the public :func:`solve` checks its inputs. Raises
+    :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
+    """
+    a1, a2, a3, a4 = a
+    scale = a1 + a2 + a3 + a4
+    zero = np.zeros_like(th)
+    c, s = np.cos(th), np.sin(th)
+    if driver == 1:
+        bx, by = a1 * c, a1 * s
+        cx, cy, _ = _apex(bx, by, a2, a4 + zero, zero, a3, -sigma, scale)
+    elif driver == 4:
+        cx, cy = a4 + a3 * c, a3 * s
+        bx, by, _ = _apex(zero, zero, a1, cx, cy, a2, -sigma, scale)
+    elif driver == 2:
+        # P23 in the frame of link 1 is w = a1 + a2 e^{i t2}; |w| closes with a3 over the ground.
+        wx, wy = a1 + a2 * c, a2 * s
+        r = np.hypot(wx, wy)
+        cx, cy, _ = _apex(zero, zero, r, a4 + zero, zero, a3, -sigma, scale)
+        t1 = np.arctan2(cy, cx) - np.arctan2(wy, wx)
+        bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
+    elif driver == 3:
+        # P34 seen from P12 in the coupler's frame is w = a2 + a3 e^{i t3}.
+        wx, wy = a2 + a3 * c, a3 * s
+        r = np.hypot(wx, wy)
+        bx, by, _ = _apex(zero, zero, a1, a4 + zero, zero, r, -sigma, scale)
+        phi = np.arctan2(-by, a4 - bx) - np.arctan2(wy, wx)
+        cx, cy = bx + a2 * np.cos(phi), by + a2 * np.sin(phi)
+    else:  # pragma: no cover - guarded by solve()
+        raise FourbarError(f"driver must be 1, 2, 3 or 4, got {driver!r}")
+    t1 = np.arctan2(by, bx)
+    phi = np.arctan2(cy - by, cx - bx)
+    t4 = np.arctan2(cy, cx - a4)
+    out = np.stack([t1, phi - t1, t4 + np.pi - phi, t4], axis=-1)
+    out[..., driver - 1] = th  # the driver's angle is given exactly, not recomputed
+    return np.mod(out, TWO_PI)
+
+
+def half_angle(theta_deg: ArrayLike) -> NDArray:
+    """v = tan(theta/2) of an angle in degrees, exactly infinite at theta = 180 deg (Eq. 5).
+
+    >>> half_angle([0.0, 90.0, 180.0, 270.0]).tolist()
+    [0.0, 1.0, inf, -1.0]
+    """
+    t = np.mod(np.asarray(theta_deg, dtype=float), 360.0)
+    with np.errstate(invalid="ignore"):
+        v = np.tan(np.radians(t) / 2.0)
+    v = np.where(t == 90.0, 1.0, np.where(t == 270.0, -1.0, v))  # exact at the quarter turns
+    return np.where(t == 180.0, np.inf, v)
+
+
+def wrap360(deg: ArrayLike) -> NDArray:
+    """Degrees into [0, 360) (a plain mod can round a tiny negative angle up to 360)."""
+    d = np.mod(np.asarray(deg, dtype=float), 360.0)
+    return np.where(d >= 360.0, d - 360.0, d)
+
+
+def to_degrees(theta_rad: NDArray) -> NDArray:
+    """Radians to degrees in [0, 360)."""
+    return wrap360(np.degrees(theta_rad))
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Joint angles of one or many configurations.
+
+    Attributes
+    ----------
+    theta : ndarray, shape (..., 4)
+        theta1..theta4 in degrees, in [0, 360).
+    v : ndarray, shape (..., 4)
+        Tangent half-angle parameters v_i = tan(theta_i/2); ``inf`` at 180 deg.
+    mode : str
+        ``"minus"`` or ``"plus"``.
+    driver : int
+        Which joint angle was given.
+    """
+
+    theta: NDArray
+    v: NDArray
+    mode: str
+    driver: int
+    linkage: Linkage
+
+    @property
+    def theta_rad(self) -> NDArray:
+        return np.radians(self.theta)
+
+
+def check_angles(theta_deg: ArrayLike, name: str = "theta") -> NDArray:
+    """Driving angles as a float array (degrees); rejects non-numbers, NaN and infinities."""
+    try:
+        t = np.asarray(theta_deg, dtype=float)
+    except (TypeError, ValueError):
+        raise FourbarError(f"{name} must be a number or an array of numbers") from None
+    if not np.all(np.isfinite(t)):
+        raise FourbarError(f"{name} must be finite (got NaN or infinity)")
+    return t
+
+
+def solve(linkage: Linkage, theta: ArrayLike, driver: int = 1, mode: object = "minus") -> Pose:
+    """All four joint angles from the driving joint's angle, in one assembly mode.
+
+    Parameters
+    ----------
+    linkage : Linkage
+    theta : float or array_like
+        The driver's angle theta_driver in degrees (any real value; taken mod 360).
+    driver : {1, 2, 3, 4}
+        Which joint angle is given (the paper's six pairings let any of them drive).
+    mode : {"minus", "plus"}
+        Assembly mode: the orientation of the triangle of the three joints other than the
+        driver's (``"minus"`` clockwise, ``"plus"`` counter-clockwise).
+
+    Raises
+    ------
+    OutOfRangeError
+        If an angle is outside the joint's range of motion; the message gives the range.
+
+    Examples
+    --------
+    >>> p = solve(Linkage(5, 6, 8, 2), 45.0)
+    >>> [round(float(t), 4) for t in p.theta]       # Table I
+    [45.0, 308.0304, 207.5141, 20.5445]
+    """
+    driver = _check_joint(driver)
+    sigma = mode_sign(mode)
+    t = check_angles(theta)
+    try:
+        th = angles(linkage.a, np.radians(t), driver, sigma)
+    except OutOfRangeError:
+        rom = linkage.range_of_motion(driver)
+        ranges = " or ".join(f"[{lo:.4f}, {hi:.4f}]" for lo, hi in rom or [])
+        raise OutOfRangeError(
+            f"theta{driver} outside the range of motion of {linkage}: it must lie in {ranges} deg"
+        ) from None
+    deg = to_degrees(th)
+    deg[..., driver - 1] = wrap360(t)  # the given angle exactly, without a radian trip
+    return Pose(deg, half_angle(deg), mode_name(sigma), driver, linkage)

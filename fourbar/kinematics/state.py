@@ -1,0 +1,248 @@
+"""The public layer: one configuration (:func:`analyze`) or a vectorized sweep (:func:`sweep`),
+validated, with singular poses flagged rather than hidden."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from fourbar.errors import FourbarError
+from fourbar.kinematics import centres
+from fourbar.kinematics.position import (
+    angles,
+    check_angles,
+    half_angle,
+    mode_name,
+    mode_sign,
+    solve,
+    to_degrees,
+    wrap360,
+)
+from fourbar.kinematics.rates import rates
+from fourbar.linkage import REL_TOL, Linkage, _check_joint
+
+#: Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'.
+PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
+
+
+FLAG_DOC = {
+    "dead-centre": "the driving joint is at a dead centre (a toggle of its range): it cannot "
+    "turn there, so rates driven from it are infinite and ratios to it are reported as null",
+    "change-point": "all joint rates vanish together (a flat, folded change-point pose): the "
+    "motion may branch, so velocity ratios are undefined (null)",
+    "P13-at-infinity": "the coupler is parallel to the ground line: P13 is at infinity and "
+    "theta4'/theta1' = 1 (the corollary to Freudenstein's theorem 2)",
+    "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is "
+    "instantaneously translating",
+}
+
+
+def _number(name: str, value: object) -> float:
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise FourbarError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(x):
+        raise FourbarError(f"{name} must be finite, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class State:
+    """Everything about one configuration. Angles in degrees, rates in rad/s and rad/s^2.
+
+    Attributes
+    ----------
+    theta, v, omega, alpha : dict[int, float]
+        Joint angles theta1..theta4 (degrees, [0, 360)), v_i = tan(theta_i/2) (``inf`` at 180),
+        joint rates theta_i' and accelerations theta_i''.
+    ratios : dict[tuple[int, int], float]
+        theta_i'/theta_j' for the twelve ordered pairs; ``inf`` where theta_j' = 0 and
+        theta_i' != 0, ``nan`` where both vanish (a change point). Independent of omega.
+    icv : dict[str, tuple[float, float] | None]
+        The six instant centres; ``None`` for a centre at infinity.
+    flags : list[str]
+        Singular features of the pose; see :data:`FLAG_DOC`.
+    """
+
+    linkage: Linkage
+    mode: str
+    driver: int
+    theta: dict[int, float]
+    v: dict[int, float]
+    omega: dict[int, float]
+    alpha: dict[int, float]
+    ratios: dict[tuple[int, int], float]
+    icv: dict[str, tuple[float, float] | None]
+    flags: list[str] = field(default_factory=list)
+
+    @property
+    def grashof(self) -> str:
+        return self.linkage.grashof
+
+    def ratio(self, i: int, j: int) -> float:
+        """theta_i' / theta_j'."""
+        return self.ratios[(i, j)]
+
+
+def _ratio_table(m: NDArray, scale: float) -> dict[tuple[int, int], float]:
+    tol = REL_TOL * scale * scale
+    out = {}
+    for i, j in PAIRS:
+        mi, mj = float(m[i - 1]), float(m[j - 1])
+        if abs(mj) <= tol:
+            out[(i, j)] = math.nan if abs(mi) <= tol else math.copysign(math.inf, mi * (mj or 1.0))
+        else:
+            out[(i, j)] = mi / mj
+    return out
+
+
+def analyze(
+    linkage: Linkage,
+    theta: float,
+    driver: int = 1,
+    mode: object = "minus",
+    omega: float = 1.0,
+    alpha: float = 0.0,
+) -> State:
+    """Positions, the twelve velocity ratios, instant centres, rates and accelerations of one
+    configuration.
+
+    Parameters
+    ----------
+    linkage : Linkage
+    theta : float
+        The driving joint's angle in degrees.
+    driver : {1, 2, 3, 4}
+        Which joint drives (default the input, theta1).
+    mode : {"minus", "plus"}
+        Assembly mode (see :mod:`fourbar.kinematics.position`).
+    omega, alpha : float
+        The driver's rate theta_driver' (rad/s) and acceleration theta_driver'' (rad/s^2).
+
+    Examples
+    --------
+    >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
+    >>> {k: round(st.ratios[k], 4) for k in [(4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3)]}
+    {(4, 1): 1.0657, (3, 2): -1.2595, (1, 2): -3.9492, (4, 2): -4.2085, (3, 1): 0.3189, (4, 3): 3.3419}
+    """
+    driver = _check_joint(driver)
+    sigma = mode_sign(mode)
+    t = _number(f"theta{driver}", theta)
+    w = _number("omega", omega)
+    al = _number("alpha", alpha)
+    pose = solve(linkage, t, driver, sigma)
+    th = np.radians(pose.theta)
+    om, acc, m = rates(linkage.a, th, driver, w, al)
+    scale = linkage.scale
+    tol = REL_TOL * scale * scale
+    flags: list[str] = []
+    if np.all(np.abs(m) <= tol):
+        flags.append("change-point")
+    elif abs(m[driver - 1]) <= tol:
+        flags.append("dead-centre")
+    hom = centres.icv_homogeneous(linkage.a, th)
+    icvs: dict[str, tuple[float, float] | None] = {}
+    for name, p in hom.items():
+        if p[2] == 0.0:
+            icvs[name] = None
+            flags.append(f"{name}-at-infinity")
+        else:
+            icvs[name] = (float(p[0] / p[2]), float(p[1] / p[2]))
+    if "dead-centre" in flags or "change-point" in flags:
+        om = np.where(np.arange(4) == driver - 1, w, om)
+        om = np.where(np.isnan(om), np.inf, om) if "dead-centre" in flags else om
+        acc = np.full(4, np.nan)
+        acc[driver - 1] = al
+    return State(
+        linkage=linkage,
+        mode=pose.mode,
+        driver=driver,
+        theta={i + 1: float(pose.theta[i]) for i in range(4)},
+        v={i + 1: float(pose.v[i]) for i in range(4)},
+        omega={i + 1: float(om[i]) for i in range(4)},
+        alpha={i + 1: float(acc[i]) for i in range(4)},
+        ratios=_ratio_table(m, scale),
+        icv=icvs,
+        flags=flags,
+    )
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A vectorized sweep. Arrays have shape (N, 4); column i-1 is joint i.
+
+    Attributes
+    ----------
+    theta : ndarray
+        Joint angles in degrees, [0, 360).
+    omega, alpha : ndarray
+        Joint rates (rad/s) and accelerations (rad/s^2).
+    m : ndarray
+        The velocity basis: theta_i'/theta_j' = m[:, i-1] / m[:, j-1].
+    """
+
+    linkage: Linkage
+    mode: str
+    driver: int
+    theta: NDArray
+    omega: NDArray
+    alpha: NDArray
+    m: NDArray
+
+    @property
+    def v(self) -> NDArray:
+        """tan(theta_i/2), ``inf`` at 180 deg."""
+        return half_angle(self.theta)
+
+    def ratio(self, i: int, j: int) -> NDArray:
+        """theta_i'/theta_j' along the sweep."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return self.m[:, i - 1] / self.m[:, j - 1]
+
+
+def sweep(
+    linkage: Linkage,
+    theta: ArrayLike,
+    driver: int = 1,
+    mode: object = "minus",
+    omega: ArrayLike = 1.0,
+    alpha: ArrayLike = 0.0,
+    degrees_out: bool = True,
+) -> Sweep:
+    """Positions, rates and accelerations for an array of driver angles, in one vectorized call.
+
+    The whole sweep stays in one assembly mode (no branch jumping). ``omega`` and ``alpha``
+    (the driver's rate and acceleration) may be scalars or arrays broadcast against ``theta``.
+    With ``degrees_out=False`` the angles stay in radians (the fastest path, for benchmarks).
+
+    Raises
+    ------
+    OutOfRangeError
+        If any angle is outside the driver's range of motion.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> sw = sweep(Linkage(5, 6, 8, 2), np.linspace(0, 360, 5), omega=10.0)
+    >>> sw.theta.shape, sw.omega.shape
+    ((5, 4), (5, 4))
+    """
+    driver = _check_joint(driver)
+    sigma = mode_sign(mode)
+    t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
+    w = check_angles(omega, "omega")
+    al = check_angles(alpha, "alpha")
+    try:
+        th = angles(linkage.a, np.radians(t), driver, sigma)
+    except FourbarError:
+        solve(linkage, t, driver, sigma)  # re-raises with the range in the message
+        raise
+    om, acc, m = rates(linkage.a, th, driver, w, al)
+    if degrees_out:
+        th = to_degrees(th)
+        th[:, driver - 1] = wrap360(t)
+    return Sweep(linkage, mode_name(sigma), driver, th, om, acc, m)

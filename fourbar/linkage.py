@@ -1,0 +1,198 @@
+"""The planar 4R linkage: link lengths, validation, Grashof class, Freudenstein's k's, A1..D2.
+
+Link numbering follows the paper: ``a1`` input (pivot P14 at the origin), ``a2`` coupler,
+``a3`` output (pivot P34 at ``(a4, 0)``), ``a4`` ground.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+from fourbar.errors import FourbarError
+
+#: Relative tolerance, scaled by the sum of the link lengths, under which two length sums
+#: (Grashof) or a triangle's height (toggle poses) count as equal / zero.
+REL_TOL = 1e-12
+
+GRASHOF_CLASSES = (
+    "crank-rocker",
+    "drag-link",
+    "rocker-crank",
+    "double-rocker",
+    "triple-rocker",
+    "change-point",
+)
+
+# For a joint angle theta_j the diagonal opposite it has d^2 = p^2 + q^2 + 2 sgn p q cos(theta_j),
+# where p, q are the links meeting at the joint, and it must close with the other two links.
+# joint: (index of p, index of q, sgn, indices of the two far links), 0-based link indices.
+_DIAGONALS = {
+    1: (0, 3, -1.0, (1, 2)),  # |P12 - P34|^2 = a1^2 + a4^2 - 2 a1 a4 cos t1
+    2: (0, 1, +1.0, (2, 3)),  # |P14 - P23|^2 = a1^2 + a2^2 + 2 a1 a2 cos t2
+    3: (1, 2, +1.0, (0, 3)),  # |P12 - P34|^2 = a2^2 + a3^2 + 2 a2 a3 cos t3
+    4: (2, 3, +1.0, (0, 1)),  # |P14 - P23|^2 = a3^2 + a4^2 + 2 a3 a4 cos t4
+}
+
+
+def _as_length(name: str, value: object) -> float:
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise FourbarError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(x):
+        raise FourbarError(f"{name} must be finite, got {value!r}")
+    if x <= 0.0:
+        raise FourbarError(f"{name} must be positive, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class Linkage:
+    """A planar 4R linkage with link lengths ``a1`` (input), ``a2`` (coupler), ``a3`` (output)
+    and ``a4`` (ground).
+
+    Raises
+    ------
+    FourbarError
+        If a length is not a finite positive number, or if no closed chain exists (the longest
+        link is at least as long as the other three together).
+
+    Examples
+    --------
+    >>> lk = Linkage(5, 6, 8, 2)
+    >>> lk.grashof
+    'drag-link'
+    >>> lk.coefficients["A"]
+    -7.0
+    """
+
+    a1: float
+    a2: float
+    a3: float
+    a4: float
+
+    def __post_init__(self) -> None:
+        vals = [_as_length(f"a{i + 1}", v) for i, v in enumerate((self.a1, self.a2, self.a3, self.a4))]
+        for i, v in enumerate(vals):
+            object.__setattr__(self, f"a{i + 1}", v)
+        longest = max(vals)
+        rest = sum(vals) - longest
+        if longest >= rest * (1.0 - REL_TOL):
+            raise FourbarError(
+                f"no closed chain: the longest link ({longest:g}) must be shorter than the other "
+                f"three together ({rest:g})"
+            )
+
+    @property
+    def a(self) -> tuple[float, float, float, float]:
+        """The link lengths ``(a1, a2, a3, a4)``."""
+        return (self.a1, self.a2, self.a3, self.a4)
+
+    @property
+    def scale(self) -> float:
+        """Sum of the link lengths, the length scale of every tolerance."""
+        return self.a1 + self.a2 + self.a3 + self.a4
+
+    @cached_property
+    def grashof(self) -> str:
+        """Grashof class: one of :data:`GRASHOF_CLASSES`.
+
+        With ``s`` the shortest and ``l`` the longest link and ``p, q`` the others:
+        ``s + l < p + q`` is Grashof, and the shortest link names the class (input: crank-rocker,
+        ground: drag-link, output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a
+        non-Grashof triple-rocker; equality (within :data:`REL_TOL`) is a change-point linkage,
+        which can fold into a flat pose where both assembly modes meet.
+        """
+        a = self.a
+        s, l = min(a), max(a)
+        excess = (s + l) - (sum(a) - s - l)
+        if abs(excess) <= REL_TOL * self.scale:
+            return "change-point"
+        if excess > 0:
+            return "triple-rocker"
+        return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)]
+
+    @property
+    def k(self) -> dict[str, float]:
+        """Freudenstein's parameters k1..k5 (Eqs. 2 and 4)."""
+        a1, a2, a3, a4 = self.a
+        return {
+            "k1": (a1**2 - a2**2 + a3**2 + a4**2) / (2 * a1 * a3),
+            "k2": a4 / a1,
+            "k3": a4 / a3,
+            "k4": a4 / a2,
+            "k5": (a3**2 - a1**2 - a2**2 - a4**2) / (2 * a1 * a2),
+        }
+
+    @property
+    def coefficients(self) -> dict[str, float]:
+        """The factors A1..D2 and products A, B, C, D of the algebraic IO equations (Eq. 5)."""
+        a1, a2, a3, a4 = self.a
+        f = {
+            "A1": a1 - a2 - a3 + a4,
+            "A2": a1 + a2 - a3 + a4,
+            "B1": a1 - a2 + a3 + a4,
+            "B2": a1 + a2 + a3 + a4,
+            "C1": a1 - a2 + a3 - a4,
+            "C2": a1 + a2 + a3 - a4,
+            "D1": a1 + a2 - a3 - a4,
+            "D2": a1 - a2 - a3 - a4,
+        }
+        for p in "ABCD":
+            f[p] = f[p + "1"] * f[p + "2"]
+        return f
+
+    def cos_bounds(self, joint: int = 1) -> tuple[float, float]:
+        """Bounds ``(lo, hi)`` on cos(theta_joint) for which the chain closes.
+
+        The diagonal opposite the joint must satisfy ``|r - s| <= d <= r + s`` for the two far
+        links ``r, s``; with ``d^2 = p^2 + q^2 + 2 sgn p q cos(theta)`` that bounds the cosine.
+        Values outside [-1, 1] mean no bound on that side.
+        """
+        ip, iq, sgn, (ir, is_) = _DIAGONALS[_check_joint(joint)]
+        a = self.a
+        p, q, r, s = a[ip], a[iq], a[ir], a[is_]
+        c_lo = ((r - s) ** 2 - p * p - q * q) / (2 * sgn * p * q)
+        c_hi = ((r + s) ** 2 - p * p - q * q) / (2 * sgn * p * q)
+        return (min(c_lo, c_hi), max(c_lo, c_hi))
+
+    def range_of_motion(self, joint: int = 1) -> list[tuple[float, float]] | None:
+        """The range of the joint angle theta_joint over which the chain closes, in degrees.
+
+        Returns ``None`` when the joint turns fully, otherwise a list of closed intervals
+        ``(lo, hi)`` in degrees with ``lo`` in [-180, 180) and ``lo < hi``; an interval may extend
+        past 180 (e.g. ``(150, 210)``) so it is contiguous.
+
+        Examples
+        --------
+        >>> Linkage(2, 4, 5, 6).range_of_motion(1) is None    # crank-rocker: the crank turns
+        True
+        >>> [tuple(round(x, 4) for x in iv) for iv in Linkage(5, 6, 8, 2).range_of_motion(4)]
+        [(-180.0, 180.0)]
+        """
+        lo, hi = self.cos_bounds(joint)
+        tol = REL_TOL * 10
+        if lo <= -1.0 - tol and hi >= 1.0 + tol:
+            return None
+        if lo > 1.0 + tol or hi < -1.0 - tol:
+            raise FourbarError(f"joint {joint} has no position at which the chain closes")
+        t_max = math.degrees(math.acos(max(-1.0, lo)))  # |theta| <= t_max from the lower bound
+        t_min = math.degrees(math.acos(min(1.0, hi)))  # |theta| >= t_min from the upper bound
+        if t_min <= 0.0 and t_max >= 180.0:
+            return [(-180.0, 180.0)]
+        if t_min <= 0.0:
+            return [(-t_max, t_max)]
+        if t_max >= 180.0:
+            return [(t_min, 360.0 - t_min)]
+        return [(-t_max, -t_min), (t_min, t_max)]
+
+    def __str__(self) -> str:
+        return f"Linkage(a1={self.a1:g}, a2={self.a2:g}, a3={self.a3:g}, a4={self.a4:g})"
+
+
+def _check_joint(joint: object) -> int:
+    if joint not in (1, 2, 3, 4) or isinstance(joint, bool):
+        raise FourbarError(f"joint must be 1, 2, 3 or 4, got {joint!r}")
+    return int(joint)  # type: ignore[arg-type]

@@ -1,0 +1,82 @@
+"""Symbolic derivations of the paper's equations (sympy), their LaTeX, and a disk cache.
+
+Public API (cheap to import: sympy is imported only when a derivation has to run)::
+
+    from fourbar import symbolic
+    symbolic.equations()        # {"eq1": {...}, ...}: every derived equation as JSON data
+    symbolic.latex("eq18")      # display LaTeX of one equation, with \\tag{18}
+    symbolic.latex_all()        # {"eq1": "...", ...}
+    symbolic.ids()              # the ids, in equation order
+    symbolic.cache_dir()        # where the cache lives
+
+Each record of :func:`equations` has ``id``, ``number``, ``title``, ``lhs``/``rhs`` (sympy
+strings in the names of :mod:`fourbar.symbolic.symbols`), ``latex``, ``steps`` (the
+derivation) and ``facts`` (extra results such as the degree of Eq. 32). Ids are ``"eqN"`` for
+the paper's Eq. (N) and ``"coef"`` for the definitions of A..D2 printed with Eq. (5).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from fourbar.symbolic.cache import cache_dir, load, source_hash, store
+
+_HERE = Path(__file__).resolve().parent
+_MEMO: dict[str, Any] = {}
+
+__all__ = ["cache_dir", "derivation_key", "equations", "ids", "latex", "latex_all"]
+
+
+def derivation_key() -> str:
+    """Hash of the derivation source files: the cache key."""
+    return source_hash(sorted(_HERE.glob("*.py")))
+
+
+def equations(refresh: bool = False) -> dict[str, dict[str, Any]]:
+    """Every derived equation, keyed by id (see the module docstring).
+
+    Parameters
+    ----------
+    refresh : bool
+        Re-derive even if a cached result exists.
+    """
+    key = derivation_key()
+    if not refresh:
+        if _MEMO.get("key") == key:
+            return _MEMO["equations"]
+        data = load("symbolic", key)
+        if data is not None:
+            _MEMO.update(key=key, equations=data)
+            return data
+    from fourbar.symbolic.derive import derive_json
+
+    data = derive_json()
+    store("symbolic", key, data)
+    _MEMO.update(key=key, equations=data)
+    return data
+
+
+def ids() -> list[str]:
+    """Equation ids in the paper's order."""
+    eqs = equations()
+    return sorted(eqs, key=lambda k: (eqs[k]["number"], k != f"eq{eqs[k]['number']}", k))
+
+
+def latex(eq_id: str) -> str:
+    """Display LaTeX (with ``\\tag{N}``) of the derived equation ``eq_id``, e.g. ``"eq18"``.
+
+    Raises
+    ------
+    KeyError
+        If no derived equation has this id.
+    """
+    eqs = equations()
+    if eq_id not in eqs:
+        raise KeyError(f"no derived equation {eq_id!r}; known: {', '.join(ids())}")
+    return eqs[eq_id]["latex"]
+
+
+def latex_all() -> dict[str, str]:
+    """{id: LaTeX} for every derived equation."""
+    return {k: v["latex"] for k, v in equations().items()}

@@ -1,0 +1,136 @@
+# The fourbar textbook. `mkdocs build --strict` alone builds everything (computed blocks,
+# figures, reference); `mkdocs serve` rebuilds when a lecture, the package or the site layer
+# changes. How it works: docs/instructors/writing.md.
+site_name: Four-bar linkage kinematics
+site_description: >-
+  A course on the velocity and acceleration kinematics of planar 4R linkages, with every
+  equation, table and number computed by the fourbar package at build time.
+site_url: !ENV [SITE_URL, ""]
+copyright: Text and code of this book are MIT licensed.
+
+docs_dir: docs          # lectures/ are added by scripts/site/hooks.py (on_files), not symlinked
+site_dir: site
+use_directory_urls: true
+
+hooks:
+  - scripts/site/hooks.py
+
+watch:
+  - lectures
+  - fourbar
+  - scripts/site
+
+exclude_docs: |
+  overrides/
+  assets/katex/README.md
+
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
+
+nav:
+  - Home: index.md
+  - Lectures:
+      - lectures/index.md
+      - 1. The planar 4R: lectures/01-the-planar-4r.md
+      - 2. Algebraic input-output equations: lectures/02-algebraic-io-equations.md
+      - 3. Velocity ratios: lectures/03-velocity.md
+      - 4. Instant centres: lectures/04-instant-centres.md
+      - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
+      - 6. Acceleration: lectures/06-acceleration.md
+  - Instructors:
+      - instructors/index.md
+      - Writing lectures: instructors/writing.md
+      - Hosting the book: instructors/hosting.md
+  - Reference:
+      - reference/index.md
+      - Python API: reference/api.md
+      - Command line: reference/cli.md
+
+theme:
+  name: material
+  custom_dir: docs/overrides
+  language: en
+  font: false           # no Google Fonts: the system font stack, nothing from another host
+  icon:
+    logo: material/cog-transfer-outline
+  features:
+    - navigation.tabs
+    - navigation.sections
+    - navigation.indexes
+    - navigation.top
+    - navigation.footer
+    - search.highlight
+    - search.suggest
+    - content.code.copy
+    - content.tabs.link
+    - toc.follow
+  palette:
+    - media: "(prefers-color-scheme: light)"
+      scheme: default
+      primary: indigo
+      accent: deep orange
+      toggle:
+        icon: material/weather-night
+        name: Switch to the dark palette
+    - media: "(prefers-color-scheme: dark)"
+      scheme: slate
+      primary: indigo
+      accent: deep orange
+      toggle:
+        icon: material/weather-sunny
+        name: Switch to the light palette
+
+extra:
+  generator: false      # no "Made with Material" link to another host
+
+extra_css:
+  - assets/katex/katex.min.css
+  - assets/stylesheets/fourbar.css
+
+extra_javascript:
+  - assets/katex/katex.min.js
+  - assets/katex/auto-render.min.js
+  - assets/javascripts/katex-init.js
+
+plugins:
+  - search
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [.]
+          options:
+            docstring_style: numpy
+            show_source: false
+            show_root_heading: true
+            show_root_full_path: true
+            members_order: source
+            separate_signature: true
+            show_signature_annotations: true
+            heading_level: 2
+            filters: ["!^_"]
+
+markdown_extensions:
+  - abbr
+  - admonition
+  - attr_list
+  - def_list
+  - footnotes
+  - md_in_html
+  - tables
+  - toc:
+      permalink: true
+      toc_depth: 3
+  - pymdownx.arithmatex:
+      generic: true
+  - pymdownx.blocks.caption
+  - pymdownx.details
+  - pymdownx.highlight:
+      pygments_lang_class: true
+  - pymdownx.inlinehilite
+  - pymdownx.superfences
+  - pymdownx.tabbed:
+      alternate_style: true

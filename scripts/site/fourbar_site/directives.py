@@ -1,0 +1,174 @@
+"""The directive syntax lecture writers use to ask for computed content.
+
+A directive is an HTML comment whose text starts with ``fourbar:``::
+
+    <!-- fourbar:eq 18 -->                     numbered equation (18) with anchor #eq-18
+    <!-- fourbar:table 1 -->                   Table I in the paper's layout (anchor #table-1)
+    <!-- fourbar:figure fig2 -->               a figure with alt text and caption (#fig2)
+    <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] fmt=.4f -->
+    <!-- fourbar:cli -->                       the CLI reference (every subcommand's --help)
+
+HTML comments cannot collide with LaTeX braces or with Jinja, and a page that is read without
+the hook shows nothing where a block goes (rather than half-rendered markup).
+
+Rules (all checked; a violation stops the build with ``page:line: message``):
+
+* ``eq``, ``table``, ``figure`` and ``cli`` are *block* directives: alone on their line
+  (indentation is kept, so they work inside admonitions and content tabs).
+* ``value`` is *inline*: it may sit anywhere in a line, also inside ``$...$`` math; it is
+  replaced by plain text (the formatted number).
+* A directive is one line. Unknown kinds, bad arguments, ``<!-- fourbar`` without the colon and
+  a computation that raises are errors, never silently rendered.
+* Directives inside fenced code blocks and inline code spans are left alone (so the syntax
+  can be documented).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+from .errors import SiteError
+
+#: Every directive kind and whether it is a block (True) or inline (False) directive.
+KINDS: dict[str, bool] = {"eq": True, "table": True, "figure": True, "cli": True, "value": False}
+
+DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->")
+LOOSE = re.compile(r"<!--\s*fourbar\b")
+FENCE = re.compile(r"^(?P<indent>[ \t]*)(?P<fence>`{3,}|~{3,})")
+CODE_SPAN = re.compile(r"(?<!`)(`+)(?!`).+?(?<!`)\1(?!`)")
+ARGS = {
+    "eq": re.compile(r"^(?P<n>[1-9][0-9]*)$"),
+    "table": re.compile(r"^(?P<n>[1-4]|I|II|III|IV)$"),
+    "figure": re.compile(r"^(?P<name>[a-z][a-z0-9_-]*)$"),
+    "cli": re.compile(r"^(?P<command>[a-z][a-z0-9_-]*)?$"),
+}
+ROMAN = {"I": "1", "II": "2", "III": "3", "IV": "4"}
+
+
+@dataclass(frozen=True)
+class Directive:
+    """One parsed directive: its kind, its argument string and where it was written."""
+
+    kind: str
+    args: str
+    page: str
+    line: int
+
+    def where(self) -> str:
+        return f"{self.page}:{self.line}"
+
+    def key(self) -> str:
+        """Normalised text identifying what is computed (the cache key's variable part)."""
+        return f"{self.kind} {self.args}"
+
+
+def _code_mask(lines: list[str]) -> list[bool]:
+    """True for each line that is inside (or delimits) a fenced code block."""
+    mask: list[bool] = []
+    open_fence: tuple[int, str] | None = None
+    for line in lines:
+        m = FENCE.match(line)
+        if open_fence is None:
+            if m:
+                open_fence = (len(m["indent"]), m["fence"])
+                mask.append(True)
+                continue
+            mask.append(False)
+        else:
+            mask.append(True)
+            ind, fence = open_fence
+            if (
+                m
+                and m["fence"][0] == fence[0]
+                and len(m["fence"]) >= len(fence)
+                and not line[m.end():].strip()
+            ):
+                open_fence = None
+    return mask
+
+
+def _check_args(kind: str, args: str, where: str) -> str:
+    if kind not in KINDS:
+        known = ", ".join(sorted(KINDS))
+        raise SiteError(f"{where}: unknown fourbar directive {kind!r} (known: {known})")
+    if kind == "value":
+        if not args:
+            raise SiteError(f"{where}: fourbar:value needs an expression")
+        return args
+    m = ARGS[kind].match(args)
+    if m is None:
+        raise SiteError(f"{where}: bad arguments for fourbar:{kind}: {args!r}")
+    if kind == "table":
+        return ROMAN.get(args, args)
+    return args
+
+
+def iter_directives(text: str, page: str) -> Iterator[tuple[int, re.Match[str], Directive]]:
+    """Yield (line index, match, directive) for every directive outside code fences."""
+    lines = text.split("\n")
+    for i, (line, in_code) in enumerate(zip(lines, _code_mask(lines), strict=True)):
+        if in_code or "fourbar" not in line:
+            continue
+        spans = [c.span() for c in CODE_SPAN.finditer(line)]
+        found = False
+        for m in DIRECTIVE.finditer(line):
+            found = True
+            if any(a <= m.start() < b for a, b in spans):
+                continue
+            where = f"{page}:{i + 1}"
+            kind = m["kind"]
+            args = _check_args(kind, m["args"].strip(), where)
+            d = Directive(kind, args, page, i + 1)
+            if KINDS[kind] and line.strip() != m.group(0).strip():
+                raise SiteError(f"{where}: fourbar:{kind} must be alone on its line")
+            yield i, m, d
+        loose = [x for x in LOOSE.finditer(line) if not any(a <= x.start() < b for a, b in spans)]
+        if not found and loose:
+            raise SiteError(
+                f"{page}:{i + 1}: malformed fourbar directive (expected "
+                "'<!-- fourbar:KIND ARGS -->' on one line)"
+            )
+
+
+def expand(text: str, page: str, render: Callable[[Directive], str]) -> str:
+    """Replace every directive of ``text`` by ``render(directive)``.
+
+    Block output is indented like the directive and surrounded by blank lines; inline output
+    replaces the comment in place. Errors from ``render`` are re-raised with the location.
+    """
+    lines = text.split("\n")
+    out = list(lines)
+    by_line: dict[int, list[tuple[re.Match[str], Directive]]] = {}
+    for i, m, d in iter_directives(text, page):
+        by_line.setdefault(i, []).append((m, d))
+    for i, items in by_line.items():
+        line = lines[i]
+        if KINDS[items[0][1].kind]:
+            m, d = items[0]
+            indent = line[: len(line) - len(line.lstrip())]
+            body = _call(render, d)
+            block = [indent + b if b else b for b in body.split("\n")]
+            out[i] = "\n".join(["", *block, ""])
+            continue
+        pieces, pos = [], 0
+        for m, d in items:
+            pieces.append(line[pos : m.start()])
+            pieces.append(_call(render, d))
+            pos = m.end()
+        pieces.append(line[pos:])
+        out[i] = "".join(pieces)
+    return "\n".join(out)
+
+
+def _call(render: Callable[[Directive], str], d: Directive) -> str:
+    try:
+        return render(d)
+    except SiteError as exc:
+        msg = str(exc)
+        raise SiteError(msg if msg.startswith(d.page) else f"{d.where()}: {msg}") from exc
+    except Exception as exc:  # a failing computation must stop the build, with its location
+        raise SiteError(
+            f"{d.where()}: fourbar:{d.kind} {d.args!r} failed: {type(exc).__name__}: {exc}"
+        ) from exc

@@ -1,0 +1,165 @@
+"""HTML/Markdown for computed blocks. Pure functions of their inputs (deterministic output).
+
+Math is written with the ``\\( \\)`` and ``\\[ \\]`` delimiters that pymdownx.arithmatex
+(generic mode) emits, so the vendored KaTeX auto-render typesets computed blocks and prose alike.
+"""
+
+from __future__ import annotations
+
+import html
+import math
+import re
+
+from .errors import SiteError
+from .tables import Cell, Table, _parse_number, _wrap180, decimals
+
+SUBCOMMANDS = re.compile(r"^\s*\{(?P<names>[a-z0-9_-]+(?:,[a-z0-9_-]+)*)\}", re.MULTILINE)
+
+
+def _tex(tex: str) -> str:
+    """Escape TeX for an HTML text node (the browser gives KaTeX the unescaped text)."""
+    return html.escape(tex, quote=False)
+
+
+def equation_html(number: int, tex: str) -> str:
+    """A display equation numbered ``(number)`` with the anchor ``eq-<number>``."""
+    if "\\tag" in tex or "\\label" in tex:
+        raise SiteError(f"equation ({number}): TeX must not carry its own \\tag or \\label")
+    body = tex.strip()
+    return (
+        f'<div class="arithmatex fb-eq" id="eq-{number}">'
+        f'<a class="fb-eq-link" href="#eq-{number}" title="Link to equation ({number})"></a>'
+        f"\\[{_tex(body)} \\tag{{{number}}}\\]</div>"
+    )
+
+
+def _fmt(x: float, dec: int) -> str:
+    if math.isinf(x):
+        return "∞" if x > 0 else "-∞"
+    text = f"{x:.{dec}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text
+
+
+def cell_text(cell: Cell) -> tuple[str, str | None]:
+    """(computed text, printed text or None) at the printed precision, ready to compare."""
+    if cell.kind == "tex":
+        raise SiteError(f"cell {cell.key}: TeX cells have no numeric text")
+    if cell.computed is None:
+        raise SiteError(f"cell {cell.key}: nothing computed")
+    x = float(cell.computed)
+    if math.isnan(x):
+        raise SiteError(f"cell {cell.key}: computed NaN")
+    printed = cell.printed
+    dec = 4 if printed is None or not any(c.isdigit() for c in printed) else decimals(printed)
+    pval = None if printed is None else _parse_number(printed)
+    if cell.kind == "angle":
+        x = x % 360.0
+        if pval is not None and pval < 0:
+            x = _wrap180(x)
+    computed = _fmt(x, dec)
+    shown_printed = None if pval is None else _fmt(pval, dec)
+    return computed, shown_printed
+
+
+def _value_td(cell: Cell, note: int | None, table: int) -> str:
+    unit = cell.unit
+    if cell.kind == "tex":
+        body = f"\\({_tex(str(cell.computed))}\\)"
+    else:
+        body = html.escape(cell_text(cell)[0]) + (html.escape(unit) if unit == "°" else "")
+        if unit and unit != "°":
+            body += f" {html.escape(unit)}"
+    if note is None:
+        return f'<td class="fb-value">{body}</td>'
+    ref = f"table-{table}-note-{note}"
+    return (
+        f'<td class="fb-value fb-differs">{body}<sup class="fb-note-ref">'
+        f'<a href="#{ref}" title="The paper prints something else">{note}</a></sup></td>'
+    )
+
+
+def _differs(cell: Cell) -> bool:
+    if cell.printed is None:
+        return False
+    if cell.kind == "tex":
+        return cell.agrees is False
+    computed, printed = cell_text(cell)
+    return computed != printed
+
+
+def _printed_note(cell: Cell) -> str:
+    if cell.kind == "tex":
+        return f"\\({_tex(cell.printed or '')}\\)"
+    p = (cell.printed or "").strip()
+    return html.escape(p)
+
+
+def table_html(table: Table) -> str:
+    """The table in the paper's layout; cells where the paper prints something else are marked.
+
+    Each marked cell gets a numbered note below the table quoting the printed text.
+    """
+    n = table.number
+    roman = {1: "I", 2: "II", 3: "III", 4: "IV"}[n]
+    lines = [f'<div class="fb-table" id="table-{n}">', "<table>"]
+    lines.append(
+        f'<caption><span class="fb-table-no">Table {roman}.</span> '
+        f"{html.escape(table.caption)}</caption>"
+    )
+    notes: list[str] = []
+    width = max(len(r) for r in table.rows)
+    head = "".join(
+        '<th scope="col">Parameter</th>'
+        + ('<th scope="col"></th>' if table.separator else "")
+        + '<th scope="col">Value</th>'
+        for _ in range(width)
+    )
+    lines.append(f"<thead><tr>{head}</tr></thead>")
+    lines.append("<tbody>")
+    for row in table.rows:
+        tds = []
+        for cell in row:
+            note = None
+            if _differs(cell):
+                notes.append(
+                    f'<li id="table-{n}-note-{len(notes) + 1}">\\({_tex(cell.label)}\\): '
+                    f"the paper prints {_printed_note(cell)}</li>"
+                )
+                note = len(notes)
+            tds.append(f'<th scope="row">\\({_tex(cell.label)}\\)</th>')
+            if table.separator:
+                tds.append(f'<td class="fb-sep">{html.escape(table.separator)}</td>')
+            tds.append(_value_td(cell, note, n))
+        lines.append("<tr>" + "".join(tds) + "</tr>")
+    lines.append("</tbody>")
+    lines.append("</table>")
+    if notes:
+        lines.append('<ol class="fb-table-notes">' + "".join(notes) + "</ol>")
+    else:
+        lines.append('<p class="fb-table-notes">Every value agrees with the paper.</p>')
+    lines.append("</div>")
+    return "\n".join(lines)
+
+
+def figure_html(name: str, src: str, alt: str, caption: str) -> str:
+    """A figure with alt text and caption; ``src`` is relative to the page."""
+    return (
+        f'<figure class="fb-figure" id="{html.escape(name)}">'
+        f'<img src="{html.escape(src)}" alt="{html.escape(alt)}">'
+        f"<figcaption>{html.escape(caption, quote=False)}</figcaption></figure>"
+    )
+
+
+def subcommands(top_help: str) -> list[str]:
+    """Subcommand names from argparse's ``{a,b,c}`` choices line of ``fourbar --help``."""
+    m = SUBCOMMANDS.search(top_help)
+    return m["names"].split(",") if m else []
+
+
+def cli_markdown(helps: list[tuple[str, str]]) -> str:
+    """Markdown for (command line, help text) pairs, one section each."""
+    parts = []
+    for i, (cmd, text) in enumerate(helps):
+        level = "##" if i == 0 else "###"
+        parts.append(f"{level} `{cmd}`\n\n````text\n{text.rstrip()}\n````\n")
+    return "\n".join(parts)

@@ -1,0 +1,90 @@
+"""Inline computed values: a small, safe evaluator for ``fourbar:value`` expressions.
+
+An expression is a Python expression over the names ``providers.value_namespace()`` offers
+(``Linkage``, ``solve``, ``analyze``, ``sweep``, ``extrema``, ``abs``, ``min``, ``max``,
+``len``, ``round``): calls, attribute access (no dunders), subscripts, numbers, strings,
+tuples, lists, unary minus and + - * / **. Anything else (comprehensions, lambdas, names not
+offered, dunder attributes) is rejected before evaluation.
+
+Examples::
+
+    <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).theta[2] fmt=.4f -->
+    <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] -->
+    <!-- fourbar:value Linkage(5, 6, 8, 2).grashof -->
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+import numbers
+import re
+from collections.abc import Mapping
+from typing import Any
+
+from .errors import SiteError
+
+FMT = re.compile(r"\s+fmt=(?P<fmt>\S+)\s*$")
+DEFAULT_FMT = ".4f"
+_ALLOWED = (
+    ast.Expression, ast.Call, ast.Attribute, ast.Subscript, ast.Constant, ast.Tuple, ast.List,
+    ast.UnaryOp, ast.USub, ast.UAdd, ast.BinOp, ast.Add, ast.Sub, ast.Mult, ast.Div, ast.Pow,
+    ast.keyword, ast.Name, ast.Load, ast.Slice,
+)
+
+
+def split_format(args: str) -> tuple[str, str]:
+    """Split ``"EXPR fmt=SPEC"`` into (EXPR, SPEC); SPEC defaults to ``.4f``."""
+    m = FMT.search(args)
+    if m is None:
+        return args.strip(), DEFAULT_FMT
+    return args[: m.start()].strip(), m["fmt"]
+
+
+def check(expr: str, names: Mapping[str, Any]) -> ast.Expression:
+    """Parse ``expr`` and reject every construct outside the allowed subset."""
+    try:
+        tree = ast.parse(expr, mode="eval")
+    except SyntaxError as exc:
+        raise SiteError(f"fourbar:value: not an expression: {expr!r} ({exc.msg})") from exc
+    for node in ast.walk(tree):
+        if not isinstance(node, _ALLOWED):
+            raise SiteError(f"fourbar:value: {type(node).__name__} is not allowed in {expr!r}")
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+            raise SiteError(f"fourbar:value: private attribute {node.attr!r} in {expr!r}")
+        if isinstance(node, ast.Name) and node.id not in names:
+            known = ", ".join(sorted(names))
+            raise SiteError(f"fourbar:value: unknown name {node.id!r} (known: {known})")
+    return tree
+
+
+def evaluate(expr: str, names: Mapping[str, Any]) -> Any:
+    """Evaluate a checked expression with only ``names`` in scope."""
+    tree = check(expr, names)
+    code = compile(tree, "<fourbar:value>", "eval")
+    return eval(code, {"__builtins__": {}}, dict(names))  # noqa: S307 - checked subset above
+
+
+def format_value(value: Any, spec: str) -> str:
+    """Format a computed value for prose: numbers with ``spec``, infinity as the sign ∞."""
+    if isinstance(value, bool) or value is None:
+        raise SiteError(f"fourbar:value: computed {value!r}, not a number or text")
+    if isinstance(value, str):
+        return value
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        x = float(value)
+        if math.isnan(x):
+            raise SiteError("fourbar:value: computed NaN")
+        if math.isinf(x):
+            return "∞" if x > 0 else "−∞"
+        try:
+            text = format(x, spec)
+        except ValueError as exc:
+            raise SiteError(f"fourbar:value: bad format {spec!r}: {exc}") from exc
+        return "0" + text[2:] if text.startswith("-0") and float(text) == 0 else text
+    shape = getattr(value, "shape", None)
+    if shape == ():
+        return format_value(value.item(), spec)
+    raise SiteError(f"fourbar:value: computed a {type(value).__name__}, not a number or text")

@@ -1,0 +1,187 @@
+"""MkDocs hooks of the fourbar textbook (registered in ``mkdocs.yml`` under ``hooks:``).
+
+What they do, in build order:
+
+``on_startup``        remember whether this is ``build`` or ``serve``.
+``on_config``         put the checkout first on ``sys.path`` (the book shows *this* ``fourbar``),
+                      default ``SOURCE_DATE_EPOCH`` to the last commit's time (reproducible dates),
+                      open the block cache keyed on the package and site-layer sources, and under
+                      ``mkdocs serve`` drop stale ``fourbar`` modules when the package changed.
+``on_files``          add every ``lectures/**/*.md`` as a page at ``lectures/...`` (docs_dir stays
+                      ``docs/``; no symlinks) and every figure a page asks for as a generated
+                      ``figures/<name>.svg``.
+``on_page_markdown``  expand the ``<!-- fourbar:... -->`` directives (see
+                      ``fourbar_site.directives``); any failure stops the build with page:line.
+
+Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it; ``FOURBAR_SITE_PLAIN=1`` renders
+every directive as an empty placeholder without computing (the benchmark's "plain" build);
+``FOURBAR_SITE_STANDIN=1`` uses the temporary stand-in data (development only).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from mkdocs.config.defaults import MkDocsConfig
+from mkdocs.exceptions import PluginError
+from mkdocs.structure.files import File, Files
+from mkdocs.structure.pages import Page
+
+HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
+
+from fourbar_site import directives, providers, render, tables, values  # noqa: E402
+from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
+from fourbar_site.errors import SiteError  # noqa: E402
+
+log = logging.getLogger("mkdocs.plugins.fourbar_site")
+
+LECTURES = "lectures"
+FIGURES = "figures"
+
+_state: dict[str, Any] = {"command": "build", "package_digest": None}
+
+
+def _plain() -> bool:
+    return os.environ.get("FOURBAR_SITE_PLAIN") == "1"
+
+
+def on_startup(command: str, dirty: bool) -> None:
+    _state["command"] = command
+
+
+def on_config(config: MkDocsConfig) -> MkDocsConfig:
+    root = Path(config.config_file_path).resolve().parent
+    _state["root"] = root
+    if str(root) not in sys.path:
+        sys.path.insert(0, str(root))
+    if "SOURCE_DATE_EPOCH" not in os.environ:
+        os.environ["SOURCE_DATE_EPOCH"] = _commit_time(root)
+    package = tree_digest([root / "fourbar"]) if (root / "fourbar").exists() else "none"
+    site_layer = tree_digest([HERE / "fourbar_site", HERE / "hooks.py"])
+    previous = _state["package_digest"]
+    if previous is not None and previous != package:
+        # mkdocs serve keeps this process: forget the old package so the new one is imported.
+        for name in [m for m in sys.modules if m == "fourbar" or m.startswith("fourbar.")]:
+            del sys.modules[name]
+        log.info("fourbar package changed: reloading it")
+    _state["package_digest"] = package
+    mode = "standin" if providers.standin_active() else "real"
+    cache_dir = Path(os.environ.get("FOURBAR_SITE_CACHE_DIR", root / ".cache" / "fourbar-site"))
+    _state["cache"] = BlockCache(cache_dir, f"{package}:{site_layer}:{mode}")
+    _state["figures"] = {}
+    return config
+
+
+def _commit_time(root: Path) -> str:
+    """Time of the last commit (seconds), so dates in the build depend on the checkout only."""
+    try:
+        out = subprocess.run(["git", "log", "-1", "--format=%ct"], cwd=root, capture_output=True,
+                             text=True, timeout=30, check=False).stdout.strip()
+    except OSError:
+        out = ""
+    return out if out.isdigit() else "0"
+
+
+def _fail(exc: SiteError) -> PluginError:
+    return PluginError(f"fourbar site: {exc}")
+
+
+def on_files(files: Files, config: MkDocsConfig) -> Files:
+    root: Path = _state["root"]
+    lectures = root / LECTURES
+    try:
+        if not lectures.is_dir():
+            raise SiteError(f"no {LECTURES}/ directory next to mkdocs.yml")
+        for path in sorted(lectures.rglob("*.md")):
+            uri = f"{LECTURES}/{path.relative_to(lectures).as_posix()}"
+            if uri in files.src_uris:
+                raise SiteError(f"{uri} exists both in docs/ and in {LECTURES}/")
+            files.append(File(uri, str(root), config.site_dir, config.use_directory_urls))
+        names: dict[str, str] = {}
+        for f in files.documentation_pages():
+            text = Path(f.abs_src_path).read_text(encoding="utf-8") if f.abs_src_path else ""
+            for _, _, d in directives.iter_directives(text, f.src_uri):
+                if d.kind == "figure":
+                    names.setdefault(d.args, d.where())
+        for name in sorted(names):
+            _add_figure(files, config, name, names[name])
+    except SiteError as exc:
+        raise _fail(exc) from exc
+    return files
+
+
+def _add_figure(files: Files, config: MkDocsConfig, name: str, where: str) -> None:
+    uri = f"{FIGURES}/{name}.svg"
+    if _plain():
+        data = {"svg": "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'/>",
+                "alt": name, "caption": name}
+    else:
+        def compute() -> str:
+            fig = providers.figure(name)
+            return json.dumps({"svg": fig.svg, "alt": fig.alt, "caption": fig.caption})
+
+        try:
+            data = json.loads(_state["cache"].get_or_compute(f"figure {name}", compute))
+        except SiteError as exc:
+            raise SiteError(f"{where}: {exc}") from exc
+        except Exception as exc:
+            raise SiteError(f"{where}: figure {name!r} failed: {type(exc).__name__}: {exc}") from exc
+    file = File.generated(config, uri, content=data["svg"])
+    files.append(file)
+    _state["figures"][name] = (file, data["alt"], data["caption"])
+
+
+def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
+    cache: BlockCache = _state["cache"]
+    if d.kind in ("eq", "table", "figure"):
+        anchor = {"eq": f"eq-{d.args}", "table": f"table-{d.args}", "figure": d.args}[d.kind]
+        if anchor in seen:
+            raise SiteError(f"#{anchor} appears twice on this page")
+        seen.add(anchor)
+    if d.kind == "figure":
+        file, alt, caption = _state["figures"][d.args]
+        return render.figure_html(d.args, file.url_relative_to(page.file), alt, caption)
+    if _plain():
+        return {"eq": f'<div id="eq-{d.args}"></div>', "table": f'<div id="table-{d.args}"></div>',
+                "value": "0", "cli": ""}[d.kind]
+    return cache.get_or_compute(d.key(), lambda: _compute(d))
+
+
+def _compute(d: directives.Directive) -> str:
+    if d.kind == "eq":
+        n = int(d.args)
+        return render.equation_html(n, providers.equation_latex(n))
+    if d.kind == "table":
+        return render.table_html(tables.build(int(d.args)))
+    if d.kind == "value":
+        expr, spec = values.split_format(d.args)
+        return values.format_value(values.evaluate(expr, providers.value_namespace()), spec)
+    if d.kind == "cli":
+        if d.args:
+            return render.cli_markdown([(f"fourbar {d.args}", providers.cli_help([d.args, "--help"]))])
+        top = providers.cli_help(["--help"])
+        helps = [("fourbar", top)]
+        helps += [(f"fourbar {c}", providers.cli_help([c, "--help"])) for c in render.subcommands(top)]
+        return render.cli_markdown(helps)
+    raise SiteError(f"no renderer for fourbar:{d.kind}")
+
+
+def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
+    seen: set[str] = set()
+    try:
+        return directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen))
+    except SiteError as exc:
+        raise _fail(exc) from exc
+
+
+def on_post_build(config: MkDocsConfig) -> None:
+    cache: BlockCache = _state["cache"]
+    log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)

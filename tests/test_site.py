@@ -1,0 +1,298 @@
+"""The site: strict build, links and anchors, other hosts, determinism, computed blocks.
+
+The directive and renderer unit tests at the top are fast; everything that needs a build is
+marked slow and shares one build per test run (``site_fixtures.built_site``).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import filecmp
+import re
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from site_fixtures import (
+    ROOT,
+    SOURCE_DATE_EPOCH,
+    BuiltSite,
+    Cell,
+    SiteError,
+    Table,
+    build_site,
+    check_site,
+    cold_site,
+    directed_distance,
+    directives,
+    lecture_pages,
+    render,
+    shared_build,
+    values,
+)
+
+
+@pytest.fixture(scope="session")
+def built_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
+    return cold_site(tmp_path_factory)
+
+# --- directives (fast) -------------------------------------------------------------------
+
+
+def _echo(d: directives.Directive) -> str:
+    return f"[{d.kind}|{d.args}]"
+
+
+def test_block_directive_keeps_indentation_and_gets_blank_lines():
+    text = "!!! note\n    <!-- fourbar:eq 18 -->\n    after"
+    out = directives.expand(text, "p.md", _echo)
+    assert out == "!!! note\n\n    [eq|18]\n\n    after"
+
+
+def test_inline_values_are_replaced_in_place_even_in_math():
+    text = r"\(x = <!-- fourbar:value a.b fmt=.2f -->^\circ\) and <!-- fourbar:value c -->."
+    expected = r"\(x = [value|a.b fmt=.2f]^\circ\) and [value|c]."
+    assert directives.expand(text, "p.md", _echo) == expected
+
+
+def test_directives_in_code_are_left_alone():
+    text = "```markdown\n<!-- fourbar:nonsense -->\n```\nsee `<!-- fourbar:eq 1 -->` here"
+    assert directives.expand(text, "p.md", _echo) == text
+
+
+def test_table_numbers_accept_roman_numerals():
+    out = directives.expand("<!-- fourbar:table III -->", "p.md", _echo)
+    assert out.strip() == "[table|3]"
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("<!-- fourbar:eqn 18 -->", "unknown fourbar directive 'eqn'"),
+        ("<!-- fourbar:eq eighteen -->", "bad arguments for fourbar:eq"),
+        ("<!-- fourbar:table 5 -->", "bad arguments for fourbar:table"),
+        ("text <!-- fourbar:eq 18 -->", "must be alone on its line"),
+        ("<!-- fourbar eq 18 -->", "malformed fourbar directive"),
+        ("<!-- fourbar:value -->", "needs an expression"),
+    ],
+)
+def test_bad_directives_name_page_and_line(text, message):
+    with pytest.raises(SiteError, match=re.escape(message)) as exc:
+        directives.expand("first line\n" + text, "lectures/x.md", _echo)
+    assert str(exc.value).startswith("lectures/x.md:2: ")
+
+
+def test_a_failing_computation_stops_with_its_location():
+    def boom(d):
+        raise ZeroDivisionError("division by zero")
+
+    with pytest.raises(SiteError, match=r"^p\.md:1: fourbar:eq '3' failed: ZeroDivisionError"):
+        directives.expand("<!-- fourbar:eq 3 -->", "p.md", boom)
+
+
+# --- values (fast) -----------------------------------------------------------------------
+
+
+def test_value_evaluator_allows_the_api_subset_only():
+    names = {"f": lambda x, y=1: {"k": (x + y, 2)}}
+    assert values.evaluate("f(2, y=3)['k'][0] * 2", names) == 10
+    for bad in ("__import__('os')", "f.__class__", "[x for x in (1,)]", "open('x')", "lambda: 1"):
+        with pytest.raises(SiteError):
+            values.evaluate(bad, names)
+
+
+def test_value_formatting():
+    assert values.split_format("a.b[1, 2] fmt=.2f") == ("a.b[1, 2]", ".2f")
+    assert values.split_format("a.b") == ("a.b", ".4f")
+    assert values.format_value(1.0657, ".2f") == "1.07"
+    assert values.format_value(-0.00001, ".4f") == "0.0000"
+    assert values.format_value(float("inf"), ".4f") == "∞"
+    assert values.format_value("drag-link", ".4f") == "drag-link"
+    with pytest.raises(SiteError):
+        values.format_value(float("nan"), ".4f")
+    with pytest.raises(SiteError):
+        values.format_value(None, ".4f")
+
+
+# --- renderers (fast) --------------------------------------------------------------------
+
+
+def test_equation_block_has_tag_and_anchor():
+    out = render.equation_html(18, r"\frac{a<b}{c} & d")
+    assert 'id="eq-18"' in out and r"\tag{18}\]" in out
+    assert r"\frac{a&lt;b}{c} &amp; d" in out  # escaped for HTML, unescaped by the browser
+    with pytest.raises(SiteError):
+        render.equation_html(3, r"x \tag{3}")
+
+
+def test_table_marks_cells_that_differ_from_the_paper():
+    rows = [[Cell("a1", "a_1", 5.0, "5"), Cell("d", "d", -29.13681, "-29.1205")],
+            [Cell("t", r"\theta_1", 205.6864, "-154.3136°", unit="°", kind="angle"),
+             Cell("p", "P", float("inf"), "∞")]]
+    out = render.table_html(Table(1, "Caption.", rows))
+    assert out.count("fb-differs") == 1  # only d differs; the angle agrees mod 360
+    assert "-29.1368" in out and "the paper prints -29.1205" in out
+    assert "-154.3136°" in out and ">∞<" in out
+    assert 'id="table-1-note-1"' in out and 'href="#table-1-note-1"' in out
+
+
+def test_directed_distance_follows_the_positive_x_convention():
+    # Table I's sign convention: d_P13P14 with P13 = (32.4571, 0), P14 = (0, 0) is negative.
+    assert directed_distance((32.4571, 0.0), (0.0, 0.0)) == pytest.approx(-32.4571)
+    assert directed_distance((0.0, 0.0), (3.0, 4.0)) == pytest.approx(5.0)
+    assert directed_distance((0.0, 4.0), (0.0, 0.0)) == pytest.approx(-4.0)  # vertical: +y
+    assert directed_distance(None, (0.0, 0.0)) == float("inf")
+
+
+def test_cli_subcommands_are_read_from_the_top_level_help():
+    top = ("usage: fourbar [-h] {analyze,extrema,verify} ...\n\n"
+           "positional arguments:\n  {analyze,extrema,verify}\n")
+    assert render.subcommands(top) == ["analyze", "extrema", "verify"]
+
+
+# --- the checker itself (fast) ------------------------------------------------------------
+
+
+def _mini_site(tmp_path: Path, page: str, css: str = "", js: str = "") -> Path:
+    (tmp_path / "a").mkdir()
+    (tmp_path / "index.html").write_text('<p id="top">home</p><a href="a/#x">a</a>')
+    (tmp_path / "a" / "index.html").write_text(page)
+    (tmp_path / "s.css").write_text(css)
+    (tmp_path / "s.js").write_text(js)
+    return tmp_path
+
+
+def test_check_site_accepts_a_clean_site(tmp_path):
+    site = _mini_site(tmp_path, '<h2 id="x">x</h2><a href="../#top">home</a>'
+                      '<svg xmlns="http://www.w3.org/2000/svg"></svg>',
+                      css="/* https://fontawesome.com */ .a{background:url(data:,AA)}",
+                      js='var ns = "http://www.w3.org/2000/svg";')
+    assert check_site(site) == []
+
+
+@pytest.mark.parametrize(
+    ("page", "css", "js", "expected"),
+    [
+        ('<a href="../#nowhere">x</a><h2 id="x"></h2>', "", "", "missing anchor"),
+        ('<a href="../missing/">x</a><h2 id="x"></h2>', "", "", "missing file"),
+        ('<img src="https://cdn.example.com/i.png"><h2 id="x"></h2>', "", "", "another host"),
+        ('<link href="//fonts.example.com/a.css"><h2 id="x"></h2>', "", "", "another host"),
+        ('<a href="https://example.com/">x</a><h2 id="x"></h2>', "", "", "another host"),
+        ('<h2 id="x"></h2>', "@import 'https://fonts.example.com/x.css';", "", "another host"),
+        ('<h2 id="x"></h2>', ".a{background:url(missing.png)}", "", "missing file"),
+        ('<h2 id="x"></h2>', "", 'fetch("https://api.example.com/x")', "another host"),
+        ('<h2 id="x"></h2><script>fetch("https://t.example/x")</script>', "", "", "another host"),
+    ],
+)
+def test_check_site_finds_each_kind_of_problem(tmp_path, page, css, js, expected):
+    problems = check_site(_mini_site(tmp_path, page, css, js))
+    assert len(problems) == 1 and expected in problems[0], problems
+
+
+# --- a build that must fail (fast enough: about a second) --------------------------------
+
+
+def test_a_bad_directive_fails_the_build_with_a_clear_message(tmp_path):
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "lectures").mkdir()
+    (tmp_path / "docs" / "index.md").write_text("# Home\n")
+    (tmp_path / "lectures" / "x.md").write_text("# X\n\nText.\n\n<!-- fourbar:eqn 18 -->\n")
+    hooks = ROOT / "scripts" / "site" / "hooks.py"
+    (tmp_path / "mkdocs.yml").write_text(textwrap.dedent(f"""\
+        site_name: t
+        hooks: [{hooks}]
+        nav: [index.md, lectures/x.md]
+        """))
+    proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode != 0
+    assert "lectures/x.md:5: unknown fourbar directive 'eqn'" in proc.stderr
+
+
+# --- the built site (slow: one build per run) --------------------------------------------
+
+
+@pytest.mark.slow
+def test_strict_build_has_no_warnings(built_site):
+    assert "WARNING" not in built_site.log
+    assert "ERROR" not in built_site.log
+
+
+@pytest.mark.slow
+def test_links_anchors_and_no_other_host(built_site):
+    assert check_site(built_site.path) == []
+
+
+@pytest.mark.slow
+def test_every_lecture_is_a_page_of_the_site(built_site):
+    pages = lecture_pages(built_site.path)
+    assert len(pages) >= 7
+    for page in pages:
+        assert page.is_file(), page
+
+
+@pytest.mark.slow
+def test_computed_blocks_are_in_the_pages(built_site):
+    """Every directive of every lecture produced its block: anchors, tags, tables, figures."""
+    for md, page in zip(sorted((ROOT / "lectures").rglob("*.md")), lecture_pages(built_site.path),
+                        strict=True):
+        html = page.read_text(encoding="utf-8")
+        assert "fourbar:" not in html, f"{page}: an unexpanded directive"
+        for _, _, d in directives.iter_directives(md.read_text(encoding="utf-8"), md.name):
+            if d.kind == "eq":
+                assert f'id="eq-{d.args}"' in html and f"\\tag{{{d.args}}}" in html
+            elif d.kind == "table":
+                assert f'id="table-{d.args}"' in html
+            elif d.kind == "figure":
+                m = re.search(
+                    rf'<figure class="fb-figure" id="{d.args}"><img src="([^"]+)" alt="([^"]+)"',
+                    html,
+                )
+                assert m, f"{page}: figure {d.args}"
+                assert (page.parent / m[1]).resolve().is_file()
+
+
+@pytest.mark.slow
+def test_lecture_pages_are_small(built_site):
+    """Each lecture page with the files it links (styles, scripts, images) is under 1 MB."""
+    site = built_site.path
+    for page in lecture_pages(site):
+        html = page.read_text(encoding="utf-8")
+        refs = set(re.findall(r'(?:src|href)="([^"#?]+\.(?:css|js|svg|png))"', html))
+        total = page.stat().st_size + sum((page.parent / r).resolve().stat().st_size for r in refs)
+        assert total < 1_000_000, f"{page}: {total} bytes"
+
+
+@pytest.mark.slow
+def test_two_builds_are_byte_identical(built_site, tmp_path_factory):
+    """A warm (cached) rebuild gives the same bytes as the cold build, sitemap included."""
+    cache = tmp_path_factory.mktemp("cache")
+    warm1 = tmp_path_factory.mktemp("warm1") / "site"
+    warm2 = tmp_path_factory.mktemp("warm2") / "site"
+    for dest in (warm1, warm2):  # the first fills the cache, the second reads it
+        proc = build_site(dest, FOURBAR_SITE_CACHE_DIR=str(cache))
+        assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "0 computed" in proc.stderr  # the second build computed nothing
+    for dest in (warm1, warm2):
+        cmp = filecmp.dircmp(built_site.path, dest)
+        assert _differences(cmp) == [], dest
+
+
+def _differences(cmp: filecmp.dircmp) -> list[str]:
+    out = [*cmp.left_only, *cmp.right_only, *cmp.funny_files]
+    _, mismatch, errors = filecmp.cmpfiles(cmp.left, cmp.right, cmp.common_files, shallow=False)
+    out += mismatch + errors
+    for sub in cmp.subdirs.values():
+        out += _differences(sub)
+    return out
+
+
+@pytest.mark.slow
+def test_sitemap_dates_come_from_source_date_epoch(tmp_path_factory):
+    site = shared_build(tmp_path_factory, "site-url", SITE_URL="https://example.invalid/book/")
+    sitemap = (site.path / "sitemap.xml").read_text(encoding="utf-8")
+    dates = set(re.findall(r"<lastmod>([^<]+)</lastmod>", sitemap))
+    expected = dt.datetime.fromtimestamp(int(SOURCE_DATE_EPOCH), dt.UTC).strftime("%Y-%m-%d")
+    assert dates == {expected}

@@ -1,0 +1,853 @@
+#!/usr/bin/env python3
+"""Side-by-side benchmark of fourbar against the tools a user could pick instead.
+
+One process run, the same work for everybody: a full revolution of the drag-link
+a = (5, 6, 8, 2) driven at theta1' = 10 rad/s (theta1'' = 0), assembly mode "minus", with the
+positions, velocities and accelerations of every joint. Rates are configurations per second,
+the median of several repetitions; on a shared machine trust the ratios more than the rates.
+
+Contenders (the peers are optional: ``pip install -e '.[bench]'``):
+
+* ``fourbar``            -- ``fourbar.sweep(..., degrees_out=False)``, the documented vectorized call;
+* ``numpy_closed_form``  -- a hand-written numpy closed form of the same work, written here and
+  independent of fourbar's code (the practical limit of numpy on this machine);
+* ``mechanism``          -- the ``mechanism`` package: three ``scipy.optimize.fsolve`` calls per
+  configuration; timed on a subset of the angles;
+* ``pylinkage``          -- ``pylinkage``'s numba path, ``Linkage.step_fast_with_kinematics``.
+
+Before any timing every contender must agree with the closed form on theta4, theta4' and
+theta4'' at a few angles (each peer's output is converted to the paper's conventions first):
+a fast wrong answer does not count. The closed form itself is checked against the paper's
+Table I and against finite differences of its own positions.
+
+The same run measures the other figures the issues name: extrema per linkage (polynomial roots,
+``fourbar.extrema``) against a dense-grid search that must find the same extrema; the symbolic
+derivations cold (fresh process) and warm; the site build cold, warm and plain (full runs only,
+in a temporary copy of the book); 1000-student assignment generation. Parts whose code does not
+exist yet are reported as "not available".
+
+Usage::
+
+    python scripts/bench.py            # everything, human-readable table
+    python scripts/bench.py --quick    # under 30 s (no site build, smaller sizes)
+    python scripts/bench.py --json     # one JSON object on stdout
+    python scripts/bench.py --parts kernel,extrema --no-peers
+
+Environment: on some processors this workplace sets OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE,
+which slow a current numpy's BLAS. The kernel is element-wise (no BLAS) and is unaffected; the
+JSON records whether they were set. To benchmark without them, unset both in that command only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import json
+import math
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+A = (5.0, 6.0, 8.0, 2.0)
+OMEGA = 10.0
+CHECK_DEG = (0.0, 45.0, 100.0, 200.0, 300.0)
+PARTS = ("kernel", "extrema", "symbolic", "site", "assignment", "profile")
+TWO_PI = 2.0 * math.pi
+
+# ----------------------------------------------------------------------------------------------
+# The hand-written closed form (independent of fourbar's code)
+# ----------------------------------------------------------------------------------------------
+
+
+def closed_form(a, t1, omega1=OMEGA, alpha1=0.0, side=1.0):
+    """theta, theta', theta'' (N, 4), radians, of the 4R driven at theta1 = t1.
+
+    B = P12, C = P23, D = P34 = (a4, 0). C is the apex over the diagonal B->D with |BC| = a2,
+    |CD| = a3; ``side=+1`` puts it left of B->D, which makes P12-P23-P34 clockwise: the
+    "minus" mode. Rates come from the loop b + u = r (b = B, u = C - B, r = C - D) and its
+    derivatives, dotted with u and r to eliminate one unknown each (no trig after the angles).
+    """
+    a1, a2, a3, a4 = a
+    bx = a1 * np.cos(t1)
+    by = a1 * np.sin(t1)
+    dx = a4 - bx
+    dy = -by
+    d2 = dx * dx + dy * dy
+    k = (a2 * a2 - a3 * a3 + d2) / (2.0 * d2)
+    g = side * np.sqrt(a2 * a2 / d2 - k * k)
+    ux = k * dx - g * dy  # u = C - B = k d + g * (left normal of d)
+    uy = k * dy + g * dx
+    rx = bx + ux - a4  # r = C - D
+    ry = by + uy
+    psi2 = np.arctan2(uy, ux)
+    psi4 = np.arctan2(ry, rx)
+    den = ux * ry - uy * rx  # u x r
+    w1 = omega1
+    w4 = w1 * (ux * by - uy * bx) / den  # (u x b) / (u x r)
+    w2 = w1 * (rx * by - ry * bx) / den  # (r x b) / (u x r)
+    # b'' + u'' = r''  =>  alpha2 perp(u) - alpha4 perp(r) = q
+    qx = alpha1 * by + w1 * w1 * bx + w2 * w2 * ux - w4 * w4 * rx
+    qy = -alpha1 * bx + w1 * w1 * by + w2 * w2 * uy - w4 * w4 * ry
+    al4 = (qx * ux + qy * uy) / den
+    al2 = (qx * rx + qy * ry) / den
+    n = np.shape(t1)[0]
+    th = np.empty((n, 4))
+    th[:, 0] = t1
+    th[:, 1] = psi2 - t1
+    th[:, 2] = psi4 - psi2 + math.pi
+    th[:, 3] = psi4
+    th -= TWO_PI * np.floor(th / TWO_PI)
+    om = np.empty((n, 4))
+    om[:, 0] = w1
+    om[:, 1] = w2 - w1
+    om[:, 2] = w4 - w2
+    om[:, 3] = w4
+    ac = np.empty((n, 4))
+    ac[:, 0] = alpha1
+    ac[:, 1] = al2 - alpha1
+    ac[:, 2] = al4 - al2
+    ac[:, 3] = al4
+    return th, om, ac
+
+
+def check_closed_form() -> dict:
+    """The closed form against Table I (theta2..4 at theta1 = 45 deg) and finite differences."""
+    th, om, ac = closed_form(A, np.radians([45.0]))
+    table1 = np.array([308.0304, 207.5141, 20.5445])
+    err_t1 = float(np.max(np.abs(np.degrees(th[0, 1:]) - table1)))
+    # finite differences in time at constant theta1' (theta1 = omega t)
+    h = 1e-5
+    t = np.radians(np.array(CHECK_DEG))
+    tp, _, _ = closed_form(A, t + OMEGA * h)
+    tm, _, _ = closed_form(A, t - OMEGA * h)
+    t0, om0, ac0 = closed_form(A, t)
+
+    def wrap(x):
+        return (x + math.pi) % TWO_PI - math.pi
+
+    fd_w = wrap(tp - tm) / (2 * h)
+    fd_a = (wrap(tp - t0) - wrap(t0 - tm)) / (h * h)
+    return {
+        "table_I_max_abs_deg": err_t1,
+        "fd_velocity_max_rel": float(np.max(np.abs(fd_w - om0)) / np.max(np.abs(om0))),
+        "fd_acceleration_max_rel": float(np.max(np.abs(fd_a - ac0)) / np.max(np.abs(ac0))),
+    }
+
+
+# ----------------------------------------------------------------------------------------------
+# Contenders: each returns (theta4, theta4', theta4'') in radians at driver angles t (radians)
+# and a timed callable doing the full work for n configurations
+# ----------------------------------------------------------------------------------------------
+
+
+def fourbar_runner():
+    from fourbar import Linkage, sweep
+
+    lk = Linkage(*A)
+
+    def work(n):
+        deg = np.linspace(0.0, 360.0, n, endpoint=False)
+        return lambda: sweep(lk, deg, driver=1, mode="minus", omega=OMEGA, alpha=0.0,
+                             degrees_out=False)
+
+    def values(t):
+        sw = sweep(lk, np.degrees(t), omega=OMEGA, alpha=0.0, degrees_out=False)
+        return sw.theta[:, 3], sw.omega[:, 3], sw.alpha[:, 3]
+
+    return work, values
+
+
+def numpy_runner():
+    def work(n):
+        t = np.linspace(0.0, TWO_PI, n, endpoint=False)
+        return lambda: closed_form(A, t)
+
+    def values(t):
+        th, om, ac = closed_form(A, t)
+        return th[:, 3], om[:, 3], ac[:, 3]
+
+    return work, values
+
+
+def mechanism_runner():
+    """The `mechanism` package: vectors a (P14->P12), b (P12->P23), c (P34->P23), d (ground)."""
+    import warnings
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from mechanism import Mechanism, Vector, get_joints
+
+    a1, a2, a3, a4 = A
+
+    def build(t):
+        O, B, C, D = get_joints("O B C D")
+        va = Vector((O, B), r=a1)
+        vb = Vector((B, C), r=a2)
+        vc = Vector((D, C), r=a3)
+        vd = Vector((O, D), r=a4, theta=0, style="ground")
+
+        def loops(x, i):
+            return va(i) + vb(x[0]) - vc(x[1]) - vd()
+
+        th0, _, _ = closed_form(A, t[:1])  # a starting guess on the "minus" branch
+        guess_pos = np.array([th0[0, 0] + th0[0, 1], th0[0, 3]])
+        mech = Mechanism(vectors=(va, vb, vc, vd), origin=O, loops=loops, pos=t,
+                         vel=np.full(t.shape, OMEGA), acc=np.zeros(t.shape),
+                         guess=(guess_pos, np.zeros(2), np.zeros(2)))
+        return mech, vc
+
+    def run(mech):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            mech.iterate()
+
+    def work(n):
+        t = np.linspace(0.0, TWO_PI, n, endpoint=False)
+        mech, vc = build(t)
+        run(mech)  # once untimed, to check that the march stayed on the "minus" branch
+        ref = closed_form(A, t)[0][:, 3]
+        if np.max(angdiff(vc.pos.thetas, ref)) > 1e-6:
+            raise RuntimeError(f"mechanism left the branch with {n} steps per revolution")
+        return lambda: run(mech)
+
+    def values(t):
+        # fsolve continues from the previous solution: march in one-degree steps so that it
+        # stays on the branch, and pick the check angles out of the march
+        grid = np.radians(np.arange(360.0))
+        mech, vc = build(grid)
+        run(mech)
+        idx = _grid_index(t, 360)
+        return vc.pos.thetas[idx], vc.vel.omegas[idx], vc.acc.alphas[idx]
+
+    return work, values
+
+
+def pylinkage_runner():
+    """pylinkage's numba path. Its crank advances ``angular_velocity`` rad per step and the dyad
+    keeps the intersection nearest its previous position, so a start on the "minus" pose stays
+    on that branch; joint velocities/accelerations come from ``set_input_velocity``."""
+    from pylinkage.actuators import Crank
+    from pylinkage.components import Ground
+    from pylinkage.dyads import RRRDyad
+    from pylinkage.simulation import Linkage as PLinkage
+
+    a1, a2, a3, a4 = A
+
+    def build(n):
+        step = TWO_PI / n
+        th0, _, _ = closed_form(A, np.array([-step]))
+        cx = a4 + a3 * math.cos(th0[0, 3])
+        cy = a3 * math.sin(th0[0, 3])
+        o1 = Ground(0.0, 0.0, name="P14")
+        o2 = Ground(a4, 0.0, name="P34")
+        crank = Crank(anchor=o1, radius=a1, angular_velocity=step, initial_angle=-step,
+                      name="P12")
+        rocker = RRRDyad(crank.output, o2, distance1=a2, distance2=a3, x=cx, y=cy, name="P23")
+        lk = PLinkage([o1, o2, crank, rocker], name="drag-link")
+        lk.set_input_velocity(crank, omega=OMEGA, alpha=0.0)
+        lk.compile()
+        return lk, [o1, o2, crank, rocker]
+
+    def run(lk, start, n):
+        lk.set_coords(start)  # every repetition starts from the same pose
+        return lk.step_fast_with_kinematics(iterations=n)
+
+    def work(n):
+        lk, comps = build(n)
+        start = [c.position for c in comps]
+        run(lk, start, min(n, 16))  # numba compile / cache load outside the timing
+        return lambda: run(lk, start, n)
+
+    def values(t):
+        # step the grid of one-degree steps and pick the check angles out of it
+        n = 360
+        lk, comps = build(n)
+        pos, vel, acc = run(lk, [c.position for c in comps], n)
+        idx = _grid_index(t, n)
+        r = pos[idx, 3] - np.array([a4, 0.0])
+        v, ac = vel[idx, 3], acc[idx, 3]
+        rr = r[:, 0] ** 2 + r[:, 1] ** 2
+        t4 = np.arctan2(r[:, 1], r[:, 0])
+        w4 = (r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0]) / rr  # omega = (r x v) / |r|^2
+        al4 = (r[:, 0] * ac[:, 1] - r[:, 1] * ac[:, 0]) / rr  # tangential part: alpha |r|^2
+        return t4, w4, al4
+
+    return work, values
+
+
+def _grid_index(t, n=360):
+    """Indices of the angles t (radians, whole degrees) in a grid of one-degree steps from 0."""
+    idx = np.rint(np.degrees(t)).astype(int) % n
+    if not np.allclose(np.degrees(t) % 360.0, idx):
+        raise ValueError("check angles must be whole degrees")
+    return idx
+
+
+PEERS = {
+    "mechanism": ("mechanism", mechanism_runner),
+    "pylinkage": ("pylinkage", pylinkage_runner),
+}
+
+
+def median_rate(fn: Callable[[], object], n: int, reps: int) -> tuple[float, list[float]]:
+    times = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return n / statistics.median(times), times
+
+
+def angdiff(x, y):
+    return np.abs((np.asarray(x) - np.asarray(y) + math.pi) % TWO_PI - math.pi)
+
+
+def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
+    n = 200_000 if quick else 1_000_000
+    n_mech = 90 if quick else 360  # a full revolution in 4 or 1 degree steps
+    contenders = {"fourbar": fourbar_runner, "numpy_closed_form": numpy_runner}
+    skipped = {}
+    for name, (module, runner) in PEERS.items():
+        if not peers:
+            skipped[name] = "peers disabled (--no-peers)"
+        elif importlib.util.find_spec(module) is None:
+            skipped[name] = f"{module} not installed (pip install -e '.[bench]')"
+        else:
+            contenders[name] = runner
+    t = np.radians(np.array(CHECK_DEG))
+    ref = closed_form(A, t)
+    ref = (ref[0][:, 3], ref[1][:, 3], ref[2][:, 3])
+    agree, rates, sizes, raw, failed = {}, {}, {}, {}, {}
+    for name, runner in contenders.items():
+        try:
+            work, values = runner()
+            got = values(t)
+        except Exception as exc:  # a peer that breaks is reported, not fatal
+            skipped[name] = f"failed: {type(exc).__name__}: {exc}"
+            continue
+        d = {
+            "theta4_rad": float(np.max(angdiff(got[0], ref[0]))),
+            "omega4_rel": float(np.max(np.abs(got[1] - ref[1])) / np.max(np.abs(ref[1]))),
+            "alpha4_rel": float(np.max(np.abs(got[2] - ref[2])) / np.max(np.abs(ref[2]))),
+        }
+        agree[name] = d
+        if max(d.values()) > 1e-6:
+            failed[name] = "disagrees with the closed form: not timed"
+            continue
+        m = n_mech if name == "mechanism" else n
+        try:
+            fn = work(m)
+            fn()  # warm-up
+        except Exception as exc:
+            skipped[name] = f"failed: {type(exc).__name__}: {exc}"
+            continue
+        rates[name], raw[name] = median_rate(fn, m, reps if name != "mechanism" else 3)
+        sizes[name] = m
+    skipped.update(failed)
+    base = rates.get("fourbar")
+    ratios = {k: (base / v if base and v else None) for k, v in rates.items()}
+    return {
+        "rates": {k: rates.get(k) for k in ("fourbar", "numpy_closed_form", "mechanism",
+                                            "pylinkage")},
+        "fourbar_over": ratios,
+        "configurations": sizes,
+        "repetition_seconds": raw,
+        "agreement_vs_closed_form": agree,
+        "check_angles_deg": list(CHECK_DEG),
+        "closed_form_checks": check_closed_form(),
+        "skipped": skipped,
+    }
+
+
+# ----------------------------------------------------------------------------------------------
+# Extrema: polynomial roots (fourbar.extrema) against a dense grid
+# ----------------------------------------------------------------------------------------------
+
+EXTREMA_LINKAGES = ((5.0, 6.0, 8.0, 2.0), (7.0, 13.0, 8.0, 16.0))
+
+
+def _refine_extrema(t, y):
+    """Interior local extrema of samples y(t) on a uniform periodic grid, refined by a parabola
+    through the three samples around each; returns (t*, y*, kind)."""
+    ym, yp = np.roll(y, 1), np.roll(y, -1)
+    ok = np.isfinite(ym) & np.isfinite(y) & np.isfinite(yp)
+    is_max = ok & (y > ym) & (y >= yp)
+    is_min = ok & (y < ym) & (y <= yp)
+    h = t[1] - t[0]
+    out = []
+    for i in np.nonzero(is_max | is_min)[0]:
+        c2 = ym[i] - 2 * y[i] + yp[i]
+        s = 0.5 * (ym[i] - yp[i]) / c2 if c2 != 0 else 0.0
+        out.append((t[i] + s * h, y[i] - 0.25 * (ym[i] - yp[i]) * s,
+                    "max" if is_max[i] else "min"))
+    return out
+
+
+def _sign_roots(t, f):
+    """Zeros of f(t) on a periodic grid by linear interpolation between samples of opposite sign."""
+    fp = np.roll(f, -1)
+    tp = np.roll(t, -1)
+    tp = np.where(tp < t, tp + TWO_PI, tp)
+    ok = np.isfinite(f) & np.isfinite(fp) & (np.sign(f) != np.sign(fp)) & (f != 0)
+    idx = np.nonzero(ok)[0]
+    return [t[i] + (tp[i] - t[i]) * f[i] / (f[i] - fp[i]) for i in idx]
+
+
+def grid_extrema(a, n, omega1=OMEGA) -> dict:
+    """Ratio extrema, unit-ratio poses and alpha4 extrema by sampling both modes densely."""
+    t = np.linspace(-math.pi, math.pi, n, endpoint=False)
+    out = {}
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for mode, side in (("minus", 1.0), ("plus", -1.0)):
+            th, om, ac = closed_form(a, t, omega1=omega1, side=side)
+            ratio = om[:, 3] / om[:, 0]
+            f = a[2] * np.sin(th[:, 3]) - a[0] * np.sin(th[:, 0])
+            out[mode] = {
+                "ratio_extrema": _refine_extrema(t, ratio),
+                "unit_ratio": _sign_roots(t, f),
+                "alpha4_extrema": _refine_extrema(t, ac[:, 3]),
+            }
+    return out
+
+
+def _compare(poly: list[tuple[float, float]], grid: list[tuple[float, float]]):
+    """Pair each polynomial-route extremum with the nearest grid one: counts, max differences."""
+    if len(poly) != len(grid):
+        return {"count_poly": len(poly), "count_grid": len(grid), "match": False}
+    dt, dv = 0.0, 0.0
+    for tp, vp in poly:
+        j = min(range(len(grid)), key=lambda k: abs(math.remainder(grid[k][0] - tp, TWO_PI)))
+        dt = max(dt, abs(math.remainder(grid[j][0] - tp, TWO_PI)))
+        if vp is not None:
+            dv = max(dv, abs(grid[j][1] - vp) / max(1.0, abs(vp)))
+    return {"count_poly": len(poly), "count_grid": len(grid), "match": True,
+            "max_dtheta1_deg": math.degrees(dt), "max_rel_dvalue": dv}
+
+
+def bench_extrema(quick: bool, reps: int) -> dict:
+    from fourbar import Linkage
+    from fourbar.extrema import extrema
+
+    n = 1 << (18 if quick else 21)
+    res = {}
+    for a in EXTREMA_LINKAGES:
+        lk = Linkage(*a)
+        ex = extrema(lk, omega1=OMEGA)  # warm-up (imports, first call)
+        tpoly = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            ex = extrema(lk, omega1=OMEGA)
+            tpoly.append(time.perf_counter() - t0)
+        tgrid = []
+        for _ in range(max(1, reps // 2)):
+            t0 = time.perf_counter()
+            gr = grid_extrema(a, n)
+            tgrid.append(time.perf_counter() - t0)
+        cmp = {}
+        for m in ex["modes"]:
+            g = gr[m["mode"]]
+            cmp[m["mode"]] = {
+                "ratio_extrema": _compare(
+                    [(math.radians(e["theta1"]), e["ratio"]) for e in m["ratio_extrema"]],
+                    [(x, y) for x, y, _ in g["ratio_extrema"]]),
+                "unit_ratio": _compare([(math.radians(e["theta1"]), None) for e in m["unit_ratio"]],
+                                       [(x, 0.0) for x in g["unit_ratio"]]),
+                "alpha4_extrema": _compare(
+                    [(math.radians(e["theta1"]), e["alpha4"]) for e in m["alpha4_extrema"]],
+                    [(x, y) for x, y, _ in g["alpha4_extrema"]]),
+            }
+        agree = all(c["match"] for mode in cmp.values() for c in mode.values())
+        res[",".join(f"{x:g}" for x in a)] = {
+            "fourbar_extrema_s": statistics.median(tpoly),
+            "dense_grid_s": statistics.median(tgrid),
+            "grid_points_per_mode": n,
+            "speedup": statistics.median(tgrid) / statistics.median(tpoly),
+            "agree": agree,
+            "comparison": cmp,
+        }
+    return res
+
+
+# ----------------------------------------------------------------------------------------------
+# Symbolic derivations, site build, assignments: subprocesses, reported "not available" if absent
+# ----------------------------------------------------------------------------------------------
+
+SYMBOLIC_ENTRY_POINTS = ("derive_all", "all_derivations", "derivations", "all_equations", "derive")
+
+
+def _python() -> str:
+    return sys.executable
+
+
+def _tool(name: str) -> str | None:
+    here = Path(sys.executable).parent / name
+    if here.exists():
+        return str(here)
+    return shutil.which(name)
+
+
+def bench_symbolic() -> dict:
+    try:
+        mod = importlib.import_module("fourbar.symbolic")
+    except Exception as exc:
+        return {"status": f"not available (import fourbar.symbolic: {type(exc).__name__})"}
+    entry = next((e for e in SYMBOLIC_ENTRY_POINTS if callable(getattr(mod, e, None))), None)
+    if entry is None:
+        return {"status": "not available (fourbar.symbolic has none of "
+                          f"{', '.join(SYMBOLIC_ENTRY_POINTS)})"}
+    code = (
+        "import time, json\n"
+        "t0 = time.perf_counter()\n"
+        "import fourbar.symbolic as s\n"
+        "t1 = time.perf_counter()\n"
+        f"r = s.{entry}()\n"
+        "t2 = time.perf_counter()\n"
+        f"s.{entry}()\n"
+        "t3 = time.perf_counter()\n"
+        "n = len(r) if hasattr(r, '__len__') else None\n"
+        "print(json.dumps({'import_s': t1 - t0, 'cold_s': t2 - t1, 'warm_s': t3 - t2, 'n': n}))\n"
+    )
+    p = subprocess.run([_python(), "-c", code], capture_output=True, text=True, cwd=ROOT,
+                       timeout=1800)
+    if p.returncode != 0:
+        return {"status": f"failed: {p.stderr.strip().splitlines()[-1:]}", "entry": entry}
+    out = json.loads(p.stdout.strip().splitlines()[-1])
+    return {"status": "ok", "entry": f"fourbar.symbolic.{entry}()", **out}
+
+
+def _copy_book(dst: Path) -> None:
+    ignore = shutil.ignore_patterns("__pycache__", ".cache", "site", "*.pyc")
+    shutil.copy2(ROOT / "mkdocs.yml", dst / "mkdocs.yml")
+    for d in ("docs", "lectures", "fourbar", "scripts"):
+        if (ROOT / d).exists():
+            shutil.copytree(ROOT / d, dst / d, ignore=ignore)
+
+
+def _tree_bytes(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*"))
+            if p.is_file()}
+
+
+def bench_site() -> dict:
+    if not (ROOT / "mkdocs.yml").exists():
+        return {"status": "not available (no mkdocs.yml)"}
+    mkdocs = _tool("mkdocs")
+    if mkdocs is None:
+        return {"status": "not available (mkdocs not installed)"}
+    res: dict = {"status": "ok"}
+    with tempfile.TemporaryDirectory(prefix="fourbar-bench-site-") as tmp:
+        book = Path(tmp) / "book"
+        book.mkdir()
+        _copy_book(book)
+        runs = (("cold", "site-cold", {}, ["--strict"]),
+                ("warm", "site-warm", {}, ["--strict"]),
+                ("plain", "site-plain", {"FOURBAR_SITE_PLAIN": "1"}, []))
+        for label, out, extra_env, flags in runs:
+            env = {**os.environ, **extra_env}
+            t0 = time.perf_counter()
+            p = subprocess.run([mkdocs, "build", "-q", *flags, "-d", str(Path(tmp) / out)],
+                               cwd=book, env=env, capture_output=True, text=True, timeout=1800)
+            dt = time.perf_counter() - t0
+            if p.returncode != 0:
+                tail = (p.stderr.strip().splitlines() or ["?"])[-1]
+                res[f"{label}_s"] = None
+                res["status"] = f"{label} build failed: {tail}"
+                return res
+            res[f"{label}_s"] = dt
+        cold, warm = _tree_bytes(Path(tmp) / "site-cold"), _tree_bytes(Path(tmp) / "site-warm")
+        res["cold_warm_identical"] = cold == warm
+        res["pages"] = sum(1 for k in cold if k.endswith(".html"))
+    res["warm_over_plain"] = res["warm_s"] / res["plain_s"]
+    res["cold_over_plain"] = res["cold_s"] / res["plain_s"]
+    return res
+
+
+def bench_assignment() -> dict:
+    exe = _tool("fourbar")
+    if exe is None:
+        return {"status": "not available (no fourbar executable)"}
+    p = subprocess.run([exe, "assignment", "--help"], capture_output=True, text=True, cwd=ROOT)
+    if p.returncode != 0:
+        return {"status": "not available (no `fourbar assignment` command)"}
+    with tempfile.TemporaryDirectory(prefix="fourbar-bench-assign-") as tmp:
+        t0 = time.perf_counter()
+        p = subprocess.run([exe, "assignment", "--count", "1000", "--seed", "1", "--out",
+                            str(Path(tmp) / "out")], capture_output=True, text=True, cwd=ROOT,
+                           timeout=1800)
+        dt = time.perf_counter() - t0
+        if p.returncode != 0:
+            return {"status": f"failed: {(p.stderr.strip().splitlines() or ['?'])[-1]}"}
+        files = sum(1 for x in Path(tmp).rglob("*") if x.is_file())
+    return {"status": "ok", "students": 1000, "seconds": dt, "files": files}
+
+
+# ----------------------------------------------------------------------------------------------
+# Profile of the fourbar kernel, and the proposed faster kernel (a local copy, for the report)
+# ----------------------------------------------------------------------------------------------
+
+
+def proposed_sweep(a, deg, sigma=-1, omega=OMEGA, alpha=0.0):
+    """The kernel design proposed for fourbar (driver 1 shown; see the report): keep the joint
+    positions that the circle intersection produces and take the rates from them (no trig of
+    the angles again, no (N, 4) stack/moveaxis round trips, one wrap of the angles)."""
+    from fourbar.linkage import REL_TOL
+
+    a1, a2, a3, a4 = a
+    scale = a1 + a2 + a3 + a4
+    t = np.radians(deg)
+    bx = a1 * np.cos(t)
+    by = a1 * np.sin(t)
+    # apex of the triangle on base B -> D = (a4, 0), |CB| = a2, |CD| = a3 (Heron's form)
+    dx = a4 - bx
+    dy = -by
+    d2 = dx * dx + dy * dy
+    d = np.sqrt(d2)
+    h2 = (d + a2 + a3) * (d + a2 - a3) * (d - a2 + a3) * (a2 + a3 - d)
+    if h2.min() < -REL_TOL * scale**4:
+        raise ValueError("out of range")
+    np.maximum(h2, 0.0, out=h2)
+    g = (-sigma * 0.5) * np.sqrt(h2) / d2  # h / d, signed by the mode
+    k = (a2 * a2 - a3 * a3 + d2) / (2.0 * d2)  # x / d
+    ux = k * dx - g * dy
+    uy = k * dy + g * dx
+    rx = bx + ux - a4
+    ry = by + uy
+    th = np.empty((t.size, 4))
+    th[:, 0] = t
+    psi2 = np.arctan2(uy, ux)
+    psi4 = np.arctan2(ry, rx)
+    np.subtract(psi2, t, out=th[:, 1])
+    np.subtract(psi4, psi2, out=th[:, 2])
+    th[:, 2] += math.pi
+    th[:, 3] = psi4
+    th -= TWO_PI * np.floor(th * (1.0 / TWO_PI))
+    # rates: n = (u x r, r x b, u x b)-style null vector, as in rates.py but from positions
+    n1 = ux * ry - uy * rx  # a2 a3 sin(t3) up to sign conventions below
+    lam = omega / n1
+    w4 = lam * (ux * by - uy * bx)
+    w2 = lam * (rx * by - ry * bx)
+    qx = alpha * by + omega * omega * bx + w2 * w2 * ux - w4 * w4 * rx
+    qy = -alpha * bx + omega * omega * by + w2 * w2 * uy - w4 * w4 * ry
+    al4 = (qx * ux + qy * uy) / n1
+    al2 = (qx * rx + qy * ry) / n1
+    om = np.empty_like(th)
+    om[:, 0] = omega
+    np.subtract(w2, omega, out=om[:, 1])
+    np.subtract(w4, w2, out=om[:, 2])
+    om[:, 3] = w4
+    ac = np.empty_like(th)
+    ac[:, 0] = alpha
+    np.subtract(al2, alpha, out=ac[:, 1])
+    np.subtract(al4, al2, out=ac[:, 2])
+    ac[:, 3] = al4
+    return th, om, ac
+
+
+def bench_profile(quick: bool, reps: int) -> dict:
+    from fourbar import Linkage, sweep
+    from fourbar.kinematics import position as P
+    from fourbar.kinematics import rates as R
+    from fourbar.kinematics.position import check_angles
+
+    n = 200_000 if quick else 1_000_000
+    lk = Linkage(*A)
+    deg = np.linspace(0.0, 360.0, n, endpoint=False)
+    rad = np.radians(deg)
+    th = P.angles(lk.a, rad, 1, -1)
+    stages = {
+        "sweep (total)": lambda: sweep(lk, deg, omega=OMEGA, alpha=0.0, degrees_out=False),
+        "check_angles + radians": lambda: np.radians(np.atleast_1d(check_angles(deg))),
+        "position.angles": lambda: P.angles(lk.a, rad, 1, -1),
+        "  cos/sin of driver": lambda: (np.cos(rad), np.sin(rad)),
+        "  _apex": lambda: P._apex(lk.a[0] * np.cos(rad), lk.a[0] * np.sin(rad), lk.a[1],
+                                  lk.a[3] + np.zeros_like(rad), np.zeros_like(rad), lk.a[2],
+                                  1, 21.0),
+        "  3 x arctan2": lambda: (np.arctan2(rad, rad), np.arctan2(rad, rad),
+                                  np.arctan2(rad, rad)),
+        "  stack + mod (N,4)": lambda: np.mod(np.stack([rad, rad, rad, rad], axis=-1), TWO_PI),
+        "rates.rates": lambda: R.rates(lk.a, th, 1, OMEGA, 0.0),
+        "  6 x cos/sin of angles": lambda: [f(c) for c in (th[:, 0], th[:, 3], th[:, 1])
+                                            for f in (np.cos, np.sin)],
+        "numpy_closed_form": lambda: closed_form(A, rad),
+        "proposed kernel (local copy)": lambda: proposed_sweep(lk.a, deg),
+    }
+    out = {}
+    for name, fn in stages.items():
+        fn()
+        out[name] = statistics.median(_times(fn, reps))
+    # the proposed kernel must give what fourbar gives
+    sw = sweep(lk, deg, omega=OMEGA, alpha=0.0, degrees_out=False)
+    pt, po, pa = proposed_sweep(lk.a, deg)
+    agree = {
+        "theta_rad": float(np.max(angdiff(pt, sw.theta))),
+        "omega_rel": float(np.max(np.abs(po - sw.omega)) / np.max(np.abs(sw.omega))),
+        "alpha_rel": float(np.max(np.abs(pa - sw.alpha)) / np.max(np.abs(sw.alpha))),
+    }
+    cf = out["numpy_closed_form"]
+    return {
+        "configurations": n,
+        "seconds": out,
+        "over_closed_form": {k: v / cf for k, v in out.items()},
+        "proposed_vs_fourbar_agreement": agree,
+    }
+
+
+def _times(fn, reps):
+    ts = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return ts
+
+
+# ----------------------------------------------------------------------------------------------
+
+
+def machine() -> dict:
+    cpu = "?"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    info = {
+        "nproc": os.cpu_count(),
+        "cpu": cpu,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "OPENBLAS_CORETYPE": os.environ.get("OPENBLAS_CORETYPE"),
+        "OPENBLAS_L2_SIZE": os.environ.get("OPENBLAS_L2_SIZE"),
+    }
+    for mod in ("mechanism", "pylinkage", "numba", "scipy"):
+        try:
+            from importlib.metadata import version
+
+            info[mod] = version(mod)
+        except Exception:
+            info[mod] = None
+    return info
+
+
+def _fmt_rate(x):
+    return "-" if x is None else f"{x:.3g}"
+
+
+def report_text(res: dict) -> str:
+    lines = []
+    m = res["machine"]
+    lines.append(f"machine: {m['nproc']} cores, {m['cpu']}, python {m['python']}, "
+                 f"numpy {m['numpy']}, mechanism {m['mechanism']}, pylinkage {m['pylinkage']}, "
+                 f"numba {m['numba']}")
+    if "kernel_details" in res:
+        k = res["kernel_details"]
+        cf = k["closed_form_checks"]
+        lines.append(f"closed form vs Table I: {cf['table_I_max_abs_deg']:.1e} deg; vs finite "
+                     f"differences: omega {cf['fd_velocity_max_rel']:.1e}, alpha "
+                     f"{cf['fd_acceleration_max_rel']:.1e} (relative)")
+        lines.append("agreement with the closed form on theta4, theta4', theta4'' at "
+                     f"{k['check_angles_deg']} deg:")
+        for name, d in k["agreement_vs_closed_form"].items():
+            lines.append(f"  {name:18s} theta4 {d['theta4_rad']:.1e} rad, theta4' "
+                         f"{d['omega4_rel']:.1e}, theta4'' {d['alpha4_rel']:.1e} (relative)")
+        lines.append("")
+        lines.append(f"{'kernel':20s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}")
+        for name, r in k["rates"].items():
+            ratio = k["fourbar_over"].get(name)
+            lines.append(f"{name:20s} {_fmt_rate(r):>12s} {k['configurations'].get(name, '-')!s:>10s}"
+                         f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}")
+        for name, why in k["skipped"].items():
+            lines.append(f"  {name}: skipped: {why}")
+    if "extrema" in res:
+        lines.append("")
+        lines.append(f"{'extrema, linkage':20s} {'fourbar ms':>11s} {'grid ms':>9s} {'speedup':>8s}"
+                     f" {'agree':>6s}")
+        for a, e in res["extrema"].items():
+            lines.append(f"{a:20s} {1e3 * e['fourbar_extrema_s']:11.2f} "
+                         f"{1e3 * e['dense_grid_s']:9.1f} {e['speedup']:8.1f} {e['agree']!s:>6s}")
+    for part in ("symbolic", "site", "assignment"):
+        if part in res:
+            lines.append("")
+            lines.append(f"{part}: " + ", ".join(
+                f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}" for k, v in res[part].items()))
+    if "profile" in res:
+        p = res["profile"]
+        lines.append("")
+        lines.append(f"profile at {p['configurations']} configurations (median seconds, and over "
+                     "the closed form):")
+        for name, s in p["seconds"].items():
+            lines.append(f"  {name:32s} {s:8.4f}  {p['over_closed_form'][name]:6.2f}x")
+        ag = p["proposed_vs_fourbar_agreement"]
+        lines.append(f"  proposed kernel vs fourbar: theta {ag['theta_rad']:.1e} rad, omega "
+                     f"{ag['omega_rel']:.1e}, alpha {ag['alpha_rel']:.1e}")
+    for part, why in res.get("skipped_parts", {}).items():
+        lines.append(f"{part}: skipped: {why}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="smaller sizes, no site build (< 30 s)")
+    ap.add_argument("--json", action="store_true", help="print one JSON object")
+    ap.add_argument("--no-peers", action="store_true", help="skip mechanism and pylinkage")
+    ap.add_argument("--parts", default=",".join(PARTS),
+                    help=f"comma-separated subset of {','.join(PARTS)}")
+    ap.add_argument("--reps", type=int, default=None, help="repetitions (median is reported)")
+    args = ap.parse_args(argv)
+    parts = [p.strip() for p in args.parts.split(",") if p.strip()]
+    bad = [p for p in parts if p not in PARTS]
+    if bad or args.reps is not None and args.reps < 1:
+        print(f"bench: unknown part(s) {bad}: choose from {', '.join(PARTS)}" if bad
+              else "bench: --reps must be at least 1", file=sys.stderr)
+        return 2
+    reps = args.reps or (3 if args.quick else 7)
+    res: dict = {"machine": machine(), "quick": args.quick, "skipped_parts": {}}
+    if "kernel" in parts:
+        details = bench_kernel(args.quick, not args.no_peers, reps)
+        res["kernel"] = details["rates"]  # {"fourbar": rate, ...}, configurations per second
+        res["kernel_details"] = details
+    if "extrema" in parts:
+        res["extrema"] = bench_extrema(args.quick, reps)
+    if "symbolic" in parts:
+        if args.quick:
+            res["skipped_parts"]["symbolic"] = "--quick"
+        else:
+            res["symbolic"] = bench_symbolic()
+    if "site" in parts:
+        if args.quick:
+            res["skipped_parts"]["site"] = "--quick"
+        else:
+            res["site"] = bench_site()
+    if "assignment" in parts:
+        if args.quick:
+            res["skipped_parts"]["assignment"] = "--quick"
+        else:
+            res["assignment"] = bench_assignment()
+    if "profile" in parts:
+        res["profile"] = bench_profile(args.quick, reps)
+    if args.json:
+        print(json.dumps(res, indent=1, sort_keys=True, default=float))
+    else:
+        print(report_text(res))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -90,7 +90,7 @@ class _Freudenstein:
         return (xn1 * f["4"] - xn4 * f["1"]) * xd - xn * (xd1 * f["4"] - xd4 * f["1"])
 
     def g_parallel(self, t1, t4):
-        """a3 sin t4 - a1 sin t1: zero when the coupler is parallel to x0 (Eq. 36), degree (1, 1)."""
+        """a3 sin t4 - a1 sin t1: zero when the coupler is parallel to x0 (Eq. 36)."""
         return self.p13_parts(t1, t4)[1]
 
     def g_jerk(self, t1, t4):
@@ -126,12 +126,14 @@ class _Freudenstein:
             t4 = 2 * np.arctan(v4)
             res = res * g(t1, t4) * (1 + z * z) ** p * (1 + v4 * v4) ** q
         coef = np.real(np.fft.fft(res)) / n / rad ** np.arange(n)  # coef[k] multiplies v1^k
-        coef[np.abs(coef) < 1e-13 * np.max(np.abs(coef))] = 0.0
+        coef = coef[: 4 * (p + q) + 1]  # the degree bound; the rest is rounding noise
+        coef[np.abs(coef) < 1e-12 * np.max(np.abs(coef))] = 0.0
         nz = np.nonzero(coef)[0]
         if nz.size == 0:
             return np.array([])
         roots = np.roots(coef[: nz[-1] + 1][::-1])
-        keep = np.abs(roots.imag) <= 1e-6 * (1 + np.abs(roots))
+        # generous: a candidate that is not a root on a real branch is rejected after polishing
+        keep = np.abs(roots.imag) <= 1e-3 * (1 + np.abs(roots))
         return np.sort(roots[keep].real)
 
 
@@ -169,13 +171,16 @@ def _critical(
     t4_of = _branch(lk, sigma)
     cands = list(2 * np.arctan(fr.resultant_roots(g, deg)))
     cands.append(math.pi)  # v1 = infinity is not a root of R: test it directly
-    found: list[float] = []
+    found: list[tuple[float, float]] = []  # (residual, theta1)
+    # g's magnitude along the branch, to judge "zero" (a normalisation, not a search)
+    probe = [(x, t4_of(x)) for x in np.linspace(-math.pi, math.pi, 17)]
+    mags = [abs(float(g(np.array(x), np.array(y)))) for x, y in probe if y is not None]
+    scale = max(mags) if mags and max(mags) > 0 else lk.scale**power
     for t1 in cands:
         t4 = t4_of(t1)
         if t4 is None:
             continue
-        scale = lk.scale**power
-        if abs(float(g(np.array(t1), np.array(t4)))) > 1e-5 * scale:
+        if abs(float(g(np.array(t1), np.array(t4)))) > 1e-2 * scale:  # far from a root
             continue
 
         def along(x: float) -> float:
@@ -186,12 +191,15 @@ def _critical(
         x = math.remainder(x, 2 * math.pi)
         if x <= -math.pi:
             x += 2 * math.pi
-        y = t4_of(x)
-        if y is None or abs(along(x)) > 1e-8 * scale:
-            continue
-        if all(abs(math.remainder(x - f, 2 * math.pi)) > 1e-9 for f in found):
-            found.append(x)
-    return sorted(found)
+        res = abs(along(x))
+        if math.isfinite(res) and res <= 1e-10 * scale:
+            found.append((res, x))
+    # several candidates may polish onto one root: keep the best of each cluster
+    roots: list[float] = []
+    for _, x in sorted(found):
+        if all(abs(math.remainder(x - r, 2 * math.pi)) > 1e-4 for r in roots):
+            roots.append(x)
+    return sorted(roots)
 
 
 def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:

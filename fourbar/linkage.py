@@ -64,8 +64,8 @@ class Linkage:
     >>> lk = Linkage(5, 6, 8, 2)
     >>> lk.grashof
     'drag-link'
-    >>> lk.coefficients["A"]
-    -7.0
+    >>> lk.coefficients["A"]       # A = A1 A2 = (a1 - a2 - a3 + a4)(a1 + a2 - a3 + a4)
+    -35.0
     """
 
     a1: float
@@ -74,7 +74,8 @@ class Linkage:
     a4: float
 
     def __post_init__(self) -> None:
-        vals = [_as_length(f"a{i + 1}", v) for i, v in enumerate((self.a1, self.a2, self.a3, self.a4))]
+        raw = (self.a1, self.a2, self.a3, self.a4)
+        vals = [_as_length(f"a{i + 1}", v) for i, v in enumerate(raw)]
         for i, v in enumerate(vals):
             object.__setattr__(self, f"a{i + 1}", v)
         longest = max(vals)
@@ -169,8 +170,8 @@ class Linkage:
         --------
         >>> Linkage(2, 4, 5, 6).range_of_motion(1) is None    # crank-rocker: the crank turns
         True
-        >>> [tuple(round(x, 4) for x in iv) for iv in Linkage(5, 6, 8, 2).range_of_motion(4)]
-        [(-180.0, 180.0)]
+        >>> [tuple(round(x, 4) for x in iv) for iv in Linkage(7, 13, 8, 16).range_of_motion(1)]
+        [(-127.3832, 127.3832)]
         """
         lo, hi = self.cos_bounds(joint)
         tol = REL_TOL * 10

@@ -126,8 +126,9 @@ def analyze(
     Examples
     --------
     >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
-    >>> {k: round(st.ratios[k], 4) for k in [(4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3)]}
-    {(4, 1): 1.0657, (3, 2): -1.2595, (1, 2): -3.9492, (4, 2): -4.2085, (3, 1): 0.3189, (4, 3): 3.3419}
+    >>> pairs = [(4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3)]   # Eq. (30)
+    >>> [round(st.ratios[k], 4) for k in pairs]
+    [1.0657, -1.2593, -3.9492, -4.2085, 0.3189, 3.3419]
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
@@ -151,7 +152,8 @@ def analyze(
             icvs[name] = None
             flags.append(f"{name}-at-infinity")
         else:
-            icvs[name] = (float(p[0] / p[2]), float(p[1] / p[2]))
+            icvs[name] = (float(p[0] / p[2]) + 0.0, float(p[1] / p[2]) + 0.0)  # no -0.0
+    om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
     if "dead-centre" in flags or "change-point" in flags:
         om = np.where(np.arange(4) == driver - 1, w, om)
         om = np.where(np.isnan(om), np.inf, om) if "dead-centre" in flags else om

@@ -1,0 +1,82 @@
+"""The ``fourbar`` command line. Subcommands live one per module in :mod:`fourbar.commands`;
+each defines ``register(subparsers)``. Bad input of any kind ends in one line on stderr and exit
+status 2, never a traceback."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+
+from fourbar import __version__
+from fourbar.errors import FourbarError
+
+EPILOG = """\
+conventions:
+  links     a1 input (pivot P14 at the origin), a2 coupler, a3 output (pivot P34 at (a4, 0)),
+            a4 ground
+  angles    degrees: theta1 of a1 from the x0-axis; theta2 of the coupler relative to a1;
+            theta3 of a3 (from the coupler joint back to P34) relative to the coupler;
+            theta4 of a3 at P34 from the x0-axis
+  modes     minus / plus: the three joints other than the driver's, taken in the order
+            P14 -> P12 -> P23 -> P34, turn clockwise (minus, the paper's examples) or
+            counter-clockwise (plus)
+
+examples:
+  fourbar analyze 5 6 8 2 --theta1 45            Table I of the paper
+  fourbar analyze 7 13 8 16 --theta1 60 --json    Eq. (23)'s ratio, for scripts
+  fourbar extrema 5 6 8 2 --omega1 10             Tables III and IV
+  fourbar verify                                  the paper's equations, checked
+"""
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr and exit status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = OneLineParser(
+        prog="fourbar",
+        description="Velocity and acceleration kinematics of planar 4R (four-bar) linkages, "
+        "after Hayes et al. (2021): positions, the twelve signed velocity ratios, instant "
+        "centres, extreme velocity ratios and accelerations.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("--version", action="version", version=f"fourbar {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=OneLineParser)
+    import fourbar.commands as commands
+
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        if info.name.startswith("_"):
+            continue  # shared helpers, not commands
+        module = importlib.import_module(f"fourbar.commands.{info.name}")
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``fourbar`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        return int(args.func(args) or 0)
+    except FourbarError as exc:
+        print(f"fourbar {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("fourbar: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

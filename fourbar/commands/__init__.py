@@ -1,0 +1,1 @@
+"""Subcommands of the ``fourbar`` CLI, one module each; every module defines ``register``."""

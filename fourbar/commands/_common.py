@@ -1,0 +1,40 @@
+"""Argument types shared by the subcommands: numbers that must be finite, link lengths."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+
+def finite(text: str) -> float:
+    """An argparse type: a finite real number (rejects NaN, inf and non-numbers)."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+    return x
+
+
+def add_links(p: argparse.ArgumentParser) -> None:
+    for i, role in enumerate(("input link", "coupler", "output link", "ground link"), 1):
+        p.add_argument(f"a{i}", type=finite, metavar=f"A{i}", help=f"length of a{i}, the {role}")
+
+
+def jsonable(x: object) -> object:
+    """Floats to JSON: infinities and NaN become null (JSON has no such numbers)."""
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    if isinstance(x, dict):
+        return {str(k): jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    return x
+
+
+def dump(obj: object) -> None:
+    json.dump(jsonable(obj), sys.stdout, indent=2, allow_nan=False)
+    sys.stdout.write("\n")

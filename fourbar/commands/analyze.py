@@ -1,0 +1,98 @@
+"""``fourbar analyze``: one configuration, everything about it."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from fourbar.commands._common import add_links, dump, finite
+from fourbar.kinematics.state import FLAG_DOC, PAIRS, State, analyze
+from fourbar.linkage import Linkage
+
+HELP = """\
+Solve one configuration of the linkage A1 A2 A3 A4 from one joint angle and print the four
+joint angles, their tangent half-angle parameters v_i = tan(theta_i/2), all twelve signed
+velocity ratios theta_i'/theta_j', the six instant centres, and the angular velocities and
+accelerations of every joint for the given driver rate (default 1 rad/s, no acceleration).
+
+A ratio is negative when the two joints turn in opposite senses. A centre at infinity prints
+as 'inf' (JSON: null); so does an infinite v_i (theta_i = 180 deg) or an undefined ratio."""
+
+EXAMPLES = """\
+examples:
+  fourbar analyze 5 6 8 2 --theta1 45                       the paper's Table I pose
+  fourbar analyze 5 6 8 2 --theta1 45 --mode plus           the other assembly mode
+  fourbar analyze 5 6 8 2 --theta4 20.5445                  drive from the output angle
+  fourbar analyze 5 6 8 2 --theta1 45 --omega1 10 --json    rates for theta1' = 10 rad/s
+"""
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "analyze",
+        help="angles, velocity ratios, instant centres, rates of one configuration",
+        description=HELP,
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_links(p)
+    g = p.add_mutually_exclusive_group(required=True)
+    for j in range(1, 5):
+        g.add_argument(f"--theta{j}", type=finite, metavar="DEG",
+                       help=f"drive from joint angle theta{j} (degrees)")
+    p.add_argument("--mode", default="minus", choices=["minus", "plus"],
+                   help="assembly mode (default: minus, the paper's examples)")
+    p.add_argument("--omega1", "--omega", dest="omega", type=finite, default=1.0, metavar="W",
+                   help="rate of the driving joint in rad/s (default 1)")
+    p.add_argument("--alpha1", "--alpha", dest="alpha", type=finite, default=0.0, metavar="AL",
+                   help="angular acceleration of the driving joint in rad/s^2 (default 0)")
+    p.add_argument("--json", action="store_true", help="print one JSON object (for scripts)")
+    p.set_defaults(func=run)
+
+
+def as_dict(st: State) -> dict:
+    """The JSON shape of ``fourbar analyze --json``."""
+    return {
+        "linkage": list(st.linkage.a),
+        "grashof": st.grashof,
+        "driver": st.driver,
+        "mode": st.mode,
+        "theta": {str(i): st.theta[i] for i in range(1, 5)},
+        "v": {str(i): st.v[i] for i in range(1, 5)},
+        "ratios": {f"{i}/{j}": st.ratios[(i, j)] for i, j in PAIRS},
+        "icv": {k: (list(p) if p is not None else None) for k, p in st.icv.items()},
+        "omega": {str(i): st.omega[i] for i in range(1, 5)},
+        "alpha": {str(i): st.alpha[i] for i in range(1, 5)},
+        "flags": list(st.flags),
+    }
+
+
+def _f(x: float, nd: int = 4) -> str:
+    return f"{x:.{nd}f}" if math.isfinite(x) else ("nan" if math.isnan(x) else "inf")
+
+
+def run(args: argparse.Namespace) -> int:
+    lk = Linkage(args.a1, args.a2, args.a3, args.a4)
+    driver = next(j for j in range(1, 5) if getattr(args, f"theta{j}") is not None)
+    st = analyze(lk, getattr(args, f"theta{driver}"), driver, args.mode, args.omega, args.alpha)
+    if args.json:
+        dump(as_dict(st))
+        return 0
+    print(f"{lk}: {st.grashof}, mode {st.mode}, driven by theta{driver}")
+    head = ("joint", "theta (deg)", "v", "omega (rad/s)", "alpha (rad/s^2)")
+    print(f"{head[0]:>5} {head[1]:>12} {head[2]:>12} {head[3]:>14} {head[4]:>16}")
+    for i in range(1, 5):
+        print(f"{i:>5} {_f(st.theta[i]):>12} {_f(st.v[i], 6):>12} {_f(st.omega[i]):>14} "
+              f"{_f(st.alpha[i]):>16}")
+    print("\nvelocity ratios theta_i'/theta_j' (row i, column j):")
+    print("      " + "".join(f"{j:>11}" for j in range(1, 5)))
+    for i in range(1, 5):
+        cells = ("" if i == j else _f(st.ratios[(i, j)]) for j in range(1, 5))
+        row = "".join(f"{c:>11}" for c in cells)
+        print(f"{i:>5} {row}")
+    print("\ninstant centres:")
+    for k, p in st.icv.items():
+        print(f"  {k}: " + ("at infinity" if p is None else f"({_f(p[0])}, {_f(p[1])})"))
+    for fl in st.flags:
+        print(f"note: {fl}: {FLAG_DOC[fl]}" if fl in FLAG_DOC else f"note: {fl}")
+    return 0

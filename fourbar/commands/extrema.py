@@ -1,0 +1,61 @@
+"""``fourbar extrema``: Tables III and IV for any linkage."""
+
+from __future__ import annotations
+
+import argparse
+
+from fourbar.commands._common import add_links, dump, finite
+from fourbar.extrema import extrema
+from fourbar.linkage import Linkage
+
+HELP = """\
+For constant input rate theta1' = W, find in each assembly mode, as roots of polynomials (not
+by sampling): the extreme velocity ratios theta4'/theta1' (where dP13/dtheta1 = 0, the paper's
+Eq. 32, and the collineation axis is perpendicular to the coupler), the poses where the ratio is
+exactly 1 because the coupler is parallel to the ground (Table II), and the extremes of the
+output acceleration theta4'' (Table IV). Angles in degrees in (-180, 180]."""
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "extrema",
+        help="extreme velocity ratios and output accelerations (Tables II-IV)",
+        description=HELP,
+        epilog="example:\n  fourbar extrema 5 6 8 2 --omega1 10      the paper's Tables III and IV",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    add_links(p)
+    p.add_argument("--omega1", type=finite, default=1.0, metavar="W",
+                   help="constant input rate theta1' in rad/s (default 1)")
+    p.add_argument("--json", action="store_true", help="print one JSON object (for scripts)")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    lk = Linkage(args.a1, args.a2, args.a3, args.a4)
+    ex = extrema(lk, args.omega1)
+    if args.json:
+        dump(ex)
+        return 0
+    print(f"{lk}: {lk.grashof}, theta1' = {args.omega1:g} rad/s")
+    for m in ex["modes"]:
+        print(f"\nmode {m['mode']}")
+        print("  extreme ratios theta4'/theta1' (collineation axis perpendicular to the coupler):")
+        for e in m["ratio_extrema"] or [None]:
+            if e is None:
+                print("    none")
+                continue
+            p13 = "inf" if e["P13"] is None else f"{e['P13']:.4f}"
+            print(f"    theta1 = {e['theta1']:10.4f}  ratio = {e['ratio']:8.4f} ({e['kind']})"
+                  f"  P13 = {p13}")
+        print("  unit ratio (coupler parallel to x0, P13 at infinity):")
+        for e in m["unit_ratio"] or [None]:
+            print("    none" if e is None else f"    theta1 = {e['theta1']:10.4f}")
+        print("  extreme output accelerations theta4'':")
+        for e in m["alpha4_extrema"] or [None]:
+            if e is None:
+                print("    none")
+                continue
+            print(f"    theta1 = {e['theta1']:10.4f}  theta4' = {e['omega4']:9.4f} rad/s"
+                  f"  theta4'' = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+    return 0

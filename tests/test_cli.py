@@ -1,0 +1,92 @@
+"""The command line: the paper's numbers, JSON shape, and one-line errors with status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from fourbar.cli import main
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "fourbar", *args], capture_output=True, text=True)
+
+
+def test_analyze_json_table1(capsys):
+    assert main(["analyze", "5", "6", "8", "2", "--theta1", "45", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) >= {"theta", "v", "ratios", "icv", "omega", "alpha", "mode", "grashof"}
+    assert out["theta"]["2"] == pytest.approx(308.0304, abs=5e-5)  # Table I
+    assert out["ratios"]["4/1"] == pytest.approx(1.0657, abs=5e-5)  # Eq. (30)
+    assert len(out["ratios"]) == 12
+    assert set(out["icv"]) == {"P12", "P13", "P14", "P23", "P24", "P34"}
+    assert out["mode"] == "minus" and out["grashof"] == "drag-link"
+    assert out["omega"]["1"] == 1.0 and out["alpha"]["1"] == 0.0
+
+
+def test_analyze_eq23(capsys):
+    assert main(["analyze", "7", "13", "8", "16", "--theta1", "60", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["ratios"]["4/1"] == pytest.approx(0.6974, abs=5e-5)
+
+
+def test_both_modes_reachable(capsys):
+    seen = set()
+    for mode in ("minus", "plus"):
+        args = ["analyze", "5", "6", "8", "2", "--theta1", "45", "--mode", mode, "--json"]
+        assert main(args) == 0
+        out = json.loads(capsys.readouterr().out)
+        seen.add(round(out["theta"]["4"], 6))
+        assert out["mode"] == mode
+    assert len(seen) == 2
+
+
+def test_nulls_at_infinity(capsys):
+    # theta1 = 180: v1 is infinite -> null; P13 at infinity at a unit-ratio pose -> null
+    assert main(["analyze", "5", "6", "8", "2", "--theta1", "180", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["v"]["1"] is None
+    assert out["ratios"]["4/1"] == pytest.approx(0.7142857142857, rel=1e-9)
+
+
+def test_extrema_json(capsys):
+    assert main(["extrema", "5", "6", "8", "2", "--omega1", "10", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    m = next(m for m in out["modes"] if m["mode"] == "minus")
+    assert {round(e["theta1"], 4) for e in m["ratio_extrema"]} == {-154.3136, -11.7026}
+    assert {round(e["theta1"], 4) for e in m["alpha4_extrema"]} == {12.3685, -39.4289}
+    assert {round(e["theta1"], 4) for e in m["unit_ratio"]} == {-71.79, 54.9004}
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["analyze", "5", "6", "8", "nan", "--theta1", "45"],
+        ["analyze", "5", "6", "8", "inf", "--theta1", "45"],
+        ["analyze", "5", "six", "8", "2", "--theta1", "45"],
+        ["analyze", "0", "6", "8", "2", "--theta1", "45"],
+        ["analyze", "1", "1", "10", "1", "--theta1", "45"],
+        ["analyze", "7", "13", "8", "16", "--theta1", "170"],
+        ["analyze", "5", "6", "8", "2", "--theta1", "45", "--mode", "sideways"],
+        ["analyze", "5", "6", "8", "2"],
+        ["analyze", "5", "6", "8", "2", "--theta1", "45", "--omega1", "nan"],
+        ["extrema", "5", "6", "8", "-2"],
+        ["nonsense"],
+    ],
+)
+def test_bad_input_one_line_exit_2(args):
+    r = run(*args)
+    assert r.returncode == 2, r.stderr
+    assert r.stdout == ""
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_help_teaches():
+    r = run("analyze", "--help")
+    assert r.returncode == 0
+    assert "velocity ratios" in r.stdout and "examples:" in r.stdout
+    r = run("--help")
+    assert "conventions:" in r.stdout and "analyze" in r.stdout and "extrema" in r.stdout

@@ -8,7 +8,8 @@ the median of several repetitions; on a shared machine trust the ratios more tha
 
 Contenders (the peers are optional: ``pip install -e '.[bench]'``):
 
-* ``fourbar``            -- ``fourbar.sweep(..., degrees_out=False)``, the documented vectorized call;
+* ``fourbar``            -- ``fourbar.sweep(..., degrees_out=False)``, the documented vectorized
+  call;
 * ``numpy_closed_form``  -- a hand-written numpy closed form of the same work, written here and
   independent of fourbar's code (the practical limit of numpy on this machine);
 * ``mechanism``          -- the ``mechanism`` package: three ``scipy.optimize.fsolve`` calls per
@@ -771,7 +772,8 @@ def report_text(res: dict) -> str:
         lines.append(f"{'kernel':20s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}")
         for name, r in k["rates"].items():
             ratio = k["fourbar_over"].get(name)
-            lines.append(f"{name:20s} {_fmt_rate(r):>12s} {k['configurations'].get(name, '-')!s:>10s}"
+            size = k["configurations"].get(name, "-")
+            lines.append(f"{name:20s} {_fmt_rate(r):>12s} {size!s:>10s}"
                          f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}")
         for name, why in k["skipped"].items():
             lines.append(f"  {name}: skipped: {why}")
@@ -785,8 +787,9 @@ def report_text(res: dict) -> str:
     for part in ("symbolic", "site", "assignment"):
         if part in res:
             lines.append("")
+            items = res[part].items()
             lines.append(f"{part}: " + ", ".join(
-                f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}" for k, v in res[part].items()))
+                f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}" for k, v in items))
     if "profile" in res:
         p = res["profile"]
         lines.append("")

@@ -71,7 +71,7 @@ def test_table_numbers_accept_roman_numerals():
     ("text", "message"),
     [
         ("<!-- fourbar:eqn 18 -->", "unknown fourbar directive 'eqn'"),
-        ("<!-- fourbar:eq eighteen -->", "bad arguments for fourbar:eq"),
+        ("<!-- fourbar:eq 18 19 -->", "bad arguments for fourbar:eq"),
         ("<!-- fourbar:table 5 -->", "bad arguments for fourbar:table"),
         ("text <!-- fourbar:eq 18 -->", "must be alone on its line"),
         ("<!-- fourbar eq 18 -->", "malformed fourbar directive"),
@@ -120,11 +120,15 @@ def test_value_formatting():
 
 
 def test_equation_block_has_tag_and_anchor():
-    out = render.equation_html(18, r"\frac{a<b}{c} & d")
+    out = render.equation_html("18", r"\frac{a<b}{c} & d")
     assert 'id="eq-18"' in out and r"\tag{18}\]" in out
     assert r"\frac{a&lt;b}{c} &amp; d" in out  # escaped for HTML, unescaped by the browser
+    assert render.equation_html("3", r"x = 1 \tag{3}") == render.equation_html("3", "x = 1")
+    assert r"\tag" not in render.equation_html("coef", "A = A_1 A_2")
     with pytest.raises(SiteError):
-        render.equation_html(3, r"x \tag{3}")
+        render.equation_html("3", r"x \tag{4}")
+    with pytest.raises(SiteError):
+        render.equation_html("3", r"x \label{a}")
 
 
 def test_table_marks_cells_that_differ_from_the_paper():

@@ -157,8 +157,7 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
 
 def _compute(d: directives.Directive) -> str:
     if d.kind == "eq":
-        n = int(d.args)
-        return render.equation_html(n, providers.equation_latex(n))
+        return render.equation_html(d.args, providers.equation_latex(d.args))
     if d.kind == "table":
         return render.table_html(tables.build(int(d.args)))
     if d.kind == "value":

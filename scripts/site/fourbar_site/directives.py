@@ -3,6 +3,7 @@
 A directive is an HTML comment whose text starts with ``fourbar:``::
 
     <!-- fourbar:eq 18 -->                     numbered equation (18) with anchor #eq-18
+    <!-- fourbar:eq coef -->                   an unnumbered block of fourbar.symbolic (#eq-coef)
     <!-- fourbar:table 1 -->                   Table I in the paper's layout (anchor #table-1)
     <!-- fourbar:figure fig2 -->               a figure with alt text and caption (#fig2)
     <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] fmt=.4f -->
@@ -39,7 +40,7 @@ LOOSE = re.compile(r"<!--\s*fourbar\b")
 FENCE = re.compile(r"^(?P<indent>[ \t]*)(?P<fence>`{3,}|~{3,})")
 CODE_SPAN = re.compile(r"(?<!`)(`+)(?!`).+?(?<!`)\1(?!`)")
 ARGS = {
-    "eq": re.compile(r"^(?P<n>[1-9][0-9]*)$"),
+    "eq": re.compile(r"^(?P<n>[1-9][0-9]*|[a-z][a-z0-9_]*)$"),
     "table": re.compile(r"^(?P<n>[1-4]|I|II|III|IV)$"),
     "figure": re.compile(r"^(?P<name>[a-z][a-z0-9_-]*)$"),
     "cli": re.compile(r"^(?P<command>[a-z][a-z0-9_-]*)?$"),

@@ -8,8 +8,9 @@ Contracts (the package side provides these):
 
 ``fourbar``                      ``Linkage``, ``solve``, ``analyze``, ``sweep`` (core API)
 ``fourbar.extrema.extrema``      ``extrema(lk, omega1=...) -> {"modes": [...]}`` (issue 2 JSON)
-``fourbar.symbolic.equation_latex(eq_id) -> str``
-                                 display TeX of equation ``eq_id`` ("eq18"), no ``\\tag``
+``fourbar.symbolic.latex(eq_id) -> str``
+                                 display TeX of equation ``eq_id`` ("eq18"), ending in its
+                                 ``\\tag{18}`` (or none); KeyError for an unknown id
 ``fourbar.symbolic.table2_conditions() -> list[(label_tex, derived_tex, printed_tex, agrees)]``
 ``fourbar.paper.printed.TABLES`` ``{1: {"a1": "5", "d_P13P14": "-32.4571", ...}, 2: ..., ...}``
                                  the paper's printed table cells as text (keys: see ``tables``)
@@ -82,12 +83,17 @@ def value_namespace() -> dict[str, Any]:
     return names
 
 
-def equation_latex(number: int) -> str:
-    purpose = f"equation ({number})"
-    fn = _attr(_module("fourbar.symbolic", purpose), "equation_latex", purpose)
-    tex = fn(f"eq{number}")
+def equation_latex(eq: str) -> str:
+    """Display TeX of the paper's equation ``eq`` ("18" or an id such as "coef")."""
+    eq_id = f"eq{eq}" if eq.isdigit() else eq
+    purpose = f"equation {eq_id}"
+    fn = _attr(_module("fourbar.symbolic", purpose), "latex", purpose)
+    try:
+        tex = fn(eq_id)
+    except KeyError as exc:
+        raise SiteError(f"fourbar.symbolic has no equation {eq_id!r}: {exc}") from None
     if not isinstance(tex, str) or not tex.strip():
-        raise SiteError(f"fourbar.symbolic.equation_latex('eq{number}') returned {tex!r}")
+        raise SiteError(f"fourbar.symbolic.latex({eq_id!r}) returned {tex!r}")
     return tex
 
 

@@ -21,15 +21,29 @@ def _tex(tex: str) -> str:
     return html.escape(tex, quote=False)
 
 
-def equation_html(number: int, tex: str) -> str:
-    """A display equation numbered ``(number)`` with the anchor ``eq-<number>``."""
-    if "\\tag" in tex or "\\label" in tex:
-        raise SiteError(f"equation ({number}): TeX must not carry its own \\tag or \\label")
+TAG = re.compile(r"\s*\\tag\{(?P<n>[^}]*)\}\s*$")
+
+
+def equation_html(eq: str, tex: str) -> str:
+    """A display equation with the anchor ``eq-<eq>``, numbered ``(eq)`` if ``eq`` is a number.
+
+    The TeX may end with its own ``\\tag{eq}`` (``fourbar.symbolic.latex`` writes one); any
+    other ``\\tag`` or a ``\\label`` is an error. Unnumbered blocks (``eq coef``) get no tag.
+    """
     body = tex.strip()
+    m = TAG.search(body)
+    if m:
+        if m["n"] != eq:
+            raise SiteError(f"equation {eq}: its TeX carries \\tag{{{m['n']}}}")
+        body = body[: m.start()]
+    if "\\tag" in body or "\\label" in body:
+        raise SiteError(f"equation {eq}: TeX must not carry another \\tag or a \\label")
+    tag = f" \\tag{{{eq}}}" if eq.isdigit() else ""
+    title = f"Link to equation ({eq})" if eq.isdigit() else f"Link to {eq}"
     return (
-        f'<div class="arithmatex fb-eq" id="eq-{number}">'
-        f'<a class="fb-eq-link" href="#eq-{number}" title="Link to equation ({number})"></a>'
-        f"\\[{_tex(body)} \\tag{{{number}}}\\]</div>"
+        f'<div class="arithmatex fb-eq" id="eq-{eq}">'
+        f'<a class="fb-eq-link" href="#eq-{eq}" title="{title}"></a>'
+        f"\\[{_tex(body)}{tag}\\]</div>"
     )
 
 

@@ -54,7 +54,7 @@ def extrema(lk: Linkage, omega1: float = 10.0) -> dict[str, Any]:
     }]}
 
 
-def equation_latex(eq_id: str) -> str:
+def latex(eq_id: str) -> str:
     known = {
         "eq1": r"k_1\cos\theta_1 - k_2\cos\theta_4 + k_3 = \cos(\theta_1 - \theta_4)",
         "eq41": r"\ddot\theta_i = \frac{2\ddot v_i}{1 + v_i^2} - \dot\theta_i^2 v_i",
@@ -100,7 +100,7 @@ _MODULES = {
     "fourbar": SimpleNamespace(__name__="fourbar", Linkage=Linkage, analyze=analyze,
                                solve=None, sweep=None),
     "fourbar.extrema": SimpleNamespace(__name__="fourbar.extrema", extrema=extrema),
-    "fourbar.symbolic": SimpleNamespace(__name__="fourbar.symbolic", equation_latex=equation_latex,
+    "fourbar.symbolic": SimpleNamespace(__name__="fourbar.symbolic", latex=latex,
                                         table2_conditions=table2_conditions),
     "fourbar.paper.printed": SimpleNamespace(__name__="fourbar.paper.printed", TABLES=TABLES),
     "fourbar.content.figures": SimpleNamespace(__name__="fourbar.content.figures", figure=figure),

@@ -1,0 +1,177 @@
+"""The built site in a real headless Chromium (Debian's chromium + /usr/bin/chromedriver).
+
+Every lecture page is loaded from a local ``http.server`` on 127.0.0.1 and must show: all math
+typeset by the vendored KaTeX (no error marker, no raw TeX left), every image loaded, no console
+error, no request to any host but the local server, and under 1 MB transferred. Screenshots of
+two pages (light and dark palette) go to ``test-artifacts/``.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import threading
+from collections.abc import Iterator
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+from site_fixtures import ROOT, BuiltSite, cold_site, lecture_pages
+
+pytestmark = [pytest.mark.slow, pytest.mark.browser]
+
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMEDRIVER = Path("/usr/bin/chromedriver")
+ARTIFACTS = ROOT / "test-artifacts"
+LOCAL = {"127.0.0.1", "localhost"}
+MAX_BYTES = 1_000_000
+
+
+@pytest.fixture(scope="session")
+def built_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
+    return cold_site(tmp_path_factory)
+
+
+class _QuietHandler(SimpleHTTPRequestHandler):
+    def log_message(self, format: str, *args: object) -> None:  # noqa: A002 - stdlib name
+        pass
+
+
+@pytest.fixture(scope="module")
+def server(built_site: BuiltSite) -> Iterator[str]:
+    handler = functools.partial(_QuietHandler, directory=str(built_site.path))
+    httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{httpd.server_address[1]}/"
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
+
+
+@pytest.fixture(scope="module")
+def driver(tmp_path_factory: pytest.TempPathFactory):
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    for exe in (CHROMIUM, CHROMEDRIVER):
+        if not exe.exists():
+            pytest.fail(f"{exe} is missing (.ci/run installs Debian's chromium, chromium-driver)")
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = str(CHROMIUM)
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--window-size=1280,1000",
+                 f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}"):
+        opts.add_argument(flag)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+    drv = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
+    drv.set_page_load_timeout(30)
+    try:
+        yield drv
+    finally:
+        drv.quit()
+
+
+def _url(server: str, site: Path, page: Path) -> str:
+    return server + page.parent.relative_to(site).as_posix().strip(".") + "/"
+
+
+def _wait_for_math(driver) -> None:
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    WebDriverWait(driver, 15).until(lambda d: d.execute_script(
+        "return document.readyState === 'complete' && [...document.querySelectorAll('.arithmatex')]"
+        ".every(e => e.querySelector('.katex'))"))
+
+
+STATE_JS = """
+const article = document.querySelector('article') || document.body;
+const clone = article.cloneNode(true);
+clone.querySelectorAll('.katex, pre, code, script, style').forEach(e => e.remove());
+return {
+  arithmatex: document.querySelectorAll('.arithmatex').length,
+  typeset: [...document.querySelectorAll('.arithmatex')]
+    .filter(e => e.querySelector('.katex')).length,
+  errors: document.querySelectorAll('.katex-error').length,
+  text: clone.textContent,
+  images: [...document.images].map(i => ({src: i.currentSrc || i.src, complete: i.complete,
+                                          width: i.naturalWidth})),
+  resources: performance.getEntriesByType('resource').map(r => ({name: r.name,
+                                                                size: r.transferSize})),
+  navigation: performance.getEntriesByType('navigation').map(r => r.transferSize)[0] || 0,
+};
+"""
+
+
+def _requested_hosts(driver) -> set[str]:
+    hosts = set()
+    for entry in driver.get_log("performance"):
+        msg = json.loads(entry["message"])["message"]
+        if msg.get("method") == "Network.requestWillBeSent":
+            url = msg["params"]["request"]["url"]
+            if urlsplit(url).scheme in ("http", "https", "ws", "wss"):
+                hosts.add(urlsplit(url).hostname or url)
+    return hosts
+
+
+def test_every_lecture_page_renders_offline(built_site, server, driver):
+    site = built_site.path
+    pages = lecture_pages(site)
+    assert len(pages) >= 7
+    problems: list[str] = []
+    for page in pages:
+        url = _url(server, site, page)
+        driver.get_log("performance")  # drop entries of the previous page
+        driver.get_log("browser")
+        driver.get(url)
+        try:
+            _wait_for_math(driver)
+        except Exception:
+            problems.append(f"{url}: math was not typeset within 15 s")
+        state = driver.execute_script(STATE_JS)
+        name = page.relative_to(site).as_posix()
+        if state["typeset"] != state["arithmatex"]:
+            problems.append(f"{name}: {state['arithmatex'] - state['typeset']} math blocks untyped")
+        if state["errors"]:
+            problems.append(f"{name}: {state['errors']} KaTeX error markers")
+        for raw in ("\\(", "\\)", "\\[", "\\]", "$$"):
+            if raw in state["text"]:
+                problems.append(f"{name}: raw TeX {raw!r} left in the page text")
+        for img in state["images"]:
+            if not img["complete"] or img["width"] == 0:
+                problems.append(f"{name}: image not loaded: {img['src']}")
+        for entry in driver.get_log("browser"):
+            if entry["level"] in ("SEVERE", "ERROR"):
+                problems.append(f"{name}: console error: {entry['message']}")
+        hosts = _requested_hosts(driver) | {
+            urlsplit(r["name"]).hostname or "" for r in state["resources"]
+            if urlsplit(r["name"]).scheme in ("http", "https")}
+        if hosts - LOCAL:
+            problems.append(f"{name}: requests to other hosts: {sorted(hosts - LOCAL)}")
+        wire = state["navigation"] + sum(r["size"] for r in state["resources"])
+        if wire >= MAX_BYTES:
+            problems.append(f"{name}: {wire} bytes on the wire (limit {MAX_BYTES})")
+    assert problems == []
+
+
+def test_screenshots_light_and_dark(built_site, server, driver):
+    """Screenshots of the overview lecture (light, dark) and the first lecture, as artifacts."""
+    site = built_site.path
+    index = site / "lectures" / "index.html"
+    first = next(p for p in lecture_pages(site) if p.parent.name.startswith("01-"))
+    ARTIFACTS.mkdir(exist_ok=True)
+    shots = [(index, "light", "lecture-index-light.png"),
+             (index, "dark", "lecture-index-dark.png"),
+             (first, "light", "lecture-01-light.png")]
+    for page, palette, filename in shots:
+        driver.get(_url(server, site, page))
+        _wait_for_math(driver)
+        scheme = "slate" if palette == "dark" else "default"
+        driver.execute_script(
+            "document.body.setAttribute('data-md-color-scheme', arguments[0]);", scheme)
+        out = ARTIFACTS / filename
+        assert driver.save_screenshot(str(out))
+        assert out.stat().st_size > 10_000

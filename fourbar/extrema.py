@@ -26,6 +26,7 @@ import numpy as np
 
 from fourbar.errors import FourbarError
 from fourbar.kinematics.position import MODES, angles, mode_sign
+from fourbar.kinematics.state import analyze
 from fourbar.linkage import Linkage
 
 Trig = Callable[[np.ndarray, np.ndarray], np.ndarray]
@@ -232,8 +233,23 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
     out = []
     for mode in MODES:
         sigma = mode_sign(mode)
+        notes: list[str] = []
+
+        def regular(
+            roots: list[float], what: str, sigma: int = sigma, notes: list[str] = notes
+        ) -> list[float]:
+            """Drop flat change-point poses, where the ratio is 0/0 and the motion branches."""
+            keep = []
+            for t1 in roots:
+                if "change-point" in analyze(linkage, math.degrees(t1), 1, sigma).flags:
+                    notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is a change point "
+                                 "(flat pose, ratio undefined); left out")
+                else:
+                    keep.append(t1)
+            return keep
+
         ratio_ex = []
-        for t1 in _critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma):
+        for t1 in regular(_critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma), "ratio"):
             t4 = _branch(linkage, sigma)(t1)
             d1, d2, d3 = fr.derivatives(np.array(t1), np.array(t4))
             xn, xd, *_ = fr.p13_parts(t1, t4)
@@ -246,11 +262,11 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
                 }
             )
         unit = []
-        for t1 in _critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma):
+        for t1 in regular(_critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma), "unit"):
             t4 = _branch(linkage, sigma)(t1)
             unit.append({"theta1": math.degrees(t1), "theta4": math.degrees(t4)})
         acc_ex = []
-        for t1 in _critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma):
+        for t1 in regular(_critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma), "alpha4"):
             t4 = _branch(linkage, sigma)(t1)
             d1, d2, _ = fr.derivatives(np.array(t1), np.array(t4))
             # max or min: the sign of a central second difference of theta4''
@@ -268,5 +284,5 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
                 }
             )
         out.append({"mode": mode, "ratio_extrema": ratio_ex, "unit_ratio": unit,
-                    "alpha4_extrema": acc_ex})
+                    "alpha4_extrema": acc_ex, "notes": notes})
     return {"linkage": list(linkage.a), "omega1": w, "modes": out}

@@ -61,6 +61,8 @@ def as_dict(st: State) -> dict:
         "v": {str(i): st.v[i] for i in range(1, 5)},
         "ratios": {f"{i}/{j}": st.ratios[(i, j)] for i, j in PAIRS},
         "icv": {k: (list(p) if p is not None else None) for k, p in st.icv.items()},
+        "kennedy": st.kennedy,
+        "collineation_axis": st.collineation,
         "omega": {str(i): st.omega[i] for i in range(1, 5)},
         "alpha": {str(i): st.alpha[i] for i in range(1, 5)},
         "flags": list(st.flags),
@@ -93,6 +95,12 @@ def run(args: argparse.Namespace) -> int:
     print("\ninstant centres:")
     for k, p in st.icv.items():
         print(f"  {k}: " + ("at infinity" if p is None else f"({_f(p[0])}, {_f(p[1])})"))
+    print("\nsigned distances along the Aronhold-Kennedy lines (directed to +x):")
+    for name, d in st.kennedy.items():
+        a, b, c = name.split("-")
+        shown = [f"d_{x}{y} = {_f(d[x + y]) if d[x + y] is not None else 'inf'}"
+                 for x, y in ((a, b), (b, c))]
+        print(f"  {name}: " + ", ".join(shown))
     for fl in st.flags:
         print(f"note: {fl}: {FLAG_DOC[fl]}" if fl in FLAG_DOC else f"note: {fl}")
     return 0

@@ -58,4 +58,6 @@ def run(args: argparse.Namespace) -> int:
                 continue
             print(f"    theta1 = {e['theta1']:10.4f}  theta4' = {e['omega4']:9.4f} rad/s"
                   f"  theta4'' = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+        for note in m["notes"]:
+            print(f"  note: {note}")
     return 0

@@ -148,3 +148,57 @@ def ratios_from_centres(a: tuple[float, float, float, float], th: NDArray) -> di
     u = line_direction(c["P12"], c["P23"])
     out[(3, 2)] = -kennedy_ratio(c["P13"], c["P12"], c["P23"], u)
     return out
+
+
+def kennedy_distances(
+    a: tuple[float, float, float, float], th: NDArray
+) -> dict[str, dict[str, float | None]]:
+    """Signed distances d_XY between the three centres of each Aronhold-Kennedy line, for one
+    pose (``th``: the four joint angles in radians). ``None`` where a centre is at infinity.
+
+    Keys are the line names of :data:`KENNEDY_LINES`; inner keys "XY" such as "P13P14".
+    The direction of each line is that of :func:`line_direction` through its two primary centres.
+    """
+    c = icv_homogeneous(a, th)
+    out: dict[str, dict[str, float | None]] = {}
+    for name, (pts, _) in KENNEDY_LINES.items():
+        _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
+        u = line_direction(c[q], c[r])
+        d: dict[str, float | None] = {}
+        for x in pts:
+            for y in pts:
+                if x == y:
+                    continue
+                if c[x][2] == 0.0 or c[y][2] == 0.0:
+                    d[x + y] = None
+                else:
+                    d[x + y] = float(signed_distance(c[x], c[y], u))
+        out[name] = d
+    return out
+
+
+def collineation_axis(
+    a: tuple[float, float, float, float], th: NDArray
+) -> dict[str, list[float] | None] | None:
+    """The collineation axis, the line through P13 and P24 (Freudenstein's theorem 2), for one
+    pose: ``{"point": [x, y], "direction": [ux, uy]}`` with a finite point on it and a unit
+    direction (positive x); when P13 or P24 is at infinity the axis runs through the finite one
+    parallel to the direction of the other. ``None`` if both are at infinity or they coincide.
+    """
+    c = icv_homogeneous(a, th)
+    p, q = c["P13"], c["P24"]
+    if p[2] == 0.0 and q[2] == 0.0:
+        return None
+    if p[2] == 0.0 or q[2] == 0.0:
+        fin, inf = (q, p) if p[2] == 0.0 else (p, q)
+        dx, dy = float(inf[0]), float(inf[1])
+        point = [float(fin[0] / fin[2]), float(fin[1] / fin[2])]
+    else:
+        point = [float(p[0] / p[2]), float(p[1] / p[2])]
+        dx, dy = float(q[0] / q[2]) - point[0], float(q[1] / q[2]) - point[1]
+    n = float(np.hypot(dx, dy))
+    if n == 0.0:
+        return None
+    if dx < 0 or (dx == 0 and dy < 0):
+        dx, dy = -dx, -dy
+    return {"point": point, "direction": [dx / n, dy / n]}

@@ -64,6 +64,11 @@ class State:
         theta_i' != 0, ``nan`` where both vanish (a change point). Independent of omega.
     icv : dict[str, tuple[float, float] | None]
         The six instant centres; ``None`` for a centre at infinity.
+    kennedy : dict[str, dict[str, float | None]]
+        Signed distances d_XY along each Aronhold-Kennedy line (see
+        :func:`fourbar.kinematics.centres.kennedy_distances` for the direction convention).
+    collineation : dict | None
+        The collineation axis through P13 and P24 (a point and a unit direction).
     flags : list[str]
         Singular features of the pose; see :data:`FLAG_DOC`.
     """
@@ -77,6 +82,8 @@ class State:
     alpha: dict[int, float]
     ratios: dict[tuple[int, int], float]
     icv: dict[str, tuple[float, float] | None]
+    kennedy: dict[str, dict[str, float | None]] = field(default_factory=dict)
+    collineation: dict | None = None
     flags: list[str] = field(default_factory=list)
 
     @property
@@ -169,6 +176,8 @@ def analyze(
         alpha={i + 1: float(acc[i]) for i in range(4)},
         ratios=_ratio_table(m, scale),
         icv=icvs,
+        kennedy=centres.kennedy_distances(linkage.a, th),
+        collineation=centres.collineation_axis(linkage.a, th),
         flags=flags,
     )
 

@@ -104,38 +104,54 @@ class _Freudenstein:
         cubic = cubic - f["444"] * f1**3
         return cubic * f4 - 3 * (f["14"] * f4 - f["44"] * f1) * n
 
-    def resultant_roots(self, g: Trig, deg: tuple[int, int]) -> np.ndarray:
-        """Real roots v1 of R(v1) = Res_v4(Eq. 5, G) where G = g (1+v1^2)^p (1+v4^2)^q."""
+    def resultant_angles(self, g: Trig, deg: tuple[int, int]) -> np.ndarray:
+        """Real roots theta1 (radians) of R(v1) = Res_v4(Eq. 5, G), G = g (1+v1^2)^p (1+v4^2)^q.
+
+        R has degree D <= 4(p + q) in v1. With v1 = tan(theta1/2) = -i (z - 1)/(z + 1) and
+        z = e^{i theta1}, R(v1) (z + 1)^D is a polynomial of degree D in z whose roots on the
+        unit circle are the real roots (a root at z = -1 is theta1 = 180 deg, where R drops
+        degree). Roots on the unit circle are well conditioned, unlike roots spread along the
+        real v1 axis; the coefficients come exactly from an FFT of samples on that circle.
+        """
         a1, a2, a3, a4 = self.a
         A = (a1 - a2 - a3 + a4) * (a1 + a2 - a3 + a4)
         B = (a1 - a2 + a3 + a4) * (a1 + a2 + a3 + a4)
         C = (a1 - a2 + a3 - a4) * (a1 + a2 + a3 - a4)
         D = (a1 + a2 - a3 - a4) * (a1 - a2 - a3 - a4)
         p, q = deg
-        n = 1 << math.ceil(math.log2(4 * (p + q) + 1))
-        # Sample on a circle |v1| = rad that avoids v1 = +-i (the half-angle poles) and the
-        # zeros of A v1^2 + C (where a root v4 runs off to infinity).
-        bad = math.sqrt(abs(C / A)) if A != 0 else math.inf
-        rad = max((0.9, 1.1, 0.8, 1.25), key=lambda r: abs(math.log(r / bad)))
-        z = rad * np.exp(2j * np.pi * np.arange(n) / n)
-        lead, mid, const = A * z * z + C, -8 * a1 * a3 * z, B * z * z + D
-        disc = np.sqrt(mid * mid - 4 * lead * const)
-        t1 = 2 * np.arctan(z)
-        res = lead ** (2 * q)
+        deg_r = 4 * (p + q)
+        n = 1 << math.ceil(math.log2(deg_r + 1))
+        h = 2 * math.pi / n
+        # Offset the samples from theta1 = 180 deg (z = -1) and from the zeros of A v1^2 + C
+        # (where a root v4 runs off to infinity) by as much as the grid allows.
+        bad = [math.pi]
+        if A != 0 and -C / A > 0:
+            r = math.sqrt(-C / A)
+            bad += [2 * math.atan(r), -2 * math.atan(r)]
+
+        def clearance(frac: float) -> float:
+            return min(abs(math.remainder(b - frac * h, h)) for b in bad)
+
+        delta = h * max((0.5, 0.25, 0.75, 0.375, 0.625, 0.125, 0.875), key=clearance)
+        t1 = delta + h * np.arange(n)
+        z = np.exp(1j * t1)
+        v1 = np.tan(t1 / 2)
+        lead, mid, const = A * v1 * v1 + C, -8 * a1 * a3 * v1, B * v1 * v1 + D
+        disc = np.sqrt((mid * mid - 4 * lead * const).astype(complex))
+        res = lead ** (2 * q) * (1 + v1 * v1) ** (2 * p) * (z + 1) ** deg_r
         for sgn in (1.0, -1.0):
             v4 = (-mid + sgn * disc) / (2 * lead)
-            t4 = 2 * np.arctan(v4)
-            res = res * g(t1, t4) * (1 + z * z) ** p * (1 + v4 * v4) ** q
-        coef = np.real(np.fft.fft(res)) / n / rad ** np.arange(n)  # coef[k] multiplies v1^k
-        coef = coef[: 4 * (p + q) + 1]  # the degree bound; the rest is rounding noise
-        coef[np.abs(coef) < 1e-12 * np.max(np.abs(coef))] = 0.0
+            res = res * g(t1, 2 * np.arctan(v4)) * (1 + v4 * v4) ** q
+        coef = np.fft.fft(res) / n * np.exp(-1j * delta * np.arange(n))  # coef[k]: z^k
+        coef = coef[: deg_r + 1]  # the degree bound; the rest is rounding noise
+        coef[np.abs(coef) < 1e-13 * np.max(np.abs(coef))] = 0.0
         nz = np.nonzero(coef)[0]
         if nz.size == 0:
             return np.array([])
         roots = np.roots(coef[: nz[-1] + 1][::-1])
         # generous: a candidate that is not a root on a real branch is rejected after polishing
-        keep = np.abs(roots.imag) <= 1e-3 * (1 + np.abs(roots))
-        return np.sort(roots[keep].real)
+        keep = np.abs(np.abs(roots) - 1.0) <= 1e-3
+        return np.sort(np.angle(roots[keep]))
 
 
 def _polish(fn: Callable[[float], float], t0: float, step: float = 1e-6) -> float:
@@ -170,8 +186,7 @@ def _critical(
 ) -> list[float]:
     """theta1 values (radians, sorted, in (-pi, pi]) on branch sigma where g vanishes."""
     t4_of = _branch(lk, sigma)
-    cands = list(2 * np.arctan(fr.resultant_roots(g, deg)))
-    cands.append(math.pi)  # v1 = infinity is not a root of R: test it directly
+    cands = list(fr.resultant_angles(g, deg))
     found: list[tuple[float, float]] = []  # (residual, theta1)
     # g's magnitude along the branch, to judge "zero" (a normalisation, not a search)
     probe = [(x, t4_of(x)) for x in np.linspace(-math.pi, math.pi, 17)]
@@ -188,7 +203,7 @@ def _critical(
             y = t4_of(x)
             return math.nan if y is None else float(g(np.array(x), np.array(y)))
 
-        x = _polish(along, t1) if t1 != math.pi else t1
+        x = _polish(along, t1)
         x = math.remainder(x, 2 * math.pi)
         if x <= -math.pi:
             x += 2 * math.pi

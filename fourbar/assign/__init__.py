@@ -1,0 +1,12 @@
+"""Per-student assignments: problem sets defined once (shared with the lectures' exercises),
+variants drawn with a keyed hash of a private seed and the student id, sheets, solution keys,
+LMS exports and grading.
+
+>>> from fourbar.assign import exercise, SETS
+>>> list(SETS)
+['velocity', 'instant-centres', 'extreme-ratios', 'acceleration']
+"""
+
+from fourbar.assign.sets import SETS, ProblemSet, Question, exercise, get_set
+
+__all__ = ["SETS", "ProblemSet", "Question", "exercise", "get_set"]

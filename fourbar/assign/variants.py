@@ -1,0 +1,162 @@
+"""Drawing each student's variant from a private seed and the student's id.
+
+The draws come from a keyed hash: HMAC-SHA256 with the instructor's seed as the key and the
+set, the Grashof class and the student id as the message, stretched by a block counter. Without
+the seed nobody can compute a variant, so one student cannot derive another's; with it the same
+student always gets the same variant.
+
+Values are those an exam would use: link lengths in steps of 0.5 between 1 and 12, a whole-degree
+input angle at least 5° inside the range of motion, an integer input rate. A draw is rejected and
+redrawn when the pose is near a singularity (any flag of :func:`fourbar.analyze`, a transmission
+angle within 20° of 0° or 180°, a1 or a3 within 10° of the coupler's line or of each other's
+direction, a velocity ratio above 8), when the set's own test fails, or when another student has
+the same problem already (a mirror image counts as the same problem).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import hmac
+import math
+
+from fourbar.assign.sets import ProblemSet
+from fourbar.assign.work import Work
+from fourbar.errors import FourbarError
+from fourbar.linkage import GRASHOF_CLASSES, Linkage
+
+LENGTH_STEP = 0.5
+LENGTH_MIN = 1.0
+LENGTH_MAX = 12.0
+_N_LENGTHS = int(round((LENGTH_MAX - LENGTH_MIN) / LENGTH_STEP)) + 1
+MAX_RATIO_LONGEST_SHORTEST = 5.0
+ANGLE_MARGIN = 5  # degrees inside the range of motion
+OMEGA1 = (2, 20)  # rad/s, integers
+ALPHA1 = (-20, 20)  # rad/s^2, integers
+MAX_ATTEMPTS = 5000
+_SIN20 = math.sin(math.radians(20.0))
+_SIN10 = math.sin(math.radians(10.0))
+VERSION = b"fourbar-assign/1"
+
+
+class KeyedStream:
+    """Uniform integers from HMAC-SHA256(seed, label || counter) blocks (four 64-bit words each)."""
+
+    def __init__(self, seed: str, label: str):
+        self._base = hmac.new(seed.encode("utf-8"), VERSION + b"\0" + label.encode("utf-8"),
+                              hashlib.sha256)
+        self._block = 0
+        self._words: list[int] = []
+
+    def _word(self) -> int:
+        if not self._words:
+            h = self._base.copy()
+            h.update(b"\0" + self._block.to_bytes(8, "big"))
+            d = h.digest()
+            self._words = [int.from_bytes(d[i:i + 8], "big") for i in (24, 16, 8, 0)]
+            self._block += 1
+        return self._words.pop()
+
+    def below(self, n: int) -> int:
+        """An integer in [0, n) (bias below n / 2^64)."""
+        return self._word() % n
+
+    def between(self, lo: int, hi: int) -> int:
+        """An integer in [lo, hi]."""
+        return lo + self.below(hi - lo + 1)
+
+
+def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
+    """Grashof class of lengths ``a`` (as :attr:`Linkage.grashof`) and the margin |s+l-p-q|."""
+    s, l = min(a), max(a)
+    excess = (s + l) - (sum(a) - s - l)
+    if excess == 0:
+        return "change-point", 0.0
+    if excess > 0:
+        return "triple-rocker", excess
+    return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)], -excess
+
+
+def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, float]:
+    """Four nice lengths of Grashof class ``kind`` (rejection sampling)."""
+    for _ in range(100000):
+        a = tuple(LENGTH_MIN + LENGTH_STEP * stream.below(_N_LENGTHS) for _ in range(4))
+        longest = max(a)
+        if longest > MAX_RATIO_LONGEST_SHORTEST * min(a) or longest > sum(a) - longest - 1.0:
+            continue
+        k, margin = grashof_of(a)
+        if k == kind and margin >= 1.0:
+            return a  # type: ignore[return-value]
+    raise FourbarError(f"--kind {kind}: no linkage of that class found")  # pragma: no cover
+
+
+def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
+    """A whole-degree input angle in [0, 360), at least ANGLE_MARGIN inside the range."""
+    rom = lk.range_of_motion(1)
+    if rom is None:
+        return float(stream.below(360))
+    choices: list[int] = []
+    for lo, hi in rom:
+        choices.extend(range(math.ceil(lo) + ANGLE_MARGIN, math.floor(hi) - ANGLE_MARGIN + 1))
+    if not choices:
+        return math.nan
+    return float(choices[stream.below(len(choices))] % 360)
+
+
+def pose_ok(w: Work) -> bool:
+    """Away from every singular pose (see the module docstring)."""
+    st = w.state
+    if st.flags:
+        return False
+    t = {i: math.radians(v) for i, v in st.theta.items()}
+    if abs(math.sin(t[3])) < _SIN20:  # transmission angle near 0 or 180
+        return False
+    if abs(math.sin(t[2])) < _SIN10 or abs(math.sin(t[4] - t[1])) < _SIN10:
+        return False
+    if abs(math.sin(t[1] + t[2])) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
+        return False
+    return all(math.isfinite(st.ratios[i, 1]) for i in (2, 3, 4))
+
+
+def problem_key(ps: ProblemSet, params: dict) -> tuple:
+    """What makes two variants the same problem; a mirror image (theta1 -> -theta1 with the
+    other mode) is the same problem."""
+    links = tuple(params["links"])
+    if ps.unique_on == "links":
+        return links
+    t = params["theta1"] if params["mode"] == "minus" else (360.0 - params["theta1"]) % 360.0
+    return (links, t)
+
+
+def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
+    """The variant of student ``sid``: parameters and their solved :class:`Work`.
+
+    ``taken`` holds the problem keys already handed out; the new key is added to it.
+    """
+    if kind not in GRASHOF_CLASSES:
+        raise FourbarError(f"--kind: unknown class {kind!r} (choose from {', '.join(ps.kinds)})")
+    if kind not in ps.kinds:
+        raise FourbarError(f"--kind {kind}: set {ps.name!r} needs one of {', '.join(ps.kinds)}")
+    stream = KeyedStream(seed, f"{ps.name}\0{kind}\0{sid}")
+    needs_alpha = "alpha1" in ps.given
+    for _ in range(MAX_ATTEMPTS):
+        links = draw_links(stream, kind)
+        lk = Linkage(*links)
+        theta1 = draw_theta1(stream, lk)
+        mode = ("minus", "plus")[stream.below(2)]
+        omega1 = float(stream.between(*OMEGA1))
+        alpha1 = float(stream.between(*ALPHA1)) if needs_alpha else 0.0
+        if math.isnan(theta1):
+            continue
+        params = {"links": list(links), "theta1": theta1, "mode": mode, "omega1": omega1,
+                  "alpha1": alpha1, "kind": lk.grashof}
+        key = problem_key(ps, params)
+        if key in taken:
+            continue
+        w = Work(params)
+        if not pose_ok(w) or not ps.accept(w):
+            continue
+        taken.add(key)
+        return params, w
+    raise FourbarError(
+        f"student {sid!r}: no acceptable variant of set {ps.name!r} ({kind}) in "
+        f"{MAX_ATTEMPTS} draws; the roster may be larger than the set's supply of variants")

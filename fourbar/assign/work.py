@@ -1,0 +1,90 @@
+"""One problem instance (a *variant*): the given values and everything computed from them once.
+
+A :class:`Work` holds a variant's parameters (``links``, ``theta1``, ``mode``, ``omega1``,
+``alpha1``), the :class:`~fourbar.Linkage`, the analysed :class:`~fourbar.State` at the given
+pose and, computed only when a question asks for it, the extreme velocity ratios of the variant's
+assembly mode. Question answers and worked steps read from it, so a variant is solved once.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cached_property
+
+import numpy as np
+
+from fourbar import Linkage, analyze
+from fourbar.extrema import _branch, _critical, _Freudenstein
+from fourbar.kinematics.position import mode_sign
+
+
+def fmt(x: float, digits: int = 4) -> str:
+    """A number as shown to a person: fixed decimals, no negative zero."""
+    s = f"{x:.{digits}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0.0 else s
+
+
+def fmt_len(x: float) -> str:
+    """A 'nice' length or angle given in a problem: ``5``, ``6.5``."""
+    return f"{x:g}"
+
+
+class Work:
+    """A variant's givens and the quantities derived from them (computed once, lazily)."""
+
+    def __init__(self, params: dict):
+        self.params = params
+        self.linkage = Linkage(*params["links"])
+        self.theta1 = float(params["theta1"])
+        self.mode = params["mode"]
+        self.omega1 = float(params.get("omega1", 1.0))
+        self.alpha1 = float(params.get("alpha1", 0.0))
+
+    @cached_property
+    def state(self):
+        """The analysed pose (:func:`fourbar.analyze`) at theta1 with the given rates."""
+        return analyze(self.linkage, self.theta1, 1, self.mode, self.omega1, self.alpha1)
+
+    @cached_property
+    def m(self) -> tuple[float, float, float]:
+        """(n1, n2, n3) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2): the velocity basis
+        (theta1', theta2', theta3', theta4') ~ (n1, n2 - n1, n3 - n2, n3)."""
+        a1, a2, a3, _ = self.linkage.a
+        t = {i: math.radians(v) for i, v in self.state.theta.items()}
+        return (a2 * a3 * math.sin(t[3]), a1 * a3 * math.sin(t[4] - t[1]),
+                a1 * a2 * math.sin(t[2]))
+
+    @cached_property
+    def ratio_extrema(self) -> list[dict]:
+        """Extremes of theta4'/theta1' over a full turn of a1 in this variant's mode (Eq. 32):
+        ``[{"theta1": deg in [0, 360), "ratio": r, "P13": x}]`` sorted by theta1.
+
+        Uses the root finder of :mod:`fourbar.extrema` for one mode only (the public
+        :func:`fourbar.extrema.extrema` solves six problems; this needs one)."""
+        lk = self.linkage
+        fr = _Freudenstein(lk)
+        sigma = mode_sign(self.mode)
+        t4_of = _branch(lk, sigma)
+        out = []
+        for t1 in _critical(lk, fr, fr.g_p13, (3, 3), 6, sigma):
+            t4 = t4_of(t1)
+            d1, _, _ = fr.derivatives(np.array(t1), np.array(t4))
+            xn, xd, *_ = fr.p13_parts(t1, t4)
+            out.append({"theta1": math.degrees(t1) % 360.0, "ratio": float(d1),
+                        "P13": float(xn / xd) if xd != 0 else math.inf})
+        return sorted(out, key=lambda e: e["theta1"])
+
+    def extreme(self, which: str) -> dict:
+        """The global maximum (``which="max"``) or minimum of theta4'/theta1'."""
+        pick = max if which == "max" else min
+        return pick(self.ratio_extrema, key=lambda e: e["ratio"])
+
+    @cached_property
+    def points(self) -> dict[str, tuple[float, float]]:
+        """Joint positions P14, P12 (B), P23 (C), P34 of the given pose."""
+        a1, a2, _, a4 = self.linkage.a
+        t1 = math.radians(self.state.theta[1])
+        t12 = t1 + math.radians(self.state.theta[2])
+        bx, by = a1 * math.cos(t1), a1 * math.sin(t1)
+        return {"P14": (0.0, 0.0), "P12": (bx, by),
+                "P23": (bx + a2 * math.cos(t12), by + a2 * math.sin(t12)), "P34": (a4, 0.0)}

@@ -190,8 +190,9 @@ def critical_equation(lengths_sets: tuple[tuple[int, int, int, int], ...] = (
     steps = [
         "G = (N_v1 D - N D_v1) F_v4 - (N_v4 D - N D_v4) F_v1 with P13 = N/D (Eq. 31) and F of "
         "Eq. (5); v4 eliminated by the resultant Res_v4(G, F).",
-    ] + [f"a = {tuple(c['a'])}: degree {c['degree']} in v1 "
-         f"({'even, i.e. degree ' + str(c['degree'] // 2) + ' in v1^2' if c['even_in_v1'] else 'not even'}), "
+    ] + [f"a = {tuple(c['a'])}: degree {c['degree']} in v1 ("
+         + (f"even, i.e. degree {c['degree'] // 2} in v1^2" if c["even_in_v1"] else "not even")
+         + "), "
          f"{c['real_roots']} real roots at theta1 = "
          + ", ".join(f"{r['theta1_deg']:.4f}" for r in c["roots"]) + " deg; dropped "
          + ", ".join(c["dropped"]) for c in facts["cases"]]

@@ -28,7 +28,6 @@ from fourbar.symbolic.symbols import (
     a2,
     a3,
     a4,
-    half_angle,
     k1,
     k2,
     k3,

@@ -46,7 +46,8 @@ def tangent_rates() -> tuple[Derived, Derived]:
     if sp.simplify(expr - target) != 0:
         raise RuntimeError(f"Eq. (13) derivation gave {expr}")
     inv = sp.solve(sp.Eq(vdi, target), thdi)[0]
-    steps = ["d/dt tan(theta/2) = thetadot / (2 cos^2(theta/2)) = thetadot (1 + tan^2(theta/2)) / 2."]
+    steps = ["d/dt tan(theta/2) = thetadot / (2 cos^2(theta/2)) "
+             "= thetadot (1 + tan^2(theta/2)) / 2."]
     eq13 = Derived("eq13", 13, "Rate of the tangent half-angle parameter",
                    vdi, target,
                    L.tagged(r"\dot{v}_{i} = \frac{\dot{\theta}_{i}\left(1 + v_{i}^{2}\right)}{2}",

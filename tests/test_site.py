@@ -150,12 +150,6 @@ def test_directed_distance_follows_the_positive_x_convention():
     assert directed_distance(None, (0.0, 0.0)) == float("inf")
 
 
-def test_cli_subcommands_are_read_from_the_top_level_help():
-    top = ("usage: fourbar [-h] {analyze,extrema,verify} ...\n\n"
-           "positional arguments:\n  {analyze,extrema,verify}\n")
-    assert render.subcommands(top) == ["analyze", "extrema", "verify"]
-
-
 # --- the checker itself (fast) ------------------------------------------------------------
 
 

@@ -13,9 +13,9 @@ What they do, in build order:
 ``on_page_markdown``  expand the ``<!-- fourbar:... -->`` directives (see
                       ``fourbar_site.directives``); any failure stops the build with page:line.
 
-Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it; ``FOURBAR_SITE_PLAIN=1`` renders
-every directive as an empty placeholder without computing (the benchmark's "plain" build);
-``FOURBAR_SITE_STANDIN=1`` uses the temporary stand-in data (development only).
+Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it;
+``FOURBAR_SITE_PLAIN=1`` renders every directive as an empty placeholder without computing
+(the benchmark's "plain" build).
 """
 
 from __future__ import annotations
@@ -73,9 +73,8 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
             del sys.modules[name]
         log.info("fourbar package changed: reloading it")
     _state["package_digest"] = package
-    mode = "standin" if providers.standin_active() else "real"
     cache_dir = Path(os.environ.get("FOURBAR_SITE_CACHE_DIR", root / ".cache" / "fourbar-site"))
-    _state["cache"] = BlockCache(cache_dir, f"{package}:{site_layer}:{mode}")
+    _state["cache"] = BlockCache(cache_dir, f"{package}:{site_layer}")
     _state["figures"] = {}
     return config
 
@@ -133,7 +132,8 @@ def _add_figure(files: Files, config: MkDocsConfig, name: str, where: str) -> No
         except SiteError as exc:
             raise SiteError(f"{where}: {exc}") from exc
         except Exception as exc:
-            raise SiteError(f"{where}: figure {name!r} failed: {type(exc).__name__}: {exc}") from exc
+            msg = f"{where}: figure {name!r} failed: {type(exc).__name__}: {exc}"
+            raise SiteError(msg) from exc
     file = File.generated(config, uri, content=data["svg"])
     files.append(file)
     _state["figures"][name] = (file, data["alt"], data["caption"])
@@ -164,12 +164,7 @@ def _compute(d: directives.Directive) -> str:
         expr, spec = values.split_format(d.args)
         return values.format_value(values.evaluate(expr, providers.value_namespace()), spec)
     if d.kind == "cli":
-        if d.args:
-            return render.cli_markdown([(f"fourbar {d.args}", providers.cli_help([d.args, "--help"]))])
-        top = providers.cli_help(["--help"])
-        helps = [("fourbar", top)]
-        helps += [(f"fourbar {c}", providers.cli_help([c, "--help"])) for c in render.subcommands(top)]
-        return render.cli_markdown(helps)
+        return render.cli_markdown(providers.cli_reference([d.args] if d.args else []))
     raise SiteError(f"no renderer for fourbar:{d.kind}")
 
 

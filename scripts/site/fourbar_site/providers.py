@@ -4,29 +4,32 @@ This module is the contract between the book and the package. Each adapter impor
 warm, fully cached build never imports ``fourbar``) and turns a missing module or attribute
 into a ``SiteError`` that names what is missing, so the build stops with a clear message.
 
-Contracts (the package side provides these):
+Contracts (what the package provides, and how the site reads it):
 
 ``fourbar``                      ``Linkage``, ``solve``, ``analyze``, ``sweep`` (core API)
 ``fourbar.extrema.extrema``      ``extrema(lk, omega1=...) -> {"modes": [...]}`` (issue 2 JSON)
 ``fourbar.symbolic.latex(eq_id) -> str``
                                  display TeX of equation ``eq_id`` ("eq18"), ending in its
                                  ``\\tag{18}`` (or none); KeyError for an unknown id
-``fourbar.symbolic.table2_conditions() -> list[(label_tex, derived_tex, printed_tex, agrees)]``
-``fourbar.paper.printed.TABLES`` ``{1: {"a1": "5", "d_P13P14": "-32.4571", ...}, 2: ..., ...}``
-                                 the paper's printed table cells as text (keys: see ``tables``)
-``fourbar.content.figures.figure(name) -> obj``  with ``.svg`` (str), ``.alt``, ``.caption``
-``fourbar.cli.main(argv) -> int``                  the CLI (``--help`` text for the reference)
-
-``FOURBAR_SITE_STANDIN=1`` fills each missing module or attribute from ``standin``
-(hard-coded data) while the package is being written; without it the real package is required. Delete ``standin.py`` once the package is
-complete.
+``fourbar.paper.printed``        ``TABLE1`` (dict), ``TABLE2`` (condition -> equation id),
+                                 ``TABLE3`` (list of rows), ``TABLE4`` (``rows``), numbers as
+                                 printed, and ``EQUATIONS[id]["latex"]`` (printed TeX); read
+                                 by ``printed_table`` into text cells keyed as in ``tables``
+``fourbar.content.figures.FIGURES``  figure functions returning objects with ``.name``,
+                                 ``.number``, ``.alt``, ``.caption``, ``.svg``; a directive
+                                 names a function (``fig2`` = the one named ``fig2_*``,
+                                 ``velocity-ratios`` = ``velocity_ratios``)
+``fourbar.paper.verify.report()`` list of ``{"id", "status", ...}`` (errata marks, Table II)
+``fourbar.cli.build_parser()``   the CLI's argparse parser (help texts for the reference)
 """
 
 from __future__ import annotations
 
 import importlib
-import importlib.util
+import json
+import math
 import os
+import re
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -39,18 +42,10 @@ from .errors import SiteError
 ROOT = Path(__file__).resolve().parents[3]
 
 
-def standin_active() -> bool:
-    return os.environ.get("FOURBAR_SITE_STANDIN") == "1"
-
-
 def _module(name: str, purpose: str) -> ModuleType:
     try:
         return importlib.import_module(name)
     except ImportError as exc:
-        if standin_active():
-            from . import standin
-
-            return standin.module(name)
         raise SiteError(f"{purpose} needs {name}, which does not import: {exc}") from exc
 
 
@@ -58,10 +53,6 @@ def _attr(module: ModuleType, attr: str, purpose: str) -> Any:
     try:
         return getattr(module, attr)
     except AttributeError:
-        if standin_active():
-            from . import standin
-
-            return getattr(standin.module(module.__name__), attr)
         raise SiteError(f"{purpose} needs {module.__name__}.{attr}, which does not exist") from None
 
 
@@ -97,18 +88,69 @@ def equation_latex(eq: str) -> str:
     return tex
 
 
-def table2_conditions() -> list[tuple[str, str, str, bool | None]]:
-    fn = _attr(_module("fourbar.symbolic", "Table II"), "table2_conditions", "Table II")
-    return list(fn())
+def printed_number(x: float) -> str:
+    """The paper's printed text of a transcribed number.
+
+    The paper prints integers bare (5, 45°, 1) and every other entry with four decimals, so a
+    float that is integral prints as an integer and any other with four decimals; infinity is ∞.
+    """
+    x = float(x)
+    if math.isinf(x):
+        return "∞" if x > 0 else "-∞"
+    return f"{x:.0f}" if x == int(x) else f"{x:.4f}"
 
 
 def printed_table(number: int) -> dict[str, str]:
+    """The paper's printed cells of Table ``number``, as text keyed like ``tables`` cells."""
     purpose = f"Table {number}"
-    tables = _attr(_module("fourbar.paper.printed", purpose), "TABLES", purpose)
-    try:
-        return dict(tables[number])
-    except KeyError:
-        raise SiteError(f"fourbar.paper.printed.TABLES has no table {number}") from None
+    printed = _module("fourbar.paper.printed", purpose)
+    if number == 1:
+        t1 = _attr(printed, "TABLE1", purpose)
+        return {k: printed_number(v) + ("°" if k.startswith("theta") else "")
+                for k, v in t1.items()}
+    if number == 2:
+        t2 = _attr(printed, "TABLE2", purpose)
+        eqs = _attr(printed, "EQUATIONS", purpose)
+        return {k: eqs[v]["latex"] for k, v in t2.items()}
+    if number == 3:
+        cells = {}
+        for j, row in enumerate(_attr(printed, "TABLE3", purpose), 1):
+            cells[f"theta1_crit{j}"] = printed_number(row["theta1"]) + "°"
+            cells[f"P13_{j}"] = printed_number(row["P13"])
+            cells[f"ratio41_{j}"] = printed_number(row["ratio"])
+        return cells
+    if number == 4:
+        cells = {}
+        for j, row in enumerate(_attr(printed, "TABLE4", purpose)["rows"], 1):
+            cells[f"theta1_crit{j}"] = printed_number(row["theta1"]) + "°"
+            cells[f"omega4_crit{j}"] = printed_number(row["thetadot4"])
+            cells[f"alpha4_max{j}"] = printed_number(row["thetaddot4"])
+        return cells
+    raise SiteError(f"the paper has no Table {number}")
+
+
+def verify_status(item_id: str) -> str | None:
+    """``"verified"``/``"erratum"`` for one item of ``fourbar.paper.verify.report()``."""
+    report = _attr(_module("fourbar.paper.verify", "errata marks"), "report", "errata marks")
+    for item in report():
+        if item.get("id") == item_id:
+            return item.get("status")
+    return None
+
+
+def table2_conditions() -> list[tuple[str, str, str, bool | None]]:
+    """(label, derived TeX, printed TeX, agrees) for Table II's two conditions."""
+    printed = _module("fourbar.paper.printed", "Table II")
+    t2 = _attr(printed, "TABLE2", "Table II")
+    eqs = _attr(printed, "EQUATIONS", "Table II")
+    rows = []
+    for i, key in enumerate(sorted(t2), 1):
+        eq_id = t2[key]
+        derived = re.sub(r"\s*\\tag\{[^}]*\}\s*$", "", equation_latex(eq_id))
+        status = verify_status(eq_id)
+        agrees = None if status is None else status == "verified"
+        rows.append((f"\\text{{Condition {i}}}", derived, eqs[eq_id]["latex"], agrees))
+    return rows
 
 
 @dataclass(frozen=True)
@@ -120,42 +162,57 @@ class Figure:
 
 
 def figure(name: str) -> Figure:
+    """The figure drawn by the ``fourbar.content.figures`` function that ``name`` names."""
     purpose = f"figure {name!r}"
-    fn = _attr(_module("fourbar.content.figures", purpose), "figure", purpose)
-    obj = fn(name)
-    svg, alt, caption = (
-        obj if isinstance(obj, tuple) else (obj.svg, obj.alt, obj.caption)
-    )
-    if isinstance(svg, bytes):
-        svg = svg.decode("utf-8")
-    if not alt or not str(alt).strip():
-        raise SiteError(f"figure {name!r} has no alt text")
-    return Figure(name, svg, str(alt), str(caption))
+    functions = _attr(_module("fourbar.content.figures", purpose), "FIGURES", purpose)
+    wanted = name.replace("-", "_")
+    matches = [f for f in functions
+               if f.__name__ == wanted or f.__name__.startswith(wanted + "_")]
+    if len(matches) != 1:
+        known = ", ".join(f.__name__ for f in functions)
+        raise SiteError(f"{purpose} names {len(matches)} figure functions (known: {known})")
+    obj = matches[0]()
+    svg = obj.svg.decode("utf-8") if isinstance(obj.svg, bytes) else obj.svg
+    if not obj.alt or not str(obj.alt).strip():
+        raise SiteError(f"{purpose} has no alt text")
+    number = getattr(obj, "number", None)
+    caption = (f"Fig. {number}. " if number else "") + str(obj.caption)
+    return Figure(name, svg, str(obj.alt), caption)
 
 
-def cli_help(argv: list[str]) -> str:
-    """``fourbar ARGV`` output (e.g. ``["--help"]``), run in a fresh interpreter.
+_CLI_SCRIPT = """
+import argparse, json, sys
+from fourbar.cli import build_parser
+parser = build_parser()
+out = [["fourbar", parser.format_help()]]
+for action in parser._actions:
+    if isinstance(action, argparse._SubParsersAction):
+        for name, sub in action.choices.items():
+            if name in sys.argv[1:] or len(sys.argv) == 1:
+                out.append(["fourbar " + name, sub.format_help()])
+print(json.dumps(out))
+"""
 
-    Fixed width and no colour, so the text is the same on every machine.
+
+def cli_reference(commands: list[str]) -> list[tuple[str, str]]:
+    """(command line, help text) of ``fourbar`` and its subcommands (or only ``commands``).
+
+    Run in a fresh interpreter with a fixed width and no colour, so the text is the same on
+    every machine; the parser comes from ``fourbar.cli.build_parser()``.
     """
-    if standin_active() and importlib.util.find_spec("fourbar.cli") is None:
-        from . import standin
-
-        return standin.cli_help(argv)
     env = {
         **os.environ, "COLUMNS": "90", "NO_COLOR": "1", "PYTHON_COLORS": "0", "TERM": "dumb",
         "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
     }
-    code = "import sys; from fourbar.cli import main; sys.exit(main(sys.argv[1:]))"
     proc = subprocess.run(
-        [sys.executable, "-c", code, *argv], capture_output=True, text=True, env=env, cwd=ROOT,
-        timeout=120, check=False,
+        [sys.executable, "-c", _CLI_SCRIPT, *commands], capture_output=True, text=True, env=env,
+        cwd=ROOT, timeout=120, check=False,
     )
-    if proc.returncode != 0 and standin_active():
-        from . import standin
-
-        return standin.cli_help(argv)
     if proc.returncode != 0:
         err = (proc.stderr.strip().splitlines() or ["(no output)"])[-1]
-        raise SiteError(f"`fourbar {' '.join(argv)}` exited {proc.returncode}: {err}")
-    return proc.stdout
+        raise SiteError(f"reading the CLI's help (fourbar.cli.build_parser) failed: {err}")
+    pairs = [(cmd, text) for cmd, text in json.loads(proc.stdout)]
+    missing = set(commands) - {cmd.split(" ", 1)[-1] for cmd, _ in pairs[1:]}
+    if missing:
+        raise SiteError(f"fourbar has no subcommand {', '.join(sorted(missing))}")
+    return pairs if not commands else pairs[1:]

@@ -13,8 +13,6 @@ import re
 from .errors import SiteError
 from .tables import Cell, Table, _parse_number, _wrap180, decimals
 
-SUBCOMMANDS = re.compile(r"^\s*\{(?P<names>[a-z0-9_-]+(?:,[a-z0-9_-]+)*)\}", re.MULTILINE)
-
 
 def _tex(tex: str) -> str:
     """Escape TeX for an HTML text node (the browser gives KaTeX the unescaped text)."""
@@ -162,12 +160,6 @@ def figure_html(name: str, src: str, alt: str, caption: str) -> str:
         f'<img src="{html.escape(src)}" alt="{html.escape(alt)}">'
         f"<figcaption>{html.escape(caption, quote=False)}</figcaption></figure>"
     )
-
-
-def subcommands(top_help: str) -> list[str]:
-    """Subcommand names from argparse's ``{a,b,c}`` choices line of ``fourbar --help``."""
-    m = SUBCOMMANDS.search(top_help)
-    return m["names"].split(",") if m else []
 
 
 def cli_markdown(helps: list[tuple[str, str]]) -> str:

@@ -27,6 +27,8 @@ from .errors import SiteError
 EXAMPLE = (5.0, 6.0, 8.0, 2.0)
 EXAMPLE_THETA1 = 45.0
 EXAMPLE_OMEGA1 = 10.0
+#: The assembly mode of the paper's examples (sin theta3 < 0 at Table I's configuration).
+EXAMPLE_MODE = "minus"
 
 
 @dataclass(frozen=True)
@@ -75,7 +77,7 @@ def _cell(printed: dict[str, str], key: str, label: str, computed: Any, **kw: An
 def table_1() -> Table:
     p = providers.printed_table(1)
     lk = providers.core("Linkage")(*EXAMPLE)
-    st = providers.core("analyze")(lk, EXAMPLE_THETA1)
+    st = providers.core("analyze")(lk, EXAMPLE_THETA1, mode=EXAMPLE_MODE)
     a, th, icv = lk.a, st.theta, st.icv
 
     def d(x: str, y: str) -> Cell:
@@ -106,7 +108,10 @@ def table_2() -> Table:
 
 
 def _nearest(candidates: list[dict[str, Any]], printed_deg: str | None, used: set[int]) -> int:
-    """Index of the unused candidate whose theta1 is nearest the printed angle (mod 360)."""
+    """Index of the unused candidate whose theta1 is nearest the printed angle (mod 360).
+
+    This only puts the computed rows in the paper's row order; the printed angle never
+    changes a computed value."""
     free = [i for i in range(len(candidates)) if i not in used]
     if not free:
         raise SiteError("fourbar.extrema returned fewer configurations than the paper lists")
@@ -116,16 +121,19 @@ def _nearest(candidates: list[dict[str, Any]], printed_deg: str | None, used: se
     return min(free, key=lambda i: abs(_wrap180(candidates[i]["theta1"] - target)))
 
 
-def _all_modes(ext: dict[str, Any], key: str) -> list[dict[str, Any]]:
-    items = [dict(item, mode=m["mode"]) for m in ext["modes"] for item in m.get(key, [])]
-    return sorted(items, key=lambda it: (it["theta1"], it["mode"]))
+def _in_mode(ext: dict[str, Any], key: str) -> list[dict[str, Any]]:
+    """The entries ``key`` of the paper's assembly mode, by input angle."""
+    for m in ext["modes"]:
+        if m["mode"] == EXAMPLE_MODE:
+            return sorted(m.get(key, []), key=lambda it: it["theta1"])
+    raise SiteError(f"fourbar.extrema returned no mode {EXAMPLE_MODE!r}")
 
 
 def table_3() -> Table:
     p = providers.printed_table(3)
     lk = providers.core("Linkage")(*EXAMPLE)
     ext = providers.extrema(lk, omega1=EXAMPLE_OMEGA1)
-    finite, unit = _all_modes(ext, "ratio_extrema"), _all_modes(ext, "unit_ratio")
+    finite, unit = _in_mode(ext, "ratio_extrema"), _in_mode(ext, "unit_ratio")
     rows, used_f, used_u = [], set(), set()
     for j in (1, 2, 3, 4):
         key = f"theta1_crit{j}"
@@ -152,7 +160,7 @@ def table_4() -> Table:
     p = providers.printed_table(4)
     lk = providers.core("Linkage")(*EXAMPLE)
     ext = providers.extrema(lk, omega1=EXAMPLE_OMEGA1)
-    cands, used = _all_modes(ext, "alpha4_extrema"), set()
+    cands, used = _in_mode(ext, "alpha4_extrema"), set()
     cols = []
     for j in (1, 2):
         i = _nearest(cands, p.get(f"theta1_crit{j}"), used)

@@ -1,0 +1,212 @@
+"""Drawing primitives shared by the figures: a configuration of the chain, its instant centres,
+lines through homogeneous points clipped to the view, angle arcs and right-angle marks.
+
+Geometry comes from the package (:func:`fourbar.analyze` and
+:func:`fourbar.kinematics.centres.icv_homogeneous`); this module only draws it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.patches import Arc, FancyArrowPatch
+
+from fourbar import Linkage, analyze
+from fourbar.content import style
+from fourbar.kinematics.centres import ICV_NAMES, icv_homogeneous
+
+
+@dataclass(frozen=True)
+class Config:
+    """One configuration, in the numbers the figures need.
+
+    Attributes
+    ----------
+    theta : dict[int, float]
+        theta1..theta4 in degrees (from :func:`fourbar.analyze`).
+    ratios : dict[tuple[int, int], float]
+        The twelve velocity ratios.
+    hom : dict[str, ndarray]
+        The six instant centres as homogeneous points (W = 0 at infinity).
+    """
+
+    linkage: Linkage
+    mode: str
+    theta: dict[int, float]
+    ratios: dict[tuple[int, int], float]
+    hom: dict[str, np.ndarray]
+
+    def point(self, name: str) -> tuple[float, float] | None:
+        """Cartesian position of a centre, ``None`` at infinity."""
+        x, y, w = self.hom[name]
+        return None if w == 0.0 else (float(x / w), float(y / w))
+
+
+def config(linkage: Linkage, theta1: float, mode: str = "minus") -> Config:
+    """The configuration at input angle theta1 (degrees) in the given assembly mode."""
+    st = analyze(linkage, theta1, driver=1, mode=mode)
+    th = np.radians([st.theta[i] for i in range(1, 5)])
+    hom = {k: np.asarray(v, dtype=float) for k, v in icv_homogeneous(linkage.a, th).items()}
+    return Config(linkage, st.mode, st.theta, st.ratios, hom)
+
+
+def equal_view(ax: Axes, xlim: tuple[float, float], ylim: tuple[float, float]) -> None:
+    """Fix the limits with equal scales and no axes frame (a drawing, not a plot)."""
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_axis_off()
+
+
+def clip_line(
+    line: np.ndarray, xlim: tuple[float, float], ylim: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """End points of the homogeneous line ``l0 x + l1 y + l2 = 0`` inside the box, or None."""
+    l0, l1, l2 = (float(v) for v in line)
+    pts = []
+    if abs(l1) > 1e-15:
+        for x in xlim:
+            y = -(l0 * x + l2) / l1
+            if ylim[0] - 1e-9 <= y <= ylim[1] + 1e-9:
+                pts.append((x, y))
+    if abs(l0) > 1e-15:
+        for y in ylim:
+            x = -(l1 * y + l2) / l0
+            if xlim[0] - 1e-9 <= x <= xlim[1] + 1e-9:
+                pts.append((x, y))
+    if len(pts) < 2:
+        return None
+    pts.sort()
+    return np.array(pts[0]), np.array(pts[-1])
+
+
+def line_through(
+    ax: Axes, p: np.ndarray, q: np.ndarray, colour: str, label: str | None = None, **kw
+) -> None:
+    """Draw the whole line through homogeneous points p and q (either may be at infinity)
+    across the axes' current view."""
+    seg = clip_line(np.cross(p, q), ax.get_xlim(), ax.get_ylim())
+    if seg is None:
+        return
+    (x0, y0), (x1, y1) = seg
+    kw.setdefault("lw", 1.0)
+    ax.plot([x0, x1], [y0, y1], color=colour, label=label, zorder=1, **kw)
+
+
+def ground(ax: Axes, x: float, size: float) -> None:
+    """A ground symbol (a short hatched base) under a fixed pivot at (x, 0)."""
+    w = size
+    ax.plot([x - w, x + w], [-0.55 * w, -0.55 * w], color=style.INK, lw=1.0, zorder=2)
+    for k in range(5):
+        x0 = x - w + k * (2 * w / 4)
+        ax.plot([x0, x0 - 0.35 * w], [-0.55 * w, -0.95 * w], color=style.INK, lw=0.7, zorder=2)
+    ax.plot([x - 0.5 * w, x, x + 0.5 * w], [-0.55 * w, 0.0, -0.55 * w], color=style.INK,
+            lw=1.0, zorder=2)
+
+
+def chain(
+    ax: Axes,
+    c: Config,
+    colours: dict[int, str] | None = None,
+    joint_size: float = 5.0,
+    ground_size: float | None = None,
+    lw: float = 2.6,
+    alpha: float = 1.0,
+    labels: bool = False,
+) -> None:
+    """Draw the four links (ground dashed in ink) and the four R-pairs."""
+    colours = colours or style.LINK_COLOURS
+    p14, p12, p23, p34 = (np.array(c.point(k)) for k in ("P14", "P12", "P23", "P34"))
+    ax.plot(*zip(p14, p34, strict=True), color=style.INK, lw=1.2, ls=(0, (4, 3)), zorder=2,
+            alpha=alpha)
+    for link, (u, v) in {1: (p14, p12), 2: (p12, p23), 3: (p34, p23)}.items():
+        ax.plot(*zip(u, v, strict=True), color=colours[link], lw=lw, zorder=3, alpha=alpha,
+                solid_capstyle="round")
+        if labels:
+            mid = (u + v) / 2
+            d = v - u
+            n = np.array([-d[1], d[0]]) / np.hypot(*d)
+            ax.annotate(f"a{_sub(link)}", mid, xytext=(9 * n[0], 9 * n[1]),
+                        textcoords="offset points", ha="center", va="center",
+                        color=colours[link], fontsize=11)
+    xs = [p[0] for p in (p14, p12, p23, p34)]
+    ys = [p[1] for p in (p14, p12, p23, p34)]
+    ax.plot(xs, ys, ls="none", marker="o", ms=joint_size, mfc="none", mec=style.INK, mew=1.2,
+            zorder=4, alpha=alpha)
+    if ground_size:
+        for x in (0.0, c.linkage.a4):
+            ground(ax, x, ground_size)
+
+
+def _sub(k: int | str) -> str:
+    return str(k).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def centre_label(name: str) -> str:
+    """'P13' -> 'P₁₃'."""
+    return "P" + _sub(name[1:])
+
+
+def centres(
+    ax: Axes,
+    c: Config,
+    names: tuple[str, ...] = ICV_NAMES,
+    offsets: dict[str, tuple[float, float]] | None = None,
+    size: float = 6.0,
+) -> None:
+    """Mark and label the instant centres (filled: secondary P13, P24; open: the R-pairs)."""
+    offsets = offsets or {}
+    for name in names:
+        p = c.point(name)
+        if p is None:
+            continue
+        secondary = name in ("P13", "P24")
+        ax.plot(*p, ls="none", marker="o", ms=size, mec=style.INK,
+                mfc=style.INK if secondary else "none", mew=1.2, zorder=5)
+        dx, dy = offsets.get(name, (6, 6))
+        ax.annotate(centre_label(name), p, xytext=(dx, dy), textcoords="offset points",
+                    fontsize=9.5, ha="left" if dx >= 0 else "right",
+                    va="bottom" if dy >= 0 else "top", zorder=6)
+
+
+def angle_arc(
+    ax: Axes,
+    centre: tuple[float, float],
+    start_deg: float,
+    sweep_deg: float,
+    radius: float,
+    colour: str,
+    label: str,
+    label_radius: float | None = None,
+) -> None:
+    """A counter-clockwise arc of ``sweep_deg`` from direction ``start_deg`` with an arrow
+    head at its end and a label at its middle."""
+    ax.add_patch(Arc(centre, 2 * radius, 2 * radius, theta1=start_deg,
+                     theta2=start_deg + sweep_deg, color=colour, lw=1.1, zorder=3))
+    end = math.radians(start_deg + sweep_deg)
+    tip = (centre[0] + radius * math.cos(end), centre[1] + radius * math.sin(end))
+    back = end - min(0.25, math.radians(sweep_deg) / 3)
+    tail = (centre[0] + radius * math.cos(back), centre[1] + radius * math.sin(back))
+    ax.add_patch(FancyArrowPatch(tail, tip, arrowstyle="-|>", mutation_scale=9, color=colour,
+                                 lw=1.0, zorder=3, connectionstyle="arc3,rad=0.25"))
+    mid = math.radians(start_deg + sweep_deg / 2)
+    r = label_radius or radius * 1.35
+    ax.text(centre[0] + r * math.cos(mid), centre[1] + r * math.sin(mid), label, color=colour,
+            ha="center", va="center", fontsize=10.5, zorder=6)
+
+
+def right_angle(ax: Axes, at: np.ndarray, u: np.ndarray, v: np.ndarray, size: float) -> None:
+    """A right-angle mark at ``at`` between unit directions u and v."""
+    a = at + size * u
+    b = at + size * (u + v)
+    d = at + size * v
+    ax.plot([a[0], b[0], d[0]], [a[1], b[1], d[1]], color=style.INK, lw=0.9, zorder=4)
+
+
+def meet(l1: np.ndarray, l2: np.ndarray) -> np.ndarray | None:
+    """Cartesian intersection of two homogeneous lines, None if parallel."""
+    x = np.cross(l1, l2)
+    return None if abs(x[2]) < 1e-12 else x[:2] / x[2]

@@ -1,0 +1,805 @@
+"""The book's figures, drawn by matplotlib from the package: the paper's eight (Figs. 1-8) and
+the course's own (velocity ratios, IO curves, the path of P13, the centrodes).
+
+Every function returns a :class:`Figure` (deterministic SVG text, alt text, caption); every
+number a caption or label shows is computed here by :mod:`fourbar`, never typed.
+
+Examples
+--------
+>>> fig = fig2_instant_centres()
+>>> fig.name, fig.number, fig.svg.startswith("<?xml")
+('fig2-instant-centres', 2, True)
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fourbar import Linkage, sweep
+from fourbar.algebraic import IO_EQUATIONS, io_residual
+from fourbar.content import draw, style
+from fourbar.extrema import extrema
+from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous, ratios_from_centres
+from fourbar.kinematics.position import MODES
+
+#: The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4.
+PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
+#: Table I's input angle (degrees) and assembly mode.
+TABLE_I_THETA1 = 45.0
+TABLE_I_MODE = "minus"
+#: Table IV's constant input rate theta1' (rad/s).
+OMEGA1 = 10.0
+#: The six signed ratios the paper lists in Eq. (30), as (i, j) = theta_i'/theta_j'.
+SIX_RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A rendered figure.
+
+    Attributes
+    ----------
+    name : str
+        File stem, e.g. ``"fig2-instant-centres"`` (``write_figures`` writes ``name.svg``).
+    number : int or None
+        The paper's figure number, ``None`` for the course's own figures.
+    title : str
+        A short title.
+    alt : str
+        Alt text: what the figure shows, for a reader who cannot see it.
+    caption : str
+        The caption (plain text with Unicode symbols; numbers from the package).
+    svg : str
+        The standalone SVG document.
+    """
+
+    name: str
+    number: int | None
+    title: str
+    alt: str
+    caption: str
+    svg: str
+
+    def inline(self) -> str:
+        """The SVG ready to paste into HTML (ids prefixed, default style scoped)."""
+        return style.inline_svg(self.svg, self.name)
+
+    def html(self, src: str | None = None) -> str:
+        """A ``<figure class="fourbar-figure">`` with the image (``<img src=...>`` when ``src``
+        is given, else the inline SVG) and a ``<figcaption>``."""
+        label = f"Fig. {self.number}. " if self.number else ""
+        body = (
+            f'<img src="{html.escape(src, quote=True)}" alt="{html.escape(self.alt, quote=True)}"'
+            ' loading="lazy">'
+            if src
+            else self.inline()
+        )
+        return (
+            f'<figure class="fourbar-figure" id="{self.name}">\n{body}\n'
+            f"<figcaption>{html.escape(label + self.caption)}</figcaption>\n</figure>"
+        )
+
+
+def _f(x: float, nd: int = 4) -> str:
+    """A number as printed in captions (fixed decimals, Unicode minus)."""
+    s = f"{x:.{nd}f}"
+    return s.replace("-", "\u2212")
+
+
+def _deg(x: float) -> str:
+    return _f(x) + "°"
+
+
+def _t1(c: draw.Config) -> str:
+    """theta1 of a configuration in (-180, 180], as Table III prints it."""
+    t = c.theta[1] % 360.0
+    return _deg(t - 360.0 if t > 180.0 else t)
+
+
+def _paper() -> Linkage:
+    return Linkage(*PAPER_LINKAGE)
+
+
+def _finish(fig, name: str, number: int | None, title: str, alt: str, caption: str) -> Figure:
+    svg = style.svg_text(fig, name, alt)
+    return Figure(name, number, title, alt, caption, svg)
+
+
+def _auto_view(points, margin: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    pts = np.array([p for p in points if p is not None], dtype=float)
+    lo, hi = pts.min(axis=0) - margin, pts.max(axis=0) + margin
+    return (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1]))
+
+
+def _new(width: float, height: float, name: str):
+    return style.new_figure(width, height)
+
+
+def _styled(fn: Callable[[], Figure]) -> Callable[[], Figure]:
+    """Run a figure function with the figures' rcParams in force (artists read them when
+    they are created)."""
+
+    @functools.wraps(fn)
+    def wrapper() -> Figure:
+        with style.base_style():
+            return fn()
+
+    return wrapper
+
+
+def _describe_pose(c: draw.Config) -> str:
+    t = c.theta
+    return (
+        f"θ₁ = {_deg(t[1])}, θ₂ = {_deg(t[2])}, θ₃ = {_deg(t[3])}, θ₄ = {_deg(t[4])}"
+    )
+
+
+def _breaks(y: np.ndarray, limit: float) -> np.ndarray:
+    """Values beyond the view set to NaN, and a NaN at every jump through a pole, so a curve
+    is never joined across an asymptote."""
+    y = np.array(y, dtype=float)
+    y[~np.isfinite(y)] = np.nan
+    jump = np.abs(np.diff(y)) > limit
+    y[1:][jump] = np.nan
+    y[np.abs(y) > 3 * limit] = np.nan
+    return y
+
+
+# --------------------------------------------------------------------------------------------
+# The paper's figures
+# --------------------------------------------------------------------------------------------
+
+
+@_styled
+def fig1_chain() -> Figure:
+    """Fig. 1: the planar 4R chain, its links a1..a4 and joint angles theta1..theta4 as the
+    package defines them (drawn at Table I's configuration)."""
+    name = "fig1-4r-chain"
+    lk = _paper()
+    c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
+    t = c.theta
+    fig = _new(6.4, 3.6, name)
+    ax = fig.add_subplot()
+    draw.equal_view(ax, (-1.6, 12.2), (-1.9, 5.6))
+    p12, p23, p34 = (np.array(c.point(k)) for k in ("P12", "P23", "P34"))
+    # the x0, y0 axes and the extensions the angles are measured from
+    ax.annotate("", (11.9, 0), (-1.2, 0), arrowprops={"arrowstyle": "-|>", "color": style.MUTED,
+                                                       "lw": 0.8})
+    ax.annotate("", (0, 5.3), (0, -1.2), arrowprops={"arrowstyle": "-|>", "color": style.MUTED,
+                                                      "lw": 0.8})
+    ax.text(11.9, -0.45, "x₀", ha="right", va="top", color=style.MUTED)
+    ax.text(0.25, 5.3, "y₀", ha="left", va="top", color=style.MUTED)
+    for base, ang in ((p12, t[1]), (p23, t[1] + t[2])):
+        e = base + 1.6 * np.array([math.cos(math.radians(ang)), math.sin(math.radians(ang))])
+        ax.plot(*zip(base, e, strict=True), color=style.MUTED, lw=0.8, ls=(0, (3, 2)))
+    draw.chain(ax, c, ground_size=0.35, labels=True)
+    ax.annotate("a₄", (lk.a4 / 2, 0), xytext=(0, -12), textcoords="offset points",
+                ha="center", va="center", fontsize=11)
+    draw.angle_arc(ax, (0, 0), 0.0, t[1], 1.3, style.BLUE, "θ₁", 1.75)
+    draw.angle_arc(ax, tuple(p12), t[1], t[2], 0.75, style.GREEN, "θ₂", 1.15)
+    draw.angle_arc(ax, tuple(p23), t[1] + t[2], t[3], 0.75, style.ORANGE, "θ₃", 1.15)
+    draw.angle_arc(ax, tuple(p34), 0.0, t[4], 3.2, style.PURPLE, "θ₄", 3.65)
+    for nm, off in {"P14": (-8, 8), "P12": (-4, 9), "P23": (8, 4), "P34": (8, -11)}.items():
+        ax.annotate(draw.centre_label(nm), c.point(nm), xytext=off, textcoords="offset points",
+                    ha="right" if off[0] < 0 else "left", va="center", fontsize=9.5)
+    alt = (
+        "A four-bar linkage drawn to scale: the ground link a4 between fixed pivots P14 at the "
+        "origin and P34 on the x0 axis, the input link a1 from P14 to P12, the coupler a2 from "
+        "P12 to P23 and the output link a3 from P34 to P23. Counter-clockwise arcs mark theta1 "
+        "(a1 from the x0 axis), theta2 (a2 from the extension of a1), theta3 (the direction "
+        "from P23 back to P34 from the extension of a2) and theta4 (a3 from the x0 axis)."
+    )
+    cap = (
+        "The planar 4R closed chain and its joint angles, each measured counter-clockwise: θ₁ "
+        "and θ₄ from the x₀ axis, θ₂ from the extension of a₁, θ₃ from the extension of a₂ to "
+        f"the direction P₂₃→P₃₄. Drawn for a = ({', '.join(f'{x:g}' for x in lk.a)}) at "
+        f"Table I's configuration: {_describe_pose(c)}; θ₁ + θ₂ + θ₃ − θ₄ = "
+        f"{_deg((t[1] + t[2] + t[3] - t[4]) % 360.0)}."
+    )
+    return _finish(fig, name, 1, "The planar 4R chain", alt, cap)
+
+
+def _kennedy(ax, c: draw.Config, lw: float = 1.0) -> None:
+    """The four Aronhold-Kennedy lines, each through its two R-pairs (always finite)."""
+    for key, ((a, b, cc), _ratio) in KENNEDY_LINES.items():
+        ends = [n for n in (a, b, cc) if n not in ("P13", "P24")]
+        label = "–".join(draw.centre_label(n) for n in (a, b, cc))
+        draw.line_through(ax, c.hom[ends[0]], c.hom[ends[1]], style.KENNEDY_COLOURS[key],
+                          label=label, lw=lw)
+
+
+@_styled
+def fig2_instant_centres() -> Figure:
+    """Fig. 2: the six instant centres and the four Aronhold-Kennedy lines at Table I's
+    configuration, with the four ratios the generalised theorem 1 reads off them."""
+    name = "fig2-instant-centres"
+    lk = _paper()
+    c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
+    th = np.radians([c.theta[i] for i in range(1, 5)])
+    kr = ratios_from_centres(lk.a, th)
+    fig = _new(9.0, 3.3, name)
+    ax = fig.add_subplot()
+    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.6)
+    draw.equal_view(ax, xlim, ylim)
+    _kennedy(ax, c)
+    draw.chain(ax, c, ground_size=0.3, lw=2.2)
+    draw.centres(ax, c, offsets={"P14": (-6, 6), "P34": (4, -8), "P24": (-6, -6),
+                                 "P13": (-6, 7), "P12": (-4, 7), "P23": (5, 5)})
+    ax.legend(loc="upper right", ncols=2, fontsize=8.5, handlelength=1.6)
+    p13 = c.point("P13")
+    lines = "; ".join(
+        f"{_ratio_label(*KENNEDY_LINES[k][1])} = {_f(float(kr[KENNEDY_LINES[k][1]]))}"
+        for k in KENNEDY_LINES
+    )
+    alt = (
+        "The linkage of Table I with its six instant centres marked and labelled and the four "
+        "Aronhold-Kennedy lines drawn through them: the ground line through P13, P14 and P34 "
+        "(P13 lies far to the right on it), the line of link a1 through P24, P12 and P14, the "
+        "coupler line through P13, P12 and P23, and the line of link a3 through P24, P23 and "
+        "P34. P24, where the lines of a1 and a3 meet, lies below and left of P14."
+    )
+    cap = (
+        f"The six instant centres and the four Aronhold-Kennedy lines for a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = {_deg(c.theta[1])} (mode "
+        f"{c.mode}). P₁₃ = ({_f(p13[0])}, {_f(p13[1] + 0.0)}). The ratios of directed distances "
+        f"along the lines give {lines}."
+    )
+    return _finish(fig, name, 2, "Instant centres and Aronhold-Kennedy lines", alt, cap)
+
+
+def _ratio_label(i: int, j: int) -> str:
+    return f"θ{draw._sub(i)}′/θ{draw._sub(j)}′"
+
+
+def _collineation(ax, c: draw.Config, colour: str = style.COLLINEATION_COLOUR,
+                  label: str | None = "collineation axis P₁₃P₂₄", lw: float = 1.4) -> None:
+    draw.line_through(ax, c.hom["P13"], c.hom["P24"], colour, label=label, lw=lw,
+                      ls=(0, (6, 2)))
+
+
+def _coupler_line(ax, c: draw.Config, label: str | None = "coupler line") -> None:
+    draw.line_through(ax, c.hom["P12"], c.hom["P23"], style.GREEN, label=label, lw=0.9,
+                      ls=(0, (2, 2)))
+
+
+@_styled
+def fig3_collineation_axis() -> Figure:
+    """Fig. 3: the collineation axis, the line through the secondary centres P13 and P24."""
+    name = "fig3-collineation-axis"
+    lk = _paper()
+    c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
+    fig = _new(9.0, 3.0, name)
+    ax = fig.add_subplot()
+    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.4)
+    draw.equal_view(ax, xlim, ylim)
+    draw.line_through(ax, c.hom["P14"], c.hom["P34"], style.MUTED, lw=0.8)
+    _coupler_line(ax, c)
+    _collineation(ax, c)
+    draw.chain(ax, c, ground_size=0.3, lw=2.2)
+    draw.centres(ax, c, names=("P13", "P24", "P12", "P23"),
+                 offsets={"P24": (-6, -6), "P13": (-6, 7), "P12": (-4, 7), "P23": (5, 5)})
+    ax.legend(loc="upper right", fontsize=8.5)
+    u = _unit(c.hom["P12"], c.hom["P23"])
+    v = _unit(c.hom["P24"], c.hom["P13"])
+    ang = math.degrees(math.acos(min(1.0, abs(float(u @ v)))))
+    alt = (
+        "The linkage of Table I with the collineation axis drawn as a dashed line through the "
+        "secondary instant centres P24 (below left of the origin) and P13 (far right on the "
+        "ground line); the coupler line runs from P12 through P23 to P13."
+    )
+    cap = (
+        f"The collineation axis: the line through the secondary centres P₁₃ and P₂₄, here at "
+        f"Table I's configuration (θ₁ = {_deg(c.theta[1])}), where it makes "
+        f"{_f(ang, 2)}° with the coupler. Freudenstein's theorem 2: θ₄′/θ₁′ is extreme where "
+        "the two are perpendicular."
+    )
+    return _finish(fig, name, 3, "The collineation axis", alt, cap)
+
+
+def _unit(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Unit direction of the line through homogeneous points p, q (either may be at
+    infinity)."""
+    ln = np.cross(p, q)
+    d = np.array([ln[1], -ln[0]], dtype=float)
+    return d / np.hypot(*d)
+
+
+def _table_iii(lk: Linkage, mode: str = "minus") -> dict:
+    ex = extrema(lk, omega1=OMEGA1)
+    return next(m for m in ex["modes"] if m["mode"] == mode)
+
+
+def _perpendicular(which: int, number: int, name: str) -> Figure:
+    lk = _paper()
+    m = _table_iii(lk)
+    e = sorted(m["ratio_extrema"], key=lambda r: r["theta1"])[which]
+    c = draw.config(lk, e["theta1"], m["mode"])
+    fig = _new(5.4, 4.2, name)
+    ax = fig.add_subplot()
+    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.5)
+    draw.equal_view(ax, xlim, ylim)
+    draw.line_through(ax, c.hom["P14"], c.hom["P34"], style.MUTED, lw=0.8)
+    _coupler_line(ax, c)
+    _collineation(ax, c)
+    draw.chain(ax, c, ground_size=0.3)
+    draw.centres(ax, c, names=("P13", "P24", "P12", "P23", "P14", "P34"),
+                 offsets={"P13": (-6, 6), "P24": (6, 6), "P14": (-6, -8), "P34": (6, -8)})
+    cl = np.cross(c.hom["P12"], c.hom["P23"])
+    al = np.cross(c.hom["P13"], c.hom["P24"])
+    x = draw.meet(cl, al)
+    u, v = _unit(c.hom["P12"], c.hom["P23"]), _unit(c.hom["P13"], c.hom["P24"])
+    if x is not None:
+        # point u, v from the meet towards the drawn parts of the two lines
+        u = u if (np.array(c.point("P12")) - x) @ u > 0 else -u
+        v = v if (np.array(c.point("P24")) - x) @ v > 0 else -v
+        draw.right_angle(ax, x, u, v, 0.35)
+    ax.legend(loc="lower left", fontsize=8.5)
+    dot = abs(float(_unit(c.hom["P12"], c.hom["P23"]) @ _unit(c.hom["P13"], c.hom["P24"])))
+    kind = "minimum" if e["kind"] == "min" else "maximum"
+    alt = (
+        f"The linkage at the {kind} of the velocity ratio theta4'/theta1'. The coupler line "
+        "and the dashed collineation axis through P13 (on the ground line) and P24 cross at a "
+        "right angle, marked with a small square."
+    )
+    cap = (
+        f"The collineation axis is perpendicular to the coupler (Freudenstein's theorem 2) at "
+        f"θ₁ = {_deg(e['theta1'])} (Table III, mode {m['mode']}): θ₄′/θ₁′ = "
+        f"{_f(e['ratio'])} is the {kind}, P₁₃ = {_f(e['P13'])}; "
+        f"|cos| of the angle between the lines = {dot:.1e}."
+    )
+    return _finish(fig, name, number, f"Collineation axis perpendicular to the coupler ({kind})",
+                   alt, cap)
+
+
+@_styled
+def fig4_perpendicular() -> Figure:
+    """Fig. 4: the first extreme ratio of Table III (collineation axis perpendicular to the
+    coupler)."""
+    return _perpendicular(0, 4, "fig4-perpendicular-first")
+
+
+@_styled
+def fig6_perpendicular() -> Figure:
+    """Fig. 6: the second extreme ratio of Table III."""
+    return _perpendicular(1, 6, "fig6-perpendicular-second")
+
+
+def _unit_poses(lk: Linkage, mode: str = "minus") -> dict[str, draw.Config]:
+    """The two unit-ratio poses of a mode (coupler parallel to x0), keyed "convex" and
+    "crossed" (links a1 and a3 cross)."""
+    out = {}
+    for u in _table_iii(lk, mode)["unit_ratio"]:
+        c = draw.config(lk, u["theta1"], mode)
+        out["crossed" if _crossed(c) else "convex"] = c
+    return out
+
+
+def _crossed(c: draw.Config) -> bool:
+    """True if the segments a1 (P14-P12) and a3 (P34-P23) cross."""
+    p, r = np.array(c.point("P14")), np.array(c.point("P12")) - np.array(c.point("P14"))
+    q, s = np.array(c.point("P34")), np.array(c.point("P23")) - np.array(c.point("P34"))
+    den = r[0] * s[1] - r[1] * s[0]
+    if den == 0:
+        return False
+    t = ((q - p)[0] * s[1] - (q - p)[1] * s[0]) / den
+    w = ((q - p)[0] * r[1] - (q - p)[1] * r[0]) / den
+    return 0 < t < 1 and 0 < w < 1
+
+
+def _infinity_note(ax, c: draw.Config, colour: str) -> None:
+    """Arrow and label for P13 at infinity along the (horizontal) coupler line."""
+    y = c.point("P12")[1]
+    x1 = ax.get_xlim()[1]
+    ax.annotate("P₁₃ at ∞", (x1, y), xytext=(-4, 6 if y > 0 else -6),
+                textcoords="offset points", ha="right", va="bottom" if y > 0 else "top",
+                color=colour, fontsize=9)
+    ax.annotate("", (x1, y), (x1 - 0.9, y), arrowprops={"arrowstyle": "-|>", "color": colour,
+                                                        "lw": 1.0})
+
+
+@_styled
+def fig5_parallel_convex() -> Figure:
+    """Fig. 5: coupler and collineation axis parallel to x0, convex quadrangle (ratio 1)."""
+    name = "fig5-parallel-convex"
+    lk = _paper()
+    c = _unit_poses(lk)["convex"]
+    fig = _new(6.2, 3.6, name)
+    ax = fig.add_subplot()
+    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.5)
+    xlim = (xlim[0], xlim[1] + 2.5)
+    draw.equal_view(ax, xlim, ylim)
+    draw.line_through(ax, c.hom["P14"], c.hom["P34"], style.MUTED, lw=0.8)
+    _coupler_line(ax, c)
+    _collineation(ax, c)
+    draw.chain(ax, c, ground_size=0.3)
+    draw.centres(ax, c, names=("P24", "P12", "P23", "P14", "P34"),
+                 offsets={"P24": (6, -8), "P14": (-6, -8), "P34": (6, -8)})
+    _infinity_note(ax, c, style.INK)
+    ax.legend(loc="center left", fontsize=8.5)
+    r = c.ratios[(4, 1)]
+    alt = (
+        "The linkage as a convex quadrangle with the coupler horizontal, parallel to the x0 "
+        "axis; the dashed collineation axis through P24, below the ground, is horizontal too, "
+        "and an arrow notes that P13 has gone to infinity along the x0 axis."
+    )
+    cap = (
+        f"The collineation axis and the coupler are parallel to the x₀ axis; the linkage is a "
+        f"convex quadrangle. θ₁ = {_t1(c)}, θ₄ = {_deg(c.theta[4])} (Table III, "
+        f"mode {c.mode}); P₁₃ is at infinity and θ₄′/θ₁′ = {_f(r)} (the corollary to "
+        "theorem 2)."
+    )
+    return _finish(fig, name, 5, "Coupler parallel to x0, convex quadrangle", alt, cap)
+
+
+@_styled
+def fig7_drag_link_parallel() -> Figure:
+    """Fig. 7: the drag-link with the coupler parallel to x0, as a convex and as a crossed
+    quadrangle (the two unit-ratio poses of one assembly mode)."""
+    name = "fig7-drag-link-parallel"
+    lk = _paper()
+    poses = _unit_poses(lk)
+    colours = {"convex": style.TEAL, "crossed": style.PURPLE}
+    fig = _new(6.2, 4.6, name)
+    ax = fig.add_subplot()
+    pts = [p.point(n) for p in poses.values() for n in p.hom]
+    xlim, ylim = _auto_view(pts, 1.4)
+    xlim = (xlim[0], xlim[1] + 2.5)
+    draw.equal_view(ax, xlim, ylim)
+    draw.line_through(ax, poses["convex"].hom["P14"], poses["convex"].hom["P34"], style.MUTED,
+                      lw=0.8)
+    for key, c in poses.items():
+        col = colours[key]
+        _collineation(ax, c, colour=col, label=f"collineation axis ({key})", lw=1.1)
+        draw.chain(ax, c, colours={1: col, 2: col, 3: col}, lw=2.2,
+                   ground_size=0.3 if key == "convex" else None)
+        draw.centres(ax, c, names=("P24", "P12", "P23"),
+                     offsets={"P24": (6, -8), "P12": (-4, 7 if key == "convex" else -9),
+                              "P23": (5, 7 if key == "convex" else -9)})
+        _infinity_note(ax, c, col)
+    ax.legend(loc="center right", fontsize=8.5)
+    cv, cr = poses["convex"], poses["crossed"]
+    alt = (
+        "The drag-link drawn twice with its coupler horizontal: above the ground as a convex "
+        "quadrangle and below it as a crossed quadrangle in which links a1 and a3 cross. Each "
+        "has a horizontal dashed collineation axis through its P24, and P13 at infinity."
+    )
+    cap = (
+        f"The drag-link a = ({', '.join(f'{x:g}' for x in lk.a)}) with the coupler and the "
+        "collineation axis parallel to the x₀ axis, in one assembly mode "
+        f"({cv.mode}): the convex quadrangle at θ₁ = {_t1(cv)} and the crossed "
+        f"quadrangle (a₁ and a₃ cross) at θ₁ = {_t1(cr)}. In both θ₄′/θ₁′ = "
+        f"{_f(cv.ratios[(4, 1)])}."
+    )
+    return _finish(fig, name, 7, "Drag-link: convex and crossed quadrangles", alt, cap)
+
+
+@_styled
+def fig8_output_acceleration() -> Figure:
+    """Fig. 8: theta4'' against theta1 at constant theta1' = 10 rad/s, both modes, with the
+    extremes from :func:`fourbar.extrema.extrema` (Table IV) marked."""
+    name = "fig8-output-acceleration"
+    lk = _paper()
+    t = np.linspace(-180.0, 180.0, 721)
+    ex = extrema(lk, omega1=OMEGA1)
+    fig = _new(6.4, 3.6, name)
+    ax = fig.add_subplot()
+    ax.axhline(0.0, color=style.MUTED, lw=0.6)
+    notes = []
+    for m in ex["modes"]:
+        col = style.MODE_COLOURS[m["mode"]]
+        sw = sweep(lk, t, mode=m["mode"], omega=OMEGA1)
+        ax.plot(t, sw.alpha[:, 3], color=col, label=f"mode {m['mode']}")
+        for e in m["alpha4_extrema"]:
+            ax.plot(e["theta1"], e["alpha4"], "o", color=col, mfc="none", ms=7, mew=1.4)
+            left = m["mode"] == "minus"
+            ax.annotate(f"{_f(e['alpha4'])}\nat {_f(e['theta1'])}°", (e["theta1"], e["alpha4"]),
+                        xytext=(-7 if left else 7, 8 if e["kind"] == "max" else -8),
+                        textcoords="offset points", ha="right" if left else "left",
+                        va="bottom" if e["kind"] == "max" else "top", fontsize=7.5, color=col)
+            notes.append(f"{e['kind']} {_f(e['alpha4'])} rad/s² at θ₁ = {_deg(e['theta1'])} "
+                         f"(mode {m['mode']}, θ₄′ = {_f(e['omega4'])} rad/s)")
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    lo = min(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
+    hi = max(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
+    ax.set_ylim(lo * 1.3, hi * 1.3)
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("θ₄″ (rad/s²)")
+    ax.grid(True)
+    ax.legend(loc="lower left")
+    alt = (
+        "Two smooth curves of the output angular acceleration theta4'' against the input angle "
+        "theta1 from -180 to 180 degrees, one per assembly mode, each mirror image of the "
+        "other; the maximum and minimum of each curve are circled and labelled."
+    )
+    cap = (
+        f"Output angular acceleration θ₄″ against θ₁ for θ₁′ = {OMEGA1:g} rad/s, both assembly "
+        f"modes of a = ({', '.join(f'{x:g}' for x in lk.a)}). Extremes (roots of θ₄‴ = 0): "
+        + "; ".join(notes) + "."
+    )
+    return _finish(fig, name, 8, "Output angular acceleration", alt, cap)
+
+
+# --------------------------------------------------------------------------------------------
+# The course's figures
+# --------------------------------------------------------------------------------------------
+
+
+@_styled
+def velocity_ratios() -> Figure:
+    """The six signed velocity ratios against theta1 for both modes, with the extremes and
+    unit-ratio poses of Table III marked on theta4'/theta1'."""
+    name = "velocity-ratios"
+    lk = _paper()
+    t = np.linspace(-180.0, 180.0, 721)
+    sws = {m: sweep(lk, t, mode=m) for m in MODES}
+    ex = extrema(lk, omega1=OMEGA1)
+    fig = _new(9.0, 5.2, name)
+    axs = fig.subplots(2, 3, sharex=True)
+    limit = 6.0
+    for ax, (i, j) in zip(axs.flat, SIX_RATIOS, strict=True):
+        ax.axhline(0.0, color=style.MUTED, lw=0.6)
+        for m, sw in sws.items():
+            ax.plot(t, _breaks(sw.ratio(i, j), limit), color=style.MODE_COLOURS[m], lw=1.3,
+                    label=f"mode {m}")
+        ax.set_title(_ratio_label(i, j))
+        ax.set_ylim(-limit, limit)
+        ax.set_xlim(-180, 180)
+        ax.set_xticks(np.arange(-180, 181, 90))
+        ax.grid(True)
+    ax41 = axs.flat[0]
+    ax41.set_ylim(-0.5, 2.5)
+    for m in ex["modes"]:
+        col = style.MODE_COLOURS[m["mode"]]
+        for e in m["ratio_extrema"]:
+            ax41.plot(e["theta1"], e["ratio"], "o", color=col, mfc="none", ms=6, mew=1.3)
+        for u in m["unit_ratio"]:
+            ax41.plot(u["theta1"], 1.0, "s", color=col, mfc="none", ms=5, mew=1.1)
+    for ax in axs[1]:
+        ax.set_xlabel("θ₁ (deg)")
+    axs.flat[0].legend(loc="upper left", fontsize=8)
+    mm = next(m for m in ex["modes"] if m["mode"] == "minus")
+    rx = "; ".join(f"{e['kind']} {_f(e['ratio'])} at θ₁ = {_deg(e['theta1'])}"
+                   for e in mm["ratio_extrema"])
+    ux = " and ".join(_deg(u["theta1"]) for u in mm["unit_ratio"])
+    alt = (
+        "Six small plots of the signed velocity ratios theta4'/theta1', theta3'/theta2', "
+        "theta1'/theta2', theta4'/theta2', theta3'/theta1' and theta4'/theta3' against theta1, "
+        "one curve per assembly mode. theta4'/theta1' stays between about 0.7 and 1.74 with "
+        "its extremes circled and the unit-ratio poses marked by squares; the ratios with "
+        "theta2' or theta3' in the denominator run off to infinity where that rate vanishes."
+    )
+    cap = (
+        f"The six signed velocity ratios against θ₁ for a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), both assembly modes. On θ₄′/θ₁′ circles mark "
+        f"the extremes and squares the unit-ratio poses (Table III); mode minus: {rx}; ratio 1 "
+        f"at θ₁ = {ux}. Plots are clipped at ±{limit:g}: a ratio is infinite where its "
+        "denominator rate vanishes."
+    )
+    return _finish(fig, name, None, "The six velocity ratios", alt, cap)
+
+
+@_styled
+def io_curves() -> Figure:
+    """The six v_i-v_j input-output equations (Eqs. 5-10) as plane algebraic curves: the zero
+    set of :func:`fourbar.algebraic.io_residual`, with each mode's sweep drawn over it."""
+    name = "io-curves"
+    lk = _paper()
+    lim = 5.0
+    g = np.linspace(-lim, lim, 301)
+    vi, vj = np.meshgrid(g, g, indexing="xy")
+    t = np.linspace(-180.0, 180.0, 721)
+    sws = {m: sweep(lk, t, mode=m) for m in MODES}
+    fig = _new(9.0, 6.0, name)
+    axs = fig.subplots(2, 3)
+    for ax, ((i, j), (eq, _names)) in zip(axs.flat, sorted(IO_EQUATIONS.items(),
+                                                           key=lambda kv: kv[1][0]), strict=True):
+        z = io_residual(lk, i, j, vi, vj)
+        z = z / np.max(np.abs(z))
+        ax.contour(vi, vj, z, levels=[0.0], colors=[style.INK], linewidths=4.0, alpha=0.25)
+        for m, sw in sws.items():
+            x, y = sw.v[:, i - 1].copy(), sw.v[:, j - 1].copy()
+            bad = (np.abs(x) > 2 * lim) | (np.abs(y) > 2 * lim)
+            x[bad], y[bad] = np.nan, np.nan
+            jump = np.hypot(np.diff(x), np.diff(y)) > lim
+            x[1:][jump] = np.nan
+            ax.plot(x, y, color=style.MODE_COLOURS[m], lw=1.2, label=f"mode {m}")
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_aspect("equal", adjustable="box")
+        ax.set_title(f"Eq. ({eq}): v{draw._sub(i)}–v{draw._sub(j)}")
+        ax.set_xlabel(f"v{draw._sub(i)}", labelpad=1)
+        ax.set_ylabel(f"v{draw._sub(j)}", labelpad=1)
+        ax.grid(True)
+    axs.flat[0].legend(loc="lower right", fontsize=7.5)
+    alt = (
+        "Six square plots, one per input-output equation (5) to (10), each showing the plane "
+        "curve of pairs (v_i, v_j) on which the linkage moves, for v between -5 and 5. A wide "
+        "grey band is the zero set of the algebraic equation; the two assembly modes, traced "
+        "by the sweep in two colours, lie exactly on it and together make up the whole curve."
+    )
+    cap = (
+        f"The six algebraic input-output curves, Eqs. (5)–(10), for a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}): the grey band is the zero set of the "
+        "biquadratic in (vᵢ, vⱼ), the coloured lines the two assembly modes from the "
+        "loop-closure sweep. Each equation carries both modes at once; vᵢ = tan(θᵢ/2) leaves "
+        f"the window (|v| > {lim:g}) as θᵢ approaches 180°."
+    )
+    return _finish(fig, name, None, "The input-output curves", alt, cap)
+
+
+def _p13_x(lk: Linkage, sw) -> np.ndarray:
+    """P13's x-coordinate along a sweep; NaN where P13 is at infinity."""
+    hom = icv_homogeneous(lk.a, np.radians(sw.theta))["P13"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(hom[:, 2] == 0.0, np.nan, hom[:, 0] / hom[:, 2])
+
+
+@_styled
+def p13_path() -> Figure:
+    """The position of P13 along the x0 axis against theta1, with the finite extremes of
+    Table III (Eq. 32) and the unit-ratio poses where P13 runs off to infinity."""
+    name = "p13-path"
+    lk = _paper()
+    t = np.linspace(-180.0, 180.0, 1441)
+    ex = extrema(lk, omega1=OMEGA1)
+    fig = _new(6.6, 3.8, name)
+    ax = fig.add_subplot()
+    limit = 25.0
+    for m in ex["modes"]:
+        col = style.MODE_COLOURS[m["mode"]]
+        x = _p13_x(lk, sweep(lk, t, mode=m["mode"]))
+        ax.plot(t, _breaks(x, limit), color=col, label=f"mode {m['mode']}")
+        for e in m["ratio_extrema"]:
+            ax.plot(e["theta1"], e["P13"], "o", color=col, mfc="none", ms=6, mew=1.3)
+        for u in m["unit_ratio"]:
+            ax.axvline(u["theta1"], color=col, lw=0.8, ls=(0, (3, 3)))
+    for y in (0.0, lk.a4):
+        ax.axhline(y, color=style.MUTED, lw=0.6)
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    ax.set_ylim(-limit, limit)
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("x of P₁₃")
+    ax.grid(True)
+    ax.legend(loc="lower left")
+    mm = next(m for m in ex["modes"] if m["mode"] == "minus")
+    rx = " and ".join(f"{_f(e['P13'])} at θ₁ = {_deg(e['theta1'])}" for e in mm["ratio_extrema"])
+    alt = (
+        "P13's position along the x0 axis against theta1 for both assembly modes: each curve "
+        "has two finite turning points, circled, just outside the ground pivots, and runs off "
+        "to plus or minus infinity at the two dashed vertical lines where the coupler is "
+        "parallel to the ground."
+    )
+    cap = (
+        "The path of P₁₃ along the x₀ axis as θ₁ turns (a = "
+        f"{', '.join(f'{x:g}' for x in lk.a)}). Its finite extremes (Eq. 32, circles) are the "
+        f"extreme-ratio poses; mode minus: {rx}. At the dashed lines the coupler is parallel to "
+        "x₀ and P₁₃ passes through infinity. The thin lines mark the pivots P₁₄ and P₃₄: P₁₃ "
+        "never enters the gap between its extremes."
+    )
+    return _finish(fig, name, None, "The path of P13 along x0", alt, cap)
+
+
+@_styled
+def centrodes() -> Figure:
+    """The fixed centrodes (polodes) of P24 and P13 in the ground frame, and the moving
+    centrode of P24 in the coupler's frame."""
+    name = "centrodes"
+    lk = _paper()
+    t = np.linspace(-180.0, 180.0, 1441)
+    fig = _new(9.0, 4.4, name)
+    ax0, ax1 = fig.subplots(1, 2)
+    box = 14.0
+    escapes = False
+    for m in MODES:
+        col = style.MODE_COLOURS[m]
+        sw = sweep(lk, t, mode=m)
+        th = np.radians(sw.theta)
+        h = icv_homogeneous(lk.a, th)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            p24 = h["P24"][:, :2] / h["P24"][:, 2:3]
+        x, y = p24[:, 0].copy(), p24[:, 1].copy()
+        escapes = escapes or bool(np.any(h["P24"][:, 2] == 0.0) or np.nanmax(np.abs(p24)) > 1e3)
+        far = (np.abs(x) > 3 * box) | (np.abs(y) > 3 * box) | ~np.isfinite(x)
+        x[far], y[far] = np.nan, np.nan
+        jump = np.hypot(np.diff(x), np.diff(y)) > box
+        x[1:][jump] = np.nan
+        ax0.plot(x, y, color=col, lw=1.3, label=f"P₂₄, mode {m}")
+        # moving centrode: P24 in the coupler frame (origin P12, x along a2)
+        p12 = np.stack([lk.a1 * np.cos(th[:, 0]), lk.a1 * np.sin(th[:, 0])], -1)
+        phi = th[:, 0] + th[:, 1]
+        d = p24 - p12
+        xm = d[:, 0] * np.cos(phi) + d[:, 1] * np.sin(phi)
+        ym = -d[:, 0] * np.sin(phi) + d[:, 1] * np.cos(phi)
+        far = (np.abs(xm) > 3 * box) | (np.abs(ym) > 3 * box) | ~np.isfinite(xm)
+        xm[far], ym[far] = np.nan, np.nan
+        jump = np.hypot(np.diff(xm), np.diff(ym)) > box
+        xm[1:][jump] = np.nan
+        ax1.plot(xm, ym, color=col, lw=1.3, label=f"mode {m}")
+    # P13's fixed centrode: the parts of the x0 axis it visits (outside its finite extremes)
+    ex = extrema(lk, omega1=OMEGA1)
+    p13 = sorted(e["P13"] for m in ex["modes"] for e in m["ratio_extrema"])
+    lo, hi = p13[0], p13[-1]
+    for seg in ((-3 * box, lo), (hi, 3 * box)):
+        ax0.plot(seg, (0, 0), color=style.PURPLE, lw=4.0, alpha=0.6, solid_capstyle="butt")
+    ax0.plot([], [], color=style.PURPLE, lw=4.0, alpha=0.6, label="P₁₃ (on x₀)")
+    c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
+    draw.chain(ax0, c, lw=1.4, joint_size=3.5, alpha=0.8)
+    ax0.set_xlim(-7.0, 11.0)
+    ax0.set_ylim(-6.0, 6.0)
+    ax1.set_xlim(-6.0, 9.0)
+    ax1.set_ylim(-10.0, 10.0)
+    for ax in (ax0, ax1):
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(True)
+    ax0.set_title("fixed centrodes (ground frame)")
+    ax1.set_title("moving centrode of P₂₄ (coupler frame)")
+    ax1.plot([0, lk.a2], [0, 0], color=style.GREEN, lw=2.6)
+    ax1.plot([0, lk.a2], [0, 0], "o", mfc="none", mec=style.INK, ms=4)
+    ax0.legend(loc="lower left", fontsize=7.5)
+    ax1.legend(loc="lower left", fontsize=7.5)
+    alt = (
+        "Left: in the ground frame, the curves traced by the coupler's instant centre P24 in "
+        "each assembly mode, and the two rays of the x0 axis, outside a central gap, that P13 "
+        "visits; the linkage of Table I is drawn faintly. Right: the same centre P24 seen from "
+        "the coupler, whose centre line is drawn along the horizontal axis from the origin."
+    )
+    cap = (
+        "Centrodes (polodes) of a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}). Left, in the ground frame: P₂₄ (the "
+        "coupler's instant centre) for both modes and P₁₃, which stays on x₀ outside "
+        f"({_f(lo)}, {_f(hi)}). Right: P₂₄ in the coupler's frame (origin P₁₂, x along a₂); "
+        "the moving centrode rolls without slipping on the fixed one."
+        + (" Curves leave the window where a₁ and a₃ become parallel and P₂₄ goes to "
+           "infinity." if escapes else " Here a₁ and a₃ are never parallel, so P₂₄ stays "
+           "finite and both centrodes are closed curves.")
+    )
+    return _finish(fig, name, None, "Centrodes of P13 and P24", alt, cap)
+
+
+#: Every figure, in book order: (function, name).
+FIGURES: tuple[Callable[[], Figure], ...] = (
+    fig1_chain,
+    fig2_instant_centres,
+    fig3_collineation_axis,
+    fig4_perpendicular,
+    fig5_parallel_convex,
+    fig6_perpendicular,
+    fig7_drag_link_parallel,
+    fig8_output_acceleration,
+    velocity_ratios,
+    io_curves,
+    p13_path,
+    centrodes,
+)
+
+
+def all_figures() -> list[Figure]:
+    """Render every figure (the paper's eight first, then the course's)."""
+    return [f() for f in FIGURES]
+
+
+def write_figures(outdir: str | Path) -> list[Path]:
+    """Write ``name.svg`` for every figure into ``outdir`` (created if needed); files whose
+    bytes would not change are left untouched (so a watcher does not loop). Returns the
+    paths."""
+    out = Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for fig in all_figures():
+        p = out / f"{fig.name}.svg"
+        data = fig.svg.encode("utf-8")
+        if not p.exists() or p.read_bytes() != data:
+            tmp = p.with_suffix(".svg.tmp")
+            tmp.write_bytes(data)
+            tmp.replace(p)
+        paths.append(p)
+    return paths

@@ -1,0 +1,196 @@
+"""The book's figures: deterministic SVG, alt text, and the paper's numbers in their captions.
+
+Printed numbers are the paper's (Hayes et al. 2021): Table I (a = 5, 6, 8, 2 at theta1 = 45
+deg), Table III (extreme ratios and unit-ratio poses) and Table IV (extremes of theta4'' at
+theta1' = 10 rad/s), compared to the digits printed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from fourbar import Linkage, analyze, solve
+from fourbar.content import figures
+from fourbar.content.draw import config
+
+
+@pytest.fixture(scope="module")
+def figs() -> dict[str, figures.Figure]:
+    return {f.name: f for f in figures.all_figures()}
+
+
+def _by_number(figs, n: int) -> figures.Figure:
+    (f,) = [f for f in figs.values() if f.number == n]
+    return f
+
+
+def _text(s: str) -> str:
+    """Caption text with Unicode minus turned into '-' for matching numbers."""
+    return s.replace("\u2212", "-")
+
+
+def test_rebuild_is_byte_identical(figs):
+    again = {f.name: f.svg for f in figures.all_figures()}
+    assert again.keys() == figs.keys()
+    for name, svg in again.items():
+        assert svg == figs[name].svg, name
+
+
+def test_rebuild_in_another_process_ignores_source_date_epoch(figs):
+    code = (
+        "import hashlib, json\n"
+        "from fourbar.content import figures\n"
+        "print(json.dumps({f.name: hashlib.sha256(f.svg.encode()).hexdigest()"
+        " for f in figures.all_figures()}))\n"
+    )
+    env = {**os.environ, "SOURCE_DATE_EPOCH": "1234567890", "PYTHONHASHSEED": "7"}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         check=True).stdout
+    there = json.loads(out)
+    here = {n: hashlib.sha256(f.svg.encode()).hexdigest() for n, f in figs.items()}
+    assert there == here
+
+
+def test_the_paper_eight_and_the_course_figures(figs):
+    assert sorted(f.number for f in figs.values() if f.number) == list(range(1, 9))
+    for name in ("velocity-ratios", "io-curves", "p13-path", "centrodes"):
+        assert name in figs
+    assert len({f.name for f in figs.values()}) == len(figs)
+
+
+def test_every_figure_has_alt_text_and_caption(figs):
+    for f in figs.values():
+        assert len(f.alt.strip()) > 40, f.name
+        assert len(f.caption.strip()) > 40, f.name
+        assert 'aria-label="' in f.svg and "<title>" in f.svg, f.name
+
+
+def test_svg_is_clean_and_self_contained(figs):
+    for f in figs.values():
+        s = f.svg
+        assert s.startswith("<?xml") and "<svg" in s, f.name
+        assert "<!DOCTYPE" not in s and "<metadata" not in s, f.name
+        assert "matplotlib.org" not in s and "dc:date" not in s, f.name
+        # the only URLs are XML namespace names, never fetched
+        urls = set(re.findall(r"https?://[^\s\"')]+", s))
+        assert urls <= {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}, f.name
+        assert "<image" not in s, f.name  # vector only, nothing rasterised
+        assert "var(--fourbar-ink, #7c8089)" in s, f.name
+        assert len(s) < 250_000, (f.name, len(s))
+
+
+def test_inline_svgs_never_share_an_id(figs):
+    seen: dict[str, str] = {}
+    for f in figs.values():
+        s = f.inline()
+        assert not s.startswith("<?xml")
+        assert f"#fig-{f.name} *{{" in s  # matplotlib's default style scoped to the figure
+        for i in re.findall(r'\bid="([^"]+)"', s):
+            assert i not in seen, (i, f.name, seen.get(i))
+            seen[i] = f.name
+        for ref in re.findall(r'(?:href="#|url\(#)([^")]+)', s):
+            assert ref in seen and seen[ref] == f.name, (ref, f.name)
+
+
+def test_html_snippet(figs):
+    f = figs["fig2-instant-centres"]
+    h = f.html("figures/fig2-instant-centres.svg")
+    assert h.startswith('<figure class="fourbar-figure" id="fig2-instant-centres">')
+    assert 'src="figures/fig2-instant-centres.svg"' in h and "alt=" in h
+    assert "<figcaption>Fig. 2. " in h
+
+
+def test_write_figures(tmp_path):
+    paths = figures.write_figures(tmp_path)
+    assert len(paths) == len(figures.FIGURES)
+    stamps = {p: p.stat().st_mtime_ns for p in paths}
+    data = {p: p.read_bytes() for p in paths}
+    figures.write_figures(tmp_path)
+    for p in paths:
+        assert p.read_bytes() == data[p]
+        assert p.stat().st_mtime_ns == stamps[p]  # unchanged bytes are not rewritten
+    assert not list(tmp_path.glob("*.tmp"))
+
+
+# -- the paper's numbers, as printed ---------------------------------------------------------
+
+
+def test_fig1_and_fig2_show_table_i(figs):
+    cap1 = _text(_by_number(figs, 1).caption)
+    for printed in ("θ₁ = 45.0000°", "θ₂ = 308.0304°", "θ₃ = 207.5141°", "θ₄ = 20.5445°"):
+        assert printed in cap1
+    assert "θ₁ + θ₂ + θ₃ − θ₄ = 180.0000°".replace("−", "-") in cap1
+    cap2 = _text(_by_number(figs, 2).caption)
+    assert "P₁₃ = (32.4571, 0.0000)" in cap2  # Table I: d_P13P14 = -32.4571, P14 at the origin
+    for printed in ("θ₄′/θ₁′ = 1.0657", "θ₁′/θ₂′ = -3.9492", "θ₄′/θ₃′ = 3.3419"):  # Eq. (29)
+        assert printed in cap2
+    # Eq. (29) prints theta3'/theta2' = -1.2595; a central difference of the positions gives
+    # -1.2593 (as does the caption), so the paper's last digit is off.
+    h = 1e-4
+    th = solve(Linkage(5, 6, 8, 2), [45.0 - h, 45.0 + h]).theta
+    fd = (th[1, 2] - th[0, 2]) / (th[1, 1] - th[0, 1])
+    assert round(fd, 4) == -1.2593
+    assert f"θ₃′/θ₂′ = {fd:.4f}" in cap2
+
+
+def test_figs_4_and_6_are_table_iii_extremes(figs):
+    cap4, cap6 = _text(_by_number(figs, 4).caption), _text(_by_number(figs, 6).caption)
+    assert "θ₁ = -154.3136°" in cap4 and "θ₄′/θ₁′ = 0.7014" in cap4 and "minimum" in cap4
+    assert "θ₁ = -11.7026°" in cap6 and "θ₄′/θ₁′ = 1.7411" in cap6 and "maximum" in cap6
+    assert "P₁₃ = 4.6987" in cap6
+    # Table III prints P13_1 = -4.6987; the centre of the pose itself, found by intersecting
+    # the coupler line with the ground line (analyze), is -4.6977: the caption follows it.
+    p13 = analyze(Linkage(5, 6, 8, 2), -154.3136).icv["P13"]
+    assert f"P₁₃ = {p13[0]:.4f}" in cap4
+    for cap in (cap4, cap6):  # perpendicular: |cos| printed, tiny
+        cos = float(re.search(r"= ([0-9.e+-]+)\.$", cap).group(1))
+        assert cos < 1e-6
+
+
+def test_figs_5_and_7_are_the_unit_ratio_poses(figs):
+    cap5, cap7 = _text(_by_number(figs, 5).caption), _text(_by_number(figs, 7).caption)
+    assert "θ₁ = 54.9004°" in cap5 and "θ₄′/θ₁′ = 1.0000" in cap5
+    assert "convex quadrangle at θ₁ = 54.9004°" in cap7
+    assert "crossed quadrangle (a₁ and a₃ cross) at θ₁ = -71.7900°" in cap7
+    lk = Linkage(5, 6, 8, 2)
+    up, down = config(lk, 54.9004), config(lk, -71.79)
+    assert up.point("P12")[1] > 0 and down.point("P12")[1] < 0  # "upper convex, lower crossed"
+    assert up.point("P13") is None or abs(up.point("P13")[0]) > 1e4
+
+
+def test_fig8_marks_table_iv(figs):
+    cap = _text(_by_number(figs, 8).caption)
+    for printed in ("12.3685°", "-39.4289°", "96.1559", "92.5833", "θ₄′ = 14.7804",
+                    "θ₄′ = 14.3701"):
+        assert printed in cap
+
+
+def test_velocity_ratio_figure_marks_table_iii(figs):
+    cap = _text(figs["velocity-ratios"].caption)
+    assert "min 0.7014 at θ₁ = -154.3136°" in cap and "max 1.7411 at θ₁ = -11.7026°" in cap
+    assert "-71.7900°" in cap and "54.9004°" in cap
+
+
+def test_io_curves_lie_on_the_algebraic_curves():
+    """The curves drawn are the zero sets of Eqs. (5)-(10); the sweep drawn over them must lie
+    on them (an independent check of the two routes the figure overlays)."""
+    from fourbar import sweep
+    from fourbar.algebraic import IO_EQUATIONS, io_coefficients, io_residual
+
+    lk = Linkage(5, 6, 8, 2)
+    t = np.linspace(-179.0, 179.0, 37)
+    for mode in ("minus", "plus"):
+        v = sweep(lk, t, mode=mode).v
+        for i, j in IO_EQUATIONS:
+            ok = np.isfinite(v[:, i - 1]) & np.isfinite(v[:, j - 1])
+            vi, vj = v[ok, i - 1], v[ok, j - 1]
+            scale = max(abs(c) for c in io_coefficients(lk, i, j)) * (1 + vi**2) * (1 + vj**2)
+            assert np.all(np.abs(io_residual(lk, i, j, vi, vj)) <= 1e-9 * scale)

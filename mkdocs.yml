@@ -48,6 +48,7 @@ nav:
       - reference/index.md
       - Python API: reference/api.md
       - Command line: reference/cli.md
+      - Verification and errata: reference/verification.md
 
 theme:
   name: material

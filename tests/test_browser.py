@@ -118,9 +118,11 @@ def _requested_hosts(driver) -> set[str]:
 
 
 def test_every_lecture_page_renders_offline(built_site, server, driver):
+    """Every lecture, plus the home page and the verification page (the most math)."""
     site = built_site.path
     pages = lecture_pages(site)
     assert len(pages) >= 7
+    pages += [site / "index.html", site / "reference" / "verification" / "index.html"]
     problems: list[str] = []
     for page in pages:
         url = _url(server, site, page)
@@ -158,14 +160,15 @@ def test_every_lecture_page_renders_offline(built_site, server, driver):
 
 
 def test_screenshots_light_and_dark(built_site, server, driver):
-    """Screenshots of the overview lecture (light, dark) and the first lecture, as artifacts."""
+    """Screenshots (artifacts): the overview lecture (light, dark), lecture 1, verification."""
     site = built_site.path
     index = site / "lectures" / "index.html"
     first = next(p for p in lecture_pages(site) if p.parent.name.startswith("01-"))
     ARTIFACTS.mkdir(exist_ok=True)
     shots = [(index, "light", "lecture-index-light.png"),
              (index, "dark", "lecture-index-dark.png"),
-             (first, "light", "lecture-01-light.png")]
+             (first, "light", "lecture-01-light.png"),
+             (site / "reference" / "verification" / "index.html", "light", "verification.png")]
     for page, palette, filename in shots:
         driver.get(_url(server, site, page))
         _wait_for_math(driver)

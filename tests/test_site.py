@@ -294,3 +294,21 @@ def test_sitemap_dates_come_from_source_date_epoch(tmp_path_factory):
     dates = set(re.findall(r"<lastmod>([^<]+)</lastmod>", sitemap))
     expected = dt.datetime.fromtimestamp(int(SOURCE_DATE_EPOCH), dt.UTC).strftime("%Y-%m-%d")
     assert dates == {expected}
+
+
+def test_verification_report_puts_printed_beside_correct():
+    report = [
+        {"id": "eq18", "kind": "equation", "status": "erratum", "printed": r"x = 1",
+         "correct": r"x = 2 \tag{18}", "evidence": "derivation"},
+        {"id": "table1.d_P13P12", "kind": "value", "status": "erratum", "printed": -29.1205,
+         "correct": -29.1369, "evidence": "geometry"},
+        {"id": "eq1", "kind": "equation", "status": "verified", "printed": "a", "correct": "a",
+         "evidence": "equal"},
+    ]
+    out = render.verify_markdown(report)
+    assert "3 items checked: 1 verified, 2 errata." in out
+    assert "### Eq. (18) {#eq-18}" in out and "### Table I, d_P13P12 {#table1-d_P13P12}" in out
+    assert r"\[x = 2\]" in out and "-29.1205" in out and "-29.1369" in out
+    assert '<tr id="eq-1">' in out
+    with pytest.raises(SiteError):
+        render.verify_markdown([{"id": "eq2", "status": "maybe"}])

@@ -151,7 +151,7 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
         return render.figure_html(d.args, file.url_relative_to(page.file), alt, caption)
     if _plain():
         return {"eq": f'<div id="eq-{d.args}"></div>', "table": f'<div id="table-{d.args}"></div>',
-                "value": "0", "cli": ""}[d.kind]
+                "value": "0", "cli": "", "verify": ""}[d.kind]
     return cache.get_or_compute(d.key(), lambda: _compute(d))
 
 
@@ -163,6 +163,8 @@ def _compute(d: directives.Directive) -> str:
     if d.kind == "value":
         expr, spec = values.split_format(d.args)
         return values.format_value(values.evaluate(expr, providers.value_namespace()), spec)
+    if d.kind == "verify":
+        return render.verify_markdown(providers.verify_report())
     if d.kind == "cli":
         return render.cli_markdown(providers.cli_reference([d.args] if d.args else []))
     raise SiteError(f"no renderer for fourbar:{d.kind}")

@@ -8,13 +8,14 @@ A directive is an HTML comment whose text starts with ``fourbar:``::
     <!-- fourbar:figure fig2 -->               a figure with alt text and caption (#fig2)
     <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] fmt=.4f -->
     <!-- fourbar:cli -->                       the CLI reference (every subcommand's --help)
+    <!-- fourbar:verify -->                    the verification and errata report
 
 HTML comments cannot collide with LaTeX braces or with Jinja, and a page that is read without
 the hook shows nothing where a block goes (rather than half-rendered markup).
 
 Rules (all checked; a violation stops the build with ``page:line: message``):
 
-* ``eq``, ``table``, ``figure`` and ``cli`` are *block* directives: alone on their line
+* ``eq``, ``table``, ``figure``, ``cli`` and ``verify`` are *block* directives: alone on their line
   (indentation is kept, so they work inside admonitions and content tabs).
 * ``value`` is *inline*: it may sit anywhere in a line, also inside ``$...$`` math; it is
   replaced by plain text (the formatted number).
@@ -33,7 +34,9 @@ from dataclasses import dataclass
 from .errors import SiteError
 
 #: Every directive kind and whether it is a block (True) or inline (False) directive.
-KINDS: dict[str, bool] = {"eq": True, "table": True, "figure": True, "cli": True, "value": False}
+KINDS: dict[str, bool] = {
+    "eq": True, "table": True, "figure": True, "cli": True, "verify": True, "value": False,
+}
 
 DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->")
 LOOSE = re.compile(r"<!--\s*fourbar\b")
@@ -44,6 +47,7 @@ ARGS = {
     "table": re.compile(r"^(?P<n>[1-4]|I|II|III|IV)$"),
     "figure": re.compile(r"^(?P<name>[a-z][a-z0-9_-]*)$"),
     "cli": re.compile(r"^(?P<command>[a-z][a-z0-9_-]*)?$"),
+    "verify": re.compile(r"^$"),
 }
 ROMAN = {"I": "1", "II": "2", "III": "3", "IV": "4"}
 

@@ -129,6 +129,12 @@ def printed_table(number: int) -> dict[str, str]:
     raise SiteError(f"the paper has no Table {number}")
 
 
+def verify_report() -> list[dict[str, Any]]:
+    """Every item of ``fourbar verify`` (``fourbar.paper.verify.report()``)."""
+    return list(_attr(_module("fourbar.paper.verify", "the verification page"), "report",
+                      "the verification page")())
+
+
 def verify_status(item_id: str) -> str | None:
     """``"verified"``/``"erratum"`` for one item of ``fourbar.paper.verify.report()``."""
     report = _attr(_module("fourbar.paper.verify", "errata marks"), "report", "errata marks")

@@ -169,3 +169,64 @@ def cli_markdown(helps: list[tuple[str, str]]) -> str:
         level = "##" if i == 0 else "###"
         parts.append(f"{level} `{cmd}`\n\n````text\n{text.rstrip()}\n````\n")
     return "\n".join(parts)
+
+
+def _verify_anchor(item_id: str) -> str:
+    m = re.fullmatch(r"eq(\d+)", item_id)
+    return f"eq-{m[1]}" if m else re.sub(r"[^A-Za-z0-9_-]", "-", item_id)
+
+
+def _verify_title(item_id: str) -> str:
+    m = re.fullmatch(r"eq(\d+)(?:\.(.+))?", item_id)
+    if m:
+        return f"Eq. ({m[1]})" + (f", item {m[2]}" if m[2] else "")
+    m = re.fullmatch(r"table(\d)\.(.+)", item_id)
+    if m:
+        roman = {"1": "I", "2": "II", "3": "III", "4": "IV"}[m[1]]
+        return f"Table {roman}, {m[2]}"
+    return item_id
+
+
+def _verify_value(item: dict, key: str) -> str:
+    value = item.get(key)
+    if item.get("kind") == "equation" and isinstance(value, str):
+        tex = TAG.sub("", value.strip())
+        return f'<div class="arithmatex">\\[{_tex(tex)}\\]</div>'
+    if isinstance(value, float):
+        return f"<p>{html.escape(_fmt(value, 4) if math.isfinite(value) else _fmt(value, 0))}</p>"
+    return f"<p>{html.escape(str(value))}</p>"
+
+
+def verify_markdown(report: list[dict]) -> str:
+    """The verification report: a section per erratum (printed beside correct), then a table
+    of everything verified. Anchors: ``eq-N`` for equation N, else the item id."""
+    errata = [it for it in report if it.get("status") == "erratum"]
+    verified = [it for it in report if it.get("status") == "verified"]
+    other = [it for it in report if it.get("status") not in ("erratum", "verified")]
+    if other:
+        raise SiteError(f"verification items with an unknown status: {other[0].get('id')}")
+    out = [f"{len(report)} items checked: {len(verified)} verified, {len(errata)} errata.", ""]
+    out.append("## Errata")
+    out.append("")
+    for it in errata:
+        anchor = _verify_anchor(it["id"])
+        out.append(f"### {_verify_title(it['id'])} {{#{anchor}}}")
+        out.append("")
+        out.append(
+            '<div class="fb-erratum"><div class="fb-printed"><p><strong>Printed</strong></p>'
+            f"{_verify_value(it, 'printed')}</div>"
+            '<div class="fb-correct"><p><strong>Correct</strong></p>'
+            f"{_verify_value(it, 'correct')}</div>"
+            f'<p class="fb-evidence">{html.escape(str(it.get("evidence", "")))}</p></div>'
+        )
+        out.append("")
+    out.append("## Verified")
+    out.append("")
+    rows = "".join(
+        f'<tr id="{_verify_anchor(it["id"])}"><td>{html.escape(_verify_title(it["id"]))}</td>'
+        f'<td>{html.escape(str(it.get("evidence", "")))}</td></tr>'
+        for it in verified
+    )
+    out.append(f'<div class="fb-verified"><table><thead><tr><th>Item</th><th>Evidence</th></tr>'
+               f"</thead><tbody>{rows}</tbody></table></div>")
+    return "\n".join(out) + "\n"

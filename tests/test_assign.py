@@ -132,6 +132,21 @@ def test_exercise_shape_and_steps():
         assert json.dumps(ex, allow_nan=False)
 
 
+@pytest.mark.parametrize("set_name", list(SETS))
+def test_book_exercise_editions(set_name):
+    from fourbar.assign.book import exercise_markdown
+
+    student = exercise_markdown(set_name)
+    teacher = exercise_markdown(set_name, solutions=True, figure=False)
+    assert "<svg" in student and "<svg" not in teacher
+    text = student.split("<svg")[0] + student.split("</svg>")[1]
+    for q in exercise(set_name)["questions"]:
+        v = q["answer"]
+        assert f"{v:.4f}" in teacher
+        assert f"{v:.4f}" not in text and f"{v:.2f}" not in text
+        assert q["prompt"] in student.replace("\\", "")
+
+
 def test_unknown_set():
     from fourbar import FourbarError
     with pytest.raises(FourbarError, match="unknown set"):

@@ -36,7 +36,7 @@ def given_lines(ps: ProblemSet, w: Work) -> list[str]:
         "clockwise" if p["mode"] == "minus" else "counter-clockwise")
     out = [f"Link lengths: a₁ = {g['a1']} (input, pivot P₁₄ at the origin), a₂ = {g['a2']} "
            f"(coupler), a₃ = {g['a3']} (output, pivot P₃₄ at (a₄, 0)), a₄ = {g['a4']} (ground); "
-           f"a {p['kind']} linkage."]
+           f"a {w.linkage.grashof} linkage."]
     if "theta1" in ps.given:
         out.append(f"Input angle θ₁ = {g['theta1']}°, assembly mode {g['mode']} ({turn}, as "
                    "drawn).")

@@ -383,6 +383,7 @@ def exercise(set_name: str) -> dict:
     ps = get_set(set_name)
     params = dict(ps.default)
     w, answers, tols = solve_variant(ps, params)
+    params["kind"] = w.linkage.grashof
     g = givens(params)
     return {
         "set": ps.name,

@@ -40,8 +40,8 @@ from fourbar import Linkage
 from fourbar.errors import FourbarError
 from fourbar.extrema import extrema
 from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous
-from fourbar.kinematics.position import MODES, angles, mode_sign, to_degrees
-from fourbar.kinematics.rates import basis
+from fourbar.kinematics.position import MODES, angles, mode_sign, to_degrees, wrap360
+from fourbar.kinematics.rates import rates
 from fourbar.linkage import REL_TOL
 
 FORMAT = "fourbar-explorer/1"
@@ -148,12 +148,15 @@ def _mode(linkage: Linkage, mode: str, ranges, n: int, marks: list[dict]) -> dic
         thetas.append(_solve(linkage, t, sigma))
         segments.append([start, start + len(t) - 1])
         start += len(t)
-    th = np.concatenate(thetas)
     t1 = np.concatenate(samples)
-    deg = to_degrees(th)
-    deg[:, 0] = t1
+    # the same degree round trip as fourbar.analyze, so every number is analyze's, bit for bit
+    deg = to_degrees(np.concatenate(thetas))
+    deg[:, 0] = wrap360(t1)
+    th = np.radians(deg)
     hom = icv_homogeneous(linkage.a, th)
-    m = basis(linkage.a, th)
+    with np.errstate(divide="ignore", invalid="ignore"):  # rates are unused; m is finite
+        m = rates(linkage.a, th, 1, 1.0, 0.0)[2]
+    deg[:, 0] = t1
     out = {
         "theta": (np.round(deg, DIGITS["angle"]) + 0.0).tolist(),
         "segments": segments,

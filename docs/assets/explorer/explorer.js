@@ -142,7 +142,7 @@
       self.link[k] = el("line", { "class": "fbx-link fbx-a" + k }, self.gLinks, true);
     });
     this.centre = {};
-    var r = 0.012 * this.unit, fs = 0.036 * this.unit;
+    var r = 0.011 * this.unit, fs = 0.03 * this.unit;
     ["P14", "P34", "P12", "P23", "P13", "P24"].forEach(function (name) {
       var sec = name === "P13" || name === "P24";
       var c = el("g", { "class": "fbx-centre" + (sec ? " fbx-secondary" : "") }, self.gCentres, true);

@@ -372,6 +372,20 @@ def test_bad_roster(tmp_path, capsys, case):
     assert sorted(os.listdir(tmp_path)) == ["r.csv"]
 
 
+def test_seed_file_and_header_case(tmp_path, capsys):
+    (tmp_path / "seed.txt").write_text("secret words\n", encoding="utf-8")
+    roster = write(tmp_path / "r.csv", "\ufeffID,name\ns1,A\ns2,B\n")  # BOM, upper-case ID
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert run(["assignment", "--roster", roster, "--seed-file", tmp_path / "seed.txt",
+                "--out", a], capsys)[0] == 0
+    assert run(["assignment", "--roster", roster, "--seed", "secret words", "--out", b],
+               capsys)[0] == 0
+    assert tree(a) == tree(b)
+    code, _, err = run(["assignment", "--roster", roster, "--seed-file", tmp_path / "no.txt",
+                        "--out", tmp_path / "c"], capsys)
+    assert code == 2 and "--seed-file" in err and not (tmp_path / "c").exists()
+
+
 def test_missing_roster(tmp_path, capsys):
     code, _, err = run(["assignment", "--roster", tmp_path / "nope.csv", "--seed", "k", "--out",
                         tmp_path / "hw"], capsys)

@@ -57,6 +57,8 @@ def read_table(path: str | Path, what: str = "roster") -> Table:
     except csv.Error as exc:
         raise FourbarError(f"{what} {name} line 1: bad CSV header ({exc})") from None
     columns = [c.strip() for c in header]
+    if "id" not in columns:  # accept ID, Id
+        columns = ["id" if c.lower() == "id" else c for c in columns]
     if "id" not in columns:
         raise FourbarError(
             f"{what} {name}: no 'id' column in the header line "

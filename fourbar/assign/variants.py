@@ -19,9 +19,13 @@ import hashlib
 import hmac
 import math
 
+import numpy as np
+
 from fourbar.assign.sets import ProblemSet
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
+from fourbar.kinematics.position import angles, mode_sign
+from fourbar.kinematics.rates import basis
 from fourbar.linkage import GRASHOF_CLASSES, Linkage
 
 LENGTH_STEP = 0.5
@@ -33,6 +37,7 @@ ANGLE_MARGIN = 5  # degrees inside the range of motion
 OMEGA1 = (2, 20)  # rad/s, integers
 ALPHA1 = (-20, 20)  # rad/s^2, integers
 MAX_ATTEMPTS = 5000
+MAX_RATIO = 8.0  # |theta_i'/theta1'| for i = 2, 3, 4
 _SIN20 = math.sin(math.radians(20.0))
 _SIN10 = math.sin(math.radians(10.0))
 VERSION = b"fourbar-assign/1"
@@ -102,17 +107,29 @@ def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
     return float(choices[stream.below(len(choices))] % 360)
 
 
+def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
+    """Away from every singular pose (see the module docstring), from the position and
+    velocity kernels alone: the cheap test run on every draw, before :func:`fourbar.analyze`."""
+    try:
+        th = angles(lk.a, np.radians([theta1]), 1, mode_sign(mode))[0]
+    except FourbarError:
+        return False
+    t1, t2, t3, t4 = (float(x) for x in th)
+    if abs(math.sin(t3)) < _SIN20:  # transmission angle near 0 or 180
+        return False
+    if abs(math.sin(t2)) < _SIN10 or abs(math.sin(t4 - t1)) < _SIN10:
+        return False
+    if abs(math.sin(t1 + t2)) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
+        return False
+    m = basis(lk.a, th)
+    return all(abs(float(m[i])) <= MAX_RATIO * abs(float(m[0])) for i in (1, 2, 3))
+
+
 def pose_ok(w: Work) -> bool:
-    """Away from every singular pose (see the module docstring)."""
+    """The full test on the analysed pose: no flag of :func:`fourbar.analyze` and the
+    pre-filter's conditions."""
     st = w.state
-    if st.flags:
-        return False
-    t = {i: math.radians(v) for i, v in st.theta.items()}
-    if abs(math.sin(t[3])) < _SIN20:  # transmission angle near 0 or 180
-        return False
-    if abs(math.sin(t[2])) < _SIN10 or abs(math.sin(t[4] - t[1])) < _SIN10:
-        return False
-    if abs(math.sin(t[1] + t[2])) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
+    if st.flags or not pose_prefilter(w.linkage, w.theta1, w.mode):
         return False
     return all(math.isfinite(st.ratios[i, 1]) for i in (2, 3, 4))
 
@@ -150,7 +167,7 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
         params = {"links": list(links), "theta1": theta1, "mode": mode, "omega1": omega1,
                   "alpha1": alpha1, "kind": lk.grashof}
         key = problem_key(ps, params)
-        if key in taken:
+        if key in taken or not pose_prefilter(lk, theta1, mode):
             continue
         w = Work(params)
         if not pose_ok(w) or not ps.accept(w):

@@ -41,7 +41,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     who = p.add_mutually_exclusive_group(required=True)
     who.add_argument("--roster", metavar="CSV", help="roster: CSV with an 'id' column (UTF-8)")
     who.add_argument("--count", metavar="N", help="N anonymous students instead of a roster")
-    p.add_argument("--seed", required=True, metavar="S", help="the private seed (any text)")
+    seed = p.add_mutually_exclusive_group(required=True)
+    seed.add_argument("--seed", metavar="S", help="the private seed (any text)")
+    seed.add_argument("--seed-file", metavar="FILE",
+                      help="read the seed from FILE's first line (keeps it out of shell history)")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (new or empty)")
     p.add_argument("--set", default="velocity", metavar="NAME",
                    help=f"problem set: {', '.join(SETS)} (default velocity)")
@@ -68,6 +71,19 @@ def _count(text: str) -> int:
     return n
 
 
+def _seed_from_file(path: str) -> str:
+    try:
+        with open(path, encoding="utf-8") as f:
+            line = f.readline().strip()
+    except FileNotFoundError:
+        raise FourbarError(f"--seed-file {path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FourbarError(f"--seed-file {path}: cannot read ({exc})") from None
+    if not line:
+        raise FourbarError(f"--seed-file {path}: the first line is empty")
+    return line
+
+
 def run(args: argparse.Namespace) -> int:
     from fourbar.assign.build import generate
 
@@ -78,6 +94,8 @@ def run(args: argparse.Namespace) -> int:
     if args.kind not in ps.kinds:
         raise FourbarError(f"--kind {args.kind}: set {ps.name!r} needs one of "
                            f"{', '.join(ps.kinds)}")
+    if args.seed_file is not None:
+        args.seed = _seed_from_file(args.seed_file)
     if not args.seed:
         raise FourbarError("--seed: must not be empty")
     table = count_roster(_count(args.count)) if args.count is not None else read_table(

@@ -30,7 +30,7 @@ exist yet are reported as "not available".
 Usage::
 
     python scripts/bench.py            # everything, human-readable table
-    python scripts/bench.py --quick    # under 30 s (no site build, smaller sizes)
+    python scripts/bench.py --quick    # under 30 s (smaller sizes, no site build/assignments)
     python scripts/bench.py --json     # one JSON object on stdout
     python scripts/bench.py --parts kernel,extrema --no-peers
 
@@ -125,6 +125,22 @@ def closed_form(a, t1, omega1=OMEGA, alpha1=0.0, side=1.0):
     return th, om, ac
 
 
+BLOCK = 4096
+
+
+def closed_form_blocked(a, t1, omega1=OMEGA, alpha1=0.0, side=1.0, block=BLOCK):
+    """:func:`closed_form` evaluated in blocks of ``block`` angles into preallocated outputs.
+
+    Same arithmetic; the temporaries of a block stay in cache and their memory is reused, which
+    on this machine is worth about 2-3x at a million configurations (see the profile part)."""
+    n = np.shape(t1)[0]
+    th, om, ac = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
+    for i in range(0, n, block):
+        j = min(i + block, n)
+        th[i:j], om[i:j], ac[i:j] = closed_form(a, t1[i:j], omega1, alpha1, side)
+    return th, om, ac
+
+
 def check_closed_form() -> dict:
     """The closed form against Table I (theta2..4 at theta1 = 45 deg) and finite differences."""
     th, om, ac = closed_form(A, np.radians([45.0]))
@@ -172,16 +188,22 @@ def fourbar_runner():
     return work, values
 
 
-def numpy_runner():
+def numpy_runner(blocked=True):
+    cf = closed_form_blocked if blocked else closed_form
+
     def work(n):
         t = np.linspace(0.0, TWO_PI, n, endpoint=False)
-        return lambda: closed_form(A, t)
+        return lambda: cf(A, t)
 
     def values(t):
-        th, om, ac = closed_form(A, t)
+        th, om, ac = cf(A, t)
         return th[:, 3], om[:, 3], ac[:, 3]
 
     return work, values
+
+
+def numpy_unblocked_runner():
+    return numpy_runner(blocked=False)
 
 
 def mechanism_runner():
@@ -321,7 +343,8 @@ def angdiff(x, y):
 def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
     n = 200_000 if quick else 1_000_000
     n_mech = 90 if quick else 360  # a full revolution in 4 or 1 degree steps
-    contenders = {"fourbar": fourbar_runner, "numpy_closed_form": numpy_runner}
+    contenders = {"fourbar": fourbar_runner, "numpy_closed_form": numpy_runner,
+                  "numpy_closed_form_unblocked": numpy_unblocked_runner}
     skipped = {}
     for name, (module, runner) in PEERS.items():
         if not peers:
@@ -365,6 +388,7 @@ def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
     return {
         "rates": {k: rates.get(k) for k in ("fourbar", "numpy_closed_form", "mechanism",
                                             "pylinkage")},
+        "rates_extra": {"numpy_closed_form_unblocked": rates.get("numpy_closed_form_unblocked")},
         "fourbar_over": ratios,
         "configurations": sizes,
         "repetition_seconds": raw,
@@ -488,9 +512,6 @@ def bench_extrema(quick: bool, reps: int) -> dict:
 # Symbolic derivations, site build, assignments: subprocesses, reported "not available" if absent
 # ----------------------------------------------------------------------------------------------
 
-SYMBOLIC_ENTRY_POINTS = ("derive_all", "all_derivations", "derivations", "all_equations", "derive")
-
-
 def _python() -> str:
     return sys.executable
 
@@ -502,37 +523,53 @@ def _tool(name: str) -> str | None:
     return shutil.which(name)
 
 
+_SYMBOLIC_CODE = """
+import json, sys, time
+t0 = time.perf_counter()
+from fourbar import symbolic
+t1 = time.perf_counter()
+eqs = symbolic.equations()
+t2 = time.perf_counter()
+symbolic.equations()
+t3 = time.perf_counter()
+print(json.dumps({"import_s": t1 - t0, "first_call_s": t2 - t1, "memo_s": t3 - t2,
+                  "equations": len(eqs)}))
+"""
+
+
 def bench_symbolic() -> dict:
+    """All derivations (``fourbar.symbolic.equations()``): cold = fresh process with an empty
+    ``$FOURBAR_CACHE``; warm = fresh process on the cache the cold run filled; memo = a second
+    call in the same process."""
     try:
         mod = importlib.import_module("fourbar.symbolic")
     except Exception as exc:
         return {"status": f"not available (import fourbar.symbolic: {type(exc).__name__})"}
-    entry = next((e for e in SYMBOLIC_ENTRY_POINTS if callable(getattr(mod, e, None))), None)
-    if entry is None:
-        return {"status": "not available (fourbar.symbolic has none of "
-                          f"{', '.join(SYMBOLIC_ENTRY_POINTS)})"}
-    code = (
-        "import time, json\n"
-        "t0 = time.perf_counter()\n"
-        "import fourbar.symbolic as s\n"
-        "t1 = time.perf_counter()\n"
-        f"r = s.{entry}()\n"
-        "t2 = time.perf_counter()\n"
-        f"s.{entry}()\n"
-        "t3 = time.perf_counter()\n"
-        "n = len(r) if hasattr(r, '__len__') else None\n"
-        "print(json.dumps({'import_s': t1 - t0, 'cold_s': t2 - t1, 'warm_s': t3 - t2, 'n': n}))\n"
-    )
-    p = subprocess.run([_python(), "-c", code], capture_output=True, text=True, cwd=ROOT,
-                       timeout=1800)
-    if p.returncode != 0:
-        return {"status": f"failed: {p.stderr.strip().splitlines()[-1:]}", "entry": entry}
-    out = json.loads(p.stdout.strip().splitlines()[-1])
-    return {"status": "ok", "entry": f"fourbar.symbolic.{entry}()", **out}
+    if not callable(getattr(mod, "equations", None)):
+        return {"status": "not available (fourbar.symbolic.equations() does not exist)"}
+    res: dict = {"status": "ok", "entry": "fourbar.symbolic.equations()"}
+    with tempfile.TemporaryDirectory(prefix="fourbar-bench-sym-") as tmp:
+        env = {**os.environ, "FOURBAR_CACHE": tmp}
+        for label in ("cold", "warm"):
+            t0 = time.perf_counter()
+            p = subprocess.run([_python(), "-c", _SYMBOLIC_CODE], capture_output=True, text=True,
+                               cwd=ROOT, env=env, timeout=1800)
+            wall = time.perf_counter() - t0
+            if p.returncode != 0:
+                tail = (p.stderr.strip().splitlines() or ["?"])[-1]
+                return {**res, "status": f"{label} run failed: {tail}"}
+            out = json.loads(p.stdout.strip().splitlines()[-1])
+            res[f"{label}_s"] = out["first_call_s"]
+            res[f"{label}_process_s"] = wall
+            res["equations"] = out["equations"]
+            if label == "cold":
+                res["memo_s"] = out["memo_s"]
+    res["cold_over_warm"] = res["cold_s"] / res["warm_s"] if res["warm_s"] else None
+    return res
 
 
 def _copy_book(dst: Path) -> None:
-    ignore = shutil.ignore_patterns("__pycache__", ".cache", "site", "*.pyc")
+    ignore = shutil.ignore_patterns("__pycache__", ".cache", "*.pyc")
     shutil.copy2(ROOT / "mkdocs.yml", dst / "mkdocs.yml")
     for d in ("docs", "lectures", "fourbar", "scripts"):
         if (ROOT / d).exists():
@@ -555,11 +592,14 @@ def bench_site() -> dict:
         book = Path(tmp) / "book"
         book.mkdir()
         _copy_book(book)
+        # a fresh symbolic cache too, so that "cold" derives everything
+        (Path(tmp) / "fourbar-cache").mkdir()
+        base_env = {**os.environ, "FOURBAR_CACHE": str(Path(tmp) / "fourbar-cache")}
         runs = (("cold", "site-cold", {}, ["--strict"]),
                 ("warm", "site-warm", {}, ["--strict"]),
                 ("plain", "site-plain", {"FOURBAR_SITE_PLAIN": "1"}, []))
         for label, out, extra_env, flags in runs:
-            env = {**os.environ, **extra_env}
+            env = {**base_env, **extra_env}
             t0 = time.perf_counter()
             p = subprocess.run([mkdocs, "build", "-q", *flags, "-d", str(Path(tmp) / out)],
                                cwd=book, env=env, capture_output=True, text=True, timeout=1800)
@@ -670,6 +710,7 @@ def bench_profile(quick: bool, reps: int) -> dict:
     deg = np.linspace(0.0, 360.0, n, endpoint=False)
     rad = np.radians(deg)
     th = P.angles(lk.a, rad, 1, -1)
+    cs, sn = np.cos(rad), np.sin(rad)
     stages = {
         "sweep (total)": lambda: sweep(lk, deg, omega=OMEGA, alpha=0.0, degrees_out=False),
         "check_angles + radians": lambda: np.radians(np.atleast_1d(check_angles(deg))),
@@ -678,14 +719,16 @@ def bench_profile(quick: bool, reps: int) -> dict:
         "  _apex": lambda: P._apex(lk.a[0] * np.cos(rad), lk.a[0] * np.sin(rad), lk.a[1],
                                   lk.a[3] + np.zeros_like(rad), np.zeros_like(rad), lk.a[2],
                                   1, 21.0),
-        "  3 x arctan2": lambda: (np.arctan2(rad, rad), np.arctan2(rad, rad),
-                                  np.arctan2(rad, rad)),
+        "  3 x arctan2": lambda: (np.arctan2(sn, cs), np.arctan2(cs, sn), np.arctan2(-sn, cs)),
         "  stack + mod (N,4)": lambda: np.mod(np.stack([rad, rad, rad, rad], axis=-1), TWO_PI),
         "rates.rates": lambda: R.rates(lk.a, th, 1, OMEGA, 0.0),
         "  6 x cos/sin of angles": lambda: [f(c) for c in (th[:, 0], th[:, 3], th[:, 1])
                                             for f in (np.cos, np.sin)],
-        "numpy_closed_form": lambda: closed_form(A, rad),
-        "proposed kernel (local copy)": lambda: proposed_sweep(lk.a, deg),
+        "numpy_closed_form (blocked)": lambda: closed_form_blocked(A, rad),
+        "numpy_closed_form (unblocked)": lambda: closed_form(A, rad),
+        "sweep, blocks of 4096, no other change": lambda: _blocked_sweep(lk, deg),
+        "proposed kernel, unblocked": lambda: proposed_sweep(lk.a, deg),
+        "proposed kernel, blocked": lambda: _blocked(lambda d: proposed_sweep(lk.a, d), deg),
     }
     out = {}
     for name, fn in stages.items():
@@ -699,13 +742,32 @@ def bench_profile(quick: bool, reps: int) -> dict:
         "omega_rel": float(np.max(np.abs(po - sw.omega)) / np.max(np.abs(sw.omega))),
         "alpha_rel": float(np.max(np.abs(pa - sw.alpha)) / np.max(np.abs(sw.alpha))),
     }
-    cf = out["numpy_closed_form"]
+    cf = out["numpy_closed_form (blocked)"]
     return {
         "configurations": n,
         "seconds": out,
-        "over_closed_form": {k: v / cf for k, v in out.items()},
+        "over_closed_form": {k: v / cf for k, v in out.items()},  # the blocked one
         "proposed_vs_fourbar_agreement": agree,
     }
+
+
+def _blocked(fn, deg, block=BLOCK):
+    n = deg.shape[0]
+    th, om, ac = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
+    for i in range(0, n, block):
+        j = min(i + block, n)
+        th[i:j], om[i:j], ac[i:j] = fn(deg[i:j])
+    return th, om, ac
+
+
+def _blocked_sweep(lk, deg):
+    from fourbar import sweep
+
+    def one(d):
+        sw = sweep(lk, d, omega=OMEGA, alpha=0.0, degrees_out=False)
+        return sw.theta, sw.omega, sw.alpha
+
+    return _blocked(one, deg)
 
 
 def _times(fn, reps):
@@ -766,14 +828,14 @@ def report_text(res: dict) -> str:
         lines.append("agreement with the closed form on theta4, theta4', theta4'' at "
                      f"{k['check_angles_deg']} deg:")
         for name, d in k["agreement_vs_closed_form"].items():
-            lines.append(f"  {name:18s} theta4 {d['theta4_rad']:.1e} rad, theta4' "
+            lines.append(f"  {name:28s} theta4 {d['theta4_rad']:.1e} rad, theta4' "
                          f"{d['omega4_rel']:.1e}, theta4'' {d['alpha4_rel']:.1e} (relative)")
         lines.append("")
-        lines.append(f"{'kernel':20s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}")
-        for name, r in k["rates"].items():
+        lines.append(f"{'kernel':28s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}")
+        for name, r in {**k["rates"], **k["rates_extra"]}.items():
             ratio = k["fourbar_over"].get(name)
             size = k["configurations"].get(name, "-")
-            lines.append(f"{name:20s} {_fmt_rate(r):>12s} {size!s:>10s}"
+            lines.append(f"{name:28s} {_fmt_rate(r):>12s} {size!s:>10s}"
                          f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}")
         for name, why in k["skipped"].items():
             lines.append(f"  {name}: skipped: {why}")
@@ -794,9 +856,9 @@ def report_text(res: dict) -> str:
         p = res["profile"]
         lines.append("")
         lines.append(f"profile at {p['configurations']} configurations (median seconds, and over "
-                     "the closed form):")
+                     "the blocked closed form):")
         for name, s in p["seconds"].items():
-            lines.append(f"  {name:32s} {s:8.4f}  {p['over_closed_form'][name]:6.2f}x")
+            lines.append(f"  {name:40s} {s:8.4f}  {p['over_closed_form'][name]:6.2f}x")
         ag = p["proposed_vs_fourbar_agreement"]
         lines.append(f"  proposed kernel vs fourbar: theta {ag['theta_rad']:.1e} rad, omega "
                      f"{ag['omega_rel']:.1e}, alpha {ag['alpha_rel']:.1e}")
@@ -807,7 +869,8 @@ def report_text(res: dict) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="smaller sizes, no site build (< 30 s)")
+    ap.add_argument("--quick", action="store_true",
+                    help="smaller sizes, no site build or assignments (< 30 s)")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--no-peers", action="store_true", help="skip mechanism and pylinkage")
     ap.add_argument("--parts", default=",".join(PARTS),
@@ -829,18 +892,15 @@ def main(argv: list[str] | None = None) -> int:
     if "extrema" in parts:
         res["extrema"] = bench_extrema(args.quick, reps)
     if "symbolic" in parts:
-        if args.quick:
-            res["skipped_parts"]["symbolic"] = "--quick"
-        else:
-            res["symbolic"] = bench_symbolic()
+        res["symbolic"] = bench_symbolic()
     if "site" in parts:
         if args.quick:
-            res["skipped_parts"]["site"] = "--quick"
+            res["skipped_parts"]["site"] = "--quick (three mkdocs builds)"
         else:
             res["site"] = bench_site()
     if "assignment" in parts:
         if args.quick:
-            res["skipped_parts"]["assignment"] = "--quick"
+            res["skipped_parts"]["assignment"] = "--quick (1000 students take ~10 s)"
         else:
             res["assignment"] = bench_assignment()
     if "profile" in parts:

@@ -303,6 +303,7 @@ def test_assignment_outputs(tmp_path, capsys):
         svg_text = " ".join(html.split("<text")[1:])
         for v in e["answers"].values():
             assert f"{v:.2f}" not in svg_text
+        assert "src=" not in html and "href=" not in html and "@import" not in html
     # names are escaped, never markup
     sheet = files[key[2]["sheet"] + ".html"].decode()
     assert "<script>" not in sheet and "&lt;script&gt;" in sheet
@@ -314,6 +315,8 @@ def test_assignment_outputs(tmp_path, capsys):
     quiz = ET.fromstring(files["key/moodle.xml"])
     qs = quiz.findall("question[@type='numerical']")
     assert len(qs) == 4 * 5
+    cats = [c.text for c in quiz.findall("question[@type='category']/category/text")]
+    assert cats[2] == "$course$/fourbar/velocity/ü//é 3"
     first = qs[0]
     assert float(first.find("answer/text").text) == pytest.approx(
         key[0]["answers"]["theta4"], rel=1e-9)
@@ -438,7 +441,7 @@ def test_out_dir_rules(tmp_path, capsys):
 def test_progress_counter(tmp_path, capsys):
     code, _, err = run(["assignment", "--count", 60, "--seed", "k", "--out", tmp_path / "hw",
                         "--progress"], capsys)
-    assert code == 0 and "60/60 students" in err
+    assert code == 0 and "drawn 60/60 students" in err and "written 60/60 students" in err
     code, _, err = run(["assignment", "--count", 60, "--seed", "k", "--out", tmp_path / "h2"],
                        capsys)
     assert err == ""  # not a terminal: quiet unless asked

@@ -50,20 +50,23 @@ class Progress:
         self.tty = tty
         self.last = -1
 
-    def update(self, done: int) -> None:
+    def update(self, done: int, phase: str = "") -> None:
+        """``done`` of ``total`` steps; a student counts once drawn and once written."""
         if not self.enabled:
             return
         pct = done * 100 // self.total
         if pct == self.last:
             return
         self.last = pct
+        n = (self.total + 1) // 2
+        msg = f"{phase} {min(done if done <= n else done - n, n)}/{n} {self.label}"
         if self.tty:
             bar = "#" * (pct // 4)
-            sys.stderr.write(f"\r[{bar:<25}] {done}/{self.total} {self.label}")
+            sys.stderr.write(f"\r[{bar:<25}] {msg}   ")
             if done == self.total:
                 sys.stderr.write("\n")
         elif pct % 10 == 0:
-            sys.stderr.write(f"{done}/{self.total} {self.label}\n")
+            sys.stderr.write(msg + "\n")
         sys.stderr.flush()
 
 
@@ -89,18 +92,18 @@ def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path
         raise FourbarError("--seed: must not be empty")
     ids = [r["id"] for r in table.rows]
     stems = file_stems(ids)
-    bar = Progress(len(ids), progress)
+    bar = Progress(2 * len(ids), progress)
     taken: set = set()
     entries = []
     for i, row in enumerate(table.rows):
         _params, w = draw_variant(ps, kind, seed, row["id"], taken)
         answers, tols = answers_of(ps, w)
         entries.append((row, w, answers, tols))
-        bar.update(i + 1)
+        bar.update(i + 1, "drawn")
     parent = target.resolve().parent
     tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=parent))
     try:
-        _write_all(ps, table, entries, stems, tmp, figures)
+        _write_all(ps, table, entries, stems, tmp, figures, bar)
         _swap_into_place(tmp, target)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -114,7 +117,7 @@ def _write(path: Path, text: str) -> None:
 
 
 def _write_all(ps: ProblemSet, table: Table, entries: list, stems: dict[str, str], tmp: Path,
-               figures: Callable) -> None:
+               figures: Callable, bar: Progress) -> None:
     students = tmp / "students"
     key = tmp / "key"
     students.mkdir()
@@ -122,7 +125,8 @@ def _write_all(ps: ProblemSet, table: Table, entries: list, stems: dict[str, str
     caption = "theta1" in ps.given
     records = []
     svgs = figures([w for _, w, _, _ in entries], caption)
-    for (row, w, answers, tols), svg in zip(entries, svgs, strict=True):
+    for i, ((row, w, answers, tols), svg) in enumerate(zip(entries, svgs, strict=True)):
+        bar.update(len(entries) + i + 1, "written")
         stem = stems[row["id"]]
         doc = render.sheet(ps, row, w, svg)
         _write(students / f"{stem}.md", doc.markdown())

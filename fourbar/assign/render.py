@@ -104,7 +104,9 @@ def moodle_xml(ps: ProblemSet, entries: list[tuple[dict, Work, dict, dict]]) -> 
         g = givens(w.params)
         out += [
             '  <question type="category">',
-            f"    <category><text>$course$/fourbar/{e(ps.name)}/{e(sid)}</text></category>",
+            # Moodle splits category paths at "/", and reads "//" as a literal slash
+            f"    <category><text>$course$/fourbar/{e(ps.name)}/{e(sid.replace('/', '//'))}"
+            "</text></category>",
             "  </question>",
         ]
         context = "".join(f"<p>{e(t)}</p>" for t in given_lines(ps, w))

@@ -303,7 +303,10 @@ def test_assignment_outputs(tmp_path, capsys):
         svg_text = " ".join(html.split("<text")[1:])
         for v in e["answers"].values():
             assert f"{v:.2f}" not in svg_text
-        assert "src=" not in html and "href=" not in html and "@import" not in html
+        import re
+
+        assert "src=" not in html and "@import" not in html and "url(http" not in html
+        assert all(h.startswith("#") for h in re.findall(r'href="([^"]*)"', html))
     # names are escaped, never markup
     sheet = files[key[2]["sheet"] + ".html"].decode()
     assert "<script>" not in sheet and "&lt;script&gt;" in sheet

@@ -61,19 +61,20 @@ def _apex(px, py, r1, qx, qy, r2, side, scale):
     return px + x * ux - side * h * uy, py + x * uy + side * h * ux, h
 
 
-def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int) -> NDArray:
-    """Kernel: joint angles (radians, shape ``th.shape + (4,)``) from the driver's angle ``th``.
+def joint_points(
+    a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int
+) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """Kernel: the moving joints P12 = (bx, by) and P23 = (cx, cy) from the driver's angle.
 
-    No validation beyond closure: the public :func:`solve` checks its inputs. Raises
-    :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
+    Raises :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
     """
     a1, a2, a3, a4 = a
     scale = a1 + a2 + a3 + a4
-    zero = np.zeros_like(th)
+    zero = 0.0  # scalars broadcast: no arrays of zeros
     c, s = np.cos(th), np.sin(th)
     if driver == 1:
         bx, by = a1 * c, a1 * s
-        cx, cy, _ = _apex(bx, by, a2, a4 + zero, zero, a3, -sigma, scale)
+        cx, cy, _ = _apex(bx, by, a2, a4, zero, a3, -sigma, scale)
     elif driver == 4:
         cx, cy = a4 + a3 * c, a3 * s
         bx, by, _ = _apex(zero, zero, a1, cx, cy, a2, -sigma, scale)
@@ -81,24 +82,49 @@ def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma
         # P23 in the frame of link 1 is w = a1 + a2 e^{i t2}; |w| closes with a3 over the ground.
         wx, wy = a1 + a2 * c, a2 * s
         r = np.hypot(wx, wy)
-        cx, cy, _ = _apex(zero, zero, r, a4 + zero, zero, a3, -sigma, scale)
+        cx, cy, _ = _apex(zero, zero, r, a4, zero, a3, -sigma, scale)
         t1 = np.arctan2(cy, cx) - np.arctan2(wy, wx)
         bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
     elif driver == 3:
         # P34 seen from P12 in the coupler's frame is w = a2 + a3 e^{i t3}.
         wx, wy = a2 + a3 * c, a3 * s
         r = np.hypot(wx, wy)
-        bx, by, _ = _apex(zero, zero, a1, a4 + zero, zero, r, -sigma, scale)
+        bx, by, _ = _apex(zero, zero, a1, a4, zero, r, -sigma, scale)
         phi = np.arctan2(-by, a4 - bx) - np.arctan2(wy, wx)
         cx, cy = bx + a2 * np.cos(phi), by + a2 * np.sin(phi)
     else:  # pragma: no cover - guarded by solve()
         raise FourbarError(f"driver must be 1, 2, 3 or 4, got {driver!r}")
+    return bx, by, cx, cy
+
+
+def angles_from_points(
+    a: tuple[float, float, float, float], th: NDArray, driver: int, bx: NDArray, by: NDArray,
+    cx: NDArray, cy: NDArray, out: NDArray | None = None,
+) -> NDArray:
+    """Joint angles (radians in [0, 2 pi), shape ``th.shape + (4,)``) from the joint points,
+    written into ``out`` if given."""
     t1 = np.arctan2(by, bx)
     phi = np.arctan2(cy - by, cx - bx)
-    t4 = np.arctan2(cy, cx - a4)
-    out = np.stack([t1, phi - t1, t4 + np.pi - phi, t4], axis=-1)
+    t4 = np.arctan2(cy, cx - a[3])
+    if out is None:
+        out = np.empty(np.shape(th) + (4,))
+    out[..., 0] = t1
+    np.subtract(phi, t1, out=out[..., 1])
+    np.subtract(t4, phi, out=out[..., 2])
+    out[..., 2] += np.pi
+    out[..., 3] = t4
     out[..., driver - 1] = th  # the driver's angle is given exactly, not recomputed
-    return np.mod(out, TWO_PI)
+    out -= TWO_PI * np.floor(out * (1.0 / TWO_PI))  # into [0, 2 pi): np.mod's values, faster
+    return out
+
+
+def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int) -> NDArray:
+    """Kernel: joint angles (radians, shape ``th.shape + (4,)``) from the driver's angle ``th``.
+
+    No validation beyond closure: the public :func:`solve` checks its inputs. Raises
+    :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
+    """
+    return angles_from_points(a, th, driver, *joint_points(a, th, driver, sigma))
 
 
 def half_angle(theta_deg: ArrayLike) -> NDArray:

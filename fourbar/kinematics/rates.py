@@ -44,6 +44,18 @@ def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
     return np.stack([n1, n2 - n1, n3 - n2, n3], axis=-1)
 
 
+def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:
+    """sum(c * v) over the pairs, skipping c == 0 and not multiplying by +-1 (e_d is made of
+    0 and +-1, so most of the generic Cramer products vanish: they cost no array pass)."""
+    acc = None
+    for c, v in zip(coef, vec, strict=True):
+        if c == 0.0 or (np.isscalar(v) and v == 0.0):
+            continue
+        t = v if c == 1.0 else (-v if c == -1.0 else c * v)
+        acc = t if acc is None else acc + t
+    return 0.0 if acc is None else acc
+
+
 def rates(
     a: tuple[float, float, float, float],
     th: NDArray,
@@ -67,42 +79,86 @@ def rates(
         driver at a dead centre) omega and alpha are inf or nan: callers flag it.
     """
     a1, a2, a3, _ = a
-    t1, t2, t3, t4 = np.moveaxis(th, -1, 0)
+    t1, t2, t4 = th[..., 0], th[..., 1], th[..., 3]
     p2 = t1 + t2
-    c1, s1 = np.cos(t1), np.sin(t1)
-    c2, s2 = np.cos(p2), np.sin(p2)
-    c4, s4 = np.cos(t4), np.sin(t4)
-    # Rows of J (d/dpsi of the loop's x and y) and their cross product n.
-    r1 = (-a1 * s1, -a2 * s2, a3 * s4)
-    r2 = (a1 * c1, a2 * c2, -a3 * c4)
+    r1 = (-a1 * np.sin(t1), -a2 * np.sin(p2), a3 * np.sin(t4))
+    r2 = (a1 * np.cos(t1), a2 * np.cos(p2), -a3 * np.cos(t4))
+    return rates_from_rows(r1, r2, driver, omega, alpha)
+
+
+def rates_from_points(
+    a: tuple[float, float, float, float],
+    bx: NDArray,
+    by: NDArray,
+    cx: NDArray,
+    cy: NDArray,
+    driver: int,
+    omega: NDArray | float,
+    alpha: NDArray | float,
+    out: tuple[NDArray, NDArray, NDArray] | None = None,
+) -> tuple[NDArray, NDArray, NDArray]:
+    """:func:`rates` from the joint points P12 = (bx, by), P23 = (cx, cy): the rows of J are
+    the links' vectors themselves (r1 = -y components, r2 = x components), so no trigonometry."""
+    a4 = a[3]
+    r1 = (-by, by - cy, cy)
+    r2 = (bx, cx - bx, a4 - cx)
+    return rates_from_rows(r1, r2, driver, omega, alpha, out)
+
+
+def rates_from_rows(
+    r1: tuple,
+    r2: tuple,
+    driver: int,
+    omega: NDArray | float,
+    alpha: NDArray | float,
+    out: tuple[NDArray, NDArray, NDArray] | None = None,
+) -> tuple[NDArray, NDArray, NDArray]:
+    """:func:`rates` from the two rows of J (d/dpsi of the loop's x and y):
+    r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos psi4).
+    Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given."""
     n = (
         r1[1] * r2[2] - r1[2] * r2[1],
         r1[2] * r2[0] - r1[0] * r2[2],
         r1[0] * r2[1] - r1[1] * r2[0],
     )
-    m = np.stack([n[0], n[1] - n[0], n[2] - n[1], n[2]], axis=-1)
+    shape = np.shape(n[0]) + (4,)
+    om, al, m = out if out is not None else (np.empty(shape), np.empty(shape), np.empty(shape))
+    m[..., 0] = n[0]
+    np.subtract(n[1], n[0], out=m[..., 1])
+    np.subtract(n[2], n[1], out=m[..., 2])
+    m[..., 3] = n[2]
     e = _E[driver]
-    det = e[0] * n[0] + e[1] * n[1] + e[2] * n[2]
     with np.errstate(divide="ignore", invalid="ignore"):
+        det = np.asarray(_dot(e, n), dtype=float)  # an array, so 1/0 is inf, not an error
         lam = omega / det
         w1, w2, w4 = lam * n[0], lam * n[1], lam * n[2]
-        # J psi'' = b, with b the centripetal terms of the loop's second derivative.
-        b1 = a1 * w1 * w1 * c1 + a2 * w2 * w2 * c2 - a3 * w4 * w4 * c4
-        b2 = a1 * w1 * w1 * s1 + a2 * w2 * w2 * s2 - a3 * w4 * w4 * s4
+        # J psi'' = b, the centripetal terms: b1 = sum w_k^2 r2_k, b2 = -sum w_k^2 r1_k.
+        k1, k2, k4 = w1 * w1, w2 * w2, w4 * w4
+        b1 = k1 * r2[0] + k2 * r2[1] + k4 * r2[2]
+        b2 = -(k1 * r1[0] + k2 * r1[1] + k4 * r1[2])
         # Cramer: psi'' = (b1 (r2 x e) + b2 (e x r1) + alpha n) / det
-        x = (
-            r2[1] * e[2] - r2[2] * e[1],
-            r2[2] * e[0] - r2[0] * e[2],
-            r2[0] * e[1] - r2[1] * e[0],
-        )
-        y = (
-            e[1] * r1[2] - e[2] * r1[1],
-            e[2] * r1[0] - e[0] * r1[2],
-            e[0] * r1[1] - e[1] * r1[0],
-        )
-        q1 = (b1 * x[0] + b2 * y[0] + alpha * n[0]) / det
-        q2 = (b1 * x[1] + b2 * y[1] + alpha * n[1]) / det
-        q4 = (b1 * x[2] + b2 * y[2] + alpha * n[2]) / det
-    om = np.stack([w1, w2 - w1, w4 - w2, w4], axis=-1)
-    al = np.stack([q1, q2 - q1, q4 - q2, q4], axis=-1)
+        x = (_dot((e[2], -e[1]), r2[1:]), _dot((-e[2], e[0]), r2[0::2]),
+             _dot((e[1], -e[0]), r2[:2]))
+        y = (_dot((-e[2], e[1]), r1[1:]), _dot((e[2], -e[0]), r1[0::2]),
+             _dot((-e[1], e[0]), r1[:2]))
+        inv = 1.0 / det
+        q = [_dot((1.0, 1.0, 1.0), (_mul(b1, x[k]), _mul(b2, y[k]), _mul(alpha, n[k]))) * inv
+             for k in range(3)]
+    om[..., 0] = w1
+    np.subtract(w2, w1, out=om[..., 1])
+    np.subtract(w4, w2, out=om[..., 2])
+    om[..., 3] = w4
+    al[..., 0] = q[0]
+    al[..., 1] = q[1] - q[0]
+    al[..., 2] = q[2] - q[1]
+    al[..., 3] = q[2]
     return om, al, m
+
+
+def _mul(u: NDArray | float, v: NDArray | float) -> NDArray | float:
+    """u * v, or a scalar 0.0 when either is a scalar zero (no array pass)."""
+    if (np.isscalar(u) or np.ndim(u) == 0) and u == 0.0:
+        return 0.0
+    if (np.isscalar(v) or np.ndim(v) == 0) and v == 0.0:
+        return 0.0
+    return u * v

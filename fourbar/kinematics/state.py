@@ -12,17 +12,21 @@ from numpy.typing import ArrayLike, NDArray
 from fourbar.errors import FourbarError
 from fourbar.kinematics import centres
 from fourbar.kinematics.position import (
-    angles,
+    angles_from_points,
     check_angles,
     half_angle,
+    joint_points,
     mode_name,
     mode_sign,
     solve,
     to_degrees,
     wrap360,
 )
-from fourbar.kinematics.rates import rates
+from fourbar.kinematics.rates import rates, rates_from_points
 from fourbar.linkage import REL_TOL, Linkage, _check_joint
+
+#: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
+SWEEP_BLOCK = 4096
 
 #: Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'.
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
@@ -212,7 +216,7 @@ class Sweep:
     def ratio(self, i: int, j: int) -> NDArray:
         """theta_i'/theta_j' along the sweep."""
         with np.errstate(divide="ignore", invalid="ignore"):
-            return self.m[:, i - 1] / self.m[:, j - 1]
+            return self.m[..., i - 1] / self.m[..., j - 1]
 
 
 def sweep(
@@ -247,13 +251,29 @@ def sweep(
     t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
     w = check_angles(omega, "omega")
     al = check_angles(alpha, "alpha")
-    try:
-        th = angles(linkage.a, np.radians(t), driver, sigma)
-    except FourbarError:
-        solve(linkage, t, driver, sigma)  # re-raises with the range in the message
-        raise
-    om, acc, m = rates(linkage.a, th, driver, w, al)
-    if degrees_out:
-        th = to_degrees(th)
-        th[:, driver - 1] = wrap360(t)
+    shape = t.shape
+    t = t.ravel()
+    n = t.shape[0]
+    w = np.broadcast_to(w, shape).ravel() if np.ndim(w) else w
+    al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
+    th, om, acc, m = (np.empty((n, 4)) for _ in range(4))
+    rad = np.radians(t)
+    a = linkage.a
+    # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
+    # some 60 passes over N-long arrays that each fault in fresh memory.
+    for i in range(0, n, SWEEP_BLOCK):
+        j = min(i + SWEEP_BLOCK, n)
+        r = rad[i:j]
+        try:
+            pts = joint_points(a, r, driver, sigma)
+        except FourbarError:
+            solve(linkage, t, driver, sigma)  # re-raises with the range in the message
+            raise
+        angles_from_points(a, r, driver, *pts, out=th[i:j])
+        rates_from_points(a, *pts, driver, w[i:j] if np.ndim(w) else w,
+                          al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], m[i:j]))
+        if degrees_out:
+            th[i:j] = to_degrees(th[i:j])
+            th[i:j, driver - 1] = wrap360(t[i:j])
+    th, om, acc, m = (x.reshape(shape + (4,)) for x in (th, om, acc, m))
     return Sweep(linkage, mode_name(sigma), driver, th, om, acc, m)

@@ -40,9 +40,11 @@ nav:
       - 4. Instant centres: lectures/04-instant-centres.md
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
+      - Course pack (all lectures, printable): print.md
   - Instructors:
       - instructors/index.md
       - Writing lectures: instructors/writing.md
+      - Assignments and problem sets: instructors/assignments.md
       - Hosting the book: instructors/hosting.md
   - Reference:
       - reference/index.md

@@ -11,7 +11,11 @@ What is checked
   ``index.html`` of a directory URL.
 * No attribute of any element, no inline style and no inline script may name another host
   (``http:``, ``https:``, ``ws:`` ... or ``//host``): neither resources nor plain links.
-  Namespace URIs (``xmlns``) are not requests and are allowed.
+  The W3C namespace names (``NAMESPACE_URIS``) are not requests and are allowed where they
+  are namespace names only: as the value of an ``xmlns``/``xmlns:*`` attribute, as the
+  system identifier of an SVG's ``<!DOCTYPE>``, and in scripts as a whole string literal that
+  is not handed to a fetching call (``createElementNS("http://www.w3.org/2000/svg", ...)``).
+  Anywhere else (``src``, ``href``, ``data-src``, ``fetch(...)``) they are another host.
 * Every stylesheet: ``url()`` and ``@import`` must be relative and exist.
 * Every script (and SVG): URL literals are allowed only if listed in ``INERT_URLS`` with the
   reason they cannot cause a request (licence comments, code paths the site never takes);
@@ -26,7 +30,8 @@ from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-URL_ATTRS = {"href", "src", "poster", "data", "action", "xlink:href", "formaction", "background"}
+URL_ATTRS = {"href", "src", "poster", "data", "action", "xlink:href", "formaction", "background",
+             "data-src"}
 NAMESPACE_URIS = (
     "http://www.w3.org/2000/svg",
     "http://www.w3.org/1999/xhtml",
@@ -65,6 +70,31 @@ JS_URL = re.compile(
 CSS_URL = re.compile(r"""url\(\s*(['"]?)(?P<u>[^'")]*)\1\s*\)|@import\s+(['"])(?P<i>[^'"]+)\3""")
 COMMENT = re.compile(r"/\*.*?\*/|(?<![:\\'\"])//[^\n]*", re.DOTALL)
 LOCAL_HOSTS = {"127.0.0.1", "localhost"}
+SCHEME_URL = re.compile(r"^\s*(?:[a-z][a-z0-9+.-]*:)?//", re.IGNORECASE)
+XMLNS = re.compile(r"^xmlns(?::[\w.-]+)?$")
+#: A call or assignment that would fetch the string literal that follows it.
+FETCHING = re.compile(
+    r"(?:\bfetch|\bopen|\bimport|importScripts|sendBeacon|WebSocket|EventSource|\bsrc|\bhref"
+    r"|\burl|location|\baction)\s*(?:\(|=|:)\s*$",
+    re.IGNORECASE,
+)
+SVG_NAMESPACE_USE = re.compile(
+    r"""\bxmlns(?::[\w.-]+)?\s*=\s*(['"])(?P<u>[^'"]*)\1"""
+    r"""|<!DOCTYPE\s+svg\s+PUBLIC\s+(['"])[^'"]*\3\s+(['"])(?P<d>[^'"]*)\4""",
+    re.IGNORECASE,
+)
+
+
+def is_namespace_literal(text: str, start: int, end: int) -> bool:
+    """True if ``text[start:end]`` is a W3C namespace name written as a whole string literal
+    (quoted on both sides) that is not the argument of a fetching call or assignment."""
+    url = text[start:end]
+    if url not in NAMESPACE_URIS or start == 0 or end >= len(text):
+        return False
+    quote = text[start - 1]
+    if quote not in "\"'`" or text[end] != quote:
+        return False
+    return not FETCHING.search(text[max(0, start - 41) : start - 1])
 
 
 def is_external(url: str) -> bool:
@@ -102,6 +132,8 @@ class _Page(HTMLParser):
                 self.inline_css.append(v)
             elif k == "content" and tag == "meta" and is_external(v) and "://" in v:
                 self.refs.append((tag, k, v))
+            elif v and SCHEME_URL.match(v) and not (XMLNS.match(k) and v in NAMESPACE_URIS):
+                self.refs.append((tag, k, v))  # any other attribute naming a host
         if tag in ("style", "script") and "src" not in d:
             self._in = tag
             if tag == "script" and d.get("type", "") not in ("", "text/javascript", "module"):
@@ -134,12 +166,34 @@ def _js_problems(text: str, where: str) -> list[str]:
     out = []
     for m in JS_URL.finditer(text):
         url = m.group(0)
-        if url.startswith(NAMESPACE_URIS) or any(url.startswith(k) for k in INERT_URLS):
+        if is_namespace_literal(text, m.start(), m.end()):
+            continue
+        if any(url.startswith(k) for k in INERT_URLS):
             continue
         host = urlsplit(url if "://" in url else "http:" + url).hostname or ""
         if host in LOCAL_HOSTS or host in COMMENT_URL_HOSTS:
             continue
         out.append(f"{where}: script names another host: {url}")
+    return out
+
+
+def _svg_problems(text: str, where: str) -> list[str]:
+    """URLs in an SVG file: W3C namespace names only as ``xmlns`` values or the DOCTYPE's
+    system identifier; everything else is checked as script text is."""
+    allowed = set()
+    for m in SVG_NAMESPACE_USE.finditer(text):
+        group = "u" if m["u"] is not None else "d"
+        url = m[group]
+        if url in NAMESPACE_URIS or (group == "d" and url.startswith("http://www.w3.org/")):
+            allowed.add(m.start(group))
+    out = []
+    for m in JS_URL.finditer(text):
+        if m.start() in allowed:
+            continue
+        host = urlsplit(m.group(0) if "://" in m.group(0) else "http:" + m.group(0)).hostname
+        if host in LOCAL_HOSTS:
+            continue
+        out.append(f"{where}: SVG names another host: {m.group(0)}")
     return out
 
 
@@ -176,8 +230,6 @@ def check_site(site: Path) -> list[str]:
             if rx.search(text):
                 problems.append(f"{rel}: {why}")
         for tag, attr, url in p.refs:
-            if url.startswith(NAMESPACE_URIS) and attr not in ("href", "src"):
-                continue
             if is_external(url):
                 host = urlsplit(url if "://" in url else "http:" + url).hostname or url
                 problems.append(f"{rel}: <{tag} {attr}> names another host ({host}): {url}")
@@ -200,9 +252,12 @@ def check_site(site: Path) -> list[str]:
     for css in sorted(site.rglob("*.css")):
         rel = css.relative_to(site).as_posix()
         problems += _css_problems(site, css.read_text(encoding="utf-8"), css.parent, rel)
-    for js in sorted([*site.rglob("*.js"), *site.rglob("*.svg")]):
+    for js in sorted(site.rglob("*.js")):
         rel = js.relative_to(site).as_posix()
         problems += _js_problems(js.read_text(encoding="utf-8", errors="replace"), rel)
+    for svg in sorted(site.rglob("*.svg")):
+        rel = svg.relative_to(site).as_posix()
+        problems += _svg_problems(svg.read_text(encoding="utf-8", errors="replace"), rel)
     return problems
 
 

@@ -3,13 +3,17 @@
 Every lecture page is loaded from a local ``http.server`` on 127.0.0.1 and must show: all math
 typeset by the vendored KaTeX (no error marker, no raw TeX left), every image loaded, no console
 error, no request to any host but the local server, and under 1 MB transferred. Screenshots of
-two pages (light and dark palette) go to ``test-artifacts/``.
+two pages (light and dark palette) go to ``test-artifacts/``. The course pack and the problem
+sets page get the same checks (but no size limit: the pack is the whole book). The explorer of a
+real lecture page is driven with the slider and the keyboard and must show ``fourbar.analyze``'s
+ratios to 4 decimals.
 """
 
 from __future__ import annotations
 
 import functools
 import json
+import math
 import threading
 from collections.abc import Iterator
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -122,7 +126,10 @@ def test_every_lecture_page_renders_offline(built_site, server, driver):
     site = built_site.path
     pages = lecture_pages(site)
     assert len(pages) >= 7
-    pages += [site / "index.html", site / "reference" / "verification" / "index.html"]
+    pages += [site / "index.html", site / "reference" / "verification" / "index.html",
+              site / "instructors" / "assignments" / "index.html"]
+    pack = site / "print" / "index.html"
+    pages.append(pack)
     problems: list[str] = []
     for page in pages:
         url = _url(server, site, page)
@@ -154,7 +161,7 @@ def test_every_lecture_page_renders_offline(built_site, server, driver):
         if hosts - LOCAL:
             problems.append(f"{name}: requests to other hosts: {sorted(hosts - LOCAL)}")
         wire = state["navigation"] + sum(r["size"] for r in state["resources"])
-        if wire >= MAX_BYTES:
+        if wire >= MAX_BYTES and page != pack:
             problems.append(f"{name}: {wire} bytes on the wire (limit {MAX_BYTES})")
     assert problems == []
 
@@ -178,3 +185,73 @@ def test_screenshots_light_and_dark(built_site, server, driver):
         out = ARTIFACTS / filename
         assert driver.save_screenshot(str(out))
         assert out.stat().st_size > 10_000
+
+
+def _explorer_page(site: Path) -> Path:
+    """A built lecture page with an explorer: lecture 4 or 5 once they have one, else any."""
+    pages = [p for p in lecture_pages(site)
+             if 'class="fourbar-explorer"' in p.read_text(encoding="utf-8")]
+    assert pages, "no lecture page shows an explorer"
+    preferred = [p for p in pages if p.parent.name.startswith(("04-", "05-"))]
+    return (preferred or pages)[0]
+
+
+def _shown(text: str) -> float:
+    t = text.strip().replace("\u2212", "-")
+    return {"\u221e": math.inf, "-\u221e": -math.inf}.get(t, float(t) if t else math.nan)
+
+
+def test_explorer_in_a_lecture_shows_fourbar_analyze(built_site, server, driver):
+    """Slider and keyboard on a real lecture page; the six ratios equal analyze's (4 decimals)."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    from fourbar import Linkage, analyze
+
+    site = built_site.path
+    page = _explorer_page(site)
+    driver.get_log("browser")
+    driver.get(_url(server, site, page))
+    WebDriverWait(driver, 20).until(lambda d: d.execute_script(
+        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
+    root = driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
+    data = json.loads((page.parent / root.get_attribute("data-src")).read_text(encoding="utf-8"))
+    lk = Linkage(*data["linkage"])
+
+    def state() -> tuple[str, int]:
+        return root.get_attribute("data-state-mode"), int(root.get_attribute("data-state-index"))
+
+    def check(mode: str, k: int) -> None:
+        assert state() == (mode, k)
+        t1 = data["modes"][mode]["theta"][k][0]
+        st = analyze(lk, t1, mode=mode)
+        for key in data["ratios"]:
+            i, j = (int(x) for x in key.split("/"))
+            text = root.find_element(By.CSS_SELECTOR, f'td.fbx-ratio[data-ratio="{key}"]').text
+            want, got = st.ratios[i, j], _shown(text)
+            if math.isfinite(want):
+                assert abs(got - want) <= 0.5e-4 + 1e-9, (mode, t1, key, text, want)
+            else:
+                assert got == want, (mode, t1, key, text, want)
+
+    # it opens where the directive says (data-theta1, data-mode)
+    mode, k = state()
+    assert mode == root.get_attribute("data-mode")
+    assert data["modes"][mode]["theta"][k][0] == float(root.get_attribute("data-theta1"))
+    check(mode, k)
+    slider = root.find_element(By.CSS_SELECTOR, ".fbx-slider")
+    for mode, want_t1 in (("minus", 45.0), ("minus", 200.0), ("plus", 120.0), ("plus", -30.0)):
+        root.find_element(By.CSS_SELECTOR, f"input[type=radio][value={mode}]").click()
+        md = data["modes"][mode]
+        k = min(range(len(md["theta"])), key=lambda n: abs(md["theta"][n][0] - want_t1))
+        driver.execute_script(
+            "arguments[0].value = arguments[1];"
+            "arguments[0].dispatchEvent(new Event('input', {bubbles: true}));", slider, k)
+        check(mode, k)
+    slider.send_keys(Keys.ARROW_RIGHT)  # the keyboard moves one sample
+    check(mode, k + 1)
+    ARTIFACTS.mkdir(exist_ok=True)
+    assert driver.save_screenshot(str(ARTIFACTS / "lecture-explorer.png"))
+    errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
+    assert errors == []

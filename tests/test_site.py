@@ -76,12 +76,88 @@ def test_table_numbers_accept_roman_numerals():
         ("text <!-- fourbar:eq 18 -->", "must be alone on its line"),
         ("<!-- fourbar eq 18 -->", "malformed fourbar directive"),
         ("<!-- fourbar:value -->", "needs an expression"),
+        ("<!-- fourbar:explorer 5 6 8 -->", "bad arguments for fourbar:explorer"),
+        ("<!-- fourbar:explorer 5 6 8 2 mode=up -->", "bad arguments for fourbar:explorer"),
+        ("<!-- fourbar:explorer 5 6 8 2 theta1=4x -->", "bad arguments for fourbar:explorer"),
+        ("<!-- fourbar:explorer 5 6 8 2 mode=plus mode=minus -->", "gives an option twice"),
+        ("<!-- fourbar:exercise Velocity -->", "bad arguments for fourbar:exercise"),
+        ("<!-- fourbar:exercise velocity level=9 -->", "bad arguments for fourbar:exercise"),
+        ("<!-- fourbar:coursepack all -->", "bad arguments for fourbar:coursepack"),
+        ("see <!-- fourbar:explorer 5 6 8 2 -->", "must be alone on its line"),
     ],
 )
 def test_bad_directives_name_page_and_line(text, message):
     with pytest.raises(SiteError, match=re.escape(message)) as exc:
         directives.expand("first line\n" + text, "lectures/x.md", _echo)
     assert str(exc.value).startswith("lectures/x.md:2: ")
+
+
+def test_explorer_and_exercise_arguments():
+    out = directives.expand("<!-- fourbar:explorer 5 6.5 8  2 mode=plus theta1=-30.5 -->",
+                            "p.md", _echo)
+    assert out.strip() == "[explorer|5 6.5 8 2 mode=plus theta1=-30.5]"
+    ea = directives.explorer_args("5 6.5 8 2 mode=plus theta1=-30.5")
+    assert ea == directives.ExplorerArgs((5.0, 6.5, 8.0, 2.0), -30.5, "plus")
+    assert ea.stem == "linkage-5-6.5-8-2"
+    assert directives.explorer_args("5 6 8 2") == directives.ExplorerArgs(
+        (5.0, 6.0, 8.0, 2.0), None, "minus")
+    assert directives.exercise_args("instant-centres") == ("instant-centres", 2)
+    assert directives.exercise_args("velocity level=3") == ("velocity", 3)
+
+
+def test_explorer_mount_point():
+    out = render.explorer_html("../assets/explorer/linkage-5-6-8-2.json", (5.0, 6.0, 8.0, 2.0),
+                               45.0, "minus")
+    assert ('<div class="fourbar-explorer" data-src="../assets/explorer/linkage-5-6-8-2.json" '
+            'data-theta1="45" data-mode="minus"') in out
+    assert "fb-print-only" in out
+    assert "data-theta1" not in render.explorer_html("x.json", (5, 6, 8, 2), None, "plus")
+
+
+def test_inlined_svg_ids_are_scoped_and_metadata_dropped():
+    svg = ('<svg xmlns="http://www.w3.org/2000/svg"><metadata><rdf:RDF xmlns:dc='
+           '"http://purl.org/dc/elements/1.1/"/></metadata><clipPath id="p1"/><g id="p1x" '
+           'clip-path="url(#p1)"><use xlink:href="#p1x"/></g></svg>')
+    out = render.scope_svg(svg, "ex-a")
+    assert "purl.org" not in out and "<metadata>" not in out
+    assert 'id="ex-a-p1"' in out and 'url(#ex-a-p1)' in out and 'id="ex-a-p1x"' in out
+    assert 'href="#ex-a-p1x"' in out
+
+
+def test_exercise_block_hides_answers_and_adds_solution_only_when_given():
+    student = "### Exercise: X\n\n<div class=\"figure\">\n<svg><g id=\"a\"/></svg></div>\n\n1. Q?"
+    pub = render.exercise_markdown("x", student, [("Q?", "20.5445°")], None)
+    assert '??? success "Answers"\n\n    1. 20.5445°' in pub
+    assert 'id="ex-x-a"' in pub and "fb-solution" not in pub
+    ins = render.exercise_markdown("x", student, [("Q?", "20.5445°")], "#### Solution\n\n1. Step")
+    assert '<div class="fb-solution" markdown="1">' in ins and "1. Step" in ins
+
+
+def test_course_pack_rebases_links_and_scopes_ids():
+    from fourbar_site import pack
+
+    assert pack.stem_of("lectures/03-velocity.md") == "03-velocity"
+    assert pack.stem_of("lectures/index.md") == "lectures"
+    lec = pack.Lecture(
+        "lectures/04-instant-centres/", "04-instant-centres", "4. Instant centres",
+        '<h1 id="t">T</h1><a href="#eq-21">a</a><a href="../03-velocity/#eq-18">b</a>'
+        '<img src="../../figures/fig2.svg"><div data-src="../../assets/explorer/l.json"></div>'
+        '<a href="../../reference/api/#x">c</a><a href="https://example.org/">d</a>'
+        '<input id="__tabbed_1_1" name="__tabbed_1"><label for="__tabbed_1_1"></label>'
+        '<svg><clipPath id="c"/><g clip-path="url(#c)"/></svg>')
+    out = pack.rebase(lec, "print/", {"lectures/03-velocity/": "03-velocity",
+                                      lec.url: lec.stem})
+    assert 'id="04-instant-centres--t"' in out
+    assert 'href="#04-instant-centres--eq-21"' in out
+    assert 'href="#03-velocity--eq-18"' in out
+    assert 'src="../figures/fig2.svg"' in out and 'data-src="../assets/explorer/l.json"' in out
+    assert 'href="../reference/api/#x"' in out and 'href="https://example.org/"' in out
+    assert 'name="04-instant-centres--__tabbed_1"' in out
+    assert 'for="04-instant-centres--__tabbed_1_1"' in out
+    assert "url(#04-instant-centres--c)" in out
+    whole = pack.assemble([lec], "print/")
+    assert '<section class="fb-pack-lecture" id="04-instant-centres">' in whole
+    assert '<a href="#04-instant-centres">4. Instant centres</a>' in whole
 
 
 def test_a_failing_computation_stops_with_its_location():
@@ -153,20 +229,32 @@ def test_directed_distance_follows_the_positive_x_convention():
 # --- the checker itself (fast) ------------------------------------------------------------
 
 
-def _mini_site(tmp_path: Path, page: str, css: str = "", js: str = "") -> Path:
+SVG_NS = "http://www.w3.org/2000/svg"
+SVG_FILE = (
+    '<?xml version="1.0"?>\n<!DOCTYPE svg PUBLIC "-//W3C//DTD SVG 1.1//EN"\n'
+    '  "http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd">\n'
+    f'<svg xmlns:xlink="http://www.w3.org/1999/xlink" xmlns="{SVG_NS}">BODY</svg>'
+)
+
+
+def _mini_site(tmp_path: Path, page: str, css: str = "", js: str = "", svg: str = "") -> Path:
     (tmp_path / "a").mkdir()
     (tmp_path / "index.html").write_text('<p id="top">home</p><a href="a/#x">a</a>')
     (tmp_path / "a" / "index.html").write_text(page)
     (tmp_path / "s.css").write_text(css)
     (tmp_path / "s.js").write_text(js)
+    (tmp_path / "f.svg").write_text(SVG_FILE.replace("BODY", svg))
+    (tmp_path / "d.json").write_text("{}")
     return tmp_path
 
 
 def test_check_site_accepts_a_clean_site(tmp_path):
     site = _mini_site(tmp_path, '<h2 id="x">x</h2><a href="../#top">home</a>'
-                      '<svg xmlns="http://www.w3.org/2000/svg"></svg>',
+                      f'<svg xmlns="{SVG_NS}" xmlns:xlink="http://www.w3.org/1999/xlink"></svg>'
+                      '<div data-src="../d.json"></div>',
                       css="/* https://fontawesome.com */ .a{background:url(data:,AA)}",
-                      js='var ns = "http://www.w3.org/2000/svg";')
+                      js=f'var ns = "{SVG_NS}"; document.createElementNS(\'{SVG_NS}\', "g");',
+                      svg='<g id="a"><use xlink:href="#a"/></g>')
     assert check_site(site) == []
 
 
@@ -182,11 +270,30 @@ def test_check_site_accepts_a_clean_site(tmp_path):
         ('<h2 id="x"></h2>', ".a{background:url(missing.png)}", "", "missing file"),
         ('<h2 id="x"></h2>', "", 'fetch("https://api.example.com/x")', "another host"),
         ('<h2 id="x"></h2><script>fetch("https://t.example/x")</script>', "", "", "another host"),
+        # the SVG namespace name is allowed as a namespace name only, never as a fetched URL
+        ('<h2 id="x"></h2>', "", f'fetch("{SVG_NS}")', "another host"),
+        ('<h2 id="x"></h2>', "", f'var u = "{SVG_NS}/icons.svg";', "another host"),
+        (f'<img src="{SVG_NS}"><h2 id="x"></h2>', "", "", "another host"),
+        (f'<div data-src="{SVG_NS}"></div><h2 id="x"></h2>', "", "", "another host"),
+        ('<div data-src="../missing.json"></div><h2 id="x"></h2>', "", "", "missing file"),
+        ('<svg xmlns:dc="http://purl.org/dc/elements/1.1/"></svg><h2 id="x"></h2>', "", "",
+         "another host"),
+        ('<h2 id="x" title="see https://example.org/"></h2>', "", "", ""),
     ],
 )
 def test_check_site_finds_each_kind_of_problem(tmp_path, page, css, js, expected):
     problems = check_site(_mini_site(tmp_path, page, css, js))
+    if not expected:  # a URL inside ordinary text of an attribute is not a reference
+        assert problems == []
+        return
     assert len(problems) == 1 and expected in problems[0], problems
+
+
+@pytest.mark.parametrize("body", [f'<image href="{SVG_NS}"/>', '<image href="https://e.org/i.png"/>',
+                                  '<style>@import url(https://fonts.example.com/f.css);</style>'])
+def test_check_site_svg_urls_outside_namespaces(tmp_path, body):
+    problems = check_site(_mini_site(tmp_path, '<h2 id="x"></h2>', svg=body))
+    assert len(problems) == 1 and "SVG names another host" in problems[0], problems
 
 
 # --- a build that must fail (fast enough: about a second) --------------------------------

@@ -7,15 +7,25 @@ What they do, in build order:
                       default ``SOURCE_DATE_EPOCH`` to the last commit's time (reproducible dates),
                       open the block cache keyed on the package and site-layer sources, and under
                       ``mkdocs serve`` drop stale ``fourbar`` modules when the package changed.
+                      Also pick the edition (``FOURBAR_EDITION``, below).
 ``on_files``          add every ``lectures/**/*.md`` as a page at ``lectures/...`` (docs_dir stays
-                      ``docs/``; no symlinks) and every figure a page asks for as a generated
-                      ``figures/<name>.svg``.
+                      ``docs/``; no symlinks), every figure a page asks for as a generated
+                      ``figures/<name>.svg`` and every explorer's data as a generated
+                      ``assets/explorer/linkage-A1-A2-A3-A4.json``.
 ``on_page_markdown``  expand the ``<!-- fourbar:... -->`` directives (see
                       ``fourbar_site.directives``); any failure stops the build with page:line.
+``on_page_content``   keep each lecture's HTML for the course pack.
+``on_page_context``   fill the course-pack page (``docs/print.md``) with every lecture's HTML, in
+                      navigation order (``fourbar_site.pack``).
 
 Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it;
 ``FOURBAR_SITE_PLAIN=1`` renders every directive as an empty placeholder without computing
 (the benchmark's "plain" build).
+
+Editions: ``FOURBAR_EDITION=instructor`` builds the instructor edition: every exercise gets its
+worked solution, every page a banner and ``noindex``, and the site goes to ``site-instructor/``
+instead of ``site/`` (unless ``--site-dir`` names another directory), so that it is never
+published by accident. Unset, empty or ``public``: the public (student) edition.
 """
 
 from __future__ import annotations
@@ -37,7 +47,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from fourbar_site import directives, providers, render, tables, values  # noqa: E402
+from fourbar_site import directives, pack, providers, render, tables, values  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 
@@ -45,12 +55,24 @@ log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
 LECTURES = "lectures"
 FIGURES = "figures"
+EXPLORERS = "assets/explorer"
+EDITIONS = ("public", "instructor")
+INSTRUCTOR_SITE_DIR = "site-instructor"
 
 _state: dict[str, Any] = {"command": "build", "package_digest": None}
 
 
 def _plain() -> bool:
     return os.environ.get("FOURBAR_SITE_PLAIN") == "1"
+
+
+def edition() -> str:
+    """The edition asked for by ``FOURBAR_EDITION`` (``public`` when unset or empty)."""
+    value = os.environ.get("FOURBAR_EDITION", "").strip().lower() or "public"
+    if value not in EDITIONS:
+        raise PluginError(
+            f"fourbar site: FOURBAR_EDITION must be 'public' or 'instructor', got {value!r}")
+    return value
 
 
 def on_startup(command: str, dirty: bool) -> None:
@@ -76,6 +98,17 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     cache_dir = Path(os.environ.get("FOURBAR_SITE_CACHE_DIR", root / ".cache" / "fourbar-site"))
     _state["cache"] = BlockCache(cache_dir, f"{package}:{site_layer}")
     _state["figures"] = {}
+    _state["explorers"] = {}
+    _state["contents"] = {}
+    _state["pack"] = None
+    ed = edition()
+    _state["edition"] = ed
+    config.extra["fourbar_edition"] = ed
+    if ed == "instructor":
+        if Path(config.site_dir).resolve() == (root / "site").resolve():
+            config.site_dir = str(root / INSTRUCTOR_SITE_DIR)
+        config.site_name = f"{config.site_name} (instructor edition)"
+    log.info("fourbar site: %s edition into %s", ed, config.site_dir)
     return config
 
 
@@ -105,13 +138,18 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
                 raise SiteError(f"{uri} exists both in docs/ and in {LECTURES}/")
             files.append(File(uri, str(root), config.site_dir, config.use_directory_urls))
         names: dict[str, str] = {}
+        linkages: dict[tuple[float, ...], str] = {}
         for f in files.documentation_pages():
             text = Path(f.abs_src_path).read_text(encoding="utf-8") if f.abs_src_path else ""
             for _, _, d in directives.iter_directives(text, f.src_uri):
                 if d.kind == "figure":
                     names.setdefault(d.args, d.where())
+                elif d.kind == "explorer":
+                    linkages.setdefault(directives.explorer_args(d.args).links, d.where())
         for name in sorted(names):
             _add_figure(files, config, name, names[name])
+        for links in sorted(linkages):
+            _add_explorer(files, config, links, linkages[links])
     except SiteError as exc:
         raise _fail(exc) from exc
     return files
@@ -139,6 +177,28 @@ def _add_figure(files: Files, config: MkDocsConfig, name: str, where: str) -> No
     _state["figures"][name] = (file, data["alt"], data["caption"])
 
 
+def _add_explorer(files: Files, config: MkDocsConfig, links: tuple[float, ...],
+                  where: str) -> None:
+    args = directives.ExplorerArgs(links, None, "minus")  # type: ignore[arg-type]
+    uri = f"{EXPLORERS}/{args.stem}.json"
+    if uri in files.src_uris:
+        raise SiteError(f"{where}: {uri} exists in docs/ and would be generated")
+    if _plain():
+        text = '{"format":"fourbar-explorer/1"}'
+    else:
+        key = f"explorer {' '.join(f'{a:g}' for a in links)} n={providers.EXPLORER_SAMPLES}"
+        try:
+            text = _state["cache"].get_or_compute(key, lambda: providers.explorer_json(links))
+        except SiteError as exc:
+            raise SiteError(f"{where}: {exc}") from exc
+        except Exception as exc:
+            msg = f"{where}: explorer data for {args.stem} failed: {type(exc).__name__}: {exc}"
+            raise SiteError(msg) from exc
+    file = File.generated(config, uri, content=text)
+    files.append(file)
+    _state["explorers"][args.stem] = file
+
+
 def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
     cache: BlockCache = _state["cache"]
     if d.kind in ("eq", "table", "figure"):
@@ -149,10 +209,25 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
     if d.kind == "figure":
         file, alt, caption = _state["figures"][d.args]
         return render.figure_html(d.args, file.url_relative_to(page.file), alt, caption)
+    if d.kind == "explorer":
+        ea = directives.explorer_args(d.args)
+        src = _state["explorers"][ea.stem].url_relative_to(page.file)
+        return render.explorer_html(src, ea.links, ea.theta1, ea.mode)
+    if d.kind == "coursepack":
+        if _state["pack"] not in (None, page.file.src_uri):
+            raise SiteError(f"a second course pack (the first is {_state['pack']})")
+        _state["pack"] = page.file.src_uri
+        return pack.PLACEHOLDER
+    if d.kind == "exercise":
+        anchor = f"exercise-{directives.exercise_args(d.args)[0]}"
+        if anchor in seen:
+            raise SiteError(f"#{anchor} appears twice on this page")
+        seen.add(anchor)
     if _plain():
         return {"eq": f'<div id="eq-{d.args}"></div>', "table": f'<div id="table-{d.args}"></div>',
-                "value": "0", "cli": "", "verify": ""}[d.kind]
-    return cache.get_or_compute(d.key(), lambda: _compute(d))
+                "value": "0", "cli": "", "verify": "", "exercise": ""}[d.kind]
+    key = d.key() + (f" edition={_state['edition']}" if d.kind == "exercise" else "")
+    return cache.get_or_compute(key, lambda: _compute(d))
 
 
 def _compute(d: directives.Directive) -> str:
@@ -167,15 +242,49 @@ def _compute(d: directives.Directive) -> str:
         return render.verify_markdown(providers.verify_report())
     if d.kind == "cli":
         return render.cli_markdown(providers.cli_reference([d.args] if d.args else []))
+    if d.kind == "exercise":
+        name, level = directives.exercise_args(d.args)
+        ex = providers.exercise(name, level)
+        solution = ex.solution if _state["edition"] == "instructor" else None
+        return render.exercise_markdown(name, ex.student, ex.answers, solution)
     raise SiteError(f"no renderer for fourbar:{d.kind}")
 
 
 def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
     seen: set[str] = set()
     try:
-        return directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen))
+        out = directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen))
     except SiteError as exc:
         raise _fail(exc) from exc
+    kinds = {d.kind for _, _, d in directives.iter_directives(markdown, page.file.src_uri)}
+    # the explorer's script and style are linked only by pages that show one (main.html)
+    page.meta["fourbar_explorer"] = bool(kinds & {"explorer", "coursepack"})
+    return out
+
+
+def on_page_content(html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
+    if page.file.src_uri.startswith(f"{LECTURES}/"):
+        _state["contents"][page.file.src_uri] = html
+    return html
+
+
+def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -> dict:
+    """Fill the course pack with every lecture of the navigation, in order."""
+    if page.file.src_uri != _state["pack"]:
+        return context
+    from mkdocs.structure.toc import AnchorLink, TableOfContents
+
+    lectures = [
+        pack.Lecture(p.url, pack.stem_of(p.file.src_uri), p.title or p.file.name,
+                     _state["contents"][p.file.src_uri])
+        for p in nav.pages if p.file.src_uri in _state["contents"]
+    ]
+    content = page.content or ""
+    if content.count(pack.PLACEHOLDER) != 1:
+        raise _fail(SiteError(f"{page.file.src_uri}: the course pack's placeholder is missing"))
+    page.content = content.replace(pack.PLACEHOLDER, pack.assemble(lectures, page.url))
+    page.toc = TableOfContents([AnchorLink(lec.title, lec.stem, 2) for lec in lectures])
+    return context
 
 
 def on_post_build(config: MkDocsConfig) -> None:

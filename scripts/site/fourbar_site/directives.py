@@ -9,13 +9,18 @@ A directive is an HTML comment whose text starts with ``fourbar:``::
     <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] fmt=.4f -->
     <!-- fourbar:cli -->                       the CLI reference (every subcommand's --help)
     <!-- fourbar:verify -->                    the verification and errata report
+    <!-- fourbar:explorer 5 6 8 2 theta1=45 -->   the interactive linkage explorer (data: JSON)
+    <!-- fourbar:exercise velocity -->         a problem set's exercise (answers hidden; worked
+                                               solution in the instructor edition only)
+    <!-- fourbar:coursepack -->                every lecture on one page (docs/print.md only)
 
 HTML comments cannot collide with LaTeX braces or with Jinja, and a page that is read without
 the hook shows nothing where a block goes (rather than half-rendered markup).
 
 Rules (all checked; a violation stops the build with ``page:line: message``):
 
-* ``eq``, ``table``, ``figure``, ``cli`` and ``verify`` are *block* directives: alone on their line
+* ``eq``, ``table``, ``figure``, ``cli``, ``verify``, ``explorer``, ``exercise`` and
+  ``coursepack`` are *block* directives: alone on their line
   (indentation is kept, so they work inside admonitions and content tabs).
 * ``value`` is *inline*: it may sit anywhere in a line, also inside ``$...$`` math; it is
   replaced by plain text (the formatted number).
@@ -36,6 +41,7 @@ from .errors import SiteError
 #: Every directive kind and whether it is a block (True) or inline (False) directive.
 KINDS: dict[str, bool] = {
     "eq": True, "table": True, "figure": True, "cli": True, "verify": True, "value": False,
+    "explorer": True, "exercise": True, "coursepack": True,
 }
 
 DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->")
@@ -48,6 +54,12 @@ ARGS = {
     "figure": re.compile(r"^(?P<name>[a-z][a-z0-9_-]*)$"),
     "cli": re.compile(r"^(?P<command>[a-z][a-z0-9_-]*)?$"),
     "verify": re.compile(r"^$"),
+    "explorer": re.compile(
+        r"^(?P<links>[0-9]+(?:\.[0-9]+)?(?:\s+[0-9]+(?:\.[0-9]+)?){3})"
+        r"(?P<options>(?:\s+(?:theta1=-?[0-9]+(?:\.[0-9]+)?|mode=(?:minus|plus)))*)$"
+    ),
+    "exercise": re.compile(r"^(?P<set>[a-z][a-z0-9-]*)(?:\s+level=(?P<level>[1-5]))?$"),
+    "coursepack": re.compile(r"^$"),
 }
 ROMAN = {"I": "1", "II": "2", "III": "3", "IV": "4"}
 
@@ -67,6 +79,36 @@ class Directive:
     def key(self) -> str:
         """Normalised text identifying what is computed (the cache key's variable part)."""
         return f"{self.kind} {self.args}"
+
+
+@dataclass(frozen=True)
+class ExplorerArgs:
+    """The arguments of ``<!-- fourbar:explorer A1 A2 A3 A4 [theta1=DEG] [mode=M] -->``."""
+
+    links: tuple[float, float, float, float]
+    theta1: float | None
+    mode: str
+
+    @property
+    def stem(self) -> str:
+        """File name stem of the linkage's data: ``linkage-5-6-8-2``."""
+        return "linkage-" + "-".join(f"{a:g}" for a in self.links)
+
+
+def explorer_args(args: str) -> ExplorerArgs:
+    """Parse the (checked, normalised) argument string of an explorer directive."""
+    words = args.split()
+    links = tuple(float(w) for w in words[:4])
+    opts = dict(w.split("=", 1) for w in words[4:])
+    theta1 = float(opts["theta1"]) if "theta1" in opts else None
+    return ExplorerArgs(links, theta1, opts.get("mode", "minus"))  # type: ignore[arg-type]
+
+
+def exercise_args(args: str) -> tuple[str, int]:
+    """(set name, heading level) of an exercise directive (level 2 unless given)."""
+    m = ARGS["exercise"].match(args)
+    assert m is not None
+    return m["set"], int(m["level"] or 2)
 
 
 def _code_mask(lines: list[str]) -> list[bool]:
@@ -107,7 +149,13 @@ def _check_args(kind: str, args: str, where: str) -> str:
         raise SiteError(f"{where}: bad arguments for fourbar:{kind}: {args!r}")
     if kind == "table":
         return ROMAN.get(args, args)
-    return args
+    if kind == "explorer":
+        opts = m["options"].split()
+        names = [o.split("=")[0] for o in opts]
+        if len(set(names)) != len(names):
+            raise SiteError(f"{where}: fourbar:explorer gives an option twice: {args!r}")
+        return " ".join([*m["links"].split(), *sorted(opts)])
+    return " ".join(args.split())
 
 
 def iter_directives(text: str, page: str) -> Iterator[tuple[int, re.Match[str], Directive]]:

@@ -222,3 +222,50 @@ def cli_reference(commands: list[str]) -> list[tuple[str, str]]:
     if missing:
         raise SiteError(f"fourbar has no subcommand {', '.join(sorted(missing))}")
     return pairs if not commands else pairs[1:]
+
+
+#: theta1 samples per assembly mode in the explorer's data (1° steps over a full turn).
+EXPLORER_SAMPLES = 361
+
+
+def explorer_json(links: tuple[float, float, float, float]) -> str:
+    """The explorer's data for a linkage (``fourbar.content.explorer``, ``fourbar-explorer/1``)."""
+    purpose = "the linkage explorer"
+    mod = _module("fourbar.content.explorer", purpose)
+    data, to_json = _attr(mod, "data", purpose), _attr(mod, "to_json", purpose)
+    return to_json(data(core("Linkage")(*links), EXPLORER_SAMPLES))
+
+
+@dataclass(frozen=True)
+class Exercise:
+    """A book exercise in its parts: what every edition shows, the short answers, and the
+    worked solution (instructor edition only)."""
+
+    student: str
+    answers: list[tuple[str, str]]
+    solution: str
+
+
+def exercise(set_name: str, level: int) -> Exercise:
+    """The exercise of problem set ``set_name`` (``fourbar.assign``), split by edition.
+
+    ``fourbar.assign.book.exercise_markdown`` gives the student text (``solutions=False``) and
+    the same text followed by the worked solution (``solutions=True``); the short answers come
+    from ``fourbar.assign.sets.exercise`` (each question's answer, 4 decimals, and unit).
+    """
+    purpose = f"exercise {set_name!r}"
+    book = _module("fourbar.assign.book", purpose)
+    sets = _module("fourbar.assign.sets", purpose)
+    fmt = _attr(_module("fourbar.assign.work", purpose), "fmt", purpose)
+    markdown = _attr(book, "exercise_markdown", purpose)
+    student = markdown(set_name, solutions=False, figure=True, heading_level=level).rstrip("\n")
+    full = markdown(set_name, solutions=True, figure=True, heading_level=level).rstrip("\n")
+    if not full.startswith(student) or len(full) == len(student):
+        raise SiteError(f"{purpose}: the instructor text does not extend the student text")
+    ex = _attr(sets, "exercise", purpose)(set_name)
+    answers = []
+    for q in ex["questions"]:
+        unit = q["unit"]
+        text = fmt(q["answer"]) + (unit if unit == "°" else f" {unit}" if unit else "")
+        answers.append((q["prompt"], text))
+    return Exercise(student, answers, full[len(student):].strip("\n"))

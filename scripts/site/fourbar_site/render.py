@@ -230,3 +230,61 @@ def verify_markdown(report: list[dict]) -> str:
     out.append(f'<div class="fb-verified"><table><thead><tr><th>Item</th><th>Evidence</th></tr>'
                f"</thead><tbody>{rows}</tbody></table></div>")
     return "\n".join(out) + "\n"
+
+
+def explorer_html(src: str, links: tuple[float, ...], theta1: float | None, mode: str) -> str:
+    """The explorer's mount point (``docs/assets/explorer/explorer.js`` fills it in); ``src``
+    is the URL of its JSON data relative to the page. A print-only line replaces it on paper."""
+    lengths = ", ".join(f"{a:g}" for a in links)
+    attrs = f' data-theta1="{theta1:g}"' if theta1 is not None else ""
+    return (
+        f'<div class="fb-explorer">'
+        f'<div class="fourbar-explorer" data-src="{html.escape(src)}"{attrs} '
+        f'data-mode="{html.escape(mode)}" aria-label="Linkage explorer for a = {lengths}">'
+        "<noscript><p>The linkage explorer needs JavaScript.</p></noscript></div>"
+        f'<p class="fb-print-only">An interactive explorer of the linkage a = ({lengths}) is on '
+        "this page of the web edition.</p></div>"
+    )
+
+
+_SVG_ID = re.compile(r'\bid="([^"]+)"')
+_METADATA = re.compile(r"\s*<metadata>.*?</metadata>", re.DOTALL)
+
+
+def scope_svg(svg: str, prefix: str) -> str:
+    """An SVG made safe to inline in a page: its ids (and references to them) get ``prefix``
+    so that two figures on one page cannot clash, and its ``<metadata>`` (which names the
+    drawing program's web site) is dropped."""
+    svg = _METADATA.sub("", svg)
+    for name in sorted(set(_SVG_ID.findall(svg)), key=len, reverse=True):
+        new = f"{prefix}-{name}"
+        svg = svg.replace(f'id="{name}"', f'id="{new}"').replace(f"url(#{name})", f"url(#{new})")
+        svg = svg.replace(f'href="#{name}"', f'href="#{new}"')
+    return svg
+
+
+_INLINE_SVG = re.compile(r"<svg\b.*?</svg>", re.DOTALL)
+
+
+def exercise_markdown(name: str, student: str, answers: list[tuple[str, str]],
+                      solution: str | None) -> str:
+    """An exercise: the student text with each final answer behind a click, plus (instructor
+    edition, ``solution`` given) the worked solution in a ``fb-solution`` block."""
+    body = _INLINE_SVG.sub(lambda m: scope_svg(m.group(0), f"ex-{name}"), student)
+    out = [f'<div class="fb-exercise" markdown="1" id="exercise-{html.escape(name)}">', "",
+           body, ""]
+    out.append('??? success "Answers"')
+    out.append("")
+    for i, (_prompt, value) in enumerate(answers, 1):
+        out.append(f"    {i}. {_md_escape(value)}")
+    out.append("")
+    if solution is not None:
+        out += ['<div class="fb-solution" markdown="1">', "",
+                _INLINE_SVG.sub(lambda m: scope_svg(m.group(0), f"ex-{name}-s"), solution),
+                "", "</div>", ""]
+    out.append("</div>")
+    return "\n".join(out)
+
+
+def _md_escape(text: str) -> str:
+    return re.sub(r"([\\`*_#|!<>])", r"\\\1", text)  # not [ ]: \[ starts display math

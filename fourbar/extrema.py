@@ -11,10 +11,17 @@ into polynomials; eliminating v4 leaves one polynomial in v1, the resultant
 
     R(v1) = (A v1^2 + C)^(2q) * prod over the two roots v4 of Eq. (5) of G(v1, v4),
 
-of degree at most 4(p + q). R is evaluated at roots of unity (the two v4 roots by the quadratic
-formula) and its coefficients recovered exactly by an FFT; its real roots are the critical v1.
-Each is then assigned to the assembly mode in which g vanishes and polished by a few secant
+of degree at most 4(p + q). With z = e^{i t1} (so v1 = -i (z - 1)/(z + 1)), R(v1) (z + 1)^D is
+a polynomial in z whose roots on the unit circle are the real critical t1; its coefficients come
+exactly from an FFT of samples of R on that circle (the two v4 roots by the quadratic formula).
+When a1 turns fully, the roots of the branch's own trigonometric interpolant are added as
+candidates, for linkages whose clustered roots make the resultant ill-conditioned. Each
+candidate is then assigned to the assembly mode in which g vanishes and polished by secant
 steps on g itself, so the result is as exact as the floating-point evaluation of g.
+
+Known limit: next to a change-point pose (a linkage within about 1e-3 of s + l = p + q) the
+extremes of theta4'' crowd together and one may be missed; change-point poses themselves are
+left out with a note.
 """
 
 from __future__ import annotations
@@ -26,8 +33,8 @@ import numpy as np
 
 from fourbar.errors import FourbarError
 from fourbar.kinematics.position import MODES, angles, mode_sign
-from fourbar.kinematics.state import analyze
-from fourbar.linkage import Linkage
+from fourbar.kinematics.rates import basis
+from fourbar.linkage import REL_TOL, Linkage
 
 Trig = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
@@ -150,7 +157,7 @@ class _Freudenstein:
             return np.array([])
         roots = np.roots(coef[: nz[-1] + 1][::-1])
         # generous: a candidate that is not a root on a real branch is rejected after polishing
-        keep = np.abs(np.abs(roots) - 1.0) <= 1e-3
+        keep = np.abs(np.abs(roots) - 1.0) <= 2e-2  # clustered roots sit slightly off the circle
         return np.sort(np.angle(roots[keep]))
 
 
@@ -181,12 +188,41 @@ def _branch(lk: Linkage, sigma: int):
     return t4_of
 
 
+def _branch_angles(lk: Linkage, g: Trig, sigma: int) -> list[float]:
+    """Real roots theta1 of g along one crank branch, from the branch's own trigonometric
+    interpolant: g(theta1, theta4(theta1)) is analytic and 2 pi-periodic when a1 turns fully,
+    so its Fourier coefficients decay geometrically (the sample count doubles until they have);
+    the roots of that trigonometric polynomial on the unit circle complete the resultant's
+    candidates where clustered roots make the resultant ill-conditioned. Each candidate is
+    still polished on g itself."""
+    if lk.range_of_motion(1) is not None:
+        return []  # a rocker's branch is not periodic in theta1
+    n = 32
+    while True:
+        t1 = 2 * math.pi * np.arange(n) / n
+        c = np.fft.fft(g(t1, angles(lk.a, t1, 1, sigma)[:, 3])) / n
+        c = np.concatenate([c[n // 2 + 1:], c[: n // 2]])  # z^-(n/2-1) .. z^(n/2-1)
+        top = np.max(np.abs(c))
+        tail = max(np.max(np.abs(c[: n // 8])), np.max(np.abs(c[-n // 8:])))
+        if tail <= 1e-13 * top or n >= 512:
+            break
+        n *= 2
+    big = np.nonzero(np.abs(c) > 1e-14 * top)[0]
+    if big.size < 2:
+        return []
+    roots = np.roots(c[big[0]: big[-1] + 1][::-1])
+    keep = np.abs(np.abs(roots) - 1.0) <= 1e-2
+    return list(np.angle(roots[keep]))
+
+
 def _critical(
     lk: Linkage, fr: _Freudenstein, g: Trig, deg: tuple[int, int], power: int, sigma: int
 ) -> list[float]:
     """theta1 values (radians, sorted, in (-pi, pi]) on branch sigma where g vanishes."""
     t4_of = _branch(lk, sigma)
     cands = list(fr.resultant_angles(g, deg))
+    if g.__name__ == "g_jerk":  # the high-degree condition, where clusters occur
+        cands += _branch_angles(lk, g, sigma)
     found: list[tuple[float, float]] = []  # (residual, theta1)
     # g's magnitude along the branch, to judge "zero" (a normalisation, not a search)
     probe = [(x, t4_of(x)) for x in np.linspace(-math.pi, math.pi, 17)]
@@ -218,8 +254,83 @@ def _critical(
     return sorted(roots)
 
 
+def _regular(lk: Linkage, roots: list[float], sigma: int, what: str, notes: list[str]) -> list:
+    """Drop flat change-point poses, where every joint rate vanishes (the velocity basis is
+    zero), the ratio is 0/0 and the motion branches. On a change-point linkage the roots found
+    within about 0.06 deg of the flat pose are artefacts of the two branches crossing there, so
+    the tolerance is wider (1e-3 of the squared length scale)."""
+    keep = []
+    tol = (1e-3 if lk.grashof == "change-point" else REL_TOL) * lk.scale**2
+    for t1 in roots:
+        m = basis(lk.a, angles(lk.a, np.array([t1]), 1, sigma))[0]
+        if np.all(np.abs(m) <= tol):
+            notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is at (or next to) a change point "
+                         "(flat pose, branches cross, ratio undefined); left out")
+        else:
+            keep.append(t1)
+    return keep
+
+
+def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
+    """Extremes of theta4'/theta1' in one assembly mode: the roots of dP13/dtheta1 (Eq. 32).
+
+    Returns ``[{"theta1", "ratio", "P13", "kind"}]`` sorted by theta1 (degrees in (-180, 180]);
+    ``P13`` is the x-coordinate of the centre on the ground line, ``kind`` "max" or "min".
+    """
+    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
+    notes = [] if notes is None else notes
+    t4_of = _branch(linkage, sigma)
+    out = []
+    roots = _critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma)
+    for t1 in _regular(linkage, roots, sigma, "ratio", notes):
+        t4 = t4_of(t1)
+        d1, _, d3 = fr.derivatives(np.array(t1), np.array(t4))
+        xn, xd, *_ = fr.p13_parts(t1, t4)
+        out.append({"theta1": math.degrees(t1), "ratio": float(d1),
+                    "P13": float(xn / xd) if xd != 0 else None,
+                    "kind": "max" if d3 < 0 else "min"})
+    return out
+
+
+def unit_ratio_poses(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
+    """Poses where the coupler is parallel to the ground line, so P13 is at infinity and
+    theta4'/theta1' = 1 (Table II, Eqs. 33-38): ``[{"theta1", "theta4"}]`` in degrees."""
+    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
+    notes = [] if notes is None else notes
+    t4_of = _branch(linkage, sigma)
+    roots = _critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma)
+    return [{"theta1": math.degrees(t1), "theta4": math.degrees(t4_of(t1))}
+            for t1 in _regular(linkage, roots, sigma, "unit", notes)]
+
+
+def alpha4_extrema(
+    linkage: Linkage, mode: object = "minus", omega1: float = 1.0, notes: list | None = None
+) -> list:
+    """Extremes of theta4'' at constant theta1' = omega1 (Table IV): the roots of theta4''' = 0.
+
+    Returns ``[{"theta1", "omega4", "alpha4", "kind"}]`` (degrees, rad/s, rad/s^2).
+    """
+    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
+    notes = [] if notes is None else notes
+    t4_of = _branch(linkage, sigma)
+    w = float(omega1)
+    out = []
+    roots = _critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma)
+    for t1 in _regular(linkage, roots, sigma, "alpha4", notes):
+        d1, d2, _ = fr.derivatives(np.array(t1), np.array(t4_of(t1)))
+        # max or min: the sign of a central second difference of theta4''
+        h = 1e-3
+        side = [fr.derivatives(np.array(x), np.array(t4_of(x)))[1] for x in (t1 - h, t1 + h)]
+        out.append({"theta1": math.degrees(t1), "omega4": float(d1) * w,
+                    "alpha4": float(d2) * w * w,
+                    "kind": "max" if side[0] + side[1] < 2 * d2 else "min"})
+    return out
+
+
 def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
-    """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1'.
+    """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1',
+    in both assembly modes (:func:`ratio_extrema`, :func:`unit_ratio_poses`,
+    :func:`alpha4_extrema`).
 
     Parameters
     ----------
@@ -230,10 +341,8 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
     Returns
     -------
     dict
-        ``{"modes": [{"mode", "ratio_extrema": [{"theta1", "ratio", "P13", "kind"}],
-        "unit_ratio": [{"theta1", "theta4"}], "alpha4_extrema": [{"theta1", "omega4",
-        "alpha4", "kind"}]}, ...]}`` with angles in degrees in (-180, 180], P13 the x-coordinate
-        of the centre on the ground line, and kind "max" or "min".
+        ``{"linkage", "omega1", "modes": [{"mode", "ratio_extrema", "unit_ratio",
+        "alpha4_extrema", "notes"}, ...]}`` with angles in degrees in (-180, 180].
 
     Examples
     --------
@@ -244,60 +353,14 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
     w = float(omega1)
     if not math.isfinite(w):
         raise FourbarError("omega1 must be finite")
-    fr = _Freudenstein(linkage)
     out = []
     for mode in MODES:
-        sigma = mode_sign(mode)
         notes: list[str] = []
-
-        def regular(
-            roots: list[float], what: str, sigma: int = sigma, notes: list[str] = notes
-        ) -> list[float]:
-            """Drop flat change-point poses, where the ratio is 0/0 and the motion branches."""
-            keep = []
-            for t1 in roots:
-                if "change-point" in analyze(linkage, math.degrees(t1), 1, sigma).flags:
-                    notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is a change point "
-                                 "(flat pose, ratio undefined); left out")
-                else:
-                    keep.append(t1)
-            return keep
-
-        ratio_ex = []
-        for t1 in regular(_critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma), "ratio"):
-            t4 = _branch(linkage, sigma)(t1)
-            d1, d2, d3 = fr.derivatives(np.array(t1), np.array(t4))
-            xn, xd, *_ = fr.p13_parts(t1, t4)
-            ratio_ex.append(
-                {
-                    "theta1": math.degrees(t1),
-                    "ratio": float(d1),
-                    "P13": float(xn / xd) if xd != 0 else None,
-                    "kind": "max" if d3 < 0 else "min",
-                }
-            )
-        unit = []
-        for t1 in regular(_critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma), "unit"):
-            t4 = _branch(linkage, sigma)(t1)
-            unit.append({"theta1": math.degrees(t1), "theta4": math.degrees(t4)})
-        acc_ex = []
-        for t1 in regular(_critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma), "alpha4"):
-            t4 = _branch(linkage, sigma)(t1)
-            d1, d2, _ = fr.derivatives(np.array(t1), np.array(t4))
-            # max or min: the sign of a central second difference of theta4''
-            h = 1e-3
-            side = [
-                fr.derivatives(np.array(x), np.array(_branch(linkage, sigma)(x)))[1]
-                for x in (t1 - h, t1 + h)
-            ]
-            acc_ex.append(
-                {
-                    "theta1": math.degrees(t1),
-                    "omega4": float(d1) * w,
-                    "alpha4": float(d2) * w * w,
-                    "kind": "max" if side[0] + side[1] < 2 * d2 else "min",
-                }
-            )
-        out.append({"mode": mode, "ratio_extrema": ratio_ex, "unit_ratio": unit,
-                    "alpha4_extrema": acc_ex, "notes": notes})
+        out.append({
+            "mode": mode,
+            "ratio_extrema": ratio_extrema(linkage, mode, notes),
+            "unit_ratio": unit_ratio_poses(linkage, mode, notes),
+            "alpha4_extrema": alpha4_extrema(linkage, mode, w, notes),
+            "notes": notes,
+        })
     return {"linkage": list(linkage.a), "omega1": w, "modes": out}

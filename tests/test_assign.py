@@ -459,4 +459,5 @@ def test_benchmark_1000_students(tmp_path, capsys):
     assert code == 0
     assert len(json.loads((tmp_path / "hw/key/answers.json").read_text())) == 1000
     assert len(list((tmp_path / "hw/students").iterdir())) == 2000
-    assert elapsed < 10.0, f"1000 students took {elapsed:.1f} s"
+    # the time is measured by scripts/bench.py (no timing asserts in tests)
+    print(f"1000 students: {elapsed:.1f} s")

@@ -11,11 +11,8 @@ from __future__ import annotations
 import math
 from functools import cached_property
 
-import numpy as np
-
 from fourbar import Linkage, analyze
-from fourbar.extrema import _branch, _critical, _Freudenstein
-from fourbar.kinematics.position import mode_sign
+from fourbar.extrema import ratio_extrema
 
 
 def fmt(x: float, digits: int = 4) -> str:
@@ -57,21 +54,10 @@ class Work:
     @cached_property
     def ratio_extrema(self) -> list[dict]:
         """Extremes of theta4'/theta1' over a full turn of a1 in this variant's mode (Eq. 32):
-        ``[{"theta1": deg in [0, 360), "ratio": r, "P13": x}]`` sorted by theta1.
-
-        Uses the root finder of :mod:`fourbar.extrema` for one mode only (the public
-        :func:`fourbar.extrema.extrema` solves six problems; this needs one)."""
-        lk = self.linkage
-        fr = _Freudenstein(lk)
-        sigma = mode_sign(self.mode)
-        t4_of = _branch(lk, sigma)
-        out = []
-        for t1 in _critical(lk, fr, fr.g_p13, (3, 3), 6, sigma):
-            t4 = t4_of(t1)
-            d1, _, _ = fr.derivatives(np.array(t1), np.array(t4))
-            xn, xd, *_ = fr.p13_parts(t1, t4)
-            out.append({"theta1": math.degrees(t1) % 360.0, "ratio": float(d1),
-                        "P13": float(xn / xd) if xd != 0 else math.inf})
+        ``[{"theta1": deg in [0, 360), "ratio": r, "P13": x}]`` sorted by theta1."""
+        out = [{"theta1": e["theta1"] % 360.0, "ratio": e["ratio"],
+                "P13": e["P13"] if e["P13"] is not None else math.inf}
+               for e in ratio_extrema(self.linkage, self.mode)]
         return sorted(out, key=lambda e: e["theta1"])
 
     def extreme(self, which: str) -> dict:

@@ -43,7 +43,10 @@ KENNEDY_LINES = {
 
 
 def _cross(p: NDArray, q: NDArray) -> NDArray:
-    return np.cross(p, q)
+    """Cross product on the last axis (np.cross has a large fixed cost for single points)."""
+    p0, p1, p2 = p[..., 0], p[..., 1], p[..., 2]
+    q0, q1, q2 = q[..., 0], q[..., 1], q[..., 2]
+    return np.stack([p1 * q2 - p2 * q1, p2 * q0 - p0 * q2, p0 * q1 - p1 * q0], axis=-1)
 
 
 def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
@@ -151,7 +154,7 @@ def ratios_from_centres(a: tuple[float, float, float, float], th: NDArray) -> di
 
 
 def kennedy_distances(
-    a: tuple[float, float, float, float], th: NDArray
+    a: tuple[float, float, float, float], th: NDArray, c: dict[str, NDArray] | None = None
 ) -> dict[str, dict[str, float | None]]:
     """Signed distances d_XY between the three centres of each Aronhold-Kennedy line, for one
     pose (``th``: the four joint angles in radians). ``None`` where a centre is at infinity.
@@ -159,7 +162,7 @@ def kennedy_distances(
     Keys are the line names of :data:`KENNEDY_LINES`; inner keys "XY" such as "P13P14".
     The direction of each line is that of :func:`line_direction` through its two primary centres.
     """
-    c = icv_homogeneous(a, th)
+    c = icv_homogeneous(a, th) if c is None else c  # reuse the caller's centres
     out: dict[str, dict[str, float | None]] = {}
     for name, (pts, _) in KENNEDY_LINES.items():
         _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
@@ -178,14 +181,14 @@ def kennedy_distances(
 
 
 def collineation_axis(
-    a: tuple[float, float, float, float], th: NDArray
+    a: tuple[float, float, float, float], th: NDArray, c: dict[str, NDArray] | None = None
 ) -> dict[str, list[float] | None] | None:
     """The collineation axis, the line through P13 and P24 (Freudenstein's theorem 2), for one
     pose: ``{"point": [x, y], "direction": [ux, uy]}`` with a finite point on it and a unit
     direction (positive x); when P13 or P24 is at infinity the axis runs through the finite one
     parallel to the direction of the other. ``None`` if both are at infinity or they coincide.
     """
-    c = icv_homogeneous(a, th)
+    c = icv_homogeneous(a, th) if c is None else c  # reuse the caller's centres
     p, q = c["P13"], c["P24"]
     if p[2] == 0.0 and q[2] == 0.0:
         return None

@@ -180,8 +180,8 @@ def analyze(
         alpha={i + 1: float(acc[i]) for i in range(4)},
         ratios=_ratio_table(m, scale),
         icv=icvs,
-        kennedy=centres.kennedy_distances(linkage.a, th),
-        collineation=centres.collineation_axis(linkage.a, th),
+        kennedy=centres.kennedy_distances(linkage.a, th, hom),
+        collineation=centres.collineation_axis(linkage.a, th, hom),
         flags=flags,
     )
 

@@ -264,8 +264,8 @@ def _regular(lk: Linkage, roots: list[float], sigma: int, what: str, notes: list
     for t1 in roots:
         m = basis(lk.a, angles(lk.a, np.array([t1]), 1, sigma))[0]
         if np.all(np.abs(m) <= tol):
-            notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is at (or next to) a change point "
-                         "(flat pose, branches cross, ratio undefined); left out")
+            notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is at (or next to) a change "
+                         "point (flat pose, branches cross, ratio undefined); left out")
         else:
             keep.append(t1)
     return keep

@@ -26,7 +26,7 @@ from fourbar.kinematics.rates import rates, rates_from_points
 from fourbar.linkage import REL_TOL, Linkage, _check_joint
 
 #: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
-SWEEP_BLOCK = 4096
+SWEEP_BLOCK = 8192
 
 #: Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'.
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)

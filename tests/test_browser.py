@@ -198,7 +198,8 @@ def _explorer_page(site: Path) -> Path:
 
 def _shown(text: str) -> float:
     t = text.strip().replace("\u2212", "-")
-    return {"\u221e": math.inf, "-\u221e": -math.inf}.get(t, float(t) if t else math.nan)
+    special = {"\u221e": math.inf, "-\u221e": -math.inf, "undefined": math.nan, "": math.nan}
+    return special[t] if t in special else float(t)
 
 
 def test_explorer_in_a_lecture_shows_fourbar_analyze(built_site, server, driver):

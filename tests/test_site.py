@@ -347,7 +347,8 @@ def test_computed_blocks_are_in_the_pages(built_site):
         assert "fourbar:" not in html, f"{page}: an unexpanded directive"
         for _, _, d in directives.iter_directives(md.read_text(encoding="utf-8"), md.name):
             if d.kind == "eq":
-                assert f'id="eq-{d.args}"' in html and f"\\tag{{{d.args}}}" in html
+                assert f'id="eq-{d.args}"' in html
+                assert (f"\\tag{{{d.args}}}" in html) is d.args.isdigit()  # only numbers tagged
             elif d.kind == "table":
                 assert f'id="table-{d.args}"' in html
             elif d.kind == "figure":
@@ -365,7 +366,7 @@ def test_lecture_pages_are_small(built_site):
     site = built_site.path
     for page in lecture_pages(site):
         html = page.read_text(encoding="utf-8")
-        refs = set(re.findall(r'(?:src|href)="([^"#?]+\.(?:css|js|svg|png))"', html))
+        refs = set(re.findall(r'(?:src|href)="([^"#?]+\.(?:css|js|svg|png|json))"', html))
         total = page.stat().st_size + sum((page.parent / r).resolve().stat().st_size for r in refs)
         assert total < 1_000_000, f"{page}: {total} bytes"
 
@@ -419,3 +420,98 @@ def test_verification_report_puts_printed_beside_correct():
     assert '<tr id="eq-1">' in out
     with pytest.raises(SiteError):
         render.verify_markdown([{"id": "eq2", "status": "maybe"}])
+
+
+# --- figures, explorer, course pack (slow: the shared build) -------------------------------
+
+PAPER_FIGURES = [f"fig{n}" for n in range(1, 9)]
+FIGURE_TAG = re.compile(
+    r'<figure class="fb-figure" id="(?P<id>[^"]+)"><img src="(?P<src>[^"]+)" alt="(?P<alt>[^"]*)"')
+
+
+@pytest.mark.slow
+def test_all_eight_figures_of_the_paper_are_shown(built_site):
+    """fig1..fig8 each appear on a lecture page as a loaded SVG with alt text."""
+    shown: dict[str, list[str]] = {}
+    for page in lecture_pages(built_site.path):
+        for m in FIGURE_TAG.finditer(page.read_text(encoding="utf-8")):
+            assert m["alt"].strip(), f"{page}: {m['id']} has no alt text"
+            svg = (page.parent / m["src"]).resolve()
+            assert svg.is_file() and svg.stat().st_size > 1000, svg
+            assert svg.read_text(encoding="utf-8").lstrip().startswith(("<?xml", "<svg"))
+            shown.setdefault(m["id"], []).append(page.parent.name)
+    missing = [f for f in PAPER_FIGURES if f not in shown]
+    assert missing == [], f"figures of the paper on no lecture page: {missing}"
+
+
+@pytest.mark.slow
+def test_explorer_data_is_generated_next_to_its_pages(built_site):
+    import json
+
+    from fourbar import Linkage, analyze
+
+    pages = [p for p in sorted(built_site.path.rglob("*.html"))
+             if 'class="fourbar-explorer"' in p.read_text(encoding="utf-8")]
+    assert pages
+    for page in pages:
+        html = page.read_text(encoding="utf-8")
+        assert "assets/explorer/explorer.js" in html and "assets/explorer/explorer.css" in html
+        for m in re.finditer(r'data-src="([^"]+)"(?: data-theta1="([^"]+)")? data-mode="(\w+)"',
+                             html):
+            data = json.loads((page.parent / m[1]).resolve().read_text(encoding="utf-8"))
+            assert data["format"] == "fourbar-explorer/1"
+            assert Path(m[1]).name == "linkage-" + "-".join(f"{a:g}" for a in data["linkage"]) + (
+                ".json")
+            if m[2] is not None:  # the directive's pose is a sample, with analyze's ratio
+                md = data["modes"][m[3]]
+                k = next(i for i, t in enumerate(md["theta"]) if t[0] == float(m[2]))
+                want = analyze(Linkage(*data["linkage"]), float(m[2]), mode=m[3]).ratios[4, 1]
+                assert md["ratio"]["4/1"][k] == pytest.approx(want, abs=1e-6)
+    home = (built_site.path / "reference" / "index.html").read_text(encoding="utf-8")
+    assert "explorer.js" not in home  # linked only where an explorer is
+
+
+@pytest.mark.slow
+def test_course_pack_holds_every_lecture_in_order(built_site):
+    pack = (built_site.path / "print" / "index.html").read_text(encoding="utf-8")
+    sections = re.findall(r'<section class="fb-pack-lecture" id="([^"]+)">', pack)
+    sources = sorted((ROOT / "lectures").rglob("*.md"))
+    assert len(sections) == len(sources) >= 7
+    for page in lecture_pages(built_site.path):
+        html = page.read_text(encoding="utf-8")
+        h1 = re.search(r"<h1[^>]*>(.*?)</h1>", html, re.DOTALL)
+        assert h1, page
+        title = re.sub(r"<[^>]+>", "", re.sub(r'<a class="headerlink".*?</a>', "", h1[1]))
+        title = title.strip()
+        assert title and title in pack, (page, title)
+        for fig in re.findall(r'<figure class="fb-figure" id="([^"]+)"', html):
+            assert re.search(rf'<figure class="fb-figure" id="[^"]+--{fig}"', pack), fig
+    assert pack.count('class="arithmatex') >= sum(
+        p.read_text(encoding="utf-8").count('class="arithmatex') for p in lecture_pages(
+            built_site.path))
+    css = (built_site.path / "assets" / "stylesheets" / "fourbar.css").read_text(encoding="utf-8")
+    assert "@media print" in css and ".md-sidebar" in css and "break-before: page" in css
+
+
+@pytest.mark.slow
+@pytest.mark.browser
+def test_course_pack_pdf(built_site, tmp_path):
+    """scripts/course_pack.py prints the pack with headless Chromium to a non-empty PDF."""
+    out = tmp_path / "pack.pdf"
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "course_pack.py"), "--site",
+                           str(built_site.path), "--out", str(out)],
+                          capture_output=True, text=True, timeout=600, check=False)
+    assert proc.returncode == 0, proc.stderr
+    data = out.read_bytes()
+    assert data.startswith(b"%PDF") and len(data) > 50_000
+    pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
+    assert pages >= len(lecture_pages(built_site.path))  # each lecture starts a new page
+
+
+def test_course_pack_script_bad_input(tmp_path):
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "course_pack.py"), "--site",
+                           str(tmp_path), "--out", str(tmp_path / "x.pdf")],
+                          capture_output=True, text=True, timeout=60, check=False)
+    assert proc.returncode == 2
+    assert proc.stderr.count("\n") == 1 and "has no course pack" in proc.stderr
+    assert not (tmp_path / "x.pdf").exists()

@@ -6,8 +6,10 @@ indented inside admonitions and content tabs, and with options after the languag
 its examples in order in one namespace (so xdist never splits a page).
 
 So that a block cannot be skipped silently, ``test_every_prompt_is_collected`` counts the
-``>>>`` prompts in the Markdown independently of Sybil and checks that Sybil collected each
-of them, and that the total is the one written here.
+``>>>`` prompts in the Markdown independently of Sybil (a plain count of prompt lines, and a
+count inside pycon/python fences that must agree with it) and checks that Sybil collected
+exactly as many on every page. Adding an example therefore needs no edit here; the floor
+``MIN_EXAMPLES`` makes sure that a mass skip (a parser that finds nothing) cannot pass.
 """
 
 from __future__ import annotations
@@ -23,11 +25,9 @@ from sybil.parsers.abstract.doctest import DocTestStringParser
 from sybil.parsers.markdown.lexers import RawFencedCodeBlockLexer
 
 ROOT = Path(__file__).resolve().parents[1]
-#: ``>>>`` prompts per page; update when examples are added or removed.
-EXPECTED_EXAMPLES = {
-    "docs/instructors/writing.md": 2,
-    "lectures/index.md": 6,
-}
+#: At least this many examples in the book overall, and on this many pages.
+MIN_EXAMPLES = 20
+MIN_PAGES = 3
 OPTIONFLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 INFO = re.compile(r"(?P<language>pycon|python|py)(?:[ \t]+(?P<options>[^\n]*))?$\n", re.MULTILINE)
 PROMPT = re.compile(r"^[ \t>]*>>>(?: |$)", re.MULTILINE)
@@ -100,4 +100,6 @@ def test_every_prompt_is_collected() -> None:
         if n:
             collected[rel] = n
     assert collected == counted, "Sybil skipped some examples"
-    assert collected == EXPECTED_EXAMPLES
+    assert sum(collected.values()) >= MIN_EXAMPLES, collected
+    assert len(collected) >= MIN_PAGES, collected
+    assert "lectures/index.md" in collected

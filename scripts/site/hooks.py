@@ -206,6 +206,11 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
         if anchor in seen:
             raise SiteError(f"#{anchor} appears twice on this page")
         seen.add(anchor)
+    if d.kind in ("figure", "explorer"):
+        key = d.args if d.kind == "figure" else directives.explorer_args(d.args).stem
+        if key not in _state[f"{d.kind}s"]:  # the page changed between on_files and now
+            raise SiteError(f"fourbar:{d.kind} {d.args} was not prepared (page edited during "
+                            "the build? build again)")
     if d.kind == "figure":
         file, alt, caption = _state["figures"][d.args]
         return render.figure_html(d.args, file.url_relative_to(page.file), alt, caption)

@@ -1,0 +1,182 @@
+"""The public and the instructor edition of the book (``FOURBAR_EDITION``).
+
+* Worked solutions (the ``fb-solution`` blocks and the steps of ``fourbar.assign``) are in the
+  instructor edition only; both editions show every exercise with its answers folded.
+* None of the per-student answers of a freshly generated assignment key appears anywhere in the
+  public site (pages, search index, generated data).
+* The switch itself: the instructor edition goes to ``site-instructor/`` by default, a bad value
+  stops the build.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import re
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from site_fixtures import ROOT, BuiltSite, cold_site, directives, shared_build
+
+from fourbar.assign.sets import SETS, exercise
+from fourbar.assign.work import fmt
+
+SEED = "editions-test-7f3a"
+MD_SPECIAL = re.compile(r"[\\`*_\[\]#|!<>]")
+TAG = re.compile(r"<[^>]+>")
+
+
+@pytest.fixture(scope="session")
+def built_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
+    return cold_site(tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def instructor_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
+    return shared_build(tmp_path_factory, "site-instructor", FOURBAR_EDITION="instructor",
+                        FOURBAR_SITE_CACHE="0")
+
+
+def _exercises() -> list[tuple[str, str]]:
+    """(built page path relative to the site, set name) of every exercise directive."""
+    found = []
+    sources = [*(ROOT / "docs").rglob("*.md"), *(ROOT / "lectures").rglob("*.md")]
+    for md in sorted(sources):
+        rel = md.relative_to(ROOT / "docs" if md.is_relative_to(ROOT / "docs") else ROOT)
+        for _, _, d in directives.iter_directives(md.read_text(encoding="utf-8"), str(rel)):
+            if d.kind == "exercise":
+                stem = rel.with_suffix("")
+                page = (stem.parent if stem.name == "index" else stem) / "index.html"
+                found.append((page.as_posix(), directives.exercise_args(d.args)[0]))
+    return found
+
+
+def _text(page: Path) -> str:
+    """A page's visible text (tags dropped, entities decoded)."""
+    return html.unescape(TAG.sub(" ", page.read_text(encoding="utf-8")))
+
+
+def _fragments(step: str) -> list[str]:
+    """Pieces of a worked step long enough to be specific, free of Markdown escapes."""
+    return [p.strip() for p in MD_SPECIAL.split(step) if len(p.strip()) >= 25]
+
+
+@pytest.mark.slow
+def test_worked_solutions_only_in_the_instructor_edition(built_site, instructor_site):
+    found = _exercises()
+    assert found, "no fourbar:exercise directive in the book"
+    assert {s for _, s in found} == set(SETS), "every problem set has an exercise in the book"
+    public_pages = sorted(built_site.path.rglob("*.html"))
+    public_text = "\n".join(_text(p) for p in public_pages)
+    assert not any("fb-solution" in p.read_text(encoding="utf-8") for p in public_pages)
+    for page, name in found:
+        pub = (built_site.path / page).read_text(encoding="utf-8")
+        ins = (instructor_site.path / page).read_text(encoding="utf-8")
+        for edition in (pub, ins):  # both: the exercise, its answers behind a click
+            assert f'id="exercise-{name}"' in edition
+            block = edition[edition.index(f'id="exercise-{name}"'):]
+            assert re.search(r'<details class="success">\s*<summary>Answers</summary>', block)
+        assert f'id="exercise-{name}"' in ins and "fb-solution" in ins
+        steps = [f for step in exercise(name)["steps"] for f in _fragments(step)]
+        assert steps, name
+        ins_text = _text(instructor_site.path / page)
+        for fragment in steps:
+            assert fragment in ins_text, (page, fragment)
+            assert fragment not in public_text, (page, fragment)
+
+
+@pytest.mark.slow
+def test_instructor_edition_is_marked(built_site, instructor_site):
+    for site, marked in ((built_site.path, False), (instructor_site.path, True)):
+        home = (site / "index.html").read_text(encoding="utf-8")
+        assert ("Instructor edition" in home) is marked
+        assert ('name="robots" content="noindex' in home) is marked
+
+
+def _significant(text: str) -> int:
+    return len(text.replace("-", "").replace(".", "").lstrip("0"))
+
+
+def _key_numbers(tmp_path: Path) -> set[str]:
+    """Per-student answers of a fresh assignment of every set, as the key prints them, except
+    the book's own (default) answers and numbers too short to be specific."""
+    from fourbar.cli import main
+
+    defaults = {fmt(q["answer"]) for name in SETS for q in exercise(name)["questions"]}
+    numbers: set[str] = set()
+    for name in SETS:
+        out = tmp_path / name
+        rc = main(["assignment", "--count", "5", "--seed", SEED, "--set", name, "--out",
+                   str(out), "--no-progress"])
+        assert rc == 0
+        key = json.loads((out / "key" / "answers.json").read_text(encoding="utf-8"))
+        solutions = (out / "key" / "solutions.md").read_text(encoding="utf-8")
+        assert len(key) == 5
+        for entry in key:
+            for value in entry["answers"].values():
+                text = fmt(value)
+                assert text in solutions  # formatted as the key formats it
+                if text not in defaults and _significant(text) >= 6:
+                    numbers.add(text)
+    return numbers
+
+
+@pytest.mark.slow
+def test_no_assignment_key_number_in_the_public_site(built_site, tmp_path):
+    numbers = _key_numbers(tmp_path)
+    assert len(numbers) >= 20, sorted(numbers)  # the scan has something to find
+    pattern = re.compile(
+        r"(?<![\d.])(?:" + "|".join(re.escape(n) for n in sorted(numbers)) + r")(?!\d)")
+    files = [p for p in sorted(built_site.path.rglob("*"))
+             if p.suffix in (".html", ".json", ".xml", ".svg", ".txt", ".md")]
+    assert any(p.name == "search_index.json" for p in files)
+    hits = []
+    for path in files:
+        for m in pattern.finditer(path.read_text(encoding="utf-8", errors="replace")):
+            hits.append(f"{path.relative_to(built_site.path)}: {m.group(0)}")
+    assert hits == []
+
+
+# --- the switch itself (a tiny book, about a second per build) ---------------------------
+
+
+def _tiny_book(tmp_path: Path) -> Path:
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "lectures").mkdir()
+    (tmp_path / "docs" / "index.md").write_text("# Home\n")
+    (tmp_path / "lectures" / "x.md").write_text("# X\n\nText.\n")
+    hooks = ROOT / "scripts" / "site" / "hooks.py"
+    (tmp_path / "mkdocs.yml").write_text(textwrap.dedent(f"""\
+        site_name: t
+        hooks: [{hooks}]
+        nav: [index.md, lectures/x.md]
+        """))
+    return tmp_path
+
+
+def _mkdocs(book: Path, edition: str) -> subprocess.CompletedProcess[str]:
+    env = {"PATH": "/usr/bin:/bin", "FOURBAR_EDITION": edition, "FOURBAR_SITE_CACHE": "0",
+           "NO_MKDOCS_2_WARNING": "1", "HOME": str(book)}
+    return subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=book,
+                          env=env, capture_output=True, text=True, timeout=120, check=False)
+
+
+def test_instructor_edition_goes_to_its_own_directory(tmp_path):
+    book = _tiny_book(tmp_path)
+    proc = _mkdocs(book, "instructor")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (book / "site-instructor" / "index.html").is_file()
+    assert not (book / "site").exists()
+    assert "(instructor edition)" in (book / "site-instructor" / "index.html").read_text()
+    proc = _mkdocs(book, "public")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert (book / "site" / "index.html").is_file()
+
+
+def test_a_bad_edition_stops_the_build(tmp_path):
+    proc = _mkdocs(_tiny_book(tmp_path), "teacher")
+    assert proc.returncode != 0
+    assert "FOURBAR_EDITION must be 'public' or 'instructor', got 'teacher'" in proc.stderr

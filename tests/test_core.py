@@ -265,3 +265,19 @@ def test_ratio_table_is_consistent():
     st_ = analyze(Linkage(5, 6, 8, 2), 45.0)
     for i, j in PAIRS:
         assert st_.ratios[(i, j)] * st_.ratios[(j, i)] == pytest.approx(1.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("a, driver", [((7, 13, 8, 16), 1), ((2, 7, 6, 8), 4), ((4, 2, 5, 5), 1)])
+def test_range_ends_are_exact_dead_centres(a, driver):
+    """At either end of a rocker's range the far triangle is flat: the driver is at a dead
+    centre, the rates it drives are infinite (never huge finite numbers)."""
+    lk = Linkage(*a)
+    for lo, hi in lk.range_of_motion(driver):
+        for end in (lo, hi):
+            st_ = analyze(lk, end, driver=driver, omega=2.0)
+            assert "dead-centre" in st_.flags
+            for i in range(1, 5):
+                if i != driver:
+                    assert not math.isfinite(st_.omega[i])
+                    assert math.isinf(st_.ratios[(i, driver)]) or math.isnan(
+                        st_.ratios[(i, driver)])

@@ -55,7 +55,9 @@ def _apex(px, py, r1, qx, qy, r2, side, scale):
     bad = h2 < -tol
     if np.any(bad):
         raise OutOfRangeError("the chain cannot close at this driving angle")
-    h = np.sqrt(np.maximum(h2, 0.0)) / (2.0 * d)
+    # Within the tolerance the triangle is flat: the driver is at the end of its range (to about
+    # 1e-12 rad, since h^2 is linear in the angle there), and the toggle is then exact.
+    h = np.sqrt(np.where(h2 <= tol, 0.0, h2)) / (2.0 * d)
     x = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d)
     ux, uy = dx / d, dy / d
     return px + x * ux - side * h * uy, py + x * uy + side * h * ux, h

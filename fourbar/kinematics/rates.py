@@ -144,14 +144,15 @@ def rates_from_rows(
         inv = 1.0 / det
         q = [_dot((1.0, 1.0, 1.0), (_mul(b1, x[k]), _mul(b2, y[k]), _mul(alpha, n[k]))) * inv
              for k in range(3)]
-    om[..., 0] = w1
-    np.subtract(w2, w1, out=om[..., 1])
-    np.subtract(w4, w2, out=om[..., 2])
-    om[..., 3] = w4
-    al[..., 0] = q[0]
-    al[..., 1] = q[1] - q[0]
-    al[..., 2] = q[2] - q[1]
-    al[..., 3] = q[2]
+    with np.errstate(invalid="ignore"):  # inf - inf at a dead centre: nan, flagged by callers
+        om[..., 0] = w1
+        np.subtract(w2, w1, out=om[..., 1])
+        np.subtract(w4, w2, out=om[..., 2])
+        om[..., 3] = w4
+        al[..., 0] = q[0]
+        al[..., 1] = q[1] - q[0]
+        al[..., 2] = q[2] - q[1]
+        al[..., 3] = q[2]
     return om, al, m
 
 

@@ -33,10 +33,11 @@ PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
 
 
 FLAG_DOC = {
-    "dead-centre": "the driving joint is at a dead centre (a toggle of its range): it cannot "
-    "turn there, so rates driven from it are infinite and ratios to it are reported as null",
+    "dead-centre": "the driving joint is at a dead centre (a toggle at the end of its range): "
+    "it cannot turn there, so the rates it drives are infinite (JSON null; nan where a joint "
+    "is at rest too), accelerations undefined, and ratios over its rate infinite",
     "change-point": "all joint rates vanish together (a flat, folded change-point pose): the "
-    "motion may branch, so velocity ratios are undefined (null)",
+    "motion may branch, so velocity ratios, rates and accelerations are undefined (null)",
     "P13-at-infinity": "the coupler is parallel to the ground line: P13 is at infinity and "
     "theta4'/theta1' = 1 (the corollary to Freudenstein's theorem 2)",
     "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is "
@@ -165,9 +166,16 @@ def analyze(
         else:
             icvs[name] = (float(p[0] / p[2]) + 0.0, float(p[1] / p[2]) + 0.0)  # no -0.0
     om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
+    if "dead-centre" in flags:
+        # omega_i = omega_d m_i / m_d with m_d = 0: infinite wherever m_i is not zero
+        sgn = math.copysign(1.0, float(m[driver - 1])) if m[driver - 1] != 0 else 1.0
+        for i in range(4):
+            if i != driver - 1:
+                om[i] = math.nan if abs(m[i]) <= tol or w == 0 else math.copysign(
+                    math.inf, w * float(m[i]) * sgn)
     if "dead-centre" in flags or "change-point" in flags:
-        om = np.where(np.arange(4) == driver - 1, w, om)
-        om = np.where(np.isnan(om), np.inf, om) if "dead-centre" in flags else om
+        if "change-point" in flags:
+            om = np.where(np.arange(4) == driver - 1, w, np.nan)
         acc = np.full(4, np.nan)
         acc[driver - 1] = al
     return State(

@@ -8,8 +8,9 @@ Without ``--site`` the book is built first (``mkdocs build --strict`` into a tem
 directory; ``FOURBAR_EDITION`` picks the edition as for any build). The site is then served on
 127.0.0.1 and headless Chromium (``chromium --headless --no-sandbox --print-to-pdf=...``; the
 binary is ``$CHROMIUM`` or Debian's ``/usr/bin/chromium``) prints ``print/`` once its math is
-typeset. Default output: ``course-pack.pdf`` (``course-pack-instructor.pdf`` for the
-instructor edition). Bad input: one line on stderr, exit status 2, nothing written.
+typeset. Default output: ``build/course-pack.pdf`` (``build/course-pack-instructor.pdf`` for
+the instructor edition; ``build/`` is git-ignored). Bad input: one line on stderr, exit status
+2, nothing written.
 """
 
 from __future__ import annotations
@@ -115,11 +116,14 @@ def make_pack(site: Path | None, out: Path) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     instructor = os.environ.get("FOURBAR_EDITION", "").strip().lower() == "instructor"
-    default = "course-pack-instructor.pdf" if instructor else "course-pack.pdf"
+    default = "build/course-pack-instructor.pdf" if instructor else "build/course-pack.pdf"
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--site", type=Path, help="a built site (default: build the book now)")
     parser.add_argument("--out", type=Path, default=Path(default), help=f"default {default}")
     args = parser.parse_args(argv)
+    if args.out == Path(default):
+        (ROOT / "build").mkdir(exist_ok=True)
+        args.out = ROOT / default
     try:
         out = make_pack(args.site, args.out.resolve())
     except PackError as exc:

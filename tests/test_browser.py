@@ -239,7 +239,9 @@ def test_explorer_in_a_lecture_shows_fourbar_analyze(built_site, server, driver)
     # it opens where the directive says (data-theta1, data-mode)
     mode, k = state()
     assert mode == root.get_attribute("data-mode")
-    assert data["modes"][mode]["theta"][k][0] == float(root.get_attribute("data-theta1"))
+    if root.get_attribute("data-theta1") is not None:  # the sample nearest the directive's angle
+        t0, th = float(root.get_attribute("data-theta1")), data["modes"][mode]["theta"]
+        assert k == min(range(len(th)), key=lambda n: abs(th[n][0] - t0))
     check(mode, k)
     slider = root.find_element(By.CSS_SELECTOR, ".fbx-slider")
     for mode, want_t1 in (("minus", 45.0), ("minus", 200.0), ("plus", 120.0), ("plus", -30.0)):

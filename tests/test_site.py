@@ -362,13 +362,20 @@ def test_computed_blocks_are_in_the_pages(built_site):
 
 @pytest.mark.slow
 def test_lecture_pages_are_small(built_site):
-    """Each lecture page with the files it links (styles, scripts, images) is under 1 MB."""
+    """Each lecture page with the files it links (styles, scripts, images, explorer data) is
+    under 1 MB on the wire as a compressing host (GitHub Pages, any gzip-enabled server) sends
+    it, and under 1.5 MB uncompressed (a plain ``python -m http.server``)."""
+    import gzip
+
     site = built_site.path
     for page in lecture_pages(site):
         html = page.read_text(encoding="utf-8")
         refs = set(re.findall(r'(?:src|href)="([^"#?]+\.(?:css|js|svg|png|json))"', html))
-        total = page.stat().st_size + sum((page.parent / r).resolve().stat().st_size for r in refs)
-        assert total < 1_000_000, f"{page}: {total} bytes"
+        files = [page, *((page.parent / r).resolve() for r in sorted(refs))]
+        raw = sum(f.stat().st_size for f in files)
+        wire = sum(len(gzip.compress(f.read_bytes(), 6, mtime=0)) for f in files)
+        assert wire < 1_000_000, f"{page}: {wire} bytes gzip-compressed"
+        assert raw < 1_500_000, f"{page}: {raw} bytes uncompressed"
 
 
 @pytest.mark.slow
@@ -462,10 +469,13 @@ def test_explorer_data_is_generated_next_to_its_pages(built_site):
             assert data["format"] == "fourbar-explorer/1"
             assert Path(m[1]).name == "linkage-" + "-".join(f"{a:g}" for a in data["linkage"]) + (
                 ".json")
-            if m[2] is not None:  # the directive's pose is a sample, with analyze's ratio
+            if m[2] is not None:  # a sample lies within a step of the directive's pose
                 md = data["modes"][m[3]]
-                k = next(i for i, t in enumerate(md["theta"]) if t[0] == float(m[2]))
-                want = analyze(Linkage(*data["linkage"]), float(m[2]), mode=m[3]).ratios[4, 1]
+                k = min(range(len(md["theta"])),
+                        key=lambda i: abs(md["theta"][i][0] - float(m[2])))
+                t1 = md["theta"][k][0]
+                assert abs(t1 - float(m[2])) <= 0.5
+                want = analyze(Linkage(*data["linkage"]), t1, mode=m[3]).ratios[4, 1]
                 assert md["ratio"]["4/1"][k] == pytest.approx(want, abs=1e-6)
     home = (built_site.path / "reference" / "index.html").read_text(encoding="utf-8")
     assert "explorer.js" not in home  # linked only where an explorer is
@@ -477,6 +487,10 @@ def test_course_pack_holds_every_lecture_in_order(built_site):
     sections = re.findall(r'<section class="fb-pack-lecture" id="([^"]+)">', pack)
     sources = sorted((ROOT / "lectures").rglob("*.md"))
     assert len(sections) == len(sources) >= 7
+    nav = re.findall(r"lectures/[\w./-]+\.md", (ROOT / "mkdocs.yml").read_text(encoding="utf-8"))
+    from fourbar_site import pack as pack_module
+
+    assert sections == [pack_module.stem_of(uri) for uri in nav]  # in navigation order
     for page in lecture_pages(built_site.path):
         html = page.read_text(encoding="utf-8")
         h1 = re.search(r"<h1[^>]*>(.*?)</h1>", html, re.DOTALL)

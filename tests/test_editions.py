@@ -19,7 +19,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from site_fixtures import ROOT, BuiltSite, cold_site, directives, shared_build
+from site_fixtures import ROOT, BuiltSite, check_site, cold_site, directives, shared_build
 
 from fourbar.assign.sets import SETS, exercise
 from fourbar.assign.work import fmt
@@ -86,6 +86,15 @@ def test_worked_solutions_only_in_the_instructor_edition(built_site, instructor_
         for fragment in steps:
             assert fragment in ins_text, (page, fragment)
             assert fragment not in public_text, (page, fragment)
+
+
+@pytest.mark.slow
+def test_instructor_edition_builds_clean(instructor_site):
+    assert "WARNING" not in instructor_site.log
+    assert check_site(instructor_site.path) == []
+    in_lectures = [p for p, _ in _exercises() if p.startswith("lectures/")]
+    pack = (instructor_site.path / "print" / "index.html").read_text(encoding="utf-8")
+    assert pack.count('class="fb-solution"') == len(in_lectures)  # the pack has the solutions
 
 
 @pytest.mark.slow

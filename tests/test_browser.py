@@ -3,7 +3,8 @@
 Every lecture page is loaded from a local ``http.server`` on 127.0.0.1 and must show: all math
 typeset by the vendored KaTeX (no error marker, no raw TeX left), every image loaded, no console
 error, no request to any host but the local server, and under 1 MB transferred. Screenshots of
-two pages (light and dark palette) go to ``test-artifacts/``. The course pack and the problem
+two pages (light and dark palette) go to ``test-artifacts/``. Pages are weighed as a first visit
+(browser cache off) from a server that gzips text as the usual hosts do. The course pack and the problem
 sets page get the same checks (but no size limit: the pack is the whole book). The explorer of a
 real lecture page is driven with the slider and the keyboard and must show ``fourbar.analyze``'s
 ratios to 4 decimals.
@@ -12,6 +13,7 @@ ratios to 4 decimals.
 from __future__ import annotations
 
 import functools
+import gzip
 import json
 import math
 import threading
@@ -38,8 +40,31 @@ def built_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
 
 
 class _QuietHandler(SimpleHTTPRequestHandler):
+    """A static server that, like GitHub Pages and most hosts, gzips text when asked to, so
+    that the transfer sizes the browser reports are what a reader downloads."""
+
+    COMPRESS = {".html", ".css", ".js", ".json", ".svg", ".xml", ".txt"}
+
     def log_message(self, format: str, *args: object) -> None:  # noqa: A002 - stdlib name
         pass
+
+    def do_GET(self) -> None:  # noqa: N802 - stdlib name
+        url_path = self.path.split("?", 1)[0].split("#", 1)[0]
+        path = Path(self.translate_path(self.path))
+        if path.is_dir():
+            if not url_path.endswith("/"):
+                return super().do_GET()  # the redirect to the directory's URL
+            path = path / "index.html"
+        if ("gzip" not in self.headers.get("Accept-Encoding", "") or not path.is_file()
+                or path.suffix not in self.COMPRESS):
+            return super().do_GET()
+        body = gzip.compress(path.read_bytes(), 6, mtime=0)
+        self.send_response(200)
+        self.send_header("Content-Type", self.guess_type(str(path)))
+        self.send_header("Content-Encoding", "gzip")
+        self.send_header("Content-Length", str(len(body)))
+        self.end_headers()
+        self.wfile.write(body)
 
 
 @pytest.fixture(scope="module")
@@ -73,6 +98,8 @@ def driver(tmp_path_factory: pytest.TempPathFactory):
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
     drv = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
     drv.set_page_load_timeout(30)
+    drv.execute_cdp_cmd("Network.enable", {})  # every page is weighed as a first visit
+    drv.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
     try:
         yield drv
     finally:

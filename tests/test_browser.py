@@ -2,12 +2,12 @@
 
 Every lecture page is loaded from a local ``http.server`` on 127.0.0.1 and must show: all math
 typeset by the vendored KaTeX (no error marker, no raw TeX left), every image loaded, no console
-error, no request to any host but the local server, and under 1 MB transferred. Screenshots of
-two pages (light and dark palette) go to ``test-artifacts/``. Pages are weighed as a first visit
-(browser cache off) from a server that gzips text as the usual hosts do. The course pack and the problem
-sets page get the same checks (but no size limit: the pack is the whole book). The explorer of a
-real lecture page is driven with the slider and the keyboard and must show ``fourbar.analyze``'s
-ratios to 4 decimals.
+error, no request to any host but the local server, and under 1 MB transferred. Pages are
+weighed as a first visit (browser cache off) from a server that gzips text as the usual hosts
+do. Screenshots of two pages (light and dark palette) go to ``test-artifacts/``. The course pack
+and the problem sets page get the same checks (but no size limit: the pack is the whole book).
+The explorer of a real lecture page is driven with the slider and the keyboard and must show
+``fourbar.analyze``'s ratios to 4 decimals.
 """
 
 from __future__ import annotations

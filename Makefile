@@ -31,4 +31,4 @@ bench: $(BIN)/python
 	$(BIN)/python scripts/bench.py
 
 clean:
-	rm -rf site .cache build
+	rm -rf site site-instructor .cache build

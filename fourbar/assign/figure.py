@@ -19,6 +19,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Arc
 
 from fourbar.assign.work import Work, fmt_len
+from fourbar.content.style import SVG_METADATA
 
 _RC = {"svg.hashsalt": "fourbar-assign", "svg.fonttype": "none", "font.size": 9.0,
        "font.family": "DejaVu Sans"}
@@ -115,7 +116,7 @@ class _Drawing:
                        f"θ₁ = {fmt_len(w.theta1)}°" if caption_angle else "θ₁", "#000000",
                        "start" if math.cos(half) >= 0 else "end"))
         buf = io.StringIO()
-        self.fig.savefig(buf, format="svg", metadata={"Date": None})
+        self.fig.savefig(buf, format="svg", metadata=SVG_METADATA)  # no date, no RDF links
         text = buf.getvalue()
         self.ax.apply_aspect()
         to_pt = self.ax.transData.transform

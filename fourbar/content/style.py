@@ -111,7 +111,7 @@ def new_figure(width: float, height: float) -> MplFigure:
     return MplFigure(figsize=(width, height), layout="constrained")
 
 
-_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
+SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 
 
 def svg_text(fig: MplFigure, name: str, alt: str) -> str:
@@ -119,7 +119,7 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
     with ``role="img"``, an ``aria-label`` and a ``<title>`` holding the alt text."""
     buf = io.StringIO()
     with figure_style(name):
-        fig.savefig(buf, format="svg", metadata=_METADATA)
+        fig.savefig(buf, format="svg", metadata=SVG_METADATA)
     s = buf.getvalue()
     s = re.sub(r"<!DOCTYPE[^>]*>\s*", "", s, count=1)
     s = s.replace(INK, f"var(--fourbar-ink, {INK_FALLBACK})")

@@ -71,6 +71,9 @@ def value_namespace() -> dict[str, Any]:
     names: dict[str, Any] = {n: core(n) for n in ("Linkage", "solve", "analyze", "sweep")}
     names["extrema"] = lambda lk, omega1=10.0: extrema(lk, omega1)
     names.update(abs=abs, min=min, max=max, len=len, round=round)
+    # the trigonometry a worked example needs (degrees helpers included)
+    names.update({k: getattr(math, k) for k in
+                  ("cos", "sin", "tan", "atan2", "acos", "asin", "sqrt", "radians", "degrees", "pi")})
     return names
 
 

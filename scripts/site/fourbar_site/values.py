@@ -2,7 +2,7 @@
 
 An expression is a Python expression over the names ``providers.value_namespace()`` offers
 (``Linkage``, ``solve``, ``analyze``, ``sweep``, ``extrema``, ``abs``, ``min``, ``max``,
-``len``, ``round``): calls, attribute access (no dunders), subscripts, numbers, strings,
+``len``, ``round`` and ``math``'s ``cos sin tan atan2 acos asin sqrt radians degrees pi``): calls, attribute access (no dunders), subscripts, numbers, strings,
 tuples, lists, unary minus and + - * / **. Anything else (comprehensions, lambdas, names not
 offered, dunder attributes) is rejected before evaluation.
 

@@ -105,9 +105,10 @@ def angles_from_points(
 ) -> NDArray:
     """Joint angles (radians in [0, 2 pi), shape ``th.shape + (4,)``) from the joint points,
     written into ``out`` if given."""
-    t1 = np.arctan2(by, bx)
+    # the driver's own angle is given: no arctan2 for it
+    t1 = th if driver == 1 else np.arctan2(by, bx)
     phi = np.arctan2(cy - by, cx - bx)
-    t4 = np.arctan2(cy, cx - a[3])
+    t4 = th if driver == 4 else np.arctan2(cy, cx - a[3])
     if out is None:
         out = np.empty(np.shape(th) + (4,))
     out[..., 0] = t1

@@ -111,11 +111,12 @@ def rates_from_rows(
     driver: int,
     omega: NDArray | float,
     alpha: NDArray | float,
-    out: tuple[NDArray, NDArray, NDArray] | None = None,
-) -> tuple[NDArray, NDArray, NDArray]:
+    out: tuple[NDArray, NDArray, NDArray | None] | None = None,
+) -> tuple[NDArray, NDArray, NDArray | None]:
     """:func:`rates` from the two rows of J (d/dpsi of the loop's x and y):
     r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos psi4).
-    Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given."""
+    Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given
+    (``m`` may be None there: the basis is then not computed)."""
     n = (
         r1[1] * r2[2] - r1[2] * r2[1],
         r1[2] * r2[0] - r1[0] * r2[2],
@@ -123,10 +124,11 @@ def rates_from_rows(
     )
     shape = np.shape(n[0]) + (4,)
     om, al, m = out if out is not None else (np.empty(shape), np.empty(shape), np.empty(shape))
-    m[..., 0] = n[0]
-    np.subtract(n[1], n[0], out=m[..., 1])
-    np.subtract(n[2], n[1], out=m[..., 2])
-    m[..., 3] = n[2]
+    if m is not None:  # a caller that needs no basis passes None and saves four passes
+        m[..., 0] = n[0]
+        np.subtract(n[1], n[0], out=m[..., 1])
+        np.subtract(n[2], n[1], out=m[..., 2])
+        m[..., 3] = n[2]
     e = _E[driver]
     with np.errstate(divide="ignore", invalid="ignore"):
         det = np.asarray(_dot(e, n), dtype=float)  # an array, so 1/0 is inf, not an error

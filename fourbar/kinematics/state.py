@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -22,7 +23,7 @@ from fourbar.kinematics.position import (
     to_degrees,
     wrap360,
 )
-from fourbar.kinematics.rates import rates, rates_from_points
+from fourbar.kinematics.rates import basis, rates, rates_from_points
 from fourbar.linkage import REL_TOL, Linkage, _check_joint
 
 #: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
@@ -205,7 +206,7 @@ class Sweep:
     omega, alpha : ndarray
         Joint rates (rad/s) and accelerations (rad/s^2).
     m : ndarray
-        The velocity basis: theta_i'/theta_j' = m[:, i-1] / m[:, j-1].
+        The velocity basis: theta_i'/theta_j' = m[:, i-1] / m[:, j-1] (computed on first use).
     """
 
     linkage: Linkage
@@ -214,7 +215,12 @@ class Sweep:
     theta: NDArray
     omega: NDArray
     alpha: NDArray
-    m: NDArray
+    degrees: bool = True
+
+    @cached_property
+    def m(self) -> NDArray:
+        """The velocity basis (see :func:`fourbar.kinematics.rates.basis`)."""
+        return basis(self.linkage.a, np.radians(self.theta) if self.degrees else self.theta)
 
     @property
     def v(self) -> NDArray:
@@ -264,7 +270,7 @@ def sweep(
     n = t.shape[0]
     w = np.broadcast_to(w, shape).ravel() if np.ndim(w) else w
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
-    th, om, acc, m = (np.empty((n, 4)) for _ in range(4))
+    th, om, acc = (np.empty((n, 4)) for _ in range(3))
     rad = np.radians(t)
     a = linkage.a
     # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
@@ -279,9 +285,9 @@ def sweep(
             raise
         angles_from_points(a, r, driver, *pts, out=th[i:j])
         rates_from_points(a, *pts, driver, w[i:j] if np.ndim(w) else w,
-                          al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], m[i:j]))
+                          al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], None))
         if degrees_out:
             th[i:j] = to_degrees(th[i:j])
             th[i:j, driver - 1] = wrap360(t[i:j])
-    th, om, acc, m = (x.reshape(shape + (4,)) for x in (th, om, acc, m))
-    return Sweep(linkage, mode_name(sigma), driver, th, om, acc, m)
+    th, om, acc = (x.reshape(shape + (4,)) for x in (th, om, acc))
+    return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)

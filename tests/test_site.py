@@ -62,6 +62,84 @@ def test_directives_in_code_are_left_alone():
     assert directives.expand(text, "p.md", _echo) == text
 
 
+REGION_TEXT = """\
+!!! question "Exercise 1.1"
+    Question.
+
+    <!-- fourbar:instructor -->
+    ??? example "Worked solution"
+        Step <!-- fourbar:value x -->.
+    <!-- fourbar:end -->
+
+After <!-- fourbar:value y -->."""
+
+
+def test_instructor_regions_are_dropped_unevaluated_from_the_public_edition():
+    calls: list[str] = []
+
+    def render(d: directives.Directive) -> str:
+        calls.append(d.args)
+        return f"[{d.args}]"
+
+    out = directives.expand(REGION_TEXT, "p.md", render)
+    assert out == '!!! question "Exercise 1.1"\n    Question.\n\n\nAfter [y].'
+    assert calls == ["y"]  # the directive inside the region was never evaluated
+    assert [d.args for d in directives.edition_directives(REGION_TEXT, "p.md", False)] == ["y"]
+
+
+def test_instructor_regions_are_kept_and_marked_in_the_instructor_edition():
+    out = directives.expand(REGION_TEXT, "p.md", _echo, instructor=True)
+    assert out == (
+        '!!! question "Exercise 1.1"\n    Question.\n\n'
+        '\n    <div class="fb-solution fb-worked" markdown="1">\n\n'
+        '    ??? example "Worked solution"\n        Step [value|x].\n'
+        '\n    </div>\n\n\nAfter [value|y].')
+    kinds = [d.kind for d in directives.edition_directives(REGION_TEXT, "p.md", True)]
+    assert kinds == ["value", "value"]
+
+
+def test_instructor_region_renders_as_a_solution_block():
+    import markdown
+
+    md = markdown.Markdown(extensions=["admonition", "pymdownx.details", "md_in_html"])
+    text = directives.expand(REGION_TEXT, "p.md", _echo, instructor=True)
+    html = md.convert(text)
+    assert re.search(r'<div class="fb-solution fb-worked"( markdown="1")?>', html), html
+    assert html.index("fb-worked") < html.index("<summary>Worked solution</summary>")
+    assert html.index('<div class="admonition question">') < html.index("fb-worked")
+    assert "fourbar" not in markdown.markdown(directives.expand(REGION_TEXT, "p.md", _echo))
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("a\n<!-- fourbar:instructor -->\nb", "p.md:2: fourbar:instructor is never closed"),
+        ("a\n\n<!-- fourbar:end -->", "p.md:3: fourbar:end without a fourbar:instructor"),
+        ("<!-- fourbar:instructor -->\n<!-- fourbar:instructor -->\n<!-- fourbar:end -->\n"
+         "<!-- fourbar:end -->", "p.md:2: fourbar:instructor inside the instructor region "
+         "opened at line 1"),
+        ("<!-- fourbar:instructor -->\n<!-- fourbar:end solution -->",
+         "p.md:2: fourbar:end takes nothing or 'instructor', got 'solution'"),
+        ("<!-- fourbar:instructor now -->\n<!-- fourbar:end -->",
+         "p.md:1: fourbar:instructor takes no arguments"),
+        ("x <!-- fourbar:instructor -->\n<!-- fourbar:end -->",
+         "p.md:1: fourbar:instructor must be alone on its line"),
+    ],
+)
+def test_bad_instructor_regions_stop_the_build(text, message):
+    for instructor in (False, True):
+        with pytest.raises(SiteError) as exc:
+            directives.expand(text, "p.md", _echo, instructor=instructor)
+        assert str(exc.value).startswith(message), str(exc.value)
+
+
+def test_instructor_region_end_may_name_the_region():
+    text = "<!-- fourbar:instructor -->\nx\n<!-- fourbar:end instructor -->\ny"
+    assert directives.expand(text, "p.md", _echo) == "y"
+    fenced = "```markdown\n<!-- fourbar:instructor -->\n```\n"
+    assert directives.expand(fenced, "p.md", _echo) == fenced  # documented, not a region
+
+
 def test_table_numbers_accept_roman_numerals():
     out = directives.expand("<!-- fourbar:table III -->", "p.md", _echo)
     assert out.strip() == "[table|3]"

@@ -14,6 +14,8 @@ What they do, in build order:
                       ``assets/explorer/linkage-A1-A2-A3-A4.json``.
 ``on_page_markdown``  expand the ``<!-- fourbar:... -->`` directives (see
                       ``fourbar_site.directives``); any failure stops the build with page:line.
+                      Instructor regions (``<!-- fourbar:instructor -->`` ... ``<!-- fourbar:end
+                      -->``) are dropped, unevaluated, from the public edition.
 ``on_page_content``   keep each lecture's HTML for the course pack.
 ``on_page_context``   fill the course-pack page (``docs/print.md``) with every lecture's HTML, in
                       navigation order (``fourbar_site.pack``).
@@ -73,6 +75,10 @@ def edition() -> str:
         raise PluginError(
             f"fourbar site: FOURBAR_EDITION must be 'public' or 'instructor', got {value!r}")
     return value
+
+
+def _instructor() -> bool:
+    return _state.get("edition") == "instructor"
 
 
 def on_startup(command: str, dirty: bool) -> None:
@@ -141,7 +147,7 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
         linkages: dict[tuple[float, ...], str] = {}
         for f in files.documentation_pages():
             text = Path(f.abs_src_path).read_text(encoding="utf-8") if f.abs_src_path else ""
-            for _, _, d in directives.iter_directives(text, f.src_uri):
+            for d in directives.edition_directives(text, f.src_uri, _instructor()):
                 if d.kind == "figure":
                     names.setdefault(d.args, d.where())
                 elif d.kind == "explorer":
@@ -258,10 +264,12 @@ def _compute(d: directives.Directive) -> str:
 def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
     seen: set[str] = set()
     try:
-        out = directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen))
+        out = directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen),
+                                instructor=_instructor())
+        kinds = {d.kind for d in directives.edition_directives(markdown, page.file.src_uri,
+                                                                _instructor())}
     except SiteError as exc:
         raise _fail(exc) from exc
-    kinds = {d.kind for _, _, d in directives.iter_directives(markdown, page.file.src_uri)}
     # the explorer's script and style are linked only by pages that show one (main.html)
     page.meta["fourbar_explorer"] = bool(kinds & {"explorer", "coursepack"})
     return out

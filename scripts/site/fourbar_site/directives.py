@@ -13,6 +13,8 @@ A directive is an HTML comment whose text starts with ``fourbar:``::
     <!-- fourbar:exercise velocity -->         a problem set's exercise (answers hidden; worked
                                                solution in the instructor edition only)
     <!-- fourbar:coursepack -->                every lecture on one page (docs/print.md only)
+    <!-- fourbar:instructor -->                start of a region kept in the instructor edition
+    <!-- fourbar:end -->                       only (``<!-- fourbar:end instructor -->`` too)
 
 HTML comments cannot collide with LaTeX braces or with Jinja, and a page that is read without
 the hook shows nothing where a block goes (rather than half-rendered markup).
@@ -24,6 +26,10 @@ Rules (all checked; a violation stops the build with ``page:line: message``):
   (indentation is kept, so they work inside admonitions and content tabs).
 * ``value`` is *inline*: it may sit anywhere in a line, also inside ``$...$`` math; it is
   replaced by plain text (the formatted number).
+* ``instructor`` and ``end`` delimit an *instructor region* (both alone on their line): the
+  public edition drops it with everything in it (its directives are never evaluated), the
+  instructor edition keeps its content inside ``<div class="fb-solution fb-worked">``. An
+  unmatched start or end and a region inside a region are errors.
 * A directive is one line. Unknown kinds, bad arguments, ``<!-- fourbar`` without the colon and
   a computation that raises are errors, never silently rendered.
 * Directives inside fenced code blocks and inline code spans are left alone (so the syntax
@@ -41,8 +47,12 @@ from .errors import SiteError
 #: Every directive kind and whether it is a block (True) or inline (False) directive.
 KINDS: dict[str, bool] = {
     "eq": True, "table": True, "figure": True, "cli": True, "verify": True, "value": False,
-    "explorer": True, "exercise": True, "coursepack": True,
+    "explorer": True, "exercise": True, "coursepack": True, "instructor": True, "end": True,
 }
+#: The two directives that delimit an instructor region (not rendered by ``render``).
+REGION = ("instructor", "end")
+#: What an instructor region's start becomes in the instructor edition (and its end: ``</div>``).
+WORKED_OPEN = '<div class="fb-solution fb-worked" markdown="1">'
 
 DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->")
 LOOSE = re.compile(r"<!--\s*fourbar\b")
@@ -60,6 +70,8 @@ ARGS = {
     ),
     "exercise": re.compile(r"^(?P<set>[a-z][a-z0-9-]*)(?:\s+level=(?P<level>[1-5]))?$"),
     "coursepack": re.compile(r"^$"),
+    "instructor": re.compile(r"^$"),
+    "end": re.compile(r"^(?:instructor)?$"),
 }
 ROMAN = {"I": "1", "II": "2", "III": "3", "IV": "4"}
 
@@ -145,6 +157,10 @@ def _check_args(kind: str, args: str, where: str) -> str:
             raise SiteError(f"{where}: fourbar:value needs an expression")
         return args
     m = ARGS[kind].match(args)
+    if m is None and kind in REGION:
+        what = "fourbar:end takes nothing or 'instructor'" if kind == "end" else (
+            "fourbar:instructor takes no arguments")
+        raise SiteError(f"{where}: {what}, got {args!r}")
     if m is None:
         raise SiteError(f"{where}: bad arguments for fourbar:{kind}: {args!r}")
     if kind == "table":
@@ -185,22 +201,70 @@ def iter_directives(text: str, page: str) -> Iterator[tuple[int, re.Match[str], 
             )
 
 
-def expand(text: str, page: str, render: Callable[[Directive], str]) -> str:
+def regions(found: list[tuple[int, re.Match[str], Directive]], page: str
+            ) -> list[tuple[int, int]]:
+    """(start, end) line indices of every instructor region among the directives ``found``
+    (as ``iter_directives`` yields them), checked: no unmatched start or end, no nesting."""
+    spans: list[tuple[int, int]] = []
+    start: Directive | None = None
+    start_i = -1
+    for i, _, d in found:
+        if d.kind == "instructor":
+            if start is not None:
+                raise SiteError(f"{d.where()}: fourbar:instructor inside the instructor region "
+                                f"opened at line {start.line} (regions do not nest)")
+            start, start_i = d, i
+        elif d.kind == "end":
+            if start is None:
+                raise SiteError(f"{d.where()}: fourbar:end without a fourbar:instructor before it")
+            spans.append((start_i, i))
+            start = None
+    if start is not None:
+        raise SiteError(f"{start.where()}: fourbar:instructor is never closed "
+                        "(expected '<!-- fourbar:end -->' on a line of its own)")
+    return spans
+
+
+def edition_directives(text: str, page: str, instructor: bool) -> list[Directive]:
+    """The directives an edition renders: region markers left out, and (public edition)
+    everything inside an instructor region too. Regions are checked as in ``expand``."""
+    found = list(iter_directives(text, page))
+    spans = regions(found, page)
+    dropped = set() if instructor else {i for a, b in spans for i in range(a, b + 1)}
+    return [d for i, _, d in found if d.kind not in REGION and i not in dropped]
+
+
+def expand(text: str, page: str, render: Callable[[Directive], str],
+           instructor: bool = False) -> str:
     """Replace every directive of ``text`` by ``render(directive)``.
+
+    Instructor regions first: the public edition (``instructor`` false) drops each region with
+    everything in it, unevaluated; the instructor edition keeps the content between
+    ``WORKED_OPEN`` and ``</div>`` (indented like the markers, blank lines around).
 
     Block output is indented like the directive and surrounded by blank lines; inline output
     replaces the comment in place. Errors from ``render`` are re-raised with the location.
     """
     lines = text.split("\n")
-    out = list(lines)
+    out: list[str | None] = list(lines)
+    found = list(iter_directives(text, page))
+    spans = regions(found, page)
+    dropped = set() if instructor else {i for a, b in spans for i in range(a, b + 1)}
     by_line: dict[int, list[tuple[re.Match[str], Directive]]] = {}
-    for i, m, d in iter_directives(text, page):
-        by_line.setdefault(i, []).append((m, d))
+    for i, m, d in found:
+        if i not in dropped:
+            by_line.setdefault(i, []).append((m, d))
+    for i in dropped:
+        out[i] = None
     for i, items in by_line.items():
         line = lines[i]
+        indent = line[: len(line) - len(line.lstrip())]
+        if items[0][1].kind in REGION:
+            tag = WORKED_OPEN if items[0][1].kind == "instructor" else "</div>"
+            out[i] = f"\n{indent}{tag}\n"
+            continue
         if KINDS[items[0][1].kind]:
             m, d = items[0]
-            indent = line[: len(line) - len(line.lstrip())]
             body = _call(render, d)
             block = [indent + b if b else b for b in body.split("\n")]
             out[i] = "\n".join(["", *block, ""])
@@ -212,7 +276,7 @@ def expand(text: str, page: str, render: Callable[[Directive], str]) -> str:
             pos = m.end()
         pieces.append(line[pos:])
         out[i] = "".join(pieces)
-    return "\n".join(out)
+    return "\n".join(x for x in out if x is not None)
 
 
 def _call(render: Callable[[Directive], str], d: Directive) -> str:

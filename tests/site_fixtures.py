@@ -11,6 +11,7 @@ from __future__ import annotations
 import fcntl
 import json
 import os
+import shutil
 import subprocess
 import sys
 from contextlib import contextmanager
@@ -40,14 +41,34 @@ class BuiltSite:
     log: str
 
 
-def build_site(dest: Path, **env: str) -> subprocess.CompletedProcess[str]:
-    """Run the strict build into ``dest`` (extra environment variables in ``env``)."""
+def build_site(dest: Path, root: Path = ROOT, **env: str) -> subprocess.CompletedProcess[str]:
+    """Run the strict build of the book at ``root`` into ``dest`` (extra environment
+    variables in ``env``)."""
     full_env = {**os.environ, "SOURCE_DATE_EPOCH": SOURCE_DATE_EPOCH,
                 "NO_MKDOCS_2_WARNING": "1", **env}
     return subprocess.run(
         [sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(dest)],
-        cwd=ROOT, env=full_env, capture_output=True, text=True, timeout=600, check=False,
+        cwd=root, env=full_env, capture_output=True, text=True, timeout=600, check=False,
     )
+
+
+#: What a build reads: the configuration, the pages, the site layer and the package.
+BOOK_SOURCES = ("mkdocs.yml", "docs", "lectures", "scripts/site", "fourbar")
+
+
+def snapshot_book(dest: Path) -> Path:
+    """A private copy of everything the build reads, so that builds compared with each other
+    see the same sources even while the checkout is being edited (and share no directory or
+    cache with any other build of the run). Returns ``dest``."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", ".cache")
+    for name in BOOK_SOURCES:
+        src = ROOT / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=ignore)
+        else:
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / name)
+    return dest
 
 
 @contextmanager

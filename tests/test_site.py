@@ -30,6 +30,7 @@ from site_fixtures import (
     lecture_pages,
     render,
     shared_build,
+    snapshot_book,
     values,
 )
 
@@ -457,17 +458,25 @@ def test_lecture_pages_are_small(built_site):
 
 
 @pytest.mark.slow
-def test_two_builds_are_byte_identical(built_site, tmp_path_factory):
-    """A warm (cached) rebuild gives the same bytes as the cold build, sitemap included."""
+def test_two_builds_are_byte_identical(tmp_path_factory):
+    """A warm (cached) rebuild gives the same bytes as a cold build, sitemap included.
+
+    All three builds read one private snapshot of the sources and write to directories (and a
+    cache) of their own: the checkout may be edited while the tests run, and other workers'
+    builds share nothing with these."""
+    book = snapshot_book(tmp_path_factory.mktemp("book"))
     cache = tmp_path_factory.mktemp("cache")
-    warm1 = tmp_path_factory.mktemp("warm1") / "site"
-    warm2 = tmp_path_factory.mktemp("warm2") / "site"
-    for dest in (warm1, warm2):  # the first fills the cache, the second reads it
-        proc = build_site(dest, FOURBAR_SITE_CACHE_DIR=str(cache))
+    sites = [tmp_path_factory.mktemp(name) / "site" for name in ("cold", "warm1", "warm2")]
+    logs = []
+    for dest, env in zip(sites, ({"FOURBAR_SITE_CACHE": "0"}, {}, {}), strict=True):
+        # the first warm build fills the cache, the second only reads it
+        proc = build_site(dest, root=book, FOURBAR_SITE_CACHE_DIR=str(cache), **env)
         assert proc.returncode == 0, proc.stderr[-3000:]
-    assert "0 computed" in proc.stderr  # the second build computed nothing
-    for dest in (warm1, warm2):
-        cmp = filecmp.dircmp(built_site.path, dest)
+        logs.append(proc.stderr)
+    assert "0 computed" in logs[2]  # the second warm build computed nothing
+    assert (sites[0] / "objects.inv").is_file() and (sites[0] / "sitemap.xml").is_file()
+    for dest in sites[1:]:
+        cmp = filecmp.dircmp(sites[0], dest)
         assert _differences(cmp) == [], dest
 
 

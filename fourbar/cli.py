@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import re
 import sys
 
 from fourbar import __version__
@@ -31,8 +32,18 @@ examples:
 """
 
 
+#: What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
+#: -1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line).
+NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+
+
 class OneLineParser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line on stderr and exit status 2."""
+    """argparse, but a usage error is one line on stderr and exit status 2, and negative numbers
+    in any float notation are values, not options."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NEGATIVE_NUMBER
 
     def error(self, message: str) -> None:  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
@@ -64,12 +75,17 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
-        parser.print_help(sys.stderr)
+        print("fourbar: error: a command is needed, e.g. 'fourbar analyze 5 6 8 2 --theta1 45' "
+              "(see fourbar --help)", file=sys.stderr)
         return 2
     try:
         return int(args.func(args) or 0)
     except FourbarError as exc:
         print(f"fourbar {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file the user named cannot be read or written
+        where = f" {exc.filename}" if exc.filename else ""
+        print(f"fourbar {args.command}: error:{where}: {exc.strerror or exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("fourbar: interrupted", file=sys.stderr)

@@ -45,6 +45,7 @@ class _Freudenstein:
     def __init__(self, lk: Linkage):
         a1, a2, a3, a4 = lk.a
         self.a = lk.a
+        self.coefficients = lk.coefficients  # A..D of Eq. (5), defined once in Linkage
         self.K = a1 * a1 - a2 * a2 + a3 * a3 + a4 * a4
         self.p, self.q, self.r = 2 * a3 * a4, 2 * a1 * a4, 2 * a1 * a3
 
@@ -120,11 +121,8 @@ class _Freudenstein:
         degree). Roots on the unit circle are well conditioned, unlike roots spread along the
         real v1 axis; the coefficients come exactly from an FFT of samples on that circle.
         """
-        a1, a2, a3, a4 = self.a
-        A = (a1 - a2 - a3 + a4) * (a1 + a2 - a3 + a4)
-        B = (a1 - a2 + a3 + a4) * (a1 + a2 + a3 + a4)
-        C = (a1 - a2 + a3 - a4) * (a1 + a2 + a3 - a4)
-        D = (a1 + a2 - a3 - a4) * (a1 - a2 - a3 - a4)
+        a1, _, a3, _ = self.a
+        A, B, C, D = (self.coefficients[k] for k in "ABCD")
         p, q = deg
         deg_r = 4 * (p + q)
         n = 1 << math.ceil(math.log2(deg_r + 1))
@@ -146,16 +144,24 @@ class _Freudenstein:
         lead, mid, const = A * v1 * v1 + C, -8 * a1 * a3 * v1, B * v1 * v1 + D
         disc = np.sqrt((mid * mid - 4 * lead * const).astype(complex))
         res = lead ** (2 * q) * (1 + v1 * v1) ** (2 * p) * (z + 1) ** deg_r
-        for sgn in (1.0, -1.0):
-            v4 = (-mid + sgn * disc) / (2 * lead)
-            res = res * g(t1, 2 * np.arctan(v4)) * (1 + v4 * v4) ** q
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            for sgn in (1.0, -1.0):
+                v4 = (-mid + sgn * disc) / (2 * lead)
+                res = res * g(t1, 2 * np.arctan(v4)) * (1 + v4 * v4) ** q
+        if not np.all(np.isfinite(res)):
+            # A = C = 0 (e.g. a rhombus): Eq. (5) is linear in v4 and the formula above does not
+            # apply; the branch interpolant supplies the candidates instead.
+            return np.array([])
         coef = np.fft.fft(res) / n * np.exp(-1j * delta * np.arange(n))  # coef[k]: z^k
         coef = coef[: deg_r + 1]  # the degree bound; the rest is rounding noise
         coef[np.abs(coef) < 1e-13 * np.max(np.abs(coef))] = 0.0
         nz = np.nonzero(coef)[0]
         if nz.size == 0:
             return np.array([])
-        roots = np.roots(coef[: nz[-1] + 1][::-1])
+        try:
+            roots = np.roots(coef[: nz[-1] + 1][::-1])
+        except np.linalg.LinAlgError:
+            return np.array([])
         # generous: a candidate that is not a root on a real branch is rejected after polishing
         keep = np.abs(np.abs(roots) - 1.0) <= 2e-2  # clustered roots sit slightly off the circle
         return np.sort(np.angle(roots[keep]))
@@ -221,7 +227,7 @@ def _critical(
     """theta1 values (radians, sorted, in (-pi, pi]) on branch sigma where g vanishes."""
     t4_of = _branch(lk, sigma)
     cands = list(fr.resultant_angles(g, deg))
-    if g.__name__ == "g_jerk":  # the high-degree condition, where clusters occur
+    if g.__name__ == "g_jerk" or not cands:  # clusters occur in the high-degree condition
         cands += _branch_angles(lk, g, sigma)
     found: list[tuple[float, float]] = []  # (residual, theta1)
     # g's magnitude along the branch, to judge "zero" (a normalisation, not a search)
@@ -232,7 +238,7 @@ def _critical(
         t4 = t4_of(t1)
         if t4 is None:
             continue
-        if abs(float(g(np.array(t1), np.array(t4)))) > 1e-2 * scale:  # far from a root
+        if abs(float(g(np.array(t1), np.array(t4)))) > 0.5 * scale:  # far from any root
             continue
 
         def along(x: float) -> float:
@@ -277,6 +283,7 @@ def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None =
     Returns ``[{"theta1", "ratio", "P13", "kind"}]`` sorted by theta1 (degrees in (-180, 180]);
     ``P13`` is the x-coordinate of the centre on the ground line, ``kind`` "max" or "min".
     """
+    size, linkage = linkage.scale, Linkage(*linkage.unit)  # angles depend on ratios only
     fr, sigma = _Freudenstein(linkage), mode_sign(mode)
     notes = [] if notes is None else notes
     t4_of = _branch(linkage, sigma)
@@ -287,7 +294,7 @@ def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None =
         d1, _, d3 = fr.derivatives(np.array(t1), np.array(t4))
         xn, xd, *_ = fr.p13_parts(t1, t4)
         out.append({"theta1": math.degrees(t1), "ratio": float(d1),
-                    "P13": float(xn / xd) if xd != 0 else None,
+                    "P13": float(xn / xd) * size if xd != 0 else None,
                     "kind": "max" if d3 < 0 else "min"})
     return out
 
@@ -295,6 +302,7 @@ def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None =
 def unit_ratio_poses(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
     """Poses where the coupler is parallel to the ground line, so P13 is at infinity and
     theta4'/theta1' = 1 (Table II, Eqs. 33-38): ``[{"theta1", "theta4"}]`` in degrees."""
+    linkage = Linkage(*linkage.unit)
     fr, sigma = _Freudenstein(linkage), mode_sign(mode)
     notes = [] if notes is None else notes
     t4_of = _branch(linkage, sigma)
@@ -310,6 +318,7 @@ def alpha4_extrema(
 
     Returns ``[{"theta1", "omega4", "alpha4", "kind"}]`` (degrees, rad/s, rad/s^2).
     """
+    linkage = Linkage(*linkage.unit)
     fr, sigma = _Freudenstein(linkage), mode_sign(mode)
     notes = [] if notes is None else notes
     t4_of = _branch(linkage, sigma)
@@ -351,11 +360,15 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
     [-154.3136, -11.7026]
     """
     w = float(omega1)
-    if not math.isfinite(w):
-        raise FourbarError("omega1 must be finite")
+    if not math.isfinite(w) or w == 0.0 or abs(w) > 1e100:
+        raise FourbarError("omega1 must be a finite, non-zero rate of at most 1e100 rad/s "
+                           "(at rest theta4'' is zero everywhere)")
     out = []
     for mode in MODES:
         notes: list[str] = []
+        if linkage.grashof == "change-point":
+            notes.append("change-point linkage: the two modes cross at the flat pose(s), where "
+                         "extremes next to the crossing may be left out")
         out.append({
             "mode": mode,
             "ratio_extrema": ratio_extrema(linkage, mode, notes),

@@ -16,6 +16,11 @@ from fourbar.errors import FourbarError
 #: (Grashof) or a triangle's height (toggle poses) count as equal / zero.
 REL_TOL = 1e-12
 
+#: The shortest link may be no shorter than this fraction of the sum of the lengths. Angles and
+#: rates depend only on the ratios of the lengths, so the kernels work on lengths scaled to a
+#: sum of 1 (:attr:`Linkage.unit`): any overall size from 1e-300 to 1e300 gives the same angles.
+MIN_RELATIVE_LENGTH = 1e-12
+
 GRASHOF_CLASSES = (
     "crank-rocker",
     "drag-link",
@@ -78,8 +83,16 @@ class Linkage:
         vals = [_as_length(f"a{i + 1}", v) for i, v in enumerate(raw)]
         for i, v in enumerate(vals):
             object.__setattr__(self, f"a{i + 1}", v)
+        total = sum(vals)
+        if not math.isfinite(total):
+            raise FourbarError("link lengths too large: their sum overflows a float")
+        if min(vals) < MIN_RELATIVE_LENGTH * total:
+            raise FourbarError(
+                f"a link shorter than {MIN_RELATIVE_LENGTH:g} of the linkage's size "
+                f"({min(vals):g} of {total:g}) cannot be computed with in double precision"
+            )
         longest = max(vals)
-        rest = sum(vals) - longest
+        rest = total - longest
         if longest >= rest * (1.0 - REL_TOL):
             raise FourbarError(
                 f"no closed chain: the longest link ({longest:g}) must be shorter than the other "
@@ -95,6 +108,13 @@ class Linkage:
     def scale(self) -> float:
         """Sum of the link lengths, the length scale of every tolerance."""
         return self.a1 + self.a2 + self.a3 + self.a4
+
+    @property
+    def unit(self) -> tuple[float, float, float, float]:
+        """The lengths divided by :attr:`scale` (sum 1): what the numeric kernels work on, so
+        that no product of lengths can overflow or underflow."""
+        s = self.scale
+        return (self.a1 / s, self.a2 / s, self.a3 / s, self.a4 / s)
 
     @cached_property
     def grashof(self) -> str:

@@ -73,7 +73,15 @@ def test_extrema_json(capsys):
         ["analyze", "5", "6", "8", "2"],
         ["analyze", "5", "6", "8", "2", "--theta1", "45", "--omega1", "nan"],
         ["extrema", "5", "6", "8", "-2"],
+        ["extrema", "5", "6", "8", "2", "--omega1", "0"],
+        ["extrema", "1e308", "1e308", "1e308", "1e308"],
+        ["analyze", "5", "6", "8", "-inf", "--theta1", "45"],
+        ["analyze", "2", "5", "5", "2", "--theta1", "0"],
+        ["analyze", "5", "6", "8", "2", "--theta4", "20", "--omega1", "3"],
+        ["analyze", "5", "6", "8", "2", "--theta1", "45", "--omega1", "1e200"],
+        ["assignment", "--count", "2", "--seed", "s", "--out", "/proc/fourbar-no"],
         ["nonsense"],
+        [],
     ],
 )
 def test_bad_input_one_line_exit_2(args):
@@ -90,3 +98,8 @@ def test_help_teaches():
     assert "velocity ratios" in r.stdout and "examples:" in r.stdout
     r = run("--help")
     assert "conventions:" in r.stdout and "analyze" in r.stdout and "extrema" in r.stdout
+
+
+def test_negative_numbers_in_any_notation(capsys):
+    assert main(["analyze", "5", "6", "8", "2", "--theta1", "-1e2", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["theta"]["1"] == pytest.approx(260.0)

@@ -14,7 +14,15 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from fourbar import FourbarError, Linkage, OutOfRangeError, analyze, solve, sweep
+from fourbar import (
+    FourbarError,
+    Linkage,
+    OutOfRangeError,
+    SingularPoseError,
+    analyze,
+    solve,
+    sweep,
+)
 from fourbar import algebraic as alg
 from fourbar.kinematics.centres import ratios_from_centres
 from fourbar.kinematics.state import PAIRS
@@ -222,7 +230,8 @@ def test_range_of_motion_and_errors():
     assert abs(b - 16) == pytest.approx(13 + 8, rel=1e-12)
     st_ = analyze(lk, hi)
     assert "dead-centre" in st_.flags  # the input stops here: theta1' must be 0
-    assert st_.ratios[(1, 4)] == 0.0 or abs(st_.ratios[(1, 4)]) < 1e-6
+    assert st_.omega[1] == 1.0 and math.isinf(st_.omega[4])  # theta1' is 0 times theta4'
+    assert abs(st_.ratios[(1, 4)]) < 1e-12  # the input is at rest: only rounding remains
     with pytest.raises(OutOfRangeError, match="range of motion"):
         analyze(lk, hi + 0.01)
     with pytest.raises(FourbarError):
@@ -281,3 +290,30 @@ def test_range_ends_are_exact_dead_centres(a, driver):
                     assert not math.isfinite(st_.omega[i])
                     assert math.isinf(st_.ratios[(i, driver)]) or math.isnan(
                         st_.ratios[(i, driver)])
+
+
+@pytest.mark.parametrize("size", [1e-200, 1e-20, 1.0, 1e20, 1e200])
+def test_angles_and_rates_do_not_depend_on_the_size(size):
+    """Only the ratios of the lengths matter: Table I at any overall size; centres scale."""
+    st_ = analyze(Linkage(5 * size, 6 * size, 8 * size, 2 * size), 45.0, omega=10.0)
+    for i, t in TABLE1_THETA.items():
+        assert st_.theta[i] == pytest.approx(t, abs=PRINTED)
+    assert st_.ratios[(4, 1)] == pytest.approx(1.0657, abs=PRINTED)
+    assert st_.icv["P13"][0] / size == pytest.approx(32.4571, abs=PRINTED)
+
+
+def test_coincident_joints_are_a_clear_error():
+    # a kite with a1 = a4 at theta1 = 0 puts P12 on P34: the coupler turns freely about it
+    with pytest.raises(SingularPoseError, match="coincide"):
+        analyze(Linkage(2, 5, 5, 2), 0.0)
+
+
+def test_large_angles_are_reduced_before_conversion():
+    a = analyze(Linkage(5, 6, 8, 2), 1e12)  # 1e12 deg = 280 deg (mod 360)
+    b = analyze(Linkage(5, 6, 8, 2), 280.0)
+    assert a.theta == pytest.approx(b.theta, abs=1e-9)
+
+
+def test_rates_beyond_the_float_range_are_rejected():
+    with pytest.raises(FourbarError, match="at most"):
+        analyze(Linkage(5, 6, 8, 2), 45.0, omega=1e200)

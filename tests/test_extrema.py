@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 
 from fourbar import Linkage, sweep
 from fourbar.extrema import extrema
@@ -44,25 +44,49 @@ def test_table4_alpha4_extrema():
     assert got[-39.4289]["alpha4"] == pytest.approx(92.5833, abs=PRINTED)
 
 
-def _grid_extrema(y: np.ndarray, t: np.ndarray) -> list[float]:
-    dy = np.diff(y)
-    k = np.nonzero(np.sign(dy[1:]) != np.sign(dy[:-1]))[0] + 1
-    return list(t[k])
+def _grid_extrema(y: np.ndarray, t: np.ndarray, periodic: bool) -> list[float]:
+    """Where the sampled y turns (the slope changes sign), on a periodic or an open grid."""
+    dy = np.diff(np.concatenate([y, y[:1]])) if periodic else np.diff(y)
+    turn = np.sign(dy) != np.sign(np.roll(dy, 1)) if periodic else np.r_[
+        False, np.sign(dy[1:]) != np.sign(dy[:-1])]
+    return list(t[np.nonzero(turn)[0]])
+
+
+def _grid(lk):
+    """A fine grid of theta1 over the input's range: periodic for a crank, the open range
+    (its ends left out, where the rates blow up) for a rocker."""
+    rom = lk.range_of_motion(1)
+    if rom is None:
+        return [(np.linspace(-180.0, 180.0, 72000, endpoint=False), True)]
+    out = []
+    for lo, hi in rom:
+        pad = 1e-3 * (hi - lo)
+        out.append((np.linspace(lo + pad, hi - pad, 40001), False))
+    return out
 
 
 @settings(max_examples=40)
+@example(Linkage(7.375, 7.4375, 7.375, 7.25))  # a drag-link 2e-3 from change point: ratio 63
+@example(Linkage(7, 11, 11, 8))  # clustered theta4'' extremes near theta1 = 0
+@example(Linkage(7, 13, 8, 16))  # the paper's triple-rocker (Eq. 23)
 @given(linkages())
 def test_extrema_match_a_dense_grid(lk):
-    """Every extremum a fine grid sees is found by the polynomial route, and vice versa."""
-    if lk.range_of_motion(1) is not None:
-        return  # rocker inputs: the grid has ends; covered by the crank cases
+    """Every extremum a fine grid sees is found by the polynomial route, and vice versa, for
+    crank and rocker inputs."""
     ex = extrema(lk, omega1=1.0)
-    t = np.linspace(-180.0, 180.0, 72001)
     for m in ex["modes"]:
-        sw = sweep(lk, t, mode=m["mode"])
-        for key, series in (("ratio_extrema", sw.ratio(4, 1)), ("alpha4_extrema", sw.alpha[:, 3])):
-            grid = _grid_extrema(series, t)
-            found = [e["theta1"] for e in m[key]]
-            for g in grid:
-                assert min(abs(((g - f) + 180) % 360 - 180) for f in found) < 0.02, (key, g, found)
-            assert len(found) == len(grid), (key, grid, found)
+        for t, periodic in _grid(lk):
+            sw = sweep(lk, t, mode=m["mode"])
+            lo, hi = t[0], t[-1]
+            for key, series in (("ratio_extrema", sw.ratio(4, 1)),
+                                ("alpha4_extrema", sw.alpha[:, 3])):
+                grid = _grid_extrema(series, t, periodic)
+                found = [e["theta1"] for e in m[key]]
+                if not periodic:  # only what lies inside this stretch of the range
+                    found = [f for f in found if lo + 0.05 < f < hi - 0.05
+                             or lo + 0.05 < f + 360 < hi - 0.05]
+                    grid = [g for g in grid if lo + 0.05 < g < hi - 0.05]
+                for g in grid:
+                    gap = min((abs(((g - f) + 180) % 360 - 180) for f in found), default=999)
+                    assert gap < 0.02, (key, g, found)
+                assert len(found) == len(grid), (key, grid, found)

@@ -94,6 +94,5 @@ def test_core_crosscheck():
     from fourbar.paper.verify import core_crosscheck
 
     res = core_crosscheck(4)
-    if res is None:
-        pytest.skip("numeric core not importable")
+    assert res is not None, "the numeric core must be importable"
     assert res["max_theta_diff_deg"] < 1e-9 and res["max_rate_rel_diff"] < 1e-9

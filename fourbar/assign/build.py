@@ -101,10 +101,16 @@ def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path
         entries.append((row, w, answers, tols))
         bar.update(i + 1, "drawn")
     parent = target.resolve().parent
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=parent))
+    try:
+        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.tmp-", dir=parent))
+    except OSError as exc:
+        raise FourbarError(f"--out {out}: cannot write there ({exc.strerror})") from None
     try:
         _write_all(ps, table, entries, stems, tmp, figures, bar)
         _swap_into_place(tmp, target)
+    except OSError as exc:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise FourbarError(f"--out {out}: cannot write there ({exc.strerror})") from None
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -153,6 +159,8 @@ def _write_all(ps: ProblemSet, table: Table, entries: list, stems: dict[str, str
 
 def _swap_into_place(tmp: Path, target: Path) -> None:
     os.chmod(tmp, 0o755)
+    if (tmp / "key").is_dir():
+        os.chmod(tmp / "key", 0o700)  # the answers: readable by the instructor only
     if target.exists():
         old = Path(tempfile.mkdtemp(prefix=f".{target.name}.old-", dir=tmp.parent))
         os.rmdir(old)

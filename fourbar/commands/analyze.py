@@ -6,6 +6,7 @@ import argparse
 import math
 
 from fourbar.commands._common import add_links, dump, finite
+from fourbar.errors import FourbarError
 from fourbar.kinematics.state import FLAG_DOC, PAIRS, State, analyze
 from fourbar.linkage import Linkage
 
@@ -42,10 +43,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                        help=f"drive from joint angle theta{j} (degrees)")
     p.add_argument("--mode", default="minus", choices=["minus", "plus"],
                    help="assembly mode (default: minus, the paper's examples)")
-    p.add_argument("--omega1", "--omega", dest="omega", type=finite, default=1.0, metavar="W",
-                   help="rate of the driving joint in rad/s (default 1)")
-    p.add_argument("--alpha1", "--alpha", dest="alpha", type=finite, default=0.0, metavar="AL",
-                   help="angular acceleration of the driving joint in rad/s^2 (default 0)")
+    p.add_argument("--omega1", type=finite, metavar="W",
+                   help="theta1' in rad/s, when theta1 drives (default 1)")
+    p.add_argument("--alpha1", type=finite, metavar="AL",
+                   help="theta1'' in rad/s^2, when theta1 drives (default 0)")
+    p.add_argument("--omega", type=finite, metavar="W",
+                   help="rate of whichever joint drives, in rad/s (default 1)")
+    p.add_argument("--alpha", type=finite, metavar="AL",
+                   help="angular acceleration of whichever joint drives, rad/s^2 (default 0)")
     p.add_argument("--json", action="store_true", help="print one JSON object (for scripts)")
     p.set_defaults(func=run)
 
@@ -70,17 +75,35 @@ def as_dict(st: State) -> dict:
 
 
 def _f(x: float, nd: int = 4) -> str:
-    return f"{x:.{nd}f}" if math.isfinite(x) else ("nan" if math.isnan(x) else "inf")
+    """Fixed decimals for ordinary sizes, 6 significant digits for very large or small ones."""
+    if not math.isfinite(x):
+        return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+    return f"{x:.{nd}f}" if x == 0 or 1e-3 <= abs(x) < 1e6 else f"{x:.6g}"
+
+
+def _driver_rates(args: argparse.Namespace, driver: int) -> tuple[float, float]:
+    """The driver's rate and acceleration from --omega/--alpha or --omega1/--alpha1."""
+    out = []
+    for generic, one, default in (("omega", "omega1", 1.0), ("alpha", "alpha1", 0.0)):
+        g, o = getattr(args, generic), getattr(args, one)
+        if o is not None and driver != 1:
+            raise FourbarError(f"--{one} sets theta1', but theta{driver} drives: use --{generic}")
+        if o is not None and g is not None and o != g:
+            raise FourbarError(f"--{one} and --{generic} disagree; give one of them")
+        out.append(o if o is not None else g if g is not None else default)
+    return out[0], out[1]
 
 
 def run(args: argparse.Namespace) -> int:
     lk = Linkage(args.a1, args.a2, args.a3, args.a4)
     driver = next(j for j in range(1, 5) if getattr(args, f"theta{j}") is not None)
-    st = analyze(lk, getattr(args, f"theta{driver}"), driver, args.mode, args.omega, args.alpha)
+    omega, alpha = _driver_rates(args, driver)
+    st = analyze(lk, getattr(args, f"theta{driver}"), driver, args.mode, omega, alpha)
     if args.json:
         dump(as_dict(st))
         return 0
-    print(f"{lk}: {st.grashof}, mode {st.mode}, driven by theta{driver}")
+    print(f"{lk}: {st.grashof}, mode {st.mode}, driven by theta{driver} "
+          f"at theta{driver}' = {omega:g} rad/s, theta{driver}'' = {alpha:g} rad/s^2")
     head = ("joint", "theta (deg)", "v", "omega (rad/s)", "alpha (rad/s^2)")
     print(f"{head[0]:>5} {head[1]:>12} {head[2]:>12} {head[3]:>14} {head[4]:>16}")
     for i in range(1, 5):

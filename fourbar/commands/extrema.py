@@ -16,6 +16,11 @@ exactly 1 because the coupler is parallel to the ground (Table II), and the extr
 output acceleration theta4'' (Table IV). Angles in degrees in (-180, 180]."""
 
 
+def _num(x: float) -> str:
+    """4 decimals for ordinary sizes, 6 significant digits for very large or small ones."""
+    return f"{x:.4f}" if x == 0 or 1e-3 <= abs(x) < 1e6 else f"{x:.6g}"
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "extrema",
@@ -45,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
             if e is None:
                 print("    none")
                 continue
-            p13 = "inf" if e["P13"] is None else f"{e['P13']:.4f}"
+            p13 = "inf" if e["P13"] is None else _num(e["P13"])
             print(f"    theta1 = {e['theta1']:10.4f}  ratio = {e['ratio']:8.4f} ({e['kind']})"
                   f"  P13 = {p13}")
         print("  unit ratio (coupler parallel to x0, P13 at infinity):")

@@ -43,11 +43,19 @@ def run(args: argparse.Namespace) -> int:
         out = Path(args.csv)
         if not out.resolve().parent.is_dir():
             raise FourbarError(f"--csv {args.csv}: the directory does not exist")
-        fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", dir=out.resolve().parent)
+        if out.is_dir():
+            raise FourbarError(f"--csv {args.csv}: is a directory, give a file name")
+        try:
+            fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", dir=out.resolve().parent)
+        except OSError as exc:
+            raise FourbarError(f"--csv {args.csv}: cannot write there ({exc.strerror})") from None
         try:
             with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
                 f.write(scores_csv(results))
             os.replace(tmp, out)
+        except OSError as exc:
+            os.unlink(tmp)
+            raise FourbarError(f"--csv {args.csv}: cannot write there ({exc.strerror})") from None
         except BaseException:
             os.unlink(tmp)
             raise

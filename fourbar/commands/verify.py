@@ -33,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
     if args.errata:
         items = [it for it in items if it["status"] == "erratum"]
     if args.json:
-        json.dump({"items": items}, sys.stdout, indent=1, sort_keys=True)
+        json.dump({"items": items}, sys.stdout, indent=1, sort_keys=True, allow_nan=False)
         sys.stdout.write("\n")
         return 0
     n_err = sum(it["status"] == "erratum" for it in items)

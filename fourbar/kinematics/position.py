@@ -16,12 +16,13 @@ modes meet), so a sweep never jumps branch.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fourbar.errors import FourbarError, OutOfRangeError
+from fourbar.errors import FourbarError, OutOfRangeError, SingularPoseError
 from fourbar.linkage import REL_TOL, Linkage, _check_joint
 
 MODES = ("minus", "plus")
@@ -50,6 +51,12 @@ def _apex(px, py, r1, qx, qy, r2, side, scale):
     0 at a toggle). Heron's factored form keeps h accurate near the ends of the range."""
     dx, dy = qx - px, qy - py
     d = np.hypot(dx, dy)
+    if np.any(d <= REL_TOL * scale):
+        raise SingularPoseError(
+            "two joints coincide at this driving angle (the diagonal opposite the driver has "
+            "zero length), so the links on it can turn freely about them: the pose is not "
+            "determined"
+        )
     h2 = (d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (r1 + r2 - d)
     tol = REL_TOL * scale**4
     bad = h2 < -tol
@@ -210,6 +217,9 @@ def solve(linkage: Linkage, theta: ArrayLike, driver: int = 1, mode: object = "m
     ------
     OutOfRangeError
         If an angle is outside the joint's range of motion; the message gives the range.
+    SingularPoseError
+        If the angle makes two joints coincide (e.g. a kite with a1 = a4 at theta1 = 0), where
+        the pose is not determined.
 
     Examples
     --------
@@ -219,12 +229,16 @@ def solve(linkage: Linkage, theta: ArrayLike, driver: int = 1, mode: object = "m
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
-    t = check_angles(theta)
+    t = wrap360(check_angles(theta))  # reduce first: radians of 1e12 deg lose digits
     try:
-        th = angles(linkage.a, np.radians(t), driver, sigma)
+        th = angles(linkage.unit, np.radians(t), driver, sigma)
     except OutOfRangeError:
         rom = linkage.range_of_motion(driver)
-        ranges = " or ".join(f"[{lo:.4f}, {hi:.4f}]" for lo, hi in rom or [])
+        # rounded inward, so that the printed ends are themselves inside the range
+        ranges = " or ".join(
+            f"[{math.ceil(lo * 1e4) / 1e4:.4f}, {math.floor(hi * 1e4) / 1e4:.4f}]"
+            for lo, hi in rom or []
+        )
         raise OutOfRangeError(
             f"theta{driver} outside the range of motion of {linkage}: it must lie in {ranges} deg"
         ) from None

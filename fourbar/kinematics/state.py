@@ -46,13 +46,20 @@ FLAG_DOC = {
 }
 
 
-def _number(name: str, value: object) -> float:
+#: Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
+#: centripetal terms (rate squared times length) would overflow a float.
+MAX_RATE = 1e100
+
+
+def _number(name: str, value: object, limit: float = math.inf) -> float:
     try:
         x = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise FourbarError(f"{name} must be a number, got {value!r}") from None
     if not math.isfinite(x):
         raise FourbarError(f"{name} must be finite, got {value!r}")
+    if abs(x) > limit:
+        raise FourbarError(f"|{name}| must be at most {limit:g}, got {value!r}")
     return x
 
 
@@ -146,19 +153,20 @@ def analyze(
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
     t = _number(f"theta{driver}", theta)
-    w = _number("omega", omega)
-    al = _number("alpha", alpha)
+    w = _number("omega", omega, MAX_RATE)
+    al = _number("alpha", alpha, MAX_RATE**2)
     pose = solve(linkage, t, driver, sigma)
     th = np.radians(pose.theta)
-    om, acc, m = rates(linkage.a, th, driver, w, al)
-    scale = linkage.scale
-    tol = REL_TOL * scale * scale
+    unit, size = linkage.unit, linkage.scale  # kernels on lengths of sum 1; centres scaled back
+    om, acc, m = rates(unit, th, driver, w, al)
+    tol = REL_TOL  # the basis of lengths of sum 1 is of order 1
     flags: list[str] = []
     if np.all(np.abs(m) <= tol):
         flags.append("change-point")
     elif abs(m[driver - 1]) <= tol:
         flags.append("dead-centre")
-    hom = centres.icv_homogeneous(linkage.a, th)
+    hom = {k: p * np.array([size, size, 1.0])
+           for k, p in centres.icv_homogeneous(unit, th).items()}
     icvs: dict[str, tuple[float, float] | None] = {}
     for name, p in hom.items():
         if p[2] == 0.0:
@@ -167,6 +175,10 @@ def analyze(
         else:
             icvs[name] = (float(p[0] / p[2]) + 0.0, float(p[1] / p[2]) + 0.0)  # no -0.0
     om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
+    # a joint at rest by the basis is exactly at rest (one tolerance for rates and ratios)
+    om = np.where((np.abs(m) <= tol) & (np.arange(4) != driver - 1), 0.0, om)
+    if "change-point" in flags:  # the flat fold: the centres' notes would promise a ratio of 1
+        flags = [f for f in flags if not f.endswith("-at-infinity")]
     if "dead-centre" in flags:
         # omega_i = omega_d m_i / m_d with m_d = 0: infinite wherever m_i is not zero
         sgn = math.copysign(1.0, float(m[driver - 1])) if m[driver - 1] != 0 else 1.0
@@ -187,7 +199,7 @@ def analyze(
         v={i + 1: float(pose.v[i]) for i in range(4)},
         omega={i + 1: float(om[i]) for i in range(4)},
         alpha={i + 1: float(acc[i]) for i in range(4)},
-        ratios=_ratio_table(m, scale),
+        ratios=_ratio_table(m, 1.0),
         icv=icvs,
         kennedy=centres.kennedy_distances(linkage.a, th, hom),
         collineation=centres.collineation_axis(linkage.a, th, hom),
@@ -220,7 +232,7 @@ class Sweep:
     @cached_property
     def m(self) -> NDArray:
         """The velocity basis (see :func:`fourbar.kinematics.rates.basis`)."""
-        return basis(self.linkage.a, np.radians(self.theta) if self.degrees else self.theta)
+        return basis(self.linkage.unit, np.radians(self.theta) if self.degrees else self.theta)
 
     @property
     def v(self) -> NDArray:
@@ -262,9 +274,11 @@ def sweep(
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
-    t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
+    t = wrap360(np.atleast_1d(check_angles(theta, f"theta{driver}")))
     w = check_angles(omega, "omega")
     al = check_angles(alpha, "alpha")
+    if np.any(np.abs(w) > MAX_RATE) or np.any(np.abs(al) > MAX_RATE**2):
+        raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {MAX_RATE**2:g}")
     shape = t.shape
     t = t.ravel()
     n = t.shape[0]
@@ -272,7 +286,7 @@ def sweep(
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
     th, om, acc = (np.empty((n, 4)) for _ in range(3))
     rad = np.radians(t)
-    a = linkage.a
+    a = linkage.unit  # angles and rates depend only on the length ratios
     # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
     # some 60 passes over N-long arrays that each fault in fresh memory.
     for i in range(0, n, SWEEP_BLOCK):

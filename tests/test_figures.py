@@ -125,11 +125,11 @@ def test_write_figures(tmp_path):
 
 def test_fig1_and_fig2_show_table_i(figs):
     cap1 = _text(_by_number(figs, 1).caption)
-    for printed in ("θ₁ = 45.0000°", "θ₂ = 308.0304°", "θ₃ = 207.5141°", "θ₄ = 20.5445°"):
+    for printed in ("θ₁ = 45°", "θ₂ = 308.0304°", "θ₃ = 207.5141°", "θ₄ = 20.5445°"):
         assert printed in cap1
-    assert "θ₁ + θ₂ + θ₃ − θ₄ = 180.0000°".replace("−", "-") in cap1
+    assert "θ₁ + θ₂ + θ₃ − θ₄ = 180°.".replace("−", "-") in cap1
     cap2 = _text(_by_number(figs, 2).caption)
-    assert "P₁₃ = (32.4571, 0.0000)" in cap2  # Table I: d_P13P14 = -32.4571, P14 at the origin
+    assert "P₁₃ = (32.4571, 0)" in cap2  # Table I: d_P13P14 = -32.4571, P14 at the origin
     for printed in ("θ₄′/θ₁′ = 1.0657", "θ₁′/θ₂′ = -3.9492", "θ₄′/θ₃′ = 3.3419"):  # Eq. (29)
         assert printed in cap2
     # Eq. (29) prints theta3'/theta2' = -1.2595; a central difference of the positions gives
@@ -157,9 +157,10 @@ def test_figs_4_and_6_are_table_iii_extremes(figs):
 
 def test_figs_5_and_7_are_the_unit_ratio_poses(figs):
     cap5, cap7 = _text(_by_number(figs, 5).caption), _text(_by_number(figs, 7).caption)
-    assert "θ₁ = 54.9004°" in cap5 and "θ₄′/θ₁′ = 1.0000" in cap5
+    assert "θ₁ = 54.9004°" in cap5 and "θ₄′/θ₁′ = 1 (" in cap5
     assert "convex quadrangle at θ₁ = 54.9004°" in cap7
-    assert "crossed quadrangle (a₁ and a₃ cross) at θ₁ = -71.7900°" in cap7
+    assert "crossed quadrangle (a₁ and a₃ cross) at θ₁ = -71.79°" in cap7
+    assert cap7.endswith("θ₄′/θ₁′ = 1.")
     lk = Linkage(5, 6, 8, 2)
     up, down = config(lk, 54.9004), config(lk, -71.79)
     assert up.point("P12")[1] > 0 and down.point("P12")[1] < 0  # "upper convex, lower crossed"
@@ -176,7 +177,7 @@ def test_fig8_marks_table_iv(figs):
 def test_velocity_ratio_figure_marks_table_iii(figs):
     cap = _text(figs["velocity-ratios"].caption)
     assert "min 0.7014 at θ₁ = -154.3136°" in cap and "max 1.7411 at θ₁ = -11.7026°" in cap
-    assert "-71.7900°" in cap and "54.9004°" in cap
+    assert "-71.79°" in cap and "54.9004°" in cap
 
 
 def test_io_curves_lie_on_the_algebraic_curves():
@@ -194,3 +195,58 @@ def test_io_curves_lie_on_the_algebraic_curves():
             vi, vj = v[ok, i - 1], v[ok, j - 1]
             scale = max(abs(c) for c in io_coefficients(lk, i, j)) * (1 + vi**2) * (1 + vj**2)
             assert np.all(np.abs(io_residual(lk, i, j, vi, vj)) <= 1e-9 * scale)
+
+
+# -- presentation: numbers, labels, file size -----------------------------------------------
+
+
+def test_caption_numbers_drop_trailing_zeros(figs):
+    assert figures._f(45.0) == "45" and figures._f(-71.79) == "\u221271.79"
+    assert figures._f(-0.00001) == "0" and figures._f(32.457119) == "32.4571"
+    for f in figs.values():
+        for text in (f.caption, f.alt):
+            assert not re.search(r"\d\.\d*0(?![\de])", text), (f.name, text)
+
+
+def test_centre_labels_do_not_collide():
+    """Fig. 6's pose puts P24 0.4 units from P34 and both near P14: the placed labels must not
+    overlap one another nor cover another centre's marker."""
+    from fourbar.content import draw, style
+
+    lk = Linkage(5, 6, 8, 2)
+    c = config(lk, -11.7026)
+    with style.base_style():
+        fig = style.new_figure(5.4, 4.2)
+        ax = fig.add_subplot()
+        draw.equal_view(ax, (-2, 12), (-10, 2))
+        draw.line_through(ax, c.hom["P13"], c.hom["P24"], style.RED)
+        draw.chain(ax, c, ground_size=0.3)
+        labels = draw.centres(ax, c)
+        draw.place_labels(ax, labels)
+        fig.draw_without_rendering()
+        r = fig._get_renderer()
+        boxes = [lab.get_window_extent(r) for lab in labels]
+    assert len(boxes) == 6
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            assert not a.overlaps(b), (a, b)
+        for name in c.hom:
+            x, y = ax.transData.transform(c.point(name))
+            assert not (a.x0 < x < a.x1 and a.y0 < y < a.y1), name
+
+
+def test_svg_coordinates_rounded_text_kept():
+    from fourbar.content.style import _round_coordinates
+
+    s = ('<svg aria-label="ratio 1.0657 at 45.0000"><path d="M 1.234567 -0.001 L 3 4.5"/>'
+         '<use x="10.555" y="-2.004999" transform="translate(1.23456 7) scale(0.1 -0.1)"/>')
+    out = _round_coordinates(s)
+    assert 'aria-label="ratio 1.0657 at 45.0000"' in out
+    assert 'd="M 1.23 0 L 3 4.5"' in out
+    assert 'x="10.55"' in out or 'x="10.56"' in out
+    assert 'transform="translate(1.23 7) scale(0.1 -0.1)"' in out
+
+
+def test_plot_files_stay_small(figs):
+    assert len(figs["velocity-ratios"].svg) < 95_000
+    assert len(figs["io-curves"].svg) < 95_000

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Arc, FancyArrowPatch
+from matplotlib.text import Annotation
 
 from fourbar import Linkage, analyze
 from fourbar.content import style
@@ -150,15 +151,24 @@ def centre_label(name: str) -> str:
     return "P" + _sub(name[1:])
 
 
+#: Label size (points) of the instant centres: about 14 px at the page's width.
+LABEL_SIZE = 11.5
+
+
 def centres(
     ax: Axes,
     c: Config,
     names: tuple[str, ...] = ICV_NAMES,
     offsets: dict[str, tuple[float, float]] | None = None,
     size: float = 6.0,
-) -> None:
-    """Mark and label the instant centres (filled: secondary P13, P24; open: the R-pairs)."""
+    fontsize: float = LABEL_SIZE,
+) -> list[Annotation]:
+    """Mark and label the instant centres (filled: secondary P13, P24; open: the R-pairs).
+
+    Labels get ``offsets[name]`` (points) if given, else a provisional place; pass the
+    returned labels to :func:`place_labels` once everything else is drawn."""
     offsets = offsets or {}
+    labels = []
     for name in names:
         p = c.point(name)
         if p is None:
@@ -167,9 +177,116 @@ def centres(
         ax.plot(*p, ls="none", marker="o", ms=size, mec=style.INK,
                 mfc=style.INK if secondary else "none", mew=1.2, zorder=5)
         dx, dy = offsets.get(name, (6, 6))
-        ax.annotate(centre_label(name), p, xytext=(dx, dy), textcoords="offset points",
-                    fontsize=9.5, ha="left" if dx >= 0 else "right",
-                    va="bottom" if dy >= 0 else "top", zorder=6)
+        labels.append(ax.annotate(centre_label(name), p, xytext=(dx, dy),
+                                  textcoords="offset points", fontsize=fontsize,
+                                  ha="left" if dx >= 0 else "right",
+                                  va="bottom" if dy >= 0 else "top", zorder=6,
+                                  annotation_clip=False))
+    return labels
+
+
+def _candidates(radius: float) -> list[tuple[float, float, str, str, float]]:
+    """Label offsets (points) around an anchor, with their alignment and a small preference
+    cost: the eight compass directions at one and at two radii, upper right first."""
+    out = []
+    for k, ring in enumerate((radius, 2.0 * radius)):
+        for j, deg in enumerate((45, 135, 315, 225, 0, 180, 90, 270)):
+            ca, sa = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+            ha = "left" if ca > 0.3 else "right" if ca < -0.3 else "center"
+            va = "bottom" if sa > 0.3 else "top" if sa < -0.3 else "center"
+            out.append((ring * ca, ring * sa, ha, va, 0.5 * j + 12.0 * k))
+    return out
+
+
+def _seg_in_box(p: np.ndarray, q: np.ndarray, box: tuple[float, float, float, float]) -> float:
+    """Length of the segment pq inside the box (x0, y0, x1, y1) (Liang-Barsky clipping)."""
+    x0, y0, x1, y1 = box
+    d = q - p
+    t0, t1 = 0.0, 1.0
+    for pk, qk in ((-d[0], p[0] - x0), (d[0], x1 - p[0]), (-d[1], p[1] - y0),
+                   (d[1], y1 - p[1])):
+        if pk == 0.0:
+            if qk < 0.0:
+                return 0.0
+            continue
+        t = qk / pk
+        if pk < 0.0:
+            t0 = max(t0, t)
+        else:
+            t1 = min(t1, t)
+        if t0 > t1:
+            return 0.0
+    return float((t1 - t0) * np.hypot(*d))
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
+    w = min(a[2], b[2]) - max(a[0], b[0])
+    h = min(a[3], b[3]) - max(a[1], b[1])
+    return w * h if w > 0 and h > 0 else 0.0
+
+
+def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
+                 pad: float = 2.0) -> None:
+    """Move each label to the place around its anchor that least covers the lines and
+    markers drawn in ``ax``, the legend and the labels already placed (a greedy search over
+    16 candidate offsets, repeated twice so early labels also see the later ones).
+
+    Call it when everything else is drawn; the layout is fixed first (labels are taken out
+    of the layout so that moving them cannot change it). Deterministic: no randomness, ties
+    go to the earlier candidate.
+    """
+    if not labels:
+        return
+    fig = ax.get_figure(root=True)
+    for lab in labels:
+        lab.set_in_layout(False)
+    fig.draw_without_rendering()
+    renderer = fig._get_renderer()
+    ppx = fig.dpi / 72.0
+    segments: list[tuple[np.ndarray, np.ndarray]] = []
+    blocks: list[tuple[float, float, float, float]] = []
+    for line in ax.get_lines():
+        if not line.get_visible():
+            continue
+        xy = ax.transData.transform(np.column_stack(line.get_data()).astype(float))
+        ok = np.all(np.isfinite(xy), axis=1)
+        if line.get_linestyle() not in ("None", "none", "", " "):
+            for i in range(len(xy) - 1):
+                if ok[i] and ok[i + 1]:
+                    segments.append((xy[i], xy[i + 1]))
+        if line.get_marker() not in ("None", "none", "", " ", None):
+            r = 0.5 * line.get_markersize() * ppx + 1.0
+            blocks.extend((x - r, y - r, x + r, y + r) for x, y in xy[ok])
+    leg = ax.get_legend()
+    if leg is not None:
+        e = leg.get_window_extent(renderer)
+        blocks.append((e.x0, e.y0, e.x1, e.y1))
+    fb = fig.bbox
+    placed: dict[int, tuple[float, float, float, float]] = {}
+    cands = _candidates(radius)
+    for _round in range(2):
+        for k, lab in enumerate(labels):
+            placed.pop(k, None)
+            best = None
+            for dx, dy, ha, va, pref in cands:
+                lab.xyann = (dx, dy)
+                lab.set_ha(ha)
+                lab.set_va(va)
+                e = lab.get_window_extent(renderer)
+                box = (e.x0 - pad, e.y0 - pad, e.x1 + pad, e.y1 + pad)
+                cost = pref
+                cost += sum(_seg_in_box(p, q, box) for p, q in segments)
+                cost += 3.0 * sum(math.sqrt(_overlap(box, b)) for b in blocks)
+                cost += 5.0 * sum(math.sqrt(_overlap(box, b)) for b in placed.values())
+                if e.x0 < fb.x0 or e.x1 > fb.x1 or e.y0 < fb.y0 or e.y1 > fb.y1:
+                    cost += 1e4
+                if best is None or cost < best[0]:
+                    best = (cost, dx, dy, ha, va, box)
+            _cost, dx, dy, ha, va, box = best
+            lab.xyann = (dx, dy)
+            lab.set_ha(ha)
+            lab.set_va(va)
+            placed[k] = box
 
 
 def angle_arc(

@@ -88,8 +88,17 @@ class Figure:
 
 
 def _f(x: float, nd: int = 4) -> str:
-    """A number as printed in captions (fixed decimals, Unicode minus)."""
+    """A number as printed in captions: rounded to ``nd`` decimals, trailing zeros dropped
+    (45.0000 -> "45", -71.7900 -> "−71.79"), no negative zero, Unicode minus.
+
+    >>> _f(45.0), _f(-71.79), _f(32.457119), _f(-0.00001), _f(1.00003)
+    ('45', '−71.79', '32.4571', '0', '1')
+    """
     s = f"{x:.{nd}f}"
+    if "." in s:
+        s = s.rstrip("0").rstrip(".")
+    if s in ("-0", ""):
+        s = "0"
     return s.replace("-", "\u2212")
 
 
@@ -215,41 +224,88 @@ def _kennedy(ax, c: draw.Config, lw: float = 1.0) -> None:
                           label=label, lw=lw)
 
 
+def _broken_view(c: draw.Config, name: str, width: float = 7.2):
+    """A figure with a broken x axis for a pose whose P13 lies far out on the ground line: a
+    wide panel around the linkage and the other centres, a narrow one around P13, both at
+    one scale (inches per unit) and one y range. Returns (fig, left axes, right axes)."""
+    near = [c.point(n) for n in c.hom if n != "P13"]
+    (x0, x1), ylim = _auto_view(near, 1.5)
+    x1 += 1.0
+    p13 = c.point("P13")
+    far = (p13[0] - 2.2, p13[0] + 1.8)
+    margin, gap = 0.06, 0.34
+    scale = (width - 2 * margin - gap) / ((x1 - x0) + (far[1] - far[0]))
+    height = (ylim[1] - ylim[0]) * scale + 2 * margin
+    fig = _new(width, height, name)
+    fig.set_layout_engine("none")
+    wl, wr = (x1 - x0) * scale / width, (far[1] - far[0]) * scale / width
+    hh = (ylim[1] - ylim[0]) * scale / height
+    axl = fig.add_axes((margin / width, margin / height, wl, hh))
+    axr = fig.add_axes((1 - margin / width - wr, margin / height, wr, hh))
+    draw.equal_view(axl, (x0, x1), ylim)
+    draw.equal_view(axr, far, ylim)
+    return fig, axl, axr
+
+
+def _break_marks(ax, lines: list[tuple[np.ndarray, np.ndarray]], x: float,
+                 lean: float = 0.12) -> None:
+    """Short slanted strokes where the lines through the given pairs of homogeneous points
+    cross x = ``x``, the edge of a panel of a broken x axis."""
+    for p, q in lines:
+        ln = np.cross(p, q)
+        y = -(ln[0] * x + ln[2]) / ln[1]
+        for dx in (-0.12, 0.12):
+            ax.plot([x + dx - lean, x + dx + lean], [y - 0.3, y + 0.3], color=style.INK,
+                    lw=1.0, zorder=6, solid_capstyle="butt", clip_on=False)
+
+
 @_styled
 def fig2_instant_centres() -> Figure:
     """Fig. 2: the six instant centres and the four Aronhold-Kennedy lines at Table I's
-    configuration, with the four ratios the generalised theorem 1 reads off them."""
+    configuration, with the four ratios the generalised theorem 1 reads off them.
+
+    P13 lies far out on the ground line (x = 32.46 against a linkage 11 units wide), so the x
+    axis is broken: a wide panel holds the linkage, a narrow one P13, both at one scale."""
     name = "fig2-instant-centres"
     lk = _paper()
     c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
     th = np.radians([c.theta[i] for i in range(1, 5)])
     kr = ratios_from_centres(lk.a, th)
-    fig = _new(9.0, 3.3, name)
-    ax = fig.add_subplot()
-    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.6)
-    draw.equal_view(ax, xlim, ylim)
-    _kennedy(ax, c)
-    draw.chain(ax, c, ground_size=0.3, lw=2.2)
-    draw.centres(ax, c, offsets={"P14": (-6, 6), "P34": (4, -8), "P24": (-6, -6),
-                                 "P13": (-6, 7), "P12": (-4, 7), "P23": (5, 5)})
-    ax.legend(loc="upper right", ncols=2, fontsize=8.5, handlelength=1.6)
+    fig, axl, axr = _broken_view(c, name)
+    x1, far0 = axl.get_xlim()[1], axr.get_xlim()[0]
     p13 = c.point("P13")
+    ground, coupler = (c.hom["P14"], c.hom["P34"]), (c.hom["P12"], c.hom["P23"])
+    labels = {}
+    for ax in (axl, axr):
+        _kennedy(ax, c, lw=1.3)
+    draw.chain(axl, c, ground_size=0.3, lw=2.6)
+    _break_marks(axl, [ground, coupler], x1)
+    _break_marks(axr, [ground], far0)  # the coupler line is too close to it here
+    labels[axl] = draw.centres(axl, c, names=("P14", "P34", "P24", "P12", "P23"))
+    labels[axr] = draw.centres(axr, c, names=("P13",))
+    axr.legend(*axl.get_legend_handles_labels(), loc="upper right", fontsize=10,
+               handlelength=1.6, borderaxespad=0.1, bbox_to_anchor=(1.0, 1.0))
+    for ax, labs in labels.items():
+        draw.place_labels(ax, labs)
     lines = "; ".join(
         f"{_ratio_label(*KENNEDY_LINES[k][1])} = {_f(float(kr[KENNEDY_LINES[k][1]]))}"
         for k in KENNEDY_LINES
     )
     alt = (
         "The linkage of Table I with its six instant centres marked and labelled and the four "
-        "Aronhold-Kennedy lines drawn through them: the ground line through P13, P14 and P34 "
-        "(P13 lies far to the right on it), the line of link a1 through P24, P12 and P14, the "
-        "coupler line through P13, P12 and P23, and the line of link a3 through P24, P23 and "
-        "P34. P24, where the lines of a1 and a3 meet, lies below and left of P14."
+        "Aronhold-Kennedy lines drawn through them: the ground line through P13, P14 and P34, "
+        "the line of link a1 through P24, P12 and P14, the coupler line through P13, P12 and "
+        "P23, and the line of link a3 through P24, P23 and P34. P24, where the lines of a1 and "
+        "a3 meet, lies below and left of P14. P13, where the coupler line meets the ground "
+        f"line, is far to the right at x = {_f(p13[0], 2)}; the x axis is broken (slanted "
+        "marks) between the linkage and a narrow panel showing P13, at the same scale."
     )
     cap = (
         f"The six instant centres and the four Aronhold-Kennedy lines for a = "
         f"({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = {_deg(c.theta[1])} (mode "
-        f"{c.mode}). P₁₃ = ({_f(p13[0])}, {_f(p13[1] + 0.0)}). The ratios of directed distances "
-        f"along the lines give {lines}."
+        f"{c.mode}). P₁₃ = ({_f(p13[0])}, {_f(p13[1] + 0.0)}) lies beyond the break in the x "
+        f"axis (between x = {_f(x1, 1)} and {_f(far0, 1)}; one scale throughout). The ratios "
+        f"of directed distances along the lines give {lines}."
     )
     return _finish(fig, name, 2, "Instant centres and Aronhold-Kennedy lines", alt, cap)
 
@@ -275,24 +331,30 @@ def fig3_collineation_axis() -> Figure:
     name = "fig3-collineation-axis"
     lk = _paper()
     c = draw.config(lk, TABLE_I_THETA1, TABLE_I_MODE)
-    fig = _new(9.0, 3.0, name)
-    ax = fig.add_subplot()
-    xlim, ylim = _auto_view([c.point(n) for n in c.hom], 1.4)
-    draw.equal_view(ax, xlim, ylim)
-    draw.line_through(ax, c.hom["P14"], c.hom["P34"], style.MUTED, lw=0.8)
-    _coupler_line(ax, c)
-    _collineation(ax, c)
-    draw.chain(ax, c, ground_size=0.3, lw=2.2)
-    draw.centres(ax, c, names=("P13", "P24", "P12", "P23"),
-                 offsets={"P24": (-6, -6), "P13": (-6, 7), "P12": (-4, 7), "P23": (5, 5)})
-    ax.legend(loc="upper right", fontsize=8.5)
+    fig, axl, axr = _broken_view(c, name)
+    for ax in (axl, axr):
+        draw.line_through(ax, c.hom["P14"], c.hom["P34"], style.MUTED, lw=0.8)
+        _coupler_line(ax, c)
+        _collineation(ax, c, label="collineation axis", lw=1.6)
+    draw.chain(axl, c, ground_size=0.3)
+    p14, p12, p24 = c.hom["P14"], c.hom["P12"], c.hom["P24"]
+    _break_marks(axl, [(p14, c.hom["P34"]), (p12, c.hom["P23"]), (p24, c.hom["P13"])],
+                 axl.get_xlim()[1])
+    _break_marks(axr, [(p14, c.hom["P34"])], axr.get_xlim()[0])
+    labels = {axl: draw.centres(axl, c, names=("P24", "P12", "P23", "P14", "P34")),
+              axr: draw.centres(axr, c, names=("P13",))}
+    axr.legend(*axl.get_legend_handles_labels(), loc="upper right", fontsize=10,
+               handlelength=1.8, borderaxespad=0.1, bbox_to_anchor=(1.0, 1.0))
+    for ax, labs in labels.items():
+        draw.place_labels(ax, labs)
     u = _unit(c.hom["P12"], c.hom["P23"])
     v = _unit(c.hom["P24"], c.hom["P13"])
     ang = math.degrees(math.acos(min(1.0, abs(float(u @ v)))))
     alt = (
         "The linkage of Table I with the collineation axis drawn as a dashed line through the "
         "secondary instant centres P24 (below left of the origin) and P13 (far right on the "
-        "ground line); the coupler line runs from P12 through P23 to P13."
+        "ground line, beyond a break in the x axis marked by slanted strokes); the coupler "
+        "line runs from P12 through P23 to P13."
     )
     cap = (
         f"The collineation axis: the line through the secondary centres P₁₃ and P₂₄, here at "
@@ -329,8 +391,7 @@ def _perpendicular(which: int, number: int, name: str) -> Figure:
     _coupler_line(ax, c)
     _collineation(ax, c)
     draw.chain(ax, c, ground_size=0.3)
-    draw.centres(ax, c, names=("P13", "P24", "P12", "P23", "P14", "P34"),
-                 offsets={"P13": (-6, 6), "P24": (6, 6), "P14": (-6, -8), "P34": (6, -8)})
+    labels = draw.centres(ax, c, names=("P13", "P24", "P12", "P23", "P14", "P34"))
     cl = np.cross(c.hom["P12"], c.hom["P23"])
     al = np.cross(c.hom["P13"], c.hom["P24"])
     x = draw.meet(cl, al)
@@ -340,7 +401,8 @@ def _perpendicular(which: int, number: int, name: str) -> Figure:
         u = u if (np.array(c.point("P12")) - x) @ u > 0 else -u
         v = v if (np.array(c.point("P24")) - x) @ v > 0 else -v
         draw.right_angle(ax, x, u, v, 0.35)
-    ax.legend(loc="lower left", fontsize=8.5)
+    ax.legend(loc="best", fontsize=10)
+    draw.place_labels(ax, labels)
     dot = abs(float(_unit(c.hom["P12"], c.hom["P23"]) @ _unit(c.hom["P13"], c.hom["P24"])))
     kind = "minimum" if e["kind"] == "min" else "maximum"
     alt = (
@@ -399,7 +461,7 @@ def _infinity_note(ax, c: draw.Config, colour: str) -> None:
     x1 = ax.get_xlim()[1]
     ax.annotate("P₁₃ at ∞", (x1, y), xytext=(-4, 6 if y > 0 else -6),
                 textcoords="offset points", ha="right", va="bottom" if y > 0 else "top",
-                color=colour, fontsize=9)
+                color=colour, fontsize=10.5)
     ax.annotate("", (x1, y), (x1 - 0.9, y), arrowprops={"arrowstyle": "-|>", "color": colour,
                                                         "lw": 1.0})
 
@@ -419,10 +481,10 @@ def fig5_parallel_convex() -> Figure:
     _coupler_line(ax, c)
     _collineation(ax, c)
     draw.chain(ax, c, ground_size=0.3)
-    draw.centres(ax, c, names=("P24", "P12", "P23", "P14", "P34"),
-                 offsets={"P24": (6, -8), "P14": (-6, -8), "P34": (6, -8)})
+    labels = draw.centres(ax, c, names=("P24", "P12", "P23", "P14", "P34"))
     _infinity_note(ax, c, style.INK)
-    ax.legend(loc="center left", fontsize=8.5)
+    ax.legend(loc="best", fontsize=10)
+    draw.place_labels(ax, labels)
     r = c.ratios[(4, 1)]
     alt = (
         "The linkage as a convex quadrangle with the coupler horizontal, parallel to the x0 "
@@ -454,16 +516,16 @@ def fig7_drag_link_parallel() -> Figure:
     draw.equal_view(ax, xlim, ylim)
     draw.line_through(ax, poses["convex"].hom["P14"], poses["convex"].hom["P34"], style.MUTED,
                       lw=0.8)
+    labels = []
     for key, c in poses.items():
         col = colours[key]
         _collineation(ax, c, colour=col, label=f"collineation axis ({key})", lw=1.1)
         draw.chain(ax, c, colours={1: col, 2: col, 3: col}, lw=2.2,
                    ground_size=0.3 if key == "convex" else None)
-        draw.centres(ax, c, names=("P24", "P12", "P23"),
-                     offsets={"P24": (6, -8), "P12": (-4, 7 if key == "convex" else -9),
-                              "P23": (5, 7 if key == "convex" else -9)})
+        labels += draw.centres(ax, c, names=("P24", "P12", "P23"))
         _infinity_note(ax, c, col)
-    ax.legend(loc="center right", fontsize=8.5)
+    ax.legend(loc="best", fontsize=10)
+    draw.place_labels(ax, labels)
     cv, cr = poses["convex"], poses["crossed"]
     alt = (
         "The drag-link drawn twice with its coupler horizontal: above the ground as a convex "

@@ -86,6 +86,7 @@ RC = {
     "lines.linewidth": 1.6,
     "lines.solid_capstyle": "round",
     "path.simplify": True,
+    "path.simplify_threshold": 0.25,
     "axes.unicode_minus": True,
     "mathtext.fontset": "dejavusans",
 }
@@ -122,6 +123,8 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
         fig.savefig(buf, format="svg", metadata=SVG_METADATA)
     s = buf.getvalue()
     s = re.sub(r"<!DOCTYPE[^>]*>\s*", "", s, count=1)
+    s = _round_coordinates(s)
+    s = re.sub(r"\n +", "\n", s)  # no indentation: the file is for browsers, not people
     s = s.replace(INK, f"var(--fourbar-ink, {INK_FALLBACK})")
     s = s.replace(MUTED, f"var(--fourbar-muted, {MUTED_FALLBACK})")
     label = html.escape(alt, quote=True)
@@ -132,6 +135,24 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
     )
     s = re.sub(r"(<svg [^>]*>)", lambda m: m.group(1) + f"\n <title>{label}</title>", s, count=1)
     return s
+
+
+_COORD_ATTR = re.compile(r'(\s(?:d|x|y|width|height|transform)=")([^"]*)(")')
+_DECIMAL = re.compile(r"-?\d+\.\d{3,}")
+
+
+def _round_coordinates(svg: str) -> str:
+    """Coordinates in the drawing attributes (``d``, ``x``, ``y``, ``width``, ``height``,
+    ``transform``) rounded to 2 decimals: 0.01 pt is far below a pixel, and matplotlib's 6
+    decimals make up about a third of a plot's bytes. Text (the alt text, comments) is left
+    alone."""
+
+    def fix(num: re.Match[str]) -> str:
+        v = f"{float(num.group(0)):.2f}".rstrip("0").rstrip(".")
+        return "0" if v == "-0" else v
+
+    return _COORD_ATTR.sub(lambda m: m.group(1) + _DECIMAL.sub(fix, m.group(2)) + m.group(3),
+                           svg)
 
 
 def inline_svg(svg: str, name: str) -> str:

@@ -187,9 +187,9 @@ def centres(
 
 def _candidates(radius: float) -> list[tuple[float, float, str, str, float]]:
     """Label offsets (points) around an anchor, with their alignment and a small preference
-    cost: the eight compass directions at one and at two radii, upper right first."""
+    cost: the eight compass directions at one, two and three radii, upper right first."""
     out = []
-    for k, ring in enumerate((radius, 2.0 * radius)):
+    for k, ring in enumerate((radius, 2.0 * radius, 3.0 * radius)):
         for j, deg in enumerate((45, 135, 315, 225, 0, 180, 90, 270)):
             ca, sa = math.cos(math.radians(deg)), math.sin(math.radians(deg))
             ha = "left" if ca > 0.3 else "right" if ca < -0.3 else "center"
@@ -228,8 +228,8 @@ def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float,
 def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
                  pad: float = 2.0) -> None:
     """Move each label to the place around its anchor that least covers the lines and
-    markers drawn in ``ax``, the legend and the labels already placed (a greedy search over
-    16 candidate offsets, repeated twice so early labels also see the later ones).
+    markers drawn in ``ax``, its other text, the legend and the labels already placed (a greedy
+    search over 24 candidate offsets, repeated twice so early labels also see the later ones).
 
     Call it when everything else is drawn; the layout is fixed first (labels are taken out
     of the layout so that moving them cannot change it). Deterministic: no randomness, ties
@@ -257,6 +257,14 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
         if line.get_marker() not in ("None", "none", "", " ", None):
             r = 0.5 * line.get_markersize() * ppx + 1.0
             blocks.extend((x - r, y - r, x + r, y + r) for x, y in xy[ok])
+    for patch in ax.patches:  # angle arcs and arrow heads, as polylines
+        path = patch.get_transform().transform_path(patch.get_path())
+        for poly in path.to_polygons(closed_only=False):
+            segments.extend((poly[i], poly[i + 1]) for i in range(len(poly) - 1))
+    for text in ax.texts:  # other text (angle names, link names, notes)
+        if text not in labels and text.get_visible() and text.get_text():
+            e = text.get_window_extent(renderer)
+            blocks.append((e.x0, e.y0, e.x1, e.y1))
     leg = ax.get_legend()
     if leg is not None:
         e = leg.get_window_extent(renderer)
@@ -276,8 +284,10 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
                 box = (e.x0 - pad, e.y0 - pad, e.x1 + pad, e.y1 + pad)
                 cost = pref
                 cost += sum(_seg_in_box(p, q, box) for p, q in segments)
-                cost += 3.0 * sum(math.sqrt(_overlap(box, b)) for b in blocks)
-                cost += 5.0 * sum(math.sqrt(_overlap(box, b)) for b in placed.values())
+                hits = [_overlap(box, b) for b in blocks]
+                cost += sum(3.0 * math.sqrt(h) + 20.0 for h in hits if h > 0.0)
+                hits = [_overlap(box, b) for b in placed.values()]
+                cost += sum(5.0 * math.sqrt(h) + 40.0 for h in hits if h > 0.0)
                 if e.x0 < fb.x0 or e.x1 > fb.x1 or e.y0 < fb.y0 or e.y1 > fb.y1:
                     cost += 1e4
                 if best is None or cost < best[0]:

@@ -195,9 +195,10 @@ def fig1_chain() -> Figure:
     draw.angle_arc(ax, tuple(p12), t[1], t[2], 0.75, style.GREEN, "θ₂", 1.15)
     draw.angle_arc(ax, tuple(p23), t[1] + t[2], t[3], 0.75, style.ORANGE, "θ₃", 1.15)
     draw.angle_arc(ax, tuple(p34), 0.0, t[4], 3.2, style.PURPLE, "θ₄", 3.65)
-    for nm, off in {"P14": (-8, 8), "P12": (-4, 9), "P23": (8, 4), "P34": (8, -11)}.items():
-        ax.annotate(draw.centre_label(nm), c.point(nm), xytext=off, textcoords="offset points",
-                    ha="right" if off[0] < 0 else "left", va="center", fontsize=9.5)
+    labels = [ax.annotate(draw.centre_label(nm), c.point(nm), xytext=(6, 6),
+                          textcoords="offset points", fontsize=10.5)
+              for nm in ("P14", "P12", "P23", "P34")]
+    draw.place_labels(ax, labels, radius=7.0)
     alt = (
         "A four-bar linkage drawn to scale: the ground link a4 between fixed pivots P14 at the "
         "origin and P34 on the x0 axis, the input link a1 from P14 to P12, the coupler a2 from "

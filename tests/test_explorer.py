@@ -8,6 +8,7 @@ import functools
 import http.server
 import json
 import math
+import re
 import shutil
 import threading
 from pathlib import Path
@@ -249,7 +250,7 @@ def test_explorer_in_chromium_shows_fourbar_analyze(served, browser, capsys):
             "s.dispatchEvent(new Event('input', {bubbles: true}));", k)
         assert state() == (mode, k)
         shown_t1 = browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text
-        assert f"{t1:.4f}".replace("-", "\u2212") in shown_t1
+        assert _shown_angle(shown_t1) == f"{t1 % 360:.4f}", (t1, shown_t1)  # in [0, 360)
         cli = _cli_ratios(capsys, t1, mode)
         for key in data["ratios"]:
             text = browser.find_element(By.CSS_SELECTOR, f'td.fbx-ratio[data-ratio="{key}"]').text
@@ -262,10 +263,17 @@ def test_explorer_in_chromium_shows_fourbar_analyze(served, browser, capsys):
     slider.send_keys(Keys.ARROW_RIGHT)
     assert state()[1] == k + 1
 
-    # play, then pause: the view lands back on a sample and shows its exact numbers
+    # play, then pause: while playing theta1 keeps its format and stays in [0, 360); paused,
+    # the view lands back on a sample and shows its exact numbers
     browser.find_element(By.CSS_SELECTOR, ".fbx-play").click()
-    browser.execute_script("return new Promise(r => setTimeout(r, 400))")
+    playing = []
+    for _ in range(8):
+        browser.execute_script("return new Promise(r => setTimeout(r, 60))")
+        playing.append(browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text)
     browser.find_element(By.CSS_SELECTOR, ".fbx-play").click()
+    assert len(set(playing)) > 1, playing  # it did move
+    assert all(0.0 <= float(_shown_angle(t)) < 360.0 for t in playing), playing
+    assert _shown_angle(browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text)
     mode, k = state()
     md = data["modes"][mode]
     text = browser.find_element(By.CSS_SELECTOR, 'td.fbx-ratio[data-ratio="4/1"]').text
@@ -277,6 +285,13 @@ def test_explorer_in_chromium_shows_fourbar_analyze(served, browser, capsys):
     assert urls and all(u.startswith(base + "/") for u in urls), urls
     logs = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     assert not logs, logs
+
+
+def _shown_angle(text: str) -> str:
+    """The number of an explorer's "θ₁ = 205.6864°" read-out; it must have 4 decimals."""
+    m = re.fullmatch(r"\u03b8\u2081 = ([0-9]{1,3}\.[0-9]{4})\u00b0", text.strip())
+    assert m, text
+    return m[1]
 
 
 @pytest.mark.browser

@@ -512,8 +512,21 @@ def test_verification_report_puts_printed_beside_correct():
     assert "### Eq. (18) {#eq-18}" in out and "### Table I, d_P13P12 {#table1-d_P13P12}" in out
     assert r"\[x = 2\]" in out and "-29.1205" in out and "-29.1369" in out
     assert '<tr id="eq-1">' in out
+    erratum = out[out.index("<div class=\"fb-erratum\">"):]
+    assert erratum.index("fb-printed") < erratum.index("fb-correct")  # printed first
     with pytest.raises(SiteError):
         render.verify_markdown([{"id": "eq2", "status": "maybe"}])
+
+
+def test_a_printed_formula_is_math_even_when_the_correction_is_prose():
+    report = [{"id": "eq39", "kind": "claim", "status": "erratum",
+               "printed": r"\ddot{\theta}_{4} = \frac{a_1}{a_2}", "correct": "No such form holds.",
+               "evidence": "counterexample"},
+              {"id": "eq32", "kind": "claim", "status": "erratum", "printed": "Degree 6 in v1.",
+               "correct": "Degree 12 in v1.", "evidence": "elimination"}]
+    out = render.verify_markdown(report)
+    assert r'<div class="arithmatex">\[\ddot{\theta}_{4} = \frac{a_1}{a_2}\]</div>' in out
+    assert "<p>No such form holds.</p>" in out and "<p>Degree 6 in v1.</p>" in out
 
 
 # --- figures, explorer, course pack (slow: the shared build) -------------------------------

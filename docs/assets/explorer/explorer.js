@@ -34,6 +34,14 @@
     if (/^-0\.0*$/.test(s)) s = s.slice(1);
     return s.replace("-", MINUS);
   }
+  /* An angle as the book states angles: degrees in [0, 360), always nd decimals. (The data
+   * keep a rocker's theta1 continuous, so it may be negative there.) */
+  function deg(v, nd) {
+    var x = ((Number(v) % 360) + 360) % 360;
+    var s = x.toFixed(nd);
+    return parseFloat(s) >= 360 ? (0).toFixed(nd) : s;
+  }
+  var ANGLE_DECIMALS = 4;
   function el(tag, attrs, parent, svg) {
     var e = svg ? document.createElementNS(NS, tag) : document.createElement(tag);
     for (var k in attrs) if (Object.prototype.hasOwnProperty.call(attrs, k)) e.setAttribute(k, attrs[k]);
@@ -281,15 +289,16 @@
     var nd = exact ? 4 : 2;
     this.d.ratios.forEach(function (key) { self.cells[key].textContent = fmt(s.ratio[key], nd); });
     var t = s.theta;
-    this.theta1Out.textContent = "\u03b8\u2081 = " + fmt(t[0], exact ? 4 : 1) + "\u00b0";
-    this.anglesOut.textContent = "\u03b8\u2082 = " + fmt(t[1], 4) + "\u00b0, \u03b8\u2083 = " +
-      fmt(t[2], 4) + "\u00b0, \u03b8\u2084 = " + fmt(t[3], 4) + "\u00b0 (mode " + this.mode + ")";
+    var nda = ANGLE_DECIMALS;
+    this.theta1Out.textContent = "\u03b8\u2081 = " + deg(t[0], nda) + "\u00b0";
+    this.anglesOut.textContent = "\u03b8\u2082 = " + deg(t[1], nda) + "\u00b0, \u03b8\u2083 = " +
+      deg(t[2], nda) + "\u00b0, \u03b8\u2084 = " + deg(t[3], nda) + "\u00b0 (mode " + this.mode + ")";
     var inf13 = s.P13 ? "" : "; P13 at infinity";
     var inf24 = s.P24 ? "" : "; P24 at infinity";
-    var txt = "theta1 " + fmt(t[0], 2) + " degrees, mode " + this.mode + "; theta4'/theta1' " +
+    var txt = "theta1 " + deg(t[0], 2) + " degrees, mode " + this.mode + "; theta4'/theta1' " +
       fmt(s.ratio["4/1"], 4) + inf13 + inf24;
     this.svgTitle.textContent = "Linkage at " + txt;
-    this.slider.setAttribute("aria-valuetext", fmt(t[0], 2) + " degrees");
+    this.slider.setAttribute("aria-valuetext", deg(t[0], 2) + " degrees");
     if (exact) this.live.textContent = txt;
   };
 
@@ -315,8 +324,8 @@
     var names = { "ratio-min": "min ratio", "ratio-max": "max ratio", "unit-ratio": "ratio 1" };
     m.marks.forEach(function (mk) {
       var b = el("button", { type: "button", "class": "fbx-jump", "data-kind": mk.kind }, self.jumps);
-      b.textContent = names[mk.kind] + " (" + fmt(mk.theta1, 2) + "\u00b0)";
-      b.title = "Go to theta1 = " + mk.theta1 + " degrees";
+      b.textContent = names[mk.kind] + " (" + deg(mk.theta1, 2) + "\u00b0)";
+      b.title = "Go to theta1 = " + deg(mk.theta1, ANGLE_DECIMALS) + " degrees";
       b.addEventListener("click", function () { self.play(false); self.setIndex(mk.index); });
     });
   };

@@ -187,9 +187,15 @@ def _verify_title(item_id: str) -> str:
     return item_id
 
 
+#: A TeX control word (``\\ddot``, ``\\frac``): a string carrying one is a formula, not prose.
+TEX_COMMAND = re.compile(r"\\[A-Za-z]+")
+
+
 def _verify_value(item: dict, key: str) -> str:
+    """One side of an erratum: display math for an equation and for any other TeX (a claim's
+    printed formula, say, whatever the other side is), else a paragraph of text."""
     value = item.get(key)
-    if item.get("kind") == "equation" and isinstance(value, str):
+    if isinstance(value, str) and (item.get("kind") == "equation" or TEX_COMMAND.search(value)):
         tex = TAG.sub("", value.strip())
         return f'<div class="arithmatex">\\[{_tex(tex)}\\]</div>'
     if isinstance(value, float):

@@ -2,6 +2,9 @@
 
 * Worked solutions (the ``fb-solution`` blocks and the steps of ``fourbar.assign``) are in the
   instructor edition only; both editions show every exercise with its answers folded.
+* Every exercise of a lecture (a ``question`` admonition titled "Exercise ...", which holds the
+  ``??? success "Answer"`` block) carries an instructor region with its worked solution; the
+  instructor page is the public page plus those solutions, nothing more, nothing less.
 * None of the per-student answers of a freshly generated assignment key appears anywhere in the
   public site (pages, search index, generated data).
 * The switch itself: the instructor edition goes to ``site-instructor/`` by default, a bad value
@@ -16,10 +19,19 @@ import re
 import subprocess
 import sys
 import textwrap
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from site_fixtures import ROOT, BuiltSite, check_site, cold_site, directives, shared_build
+from site_fixtures import (
+    ROOT,
+    BuiltSite,
+    check_site,
+    cold_site,
+    directives,
+    lecture_pages,
+    shared_build,
+)
 
 from fourbar.assign.sets import SETS, exercise
 from fourbar.assign.work import fmt
@@ -27,6 +39,7 @@ from fourbar.assign.work import fmt
 SEED = "editions-test-7f3a"
 MD_SPECIAL = re.compile(r"[\\`*_\[\]#|!<>]")
 TAG = re.compile(r"<[^>]+>")
+SOLUTION_TAG = re.compile(r'<div\b[^>]*\bclass="[^"]*\bfb-solution\b')
 
 
 @pytest.fixture(scope="session")
@@ -71,7 +84,7 @@ def test_worked_solutions_only_in_the_instructor_edition(built_site, instructor_
     assert {s for _, s in found} == set(SETS), "every problem set has an exercise in the book"
     public_pages = sorted(built_site.path.rglob("*.html"))
     public_text = "\n".join(_text(p) for p in public_pages)
-    assert not any("fb-solution" in p.read_text(encoding="utf-8") for p in public_pages)
+    assert not any(SOLUTION_TAG.search(p.read_text(encoding="utf-8")) for p in public_pages)
     for page, name in found:
         pub = (built_site.path / page).read_text(encoding="utf-8")
         ins = (instructor_site.path / page).read_text(encoding="utf-8")
@@ -79,13 +92,198 @@ def test_worked_solutions_only_in_the_instructor_edition(built_site, instructor_
             assert f'id="exercise-{name}"' in edition
             block = edition[edition.index(f'id="exercise-{name}"'):]
             assert re.search(r'<details class="success">\s*<summary>Answers</summary>', block)
-        assert f'id="exercise-{name}"' in ins and "fb-solution" in ins
+        assert f'id="exercise-{name}"' in ins and SOLUTION_TAG.search(ins)
         steps = [f for step in exercise(name)["steps"] for f in _fragments(step)]
         assert steps, name
         ins_text = _text(instructor_site.path / page)
         for fragment in steps:
             assert fragment in ins_text, (page, fragment)
             assert fragment not in public_text, (page, fragment)
+
+
+# --- the lectures' own exercises: a worked solution in an instructor region each ----------
+
+EXERCISE = re.compile(
+    r'^(?P<indent>[ \t]*)[!?]{3}\+?[ \t]+question[ \t]+"(?P<title>Exercise[^"]*)"')
+ANSWER = re.compile(r'^[ \t]*\?{3}\+?[ \t]+success[ \t]+"Answers?"')
+REGION_START = re.compile(r"^[ \t]*<!--\s*fourbar:instructor\s*-->[ \t]*$")
+
+
+def _indent(line: str) -> int:
+    return len(line) - len(line.lstrip())
+
+
+def _lecture_exercises(text: str) -> tuple[list[tuple[int, str, bool]], list[int]]:
+    """([(line, title, has an instructor region)] for every exercise admonition, [lines of
+    answer blocks outside every exercise]) of a lecture's Markdown (code blocks skipped)."""
+    lines = text.split("\n")
+    in_code = directives._code_mask(lines)
+    exercises, covered = [], set()
+    for i, line in enumerate(lines):
+        m = EXERCISE.match(line)
+        if in_code[i] or not m:
+            continue
+        j = i + 1
+        while j < len(lines) and (not lines[j].strip() or _indent(lines[j]) > len(m["indent"])):
+            j += 1
+        covered.update(range(i, j))
+        region = any(REGION_START.match(lines[k]) and not in_code[k] for k in range(i + 1, j))
+        exercises.append((i + 1, m["title"], region))
+    stray = [i + 1 for i, line in enumerate(lines)
+             if ANSWER.match(line) and not in_code[i] and i not in covered]
+    return exercises, stray
+
+
+def test_every_lecture_exercise_has_a_worked_solution_region():
+    """Source check (fast): each lecture's exercise admonitions, and the answer blocks in them."""
+    missing, stray, total = [], [], 0
+    for md in sorted((ROOT / "lectures").rglob("*.md")):
+        exercises, loose = _lecture_exercises(md.read_text(encoding="utf-8"))
+        total += len(exercises)
+        name = md.relative_to(ROOT).as_posix()
+        missing += [f"{name}:{line}: {title}" for line, title, ok in exercises if not ok]
+        stray += [f"{name}:{line}" for line in loose]
+    assert total >= 20, total  # the parser finds the book's exercises
+    assert missing == [], "exercises without <!-- fourbar:instructor --> ... <!-- fourbar:end -->"
+    assert stray == [], "answer blocks outside any 'Exercise' question admonition"
+
+
+def test_the_exercise_parser():
+    text = textwrap.dedent("""\
+        !!! question "Exercise 1.1: a"
+            Q.
+
+            ??? success "Answer"
+                A.
+
+            <!-- fourbar:instructor -->
+            ??? example "Worked solution"
+                W.
+            <!-- fourbar:end -->
+
+        !!! question "Exercise 1.2"
+            Q.
+
+            ??? success "Answer"
+                A.
+
+        <!-- fourbar:instructor -->
+        Outside the exercise.
+        <!-- fourbar:end -->
+
+        ??? success "Answer"
+            Loose.
+        ```markdown
+        !!! question "Exercise 9.9"
+        ```
+        """)
+    exercises, stray = _lecture_exercises(text)
+    assert exercises == [(1, "Exercise 1.1: a", True), (12, "Exercise 1.2", False)]
+    assert stray == [22]
+
+
+class _Article(HTMLParser):
+    """The text of a page's article, without the subtrees whose class has ``fb-solution``;
+    also the text of each such subtree and, for every "Exercise" admonition, whether it holds
+    a worked solution of an instructor region (``fb-worked``)."""
+
+    VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta",
+            "source", "track", "wbr"}
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.stack: list[tuple[str, set[str]]] = []
+        self.in_article = False
+        self.text: list[str] = []
+        self.solutions: list[list[str]] = []
+        self.exercises: list[dict] = []  # {"title": str, "worked": bool, "depth": int}
+        self._title: dict | None = None
+
+    def _classes(self, attrs) -> set[str]:
+        return set((dict(attrs).get("class") or "").split())
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "article":
+            self.in_article = True
+        if not self.in_article or tag in self.VOID:
+            return
+        classes = self._classes(attrs)
+        if "fb-solution" in classes and not self._solution_depth():
+            self.solutions.append([])
+        if "fb-worked" in classes:
+            for ex in self.exercises:
+                if ex["open"]:
+                    ex["worked"] = True
+        if "admonition" in classes and "question" in classes:
+            self.exercises.append({"title": "", "worked": False, "depth": len(self.stack),
+                                   "open": True})
+        if "admonition-title" in classes and self.exercises and self.exercises[-1]["open"]:
+            self._title = self.exercises[-1]
+        self.stack.append((tag, classes))
+
+    def _solution_depth(self) -> bool:
+        return any("fb-solution" in c for _, c in self.stack)
+
+    def handle_endtag(self, tag):
+        if tag == "article":
+            self.in_article = False
+        if not self.in_article or tag in self.VOID or not self.stack:
+            return
+        while self.stack:
+            t, classes = self.stack.pop()
+            if "admonition-title" in classes:
+                self._title = None
+            for ex in self.exercises:
+                if ex["open"] and ex["depth"] == len(self.stack):
+                    ex["open"] = False
+            if t == tag:
+                break
+
+    def handle_data(self, data):
+        if not self.in_article:
+            return
+        if self._title is not None:
+            self._title["title"] += data
+        if self._solution_depth():
+            self.solutions[-1].append(data)
+        else:
+            self.text.append(data)
+
+
+def _article(page: Path) -> _Article:
+    parser = _Article()
+    parser.feed(page.read_text(encoding="utf-8"))
+    parser.close()
+    return parser
+
+
+def _words(parts: list[str]) -> str:
+    return " ".join(" ".join(parts).split())
+
+
+@pytest.mark.slow
+def test_lecture_exercises_get_worked_solutions_only_in_the_instructor_edition(
+        built_site, instructor_site):
+    total = 0
+    for pub_page, ins_page in zip(lecture_pages(built_site.path),
+                                  lecture_pages(instructor_site.path), strict=True):
+        name = pub_page.relative_to(built_site.path).as_posix()
+        pub, ins = _article(pub_page), _article(ins_page)
+        exercises = [e for e in ins.exercises if e["title"].strip().startswith("Exercise")]
+        total += len(exercises)
+        assert [e["title"] for e in exercises] == [
+            e["title"] for e in pub.exercises if e["title"].strip().startswith("Exercise")], name
+        assert all(e["worked"] for e in exercises), (name, [e["title"] for e in exercises
+                                                            if not e["worked"]])
+        assert not any(e["worked"] for e in pub.exercises), name
+        assert not SOLUTION_TAG.search(pub_page.read_text(encoding="utf-8")), name
+        # the instructor page is the public page plus its solutions, nothing else
+        assert _words(ins.text) == _words(pub.text), name
+        public_text = _words(pub.text)
+        for sol in ins.solutions:
+            assert _words(sol) and _words(sol) not in public_text, name
+        assert not pub.solutions, name
+    assert total >= 20, total
 
 
 @pytest.mark.slow

@@ -2,9 +2,10 @@
 
 Every lecture page is loaded from a local ``http.server`` on 127.0.0.1 and must show: all math
 typeset by the vendored KaTeX (no error marker, no raw TeX left), every image loaded, no console
-error, no request to any host but the local server, and under 1 MB transferred. Pages are
-weighed as a first visit (browser cache off) from a server that gzips text as the usual hosts
-do. Screenshots of two pages (light and dark palette) go to ``test-artifacts/``. The course pack
+error, no request to any host but the local server, under 1 MB transferred and nothing wider
+than the window. Pages are weighed as a first visit (browser cache off) from a server that gzips
+text as the usual hosts do. No page scrolls sideways at 1280 px, nor the lectures on a 390 px
+phone. Screenshots (light and dark palette) go to ``test-artifacts/``. The course pack
 and the problem sets page get the same checks (but no size limit: the pack is the whole book).
 The explorer of a real lecture page is driven with the slider and the keyboard and must show
 ``fourbar.analyze``'s ratios to 4 decimals.
@@ -16,6 +17,7 @@ import functools
 import gzip
 import json
 import math
+import re
 import threading
 from collections.abc import Iterator
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -32,6 +34,8 @@ CHROMEDRIVER = Path("/usr/bin/chromedriver")
 ARTIFACTS = ROOT / "test-artifacts"
 LOCAL = {"127.0.0.1", "localhost"}
 MAX_BYTES = 1_000_000
+TEX_COMMAND = re.compile(r"\\(?:frac|dot|ddot|theta|sqrt|left|right|text|tag|cdot|pm)\b")
+PHONE = {"width": 390, "height": 844, "deviceScaleFactor": 1, "mobile": True}
 
 
 @pytest.fixture(scope="session")
@@ -133,6 +137,8 @@ return {
   resources: performance.getEntriesByType('resource').map(r => ({name: r.name,
                                                                 size: r.transferSize})),
   navigation: performance.getEntriesByType('navigation').map(r => r.transferSize)[0] || 0,
+  scrollWidth: document.documentElement.scrollWidth,
+  clientWidth: document.documentElement.clientWidth,
 };
 """
 
@@ -176,6 +182,12 @@ def test_every_lecture_page_renders_offline(built_site, server, driver):
         for raw in ("\\(", "\\)", "\\[", "\\]", "$$"):
             if raw in state["text"]:
                 problems.append(f"{name}: raw TeX {raw!r} left in the page text")
+        commands = sorted(set(TEX_COMMAND.findall(state["text"])))
+        if commands:  # TeX outside any math delimiters, shown as it was written
+            problems.append(f"{name}: raw TeX left in the page text: {commands[:5]}")
+        if state["scrollWidth"] > state["clientWidth"]:
+            problems.append(f"{name}: the page is {state['scrollWidth']} px wide in a "
+                            f"{state['clientWidth']} px window")
         for img in state["images"]:
             if not img["complete"] or img["width"] == 0:
                 problems.append(f"{name}: image not loaded: {img['src']}")
@@ -193,6 +205,46 @@ def test_every_lecture_page_renders_offline(built_site, server, driver):
     assert problems == []
 
 
+def _all_pages(site: Path) -> list[Path]:
+    return sorted(p for p in site.rglob("index.html") if p.parent == site or
+                  not p.parent.relative_to(site).as_posix().startswith(("assets", "search")))
+
+
+def _width(driver, url: str) -> tuple[int, int]:
+    driver.get(url)
+    try:
+        _wait_for_math(driver)
+    except Exception:
+        pass  # reported by the rendering test; the width is still worth knowing
+    return tuple(driver.execute_script(
+        "return [document.documentElement.scrollWidth, document.documentElement.clientWidth];"))
+
+
+def test_no_page_is_wider_than_the_window(built_site, server, driver):
+    """No page scrolls sideways: every page at 1280 px, the lectures, the verification page and
+    the problem sets on a 390 px phone (a long equation or table scrolls in its own block)."""
+    site = built_site.path
+    pages = _all_pages(site)
+    assert len(pages) >= 15
+    wide = []
+    for page in pages:
+        sw, cw = _width(driver, _url(server, site, page))
+        if sw > cw:
+            wide.append(f"{page.relative_to(site)}: {sw} px in a {cw} px window")
+    phone_pages = [*lecture_pages(site), site / "reference" / "verification" / "index.html",
+                   site / "instructors" / "assignments" / "index.html", site / "index.html"]
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", PHONE)
+    try:
+        for page in phone_pages:
+            sw, cw = _width(driver, _url(server, site, page))
+            assert cw == PHONE["width"], "the phone emulation did not take"
+            if sw > cw:
+                wide.append(f"{page.relative_to(site)} (phone): {sw} px in a {cw} px window")
+    finally:
+        driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+    assert wide == []
+
+
 def test_screenshots_light_and_dark(built_site, server, driver):
     """Screenshots (artifacts): the overview lecture (light, dark), lecture 1, verification."""
     site = built_site.path
@@ -203,12 +255,16 @@ def test_screenshots_light_and_dark(built_site, server, driver):
              (index, "dark", "lecture-index-dark.png"),
              (first, "light", "lecture-01-light.png"),
              (site / "reference" / "verification" / "index.html", "light", "verification.png")]
+    fifth = next(p for p in lecture_pages(site) if p.parent.name.startswith("05-"))
+    shots += [(fifth, "light", "figure-light.png"), (fifth, "dark", "figure-dark.png")]
     for page, palette, filename in shots:
         driver.get(_url(server, site, page))
         _wait_for_math(driver)
         scheme = "slate" if palette == "dark" else "default"
         driver.execute_script(
             "document.body.setAttribute('data-md-color-scheme', arguments[0]);", scheme)
+        if filename.startswith("figure-"):  # a figure card, in view
+            driver.execute_script("document.querySelector('.fb-figure').scrollIntoView();")
         out = ARTIFACTS / filename
         assert driver.save_screenshot(str(out))
         assert out.stat().st_size > 10_000

@@ -2,6 +2,7 @@
 #   make serve  -> set up, build and serve the textbook on http://127.0.0.1:8000
 #   make test   -> set up and run every test (what CI runs)
 PY ?= python3
+export NO_MKDOCS_2_WARNING := 1
 VENV ?= .venv
 BIN := $(VENV)/bin
 

@@ -327,15 +327,6 @@ PEERS = {
 }
 
 
-def median_rate(fn: Callable[[], object], n: int, reps: int) -> tuple[float, list[float]]:
-    times = []
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return n / statistics.median(times), times
-
-
 def angdiff(x, y):
     return np.abs((np.asarray(x) - np.asarray(y) + math.pi) % TWO_PI - math.pi)
 
@@ -357,6 +348,7 @@ def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
     ref = closed_form(A, t)
     ref = (ref[0][:, 3], ref[1][:, 3], ref[2][:, 3])
     agree, rates, sizes, raw, failed = {}, {}, {}, {}, {}
+    timed: dict[str, tuple[Callable[[], object], int]] = {}
     for name, runner in contenders.items():
         try:
             work, values = runner()
@@ -380,8 +372,20 @@ def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
         except Exception as exc:
             skipped[name] = f"failed: {type(exc).__name__}: {exc}"
             continue
-        rates[name], raw[name] = median_rate(fn, m, reps if name != "mechanism" else 3)
+        timed[name] = (fn, m)
         sizes[name] = m
+    # Repetitions interleaved round-robin, so that a change in the machine's load touches every
+    # contender alike (timing them one after another lets the load decide the ratios).
+    times: dict[str, list[float]] = {k: [] for k in timed}
+    for rep in range(reps):
+        for name, (fn, _) in timed.items():
+            if name == "mechanism" and rep >= 3:
+                continue  # the slow per-configuration solver: three repetitions are enough
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    for name, (_, m) in timed.items():
+        rates[name], raw[name] = m / statistics.median(times[name]), times[name]
     skipped.update(failed)
     base = rates.get("fourbar")
     ratios = {k: (base / v if base and v else None) for k, v in rates.items()}

@@ -47,27 +47,34 @@ def mode_name(sigma: int) -> str:
 
 def _apex(px, py, r1, qx, qy, r2, side, scale):
     """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
-    (+1: left of P->Q). Returns x, y and the triangle's doubled area over the base (height h,
-    0 at a toggle). Heron's factored form keeps h accurate near the ends of the range."""
+    (+1: left of P->Q). Returns its x, y and g = h / d (height over base length, 0 at a toggle).
+
+    With d^2 = |Q - P|^2, Heron's formula in the form 16 A^2 = ((r1 + r2)^2 - d^2)(d^2 -
+    (r1 - r2)^2) gives the height without a square root of d, and X = P + k (Q - P) + g n with
+    k = (r1^2 - r2^2 + d^2) / (2 d^2) and n the left normal of Q - P: one square root in all.
+    """
     dx, dy = qx - px, qy - py
-    d = np.hypot(dx, dy)
-    if np.any(d <= REL_TOL * scale):
+    d2 = dx * dx + dy * dy
+    if np.min(d2) <= (REL_TOL * scale) ** 2:  # a reduction, no boolean temporary
         raise SingularPoseError(
             "two joints coincide at this driving angle (the diagonal opposite the driver has "
             "zero length), so the links on it can turn freely about them: the pose is not "
             "determined"
         )
-    h2 = (d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (r1 + r2 - d)
+    s, t = r1 + r2, r1 - r2
+    h2 = (s * s - d2) * (d2 - t * t)  # 16 A^2
     tol = REL_TOL * scale**4
-    bad = h2 < -tol
-    if np.any(bad):
+    low = np.min(h2)
+    if low < -tol:
         raise OutOfRangeError("the chain cannot close at this driving angle")
-    # Within the tolerance the triangle is flat: the driver is at the end of its range (to about
-    # 1e-12 rad, since h^2 is linear in the angle there), and the toggle is then exact.
-    h = np.sqrt(np.where(h2 <= tol, 0.0, h2)) / (2.0 * d)
-    x = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d)
-    ux, uy = dx / d, dy / d
-    return px + x * ux - side * h * uy, py + x * uy + side * h * ux, h
+    if low <= tol:
+        # Within the tolerance the triangle is flat: the driver is at the end of its range (to
+        # about 1e-12 rad, since h^2 is linear in the angle there), and the toggle is exact.
+        h2 = np.where(h2 <= tol, 0.0, h2)
+    inv = 0.5 / d2
+    g = np.sqrt(h2) * (side * inv)
+    k = (r1 * r1 - r2 * r2 + d2) * inv
+    return px + k * dx - g * dy, py + k * dy + g * dx, g
 
 
 def joint_points(
@@ -194,7 +201,7 @@ def check_angles(theta_deg: ArrayLike, name: str = "theta") -> NDArray:
         t = np.asarray(theta_deg, dtype=float)
     except (TypeError, ValueError):
         raise FourbarError(f"{name} must be a number or an array of numbers") from None
-    if not np.all(np.isfinite(t)):
+    if t.size and not (np.isfinite(np.min(t)) and np.isfinite(np.max(t))):  # NaN propagates
         raise FourbarError(f"{name} must be finite (got NaN or infinity)")
     return t
 

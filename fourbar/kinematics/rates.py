@@ -132,19 +132,19 @@ def rates_from_rows(
     e = _E[driver]
     with np.errstate(divide="ignore", invalid="ignore"):
         det = np.asarray(_dot(e, n), dtype=float)  # an array, so 1/0 is inf, not an error
-        lam = omega / det
+        inv = 1.0 / det
+        lam = omega * inv
         w1, w2, w4 = lam * n[0], lam * n[1], lam * n[2]
         # J psi'' = b, the centripetal terms: b1 = sum w_k^2 r2_k, b2 = -sum w_k^2 r1_k.
         k1, k2, k4 = w1 * w1, w2 * w2, w4 * w4
         b1 = k1 * r2[0] + k2 * r2[1] + k4 * r2[2]
-        b2 = -(k1 * r1[0] + k2 * r1[1] + k4 * r1[2])
-        # Cramer: psi'' = (b1 (r2 x e) + b2 (e x r1) + alpha n) / det
+        c2 = k1 * r1[0] + k2 * r1[1] + k4 * r1[2]  # = -b2, its sign folded into y below
+        # Cramer: psi'' = (b1 (r2 x e) + b2 (e x r1) + alpha n) / det, with -y = r1 x e
         x = (_dot((e[2], -e[1]), r2[1:]), _dot((-e[2], e[0]), r2[0::2]),
              _dot((e[1], -e[0]), r2[:2]))
-        y = (_dot((-e[2], e[1]), r1[1:]), _dot((e[2], -e[0]), r1[0::2]),
-             _dot((-e[1], e[0]), r1[:2]))
-        inv = 1.0 / det
-        q = [_dot((1.0, 1.0, 1.0), (_mul(b1, x[k]), _mul(b2, y[k]), _mul(alpha, n[k]))) * inv
+        y = (_dot((e[2], -e[1]), r1[1:]), _dot((-e[2], e[0]), r1[0::2]),
+             _dot((e[1], -e[0]), r1[:2]))
+        q = [_dot((1.0, 1.0, 1.0), (_mul(b1, x[k]), _mul(c2, y[k]), _mul(alpha, n[k]))) * inv
              for k in range(3)]
     with np.errstate(invalid="ignore"):  # inf - inf at a dead centre: nan, flagged by callers
         om[..., 0] = w1

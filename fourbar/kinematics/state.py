@@ -274,10 +274,10 @@ def sweep(
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
-    t = wrap360(np.atleast_1d(check_angles(theta, f"theta{driver}")))
+    t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
     w = check_angles(omega, "omega")
     al = check_angles(alpha, "alpha")
-    if np.any(np.abs(w) > MAX_RATE) or np.any(np.abs(al) > MAX_RATE**2):
+    if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > MAX_RATE**2:
         raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {MAX_RATE**2:g}")
     shape = t.shape
     t = t.ravel()
@@ -285,13 +285,13 @@ def sweep(
     w = np.broadcast_to(w, shape).ravel() if np.ndim(w) else w
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
     th, om, acc = (np.empty((n, 4)) for _ in range(3))
-    rad = np.radians(t)
     a = linkage.unit  # angles and rates depend only on the length ratios
     # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
     # some 60 passes over N-long arrays that each fault in fresh memory.
     for i in range(0, n, SWEEP_BLOCK):
         j = min(i + SWEEP_BLOCK, n)
-        r = rad[i:j]
+        tdeg = wrap360(t[i:j])  # reduce first: radians of 1e12 deg lose digits
+        r = np.radians(tdeg)
         try:
             pts = joint_points(a, r, driver, sigma)
         except FourbarError:
@@ -302,6 +302,6 @@ def sweep(
                           al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], None))
         if degrees_out:
             th[i:j] = to_degrees(th[i:j])
-            th[i:j, driver - 1] = wrap360(t[i:j])
+            th[i:j, driver - 1] = tdeg
     th, om, acc = (x.reshape(shape + (4,)) for x in (th, om, acc))
     return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from fourbar import (
@@ -105,6 +105,8 @@ def test_mode_is_the_far_triangle_orientation(pose):
     assert (orient < 0) == (mode == "minus")
 
 
+@example(pose=(Linkage(19.375, 0.5, 14.5390625, 19.375), 4, 114.13749118292405, "minus"),
+         omega=1.0, alpha=0.0)  # joints 240 times faster than the driver: found by CI
 @given(poses(), st.floats(-20, 20), st.floats(-50, 50))
 def test_rates_against_finite_differences(pose, omega, alpha):
     """theta' from central differences of positions, theta'' from central differences of
@@ -112,7 +114,9 @@ def test_rates_against_finite_differences(pose, omega, alpha):
     lk, d, t, mode = pose
     st_ = analyze(lk, t, d, mode, omega, alpha)
     assert not st_.flags or set(st_.flags) <= {"P13-at-infinity", "P24-at-infinity"}
-    ds = 1e-6 / max(abs(omega), 1.0)
+    # the step keeps every joint's angle change near 1e-6 rad, however fast it turns
+    fastest = max(1.0, abs(omega), max(abs(st_.omega[i]) for i in range(1, 5)))
+    ds = 1e-6 / fastest
 
     def at(s: float):
         return analyze(lk, t + math.degrees(omega * s + 0.5 * alpha * s * s), d, mode,

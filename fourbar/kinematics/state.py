@@ -108,6 +108,20 @@ class State:
         return self.ratios[(i, j)]
 
 
+def _scaled_distances(d: dict, size: float) -> dict:
+    """Signed distances computed on unit lengths, back in the linkage's units."""
+    return {line: {k: (None if v is None else v * size) for k, v in dd.items()}
+            for line, dd in d.items()}
+
+
+def _scaled_axis(axis: dict | None, size: float) -> dict | None:
+    """The collineation axis computed on unit lengths, its point back in the linkage's units."""
+    if axis is None:
+        return None
+    return {"point": [axis["point"][0] * size, axis["point"][1] * size],
+            "direction": axis["direction"]}
+
+
 def _ratio_table(m: NDArray, scale: float) -> dict[tuple[int, int], float]:
     tol = REL_TOL * scale * scale
     out = {}
@@ -165,15 +179,14 @@ def analyze(
         flags.append("change-point")
     elif abs(m[driver - 1]) <= tol:
         flags.append("dead-centre")
-    hom = {k: p * np.array([size, size, 1.0])
-           for k, p in centres.icv_homogeneous(unit, th).items()}
+    hom = centres.icv_homogeneous(unit, th)  # on unit lengths: no product of sizes overflows
     icvs: dict[str, tuple[float, float] | None] = {}
     for name, p in hom.items():
         if p[2] == 0.0:
             icvs[name] = None
             flags.append(f"{name}-at-infinity")
         else:
-            icvs[name] = (float(p[0] / p[2]) + 0.0, float(p[1] / p[2]) + 0.0)  # no -0.0
+            icvs[name] = (float(p[0] / p[2]) * size + 0.0, float(p[1] / p[2]) * size + 0.0)
     om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
     # a joint at rest by the basis is exactly at rest (one tolerance for rates and ratios)
     om = np.where((np.abs(m) <= tol) & (np.arange(4) != driver - 1), 0.0, om)
@@ -201,8 +214,8 @@ def analyze(
         alpha={i + 1: float(acc[i]) for i in range(4)},
         ratios=_ratio_table(m, 1.0),
         icv=icvs,
-        kennedy=centres.kennedy_distances(linkage.a, th, hom),
-        collineation=centres.collineation_axis(linkage.a, th, hom),
+        kennedy=_scaled_distances(centres.kennedy_distances(unit, th, hom), size),
+        collineation=_scaled_axis(centres.collineation_axis(unit, th, hom), size),
         flags=flags,
     )
 

@@ -642,136 +642,60 @@ def bench_assignment() -> dict:
 
 
 # ----------------------------------------------------------------------------------------------
-# Profile of the fourbar kernel, and the proposed faster kernel (a local copy, for the report)
+# Profile of the fourbar kernel: where a sweep's time goes, stage by stage
 # ----------------------------------------------------------------------------------------------
 
 
-def proposed_sweep(a, deg, sigma=-1, omega=OMEGA, alpha=0.0):
-    """The kernel design proposed for fourbar (driver 1 shown; see the report): keep the joint
-    positions that the circle intersection produces and take the rates from them (no trig of
-    the angles again, no (N, 4) stack/moveaxis round trips, one wrap of the angles)."""
-    from fourbar.linkage import REL_TOL
-
-    a1, a2, a3, a4 = a
-    scale = a1 + a2 + a3 + a4
-    t = np.radians(deg)
-    bx = a1 * np.cos(t)
-    by = a1 * np.sin(t)
-    # apex of the triangle on base B -> D = (a4, 0), |CB| = a2, |CD| = a3 (Heron's form)
-    dx = a4 - bx
-    dy = -by
-    d2 = dx * dx + dy * dy
-    d = np.sqrt(d2)
-    h2 = (d + a2 + a3) * (d + a2 - a3) * (d - a2 + a3) * (a2 + a3 - d)
-    if h2.min() < -REL_TOL * scale**4:
-        raise ValueError("out of range")
-    np.maximum(h2, 0.0, out=h2)
-    g = (-sigma * 0.5) * np.sqrt(h2) / d2  # h / d, signed by the mode
-    k = (a2 * a2 - a3 * a3 + d2) / (2.0 * d2)  # x / d
-    ux = k * dx - g * dy
-    uy = k * dy + g * dx
-    rx = bx + ux - a4
-    ry = by + uy
-    th = np.empty((t.size, 4))
-    th[:, 0] = t
-    psi2 = np.arctan2(uy, ux)
-    psi4 = np.arctan2(ry, rx)
-    np.subtract(psi2, t, out=th[:, 1])
-    np.subtract(psi4, psi2, out=th[:, 2])
-    th[:, 2] += math.pi
-    th[:, 3] = psi4
-    th -= TWO_PI * np.floor(th * (1.0 / TWO_PI))
-    # rates: n = (u x r, r x b, u x b)-style null vector, as in rates.py but from positions
-    n1 = ux * ry - uy * rx  # a2 a3 sin(t3) up to sign conventions below
-    lam = omega / n1
-    w4 = lam * (ux * by - uy * bx)
-    w2 = lam * (rx * by - ry * bx)
-    qx = alpha * by + omega * omega * bx + w2 * w2 * ux - w4 * w4 * rx
-    qy = -alpha * bx + omega * omega * by + w2 * w2 * uy - w4 * w4 * ry
-    al4 = (qx * ux + qy * uy) / n1
-    al2 = (qx * rx + qy * ry) / n1
-    om = np.empty_like(th)
-    om[:, 0] = omega
-    np.subtract(w2, omega, out=om[:, 1])
-    np.subtract(w4, w2, out=om[:, 2])
-    om[:, 3] = w4
-    ac = np.empty_like(th)
-    ac[:, 0] = alpha
-    np.subtract(al2, alpha, out=ac[:, 1])
-    np.subtract(al4, al2, out=ac[:, 2])
-    ac[:, 3] = al4
-    return th, om, ac
-
-
 def bench_profile(quick: bool, reps: int) -> dict:
+    """Each stage of ``fourbar.sweep`` (blocks of ``SWEEP_BLOCK`` angles) over the whole
+    revolution, against the blocked closed form of the same work."""
     from fourbar import Linkage, sweep
     from fourbar.kinematics import position as P
     from fourbar.kinematics import rates as R
     from fourbar.kinematics.position import check_angles
+    from fourbar.kinematics.state import SWEEP_BLOCK
 
     n = 200_000 if quick else 1_000_000
     lk = Linkage(*A)
+    a = lk.unit
     deg = np.linspace(0.0, 360.0, n, endpoint=False)
     rad = np.radians(deg)
-    th = P.angles(lk.a, rad, 1, -1)
-    cs, sn = np.cos(rad), np.sin(rad)
+    blocks = [(i, min(i + SWEEP_BLOCK, n)) for i in range(0, n, SWEEP_BLOCK)]
+    pts = [P.joint_points(a, rad[i:j], 1, -1) for i, j in blocks]
+    th, om, al = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
+
+    def stage_points():
+        for i, j in blocks:
+            P.joint_points(a, rad[i:j], 1, -1)
+
+    def stage_angles():
+        for (i, j), p in zip(blocks, pts, strict=True):
+            P.angles_from_points(a, rad[i:j], 1, *p, out=th[i:j])
+
+    def stage_rates():
+        for (i, j), p in zip(blocks, pts, strict=True):
+            R.rates_from_points(a, *p, 1, OMEGA, 0.0, out=(om[i:j], al[i:j], None))
+
     stages = {
         "sweep (total)": lambda: sweep(lk, deg, omega=OMEGA, alpha=0.0, degrees_out=False),
-        "check_angles + radians": lambda: np.radians(np.atleast_1d(check_angles(deg))),
-        "position.angles": lambda: P.angles(lk.a, rad, 1, -1),
-        "  cos/sin of driver": lambda: (np.cos(rad), np.sin(rad)),
-        "  _apex": lambda: P._apex(lk.a[0] * np.cos(rad), lk.a[0] * np.sin(rad), lk.a[1],
-                                  lk.a[3] + np.zeros_like(rad), np.zeros_like(rad), lk.a[2],
-                                  1, 21.0),
-        "  3 x arctan2": lambda: (np.arctan2(sn, cs), np.arctan2(cs, sn), np.arctan2(-sn, cs)),
-        "  stack + mod (N,4)": lambda: np.mod(np.stack([rad, rad, rad, rad], axis=-1), TWO_PI),
-        "rates.rates": lambda: R.rates(lk.a, th, 1, OMEGA, 0.0),
-        "  6 x cos/sin of angles": lambda: [f(c) for c in (th[:, 0], th[:, 3], th[:, 1])
-                                            for f in (np.cos, np.sin)],
+        "  input checks": lambda: check_angles(deg),
+        "  joint points (circle intersection)": stage_points,
+        "  angles from the points": stage_angles,
+        "  rates and accelerations (Cramer)": stage_rates,
         "numpy_closed_form (blocked)": lambda: closed_form_blocked(A, rad),
         "numpy_closed_form (unblocked)": lambda: closed_form(A, rad),
-        "sweep, blocks of 4096, no other change": lambda: _blocked_sweep(lk, deg),
-        "proposed kernel, unblocked": lambda: proposed_sweep(lk.a, deg),
-        "proposed kernel, blocked": lambda: _blocked(lambda d: proposed_sweep(lk.a, d), deg),
     }
     out = {}
     for name, fn in stages.items():
         fn()
         out[name] = statistics.median(_times(fn, reps))
-    # the proposed kernel must give what fourbar gives
-    sw = sweep(lk, deg, omega=OMEGA, alpha=0.0, degrees_out=False)
-    pt, po, pa = proposed_sweep(lk.a, deg)
-    agree = {
-        "theta_rad": float(np.max(angdiff(pt, sw.theta))),
-        "omega_rel": float(np.max(np.abs(po - sw.omega)) / np.max(np.abs(sw.omega))),
-        "alpha_rel": float(np.max(np.abs(pa - sw.alpha)) / np.max(np.abs(sw.alpha))),
-    }
     cf = out["numpy_closed_form (blocked)"]
     return {
         "configurations": n,
+        "block": SWEEP_BLOCK,
         "seconds": out,
         "over_closed_form": {k: v / cf for k, v in out.items()},  # the blocked one
-        "proposed_vs_fourbar_agreement": agree,
     }
-
-
-def _blocked(fn, deg, block=BLOCK):
-    n = deg.shape[0]
-    th, om, ac = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
-    for i in range(0, n, block):
-        j = min(i + block, n)
-        th[i:j], om[i:j], ac[i:j] = fn(deg[i:j])
-    return th, om, ac
-
-
-def _blocked_sweep(lk, deg):
-    from fourbar import sweep
-
-    def one(d):
-        sw = sweep(lk, d, omega=OMEGA, alpha=0.0, degrees_out=False)
-        return sw.theta, sw.omega, sw.alpha
-
-    return _blocked(one, deg)
 
 
 def _times(fn, reps):
@@ -859,13 +783,10 @@ def report_text(res: dict) -> str:
     if "profile" in res:
         p = res["profile"]
         lines.append("")
-        lines.append(f"profile at {p['configurations']} configurations (median seconds, and over "
-                     "the blocked closed form):")
+        lines.append(f"profile at {p['configurations']} configurations, blocks of {p['block']} "
+                     "(median seconds, and over the blocked closed form):")
         for name, s in p["seconds"].items():
             lines.append(f"  {name:40s} {s:8.4f}  {p['over_closed_form'][name]:6.2f}x")
-        ag = p["proposed_vs_fourbar_agreement"]
-        lines.append(f"  proposed kernel vs fourbar: theta {ag['theta_rad']:.1e} rad, omega "
-                     f"{ag['omega_rel']:.1e}, alpha {ag['alpha_rel']:.1e}")
     for part, why in res.get("skipped_parts", {}).items():
         lines.append(f"{part}: skipped: {why}")
     return "\n".join(lines)

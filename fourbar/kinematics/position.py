@@ -158,8 +158,12 @@ def half_angle(theta_deg: ArrayLike) -> NDArray:
 
 
 def wrap360(deg: ArrayLike) -> NDArray:
-    """Degrees into [0, 360) (a plain mod can round a tiny negative angle up to 360)."""
-    d = np.mod(np.asarray(deg, dtype=float), 360.0)
+    """Degrees into [0, 360) (a plain mod can round a tiny negative angle up to 360). Angles
+    already in range are returned as they are (two reductions instead of two passes)."""
+    d = np.asarray(deg, dtype=float)
+    if d.size and 0.0 <= np.min(d) and np.max(d) < 360.0:
+        return d
+    d = np.mod(d, 360.0)
     return np.where(d >= 360.0, d - 360.0, d)
 
 

@@ -39,16 +39,27 @@ NAMESPACE_URIS = (
     "http://www.w3.org/1998/Math/MathML",
     "http://www.w3.org/XML/1998/namespace",
 )
-#: URL literals in the themes' and libraries' scripts that never turn into a request here.
-INERT_URLS: dict[str, str] = {
-    "https://unpkg.com/mermaid@11/dist/mermaid.min.js":
+#: URL literals in the themes' and libraries' scripts that never turn into a request here, as
+#: (host, path prefix): the site itself holds no such address, only Material's bundle does.
+INERT_URLS: dict[tuple[str, str], str] = {
+    ("unpkg.com", "/mermaid@11/dist/mermaid.min.js"):
         "Material loads mermaid only for a page with a mermaid diagram (guarded below)",
-    "https://unpkg.com/resize-observer-polyfill":
+    ("unpkg.com", "/resize-observer-polyfill"):
         "Material loads it only when the browser lacks ResizeObserver (every target has it)",
-    "https://api.github.com/users/": "repository facts, only with repo_url (guarded below)",
-    "https://api.github.com/repos/": "repository facts, only with repo_url (guarded below)",
-    "https://${e}/api/v4/projects/": "GitLab repository facts, only with repo_url (guarded)",
+    ("api.github.com", "/users/"): "repository facts, only with repo_url (guarded below)",
+    ("api.github.com", "/repos/"): "repository facts, only with repo_url (guarded below)",
+    ("${e}", "/api/v4/projects/"): "GitLab repository facts, only with repo_url (guarded)",
 }
+
+
+def is_inert(url: str) -> bool:
+    """Whether a script's URL literal is one of :data:`INERT_URLS` (scheme https only)."""
+    if not url.startswith("https://"):
+        return False
+    host, _, rest = url[len("https://"):].partition("/")
+    return any(host == h and ("/" + rest).startswith(p) for h, p in INERT_URLS)
+
+
 #: Licence and documentation comments of vendored code (a host name in a comment).
 COMMENT_URL_HOSTS = {
     "www.mozilla.org", "github.com", "snowball.tartarus.org", "code.google.com", "tartarus.org",
@@ -168,7 +179,7 @@ def _js_problems(text: str, where: str) -> list[str]:
         url = m.group(0)
         if is_namespace_literal(text, m.start(), m.end()):
             continue
-        if any(url.startswith(k) for k in INERT_URLS):
+        if is_inert(url):
             continue
         host = urlsplit(url if "://" in url else "http:" + url).hostname or ""
         if host in LOCAL_HOSTS or host in COMMENT_URL_HOSTS:

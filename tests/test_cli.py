@@ -48,7 +48,9 @@ def test_nulls_at_infinity(capsys):
     assert main(["analyze", "5", "6", "8", "2", "--theta1", "180", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["v"]["1"] is None
-    assert out["ratios"]["4/1"] == pytest.approx(0.7142857142857, rel=1e-9)
+    # at theta1 = 180 P12 = (-5, 0) lies on the ground line, so P13 = P12 and Eq. (21) gives
+    # d_P13P14 / d_P13P34 = 5 / 7 exactly
+    assert out["ratios"]["4/1"] == pytest.approx(5 / 7, rel=1e-12)
 
 
 def test_extrema_json(capsys):

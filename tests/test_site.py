@@ -271,6 +271,53 @@ def test_value_formatting():
         values.format_value(None, ".4f")
 
 
+def test_page_names_join_the_base_names_and_shadow_them():
+    from fourbar_site import providers
+
+    names = providers.value_namespace("lectures/01-the-planar-4r.md")
+    assert "analyze" in names and "example_grashof" in names
+    # 5 + 6 - (2 + 8): the paper's example is Grashof by a margin of one length unit
+    assert values.evaluate("example_grashof_margin", names) == 1.0
+    assert values.evaluate("-example_grashof_margin", names) == -1.0
+    assert "example_grashof" not in providers.value_namespace("index.md")  # docs/: no names
+    assert "example_grashof" not in providers.value_namespace()
+
+
+def test_page_names_shadow_base_names(monkeypatch):
+    from fourbar_site import providers
+
+    monkeypatch.setattr(providers, "page_values", lambda page: {"analyze": 2.5})
+    assert values.evaluate("analyze", providers.value_namespace("lectures/03-x.md")) == 2.5
+
+
+def test_a_value_cache_key_names_its_page():
+    a = directives.Directive("value", "x fmt=.2f", "lectures/03-velocity.md", 4)
+    b = directives.Directive("value", "x fmt=.2f", "lectures/04-instant-centres.md", 4)
+    assert a.key() != b.key() and "03-velocity" in a.key()
+    eq = directives.Directive("eq", "18", "lectures/03-velocity.md", 4)
+    assert eq.key() == directives.Directive("eq", "18", "other.md", 9).key()
+
+
+def test_long_value_expressions_are_listed_with_page_line_and_module():
+    short = "x" * values.MAX_LECTURE_EXPRESSION
+    text = (f"a <!-- fourbar:value {short} fmt=.2f -->\n\n"
+            f"b <!-- fourbar:value {short}y -->\n```\n<!-- fourbar:value {short}zz -->\n```\n")
+    found = [str(e) for e in values.long_expressions(text, "lectures/03-velocity.md")]
+    assert found == [
+        "lectures/03-velocity.md:3: fourbar:value expression of 81 characters (limit 80): "
+        "name it in fourbar/content/book/lecture03.py and write its name here"]
+    assert "overview.py" in str(values.too_long(short + "y", "w", "lectures/index.md"))
+    assert values.too_long(short, "w", "lectures/index.md") is None
+
+
+@pytest.mark.xfail(strict=False, reason="issue 10: lectures still to be converted to names")
+def test_no_lecture_value_expression_is_over_80_characters():
+    found = [str(err) for md in sorted((ROOT / "lectures").rglob("*.md"))
+             for err in values.long_expressions(md.read_text(encoding="utf-8"),
+                                                md.relative_to(ROOT).as_posix())]
+    assert found == [], f"{len(found)} long expressions, first: {found[:3]}"
+
+
 # --- renderers (fast) --------------------------------------------------------------------
 
 
@@ -393,6 +440,34 @@ def test_a_bad_directive_fails_the_build_with_a_clear_message(tmp_path):
                           capture_output=True, text=True, timeout=120, check=False)
     assert proc.returncode != 0
     assert "lectures/x.md:5: unknown fourbar directive 'eqn'" in proc.stderr
+
+
+def test_a_lecture_writes_its_named_values(tmp_path):
+    """A lecture page shows its module's named value; a docs page cannot see it."""
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "lectures").mkdir()
+    (tmp_path / "docs" / "index.md").write_text("# Home\n")
+    (tmp_path / "lectures" / "01-x.md").write_text(
+        "# X\n\nMargin <!-- fourbar:value example_grashof_margin fmt=.1f -->, "
+        "class <!-- fourbar:value example_grashof -->.\n")
+    hooks = ROOT / "scripts" / "site" / "hooks.py"
+    (tmp_path / "mkdocs.yml").write_text(textwrap.dedent(f"""\
+        site_name: t
+        hooks: [{hooks}]
+        nav: [index.md, lectures/01-x.md]
+        """))
+    env = {"FOURBAR_SITE_CACHE_DIR": str(tmp_path / "cache")}
+    proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120, check=False,
+                          env={**__import__("os").environ, **env})
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    html = (tmp_path / "site" / "lectures" / "01-x" / "index.html").read_text(encoding="utf-8")
+    assert "Margin 1.0, class drag-link." in html
+    (tmp_path / "docs" / "index.md").write_text("<!-- fourbar:value example_grashof -->\n")
+    proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120, check=False,
+                          env={**__import__("os").environ, **env})
+    assert proc.returncode != 0 and "index.md:1: fourbar:value: unknown name" in proc.stderr
 
 
 # --- the built site (slow: one build per run) --------------------------------------------

@@ -248,7 +248,8 @@ def _compute(d: directives.Directive) -> str:
         return render.table_html(tables.build(int(d.args)))
     if d.kind == "value":
         expr, spec = values.split_format(d.args)
-        return values.format_value(values.evaluate(expr, providers.value_namespace()), spec)
+        names = providers.value_namespace(d.page)
+        return values.format_value(values.evaluate(expr, names), spec)
     if d.kind == "verify":
         return render.verify_markdown(providers.verify_report())
     if d.kind == "cli":

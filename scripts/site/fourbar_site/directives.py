@@ -89,7 +89,12 @@ class Directive:
         return f"{self.page}:{self.line}"
 
     def key(self) -> str:
-        """Normalised text identifying what is computed (the cache key's variable part)."""
+        """Normalised text identifying what is computed (the cache key's variable part).
+
+        A value's names are page-scoped (``fourbar.content.book``), so its key names the page
+        stem (with its folder): the same expression on two pages may mean two numbers."""
+        if self.kind == "value":
+            return f"{self.kind} page={self.page.removesuffix('.md')} {self.args}"
         return f"{self.kind} {self.args}"
 
 

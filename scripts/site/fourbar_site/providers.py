@@ -7,6 +7,8 @@ into a ``SiteError`` that names what is missing, so the build stops with a clear
 Contracts (what the package provides, and how the site reads it):
 
 ``fourbar``                      ``Linkage``, ``solve``, ``analyze``, ``sweep`` (core API)
+``fourbar.content.book.page_values(page) -> Mapping[str, number | str]``
+                                 a page's named values (module ``lectureNN`` per lecture)
 ``fourbar.extrema.extrema``      ``extrema(lk, omega1=...) -> {"modes": [...]}`` (issue 2 JSON)
 ``fourbar.symbolic.latex(eq_id) -> str``
                                  display TeX of equation ``eq_id`` ("eq18"), ending in its
@@ -66,14 +68,34 @@ def extrema(lk: Any, omega1: float = 10.0) -> dict[str, Any]:
     return fn(lk, omega1=omega1)
 
 
-def value_namespace() -> dict[str, Any]:
-    """The names an inline ``fourbar:value`` expression may use."""
+#: The folder (of the site's pages) whose pages have named values: the lectures.
+BOOK_PAGES = "lectures/"
+
+
+def page_values(page: str) -> dict[str, Any]:
+    """The named values of ``page``, a page path such as ``lectures/03-velocity.md``
+    (``fourbar.content.book.page_values`` of its stem; empty outside ``lectures/``)."""
+    if not page.startswith(BOOK_PAGES):
+        return {}
+    purpose = f"the named values of {page}"
+    fn = _attr(_module("fourbar.content.book", purpose), "page_values", purpose)
+    try:
+        return dict(fn(page.rsplit("/", 1)[-1].removesuffix(".md")))
+    except (TypeError, ValueError) as exc:
+        raise SiteError(str(exc)) from exc
+
+
+def value_namespace(page: str | None = None) -> dict[str, Any]:
+    """The names an inline ``fourbar:value`` expression may use: the base names below, plus
+    (when ``page`` is given) the page's named values, which shadow them."""
     names: dict[str, Any] = {n: core(n) for n in ("Linkage", "solve", "analyze", "sweep")}
     names["extrema"] = lambda lk, omega1=10.0: extrema(lk, omega1)
     names.update(abs=abs, min=min, max=max, len=len, round=round)
     # the trigonometry a worked example needs (degrees helpers included)
     names.update({k: getattr(math, k) for k in
                   ("cos", "sin", "tan", "atan2", "acos", "asin", "sqrt", "radians", "degrees", "pi")})
+    if page is not None:
+        names.update(page_values(page))
     return names
 
 

@@ -6,11 +6,16 @@ An expression is a Python expression over the names ``providers.value_namespace(
 tuples, lists, unary minus and + - * / **. Anything else (comprehensions, lambdas, names not
 offered, dunder attributes) is rejected before evaluation.
 
-Examples::
+A page's *named values* (``fourbar.content.book.page_values``: module ``lectureNN`` beside
+lecture NN) join these names and shadow them, so a lecture writes a name instead of arithmetic:
 
-    <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).theta[2] fmt=.4f -->
+    <!-- fourbar:value example_grashof -->
+    <!-- fourbar:value -theta4_at_45 fmt=.2f -->
     <!-- fourbar:value analyze(Linkage(5, 6, 8, 2), 45).ratios[4, 1] -->
-    <!-- fourbar:value Linkage(5, 6, 8, 2).grashof -->
+
+In ``lectures/`` an expression longer than ``MAX_LECTURE_EXPRESSION`` characters belongs in the
+page's Python module (``too_long`` says so; ``long_expressions`` lists what remains). Run
+``PYTHONPATH=scripts/site python -m fourbar_site.values lectures/*.md`` to list them.
 """
 
 from __future__ import annotations
@@ -24,6 +29,8 @@ from typing import Any
 
 from .errors import SiteError
 
+#: The longest value expression a lecture may write (issue 10); longer ones move to Python.
+MAX_LECTURE_EXPRESSION = 80
 FMT = re.compile(r"\s+fmt=(?P<fmt>\S+)\s*$")
 DEFAULT_FMT = ".4f"
 _ALLOWED = (
@@ -88,3 +95,58 @@ def format_value(value: Any, spec: str) -> str:
     if shape == ():
         return format_value(value.item(), spec)
     raise SiteError(f"fourbar:value: computed a {type(value).__name__}, not a number or text")
+
+
+def book_module(page: str) -> str:
+    """``fourbar/content/book/<module>.py``: where the named values of ``page`` live."""
+    from pathlib import PurePosixPath
+
+    stem = PurePosixPath(page).name.removesuffix(".md")
+    m = re.match(r"^([0-9]{2})(?:-|$)", stem)
+    module = "overview" if stem == "index" else f"lecture{m[1]}" if m else "lectureNN"
+    return f"fourbar/content/book/{module}.py"
+
+
+def too_long(expr: str, where: str, page: str) -> SiteError | None:
+    """The error for a lecture's value expression over ``MAX_LECTURE_EXPRESSION`` characters
+    (None if it is short enough): one line naming page:line and the module to move it to."""
+    if len(expr) <= MAX_LECTURE_EXPRESSION:
+        return None
+    return SiteError(
+        f"{where}: fourbar:value expression of {len(expr)} characters (limit "
+        f"{MAX_LECTURE_EXPRESSION}): name it in {book_module(page)} and write its name here"
+    )
+
+
+def long_expressions(markdown: str, page: str = "page.md") -> list[SiteError]:
+    """Every value expression of ``markdown`` over the lecture limit, as the build's errors
+    (``str(err)`` is ``page:line: ...``), in page order. Instructor regions count too."""
+    from .directives import iter_directives
+
+    found = []
+    for _, _, d in iter_directives(markdown, page):
+        if d.kind == "value":
+            err = too_long(split_format(d.args)[0], d.where(), page)
+            if err is not None:
+                found.append(err)
+    return found
+
+
+def main(argv: list[str] | None = None) -> int:
+    """List the over-long value expressions of the given Markdown files; status 1 if any."""
+    import sys
+    from pathlib import Path
+
+    paths = sys.argv[1:] if argv is None else argv
+    count = 0
+    for path in paths:
+        text = Path(path).read_text(encoding="utf-8")
+        for err in long_expressions(text, Path(path).as_posix()):
+            print(err)
+            count += 1
+    print(f"{count} value expressions over {MAX_LECTURE_EXPRESSION} characters", file=sys.stderr)
+    return 1 if count else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -51,6 +51,7 @@ nav:
       - Python API: reference/api.md
       - Command line: reference/cli.md
       - Verification and errata: reference/verification.md
+      - Bibliography: bibliography.md
 
 theme:
   name: material

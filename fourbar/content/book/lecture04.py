@@ -18,7 +18,7 @@ from typing import Any
 
 from fourbar import Linkage, analyze
 from fourbar.content.book.lecture05 import ratio_extreme
-from fourbar.paper.printed import EQ29, TABLE1
+from fourbar.paper.printed import EQ29, EQ30, TABLE1
 
 #: The paper's linkage and the Table I pose.
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
@@ -78,7 +78,13 @@ def values() -> dict[str, Any]:
         # the misprinted formulas evaluated at the Table I pose
         "eq24_printed": d["d_24_12"] / (d["d_24_12"] + d["d_12_14"]),
         "eq29_line2_printed": d["d_24_12"] / (d["d_24_12"] + d["d_14_12"]),
+        "eq29_line1_printed_value": EQ29[0]["value"],
         "eq29_line2_printed_value": EQ29[1]["value"],
+        "eq29_line4_printed_value": EQ29[3]["value"],
+        "eq30_ratio_32_printed": EQ30[(3, 2)],
+        # Eq. (29)'s d/(d + d') with absolute values, as the paper's text words it: in [0, 1]
+        "abs_line_ratio_41": abs(d["d_13_14"]) / (abs(d["d_13_14"]) + abs(d["d_14_34"])),
+        "abs_line_ratio_43": abs(d["d_24_23"]) / (abs(d["d_24_23"]) + abs(d["d_23_34"])),
         "eq22_printed": p13 / (p13 + a4),
         "table1_d_13_12_printed": TABLE1["d_P13P12"],
         "eq29_from_printed_table": -TABLE1["d_P13P12"] / (TABLE1["d_P13P12"] + a2),

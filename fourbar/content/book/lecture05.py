@@ -129,6 +129,7 @@ def _eq32_counts(lk: Linkage) -> dict[str, Any]:
     positive = int(np.sum(real > 0))
     negative = int(np.sum(real < 0))
     pairs = (len(roots) - len(real)) // 2
+    complex_u = roots[np.abs(roots.imag) > tol][0]
     return {
         "eq32_degree_u": len(roots),
         "eq32_degree_v1": 2 * len(roots),
@@ -142,6 +143,10 @@ def _eq32_counts(lk: Linkage) -> dict[str, Any]:
         "eq32_nonreal_pairs_per_mode": (len(roots) - positive) // 2,
         "eq32_u_small": float(np.min(real[real > 0])),
         "eq32_u_large": float(np.max(real[real > 0])),
+        "eq32_u_neg_small": float(np.max(real[real < 0])),
+        "eq32_u_neg_large": float(np.min(real[real < 0])),
+        "eq32_u_complex_re": float(complex_u.real),
+        "eq32_u_complex_im": float(abs(complex_u.imag)),
         "eq32_paper_degree": EQ32["degree"],
         "eq32_paper_real": EQ32["real_roots"],
         "eq32_paper_pairs": EQ32["complex_pairs"],
@@ -167,6 +172,8 @@ def values() -> dict[str, Any]:
         "ratio_max": hi["ratio"],
         "ratio_min_theta1": lo["theta1"],
         "ratio_max_theta1": hi["theta1"],
+        # the explorer's slider runs over [0, 360)
+        "ratio_max_theta1_slider": hi["theta1"] % 360.0,
         "ratio_min_p13": lo["P13"],
         "ratio_max_p13": hi["P13"],
         "ratio_min_p13_minus_a4": lo["P13"] - a4,
@@ -195,6 +202,8 @@ def values() -> dict[str, Any]:
         "crossed_v1_squared_by_tan": math.tan(math.acos(_crossed_cos(tuple(lk.a))) / 2) ** 2,
         # Exercise 5.1: the paper's misprinted P13_1
         "table3_p13_printed": printed_p13,
+        "table3_p13_printed_minus_a4": printed_p13 - a4,
+        "table3_ratio_printed": TABLE3[0]["ratio"],
         "ratio_from_printed_p13": printed_p13 / (printed_p13 - a4),
         "p13_at_ratio_min_theta1": analyze(lk, lo["theta1"]).icv["P13"][0],
         "drdp_at_ratio_min": -a4 / (lo["P13"] - a4) ** 2,

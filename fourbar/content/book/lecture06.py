@@ -18,6 +18,7 @@ import sympy as sp
 
 from fourbar import Linkage, analyze
 from fourbar.content.book.lecture05 import alpha4_extreme, ratio_extreme
+from fourbar.paper.printed import TABLE4
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0
@@ -95,6 +96,10 @@ def values() -> dict[str, Any]:
         "alpha4_45": st.alpha[4],
         "jerk_clearing_power": jerk_clearing_power(),
         # Table IV in mode "minus", and its mirror in mode "plus"
+        "table4_theta1_1_printed": TABLE4["rows"][0]["theta1"],
+        "table4_alpha4_1_printed": TABLE4["rows"][0]["thetaddot4"],
+        "table4_theta1_2_printed": TABLE4["rows"][1]["theta1"],
+        "table4_alpha4_2_printed": TABLE4["rows"][1]["thetaddot4"],
         "alpha4_min": lo["alpha4"],
         "alpha4_min_abs": abs(lo["alpha4"]),
         "alpha4_min_theta1": lo["theta1"],
@@ -167,13 +172,35 @@ def _exercise63(lk: Linkage, st: Any) -> dict[str, Any]:
     }
 
 
+def extended_toggle(lk: Linkage, mode: str = "minus") -> Any:
+    """The pose with input and coupler stretched into one line (theta2 = 0, the output at rest),
+    found by the law of cosines on the triangle P14 P23 P34; analyzed at ``OMEGA1``."""
+    a1, a2, a3, a4 = lk.a
+    x = ((a1 + a2) ** 2 - a3**2 + a4**2) / (2 * a4)  # P23, at a1 + a2 from P14, a3 from P34
+    y = math.sqrt((a1 + a2) ** 2 - x * x)
+    for sign in (1.0, -1.0):
+        st = analyze(lk, math.degrees(math.atan2(sign * y, x)), mode=mode, omega=OMEGA1)
+        if math.cos(math.radians(st.theta[2])) > 0.5:  # theta2 = 0: extended, not folded
+            return st
+    raise ValueError(f"no extended toggle of {lk} in mode {mode!r}")
+
+
 def _freudenstein(lk: Linkage, alpha4_largest: float) -> dict[str, Any]:
-    """Eq. (39): Freudenstein's two expressions beside the true extremes."""
+    """Eq. (39): Freudenstein's two expressions beside the true extremes, and what the
+    crank-rocker expression equals: |thetaddot4 sin theta3| at the extended toggle."""
     a1, a2, a3, a4 = lk.a
     cr = Linkage(2, 7, 6, 8)
     b1, b2, b3, _ = cr.a
     cr_max = alpha4_extreme(cr, "minus", "max")
+    toggle = extended_toggle(cr)
+    sin3 = abs(math.sin(math.radians(toggle.theta[3])))
+    theta1 = toggle.theta[1]
     return {
+        "eq39_toggle_theta1": theta1 - 360.0 if theta1 > 180.0 else theta1,
+        "eq39_toggle_alpha4": toggle.alpha[4],
+        "eq39_toggle_omega4": toggle.omega[4],
+        "eq39_toggle_sin_theta3": sin3,
+        "eq39_toggle_product": abs(toggle.alpha[4]) * sin3,
         "eq39_drag_link": OMEGA1**2 * a4 * (a2 + a4) / (a2 * a3),
         "eq39_drag_link_true": alpha4_largest,
         "eq39_crank_rocker": OMEGA1**2 * b1 * (b1 + b2) / (b2 * b3),

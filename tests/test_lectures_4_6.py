@@ -197,3 +197,9 @@ def test_one_collapsed_source_aside_and_no_misprint_objectives(n):
 def test_no_prime_for_a_rate_or_a_theta1_derivative(n):
     prose = re.sub(r"```.*?```", "", text(n), flags=re.S)
     assert not re.search(r"theta\d'|\\theta'_|\bf'|f''", prose)
+
+
+def test_lecture5_explorer_starts_at_the_named_maximum():
+    """The explorer directive takes a number, not a name: keep it equal to the named value."""
+    m = re.search(r"<!-- fourbar:explorer 5 6 8 2 theta1=(\S+) -->", text(5))
+    assert m and float(m[1]) == round(values(5)["ratio_max_theta1"], 4)

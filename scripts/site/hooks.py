@@ -32,7 +32,6 @@ published by accident. Unset, empty or ``public``: the public (student) edition.
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 import subprocess
@@ -49,7 +48,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from fourbar_site import directives, pack, providers, render, tables, values  # noqa: E402
+from fourbar_site import directives, pack, registry  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 
@@ -167,12 +166,8 @@ def _add_figure(files: Files, config: MkDocsConfig, name: str, where: str) -> No
         data = {"svg": "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'/>",
                 "alt": name, "caption": name}
     else:
-        def compute() -> str:
-            fig = providers.figure(name)
-            return json.dumps({"svg": fig.svg, "alt": fig.alt, "caption": fig.caption})
-
         try:
-            data = json.loads(_state["cache"].get_or_compute(f"figure {name}", compute))
+            data = registry.figure_data(name, _state["cache"])
         except SiteError as exc:
             raise SiteError(f"{where}: {exc}") from exc
         except Exception as exc:
@@ -192,9 +187,8 @@ def _add_explorer(files: Files, config: MkDocsConfig, links: tuple[float, ...],
     if _plain():
         text = '{"format":"fourbar-explorer/1"}'
     else:
-        key = f"explorer {' '.join(f'{a:g}' for a in links)} n={providers.EXPLORER_SAMPLES}"
         try:
-            text = _state["cache"].get_or_compute(key, lambda: providers.explorer_json(links))
+            text = registry.explorer_data(links, _state["cache"])
         except SiteError as exc:
             raise SiteError(f"{where}: {exc}") from exc
         except Exception as exc:
@@ -206,60 +200,11 @@ def _add_explorer(files: Files, config: MkDocsConfig, links: tuple[float, ...],
 
 
 def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
-    cache: BlockCache = _state["cache"]
-    if d.kind in ("eq", "table", "figure"):
-        anchor = {"eq": f"eq-{d.args}", "table": f"table-{d.args}", "figure": d.args}[d.kind]
-        if anchor in seen:
-            raise SiteError(f"#{anchor} appears twice on this page")
-        seen.add(anchor)
-    if d.kind in ("figure", "explorer"):
-        key = d.args if d.kind == "figure" else directives.explorer_args(d.args).stem
-        if key not in _state[f"{d.kind}s"]:  # the page changed between on_files and now
-            raise SiteError(f"fourbar:{d.kind} {d.args} was not prepared (page edited during "
-                            "the build? build again)")
-    if d.kind == "figure":
-        file, alt, caption = _state["figures"][d.args]
-        return render.figure_html(d.args, file.url_relative_to(page.file), alt, caption)
-    if d.kind == "explorer":
-        ea = directives.explorer_args(d.args)
-        src = _state["explorers"][ea.stem].url_relative_to(page.file)
-        return render.explorer_html(src, ea.links, ea.theta1, ea.mode)
-    if d.kind == "coursepack":
-        if _state["pack"] not in (None, page.file.src_uri):
-            raise SiteError(f"a second course pack (the first is {_state['pack']})")
-        _state["pack"] = page.file.src_uri
-        return pack.PLACEHOLDER
-    if d.kind == "exercise":
-        anchor = f"exercise-{directives.exercise_args(d.args)[0]}"
-        if anchor in seen:
-            raise SiteError(f"#{anchor} appears twice on this page")
-        seen.add(anchor)
-    if _plain():
-        return {"eq": f'<div id="eq-{d.args}"></div>', "table": f'<div id="table-{d.args}"></div>',
-                "value": "0", "cli": "", "verify": "", "exercise": ""}[d.kind]
-    key = d.key() + (f" edition={_state['edition']}" if d.kind == "exercise" else "")
-    return cache.get_or_compute(key, lambda: _compute(d))
-
-
-def _compute(d: directives.Directive) -> str:
-    if d.kind == "eq":
-        return render.equation_html(d.args, providers.equation_latex(d.args))
-    if d.kind == "table":
-        return render.table_html(tables.build(int(d.args)))
-    if d.kind == "value":
-        expr, spec = values.split_format(d.args)
-        names = providers.value_namespace(d.page)
-        return values.format_value(values.evaluate(expr, names), spec)
-    if d.kind == "verify":
-        return render.verify_markdown(providers.verify_report())
-    if d.kind == "cli":
-        return render.cli_markdown(providers.cli_reference([d.args] if d.args else []))
-    if d.kind == "exercise":
-        name, level = directives.exercise_args(d.args)
-        ex = providers.exercise(name, level)
-        solution = ex.solution if _state["edition"] == "instructor" else None
-        return render.exercise_markdown(name, ex.student, ex.answers, solution)
-    raise SiteError(f"no renderer for fourbar:{d.kind}")
+    ctx = registry.Context(
+        page=page.file.src_uri, cache=_state["cache"], edition=_state["edition"], plain=_plain(),
+        seen=seen, prepared={"figure": _state["figures"], "explorer": _state["explorers"]},
+        url=lambda file: file.url_relative_to(page.file), state=_state)
+    return registry.render_directive(d, ctx)
 
 
 def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:

@@ -42,13 +42,12 @@ import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
+from . import registry
 from .errors import SiteError
 
-#: Every directive kind and whether it is a block (True) or inline (False) directive.
-KINDS: dict[str, bool] = {
-    "eq": True, "table": True, "figure": True, "cli": True, "verify": True, "value": False,
-    "explorer": True, "exercise": True, "coursepack": True, "instructor": True, "end": True,
-}
+#: Every directive kind and whether it is a block (True) or inline (False) directive (derived
+#: from the one registry, ``registry.KINDS``, where each kind's parser and renderer live).
+KINDS: dict[str, bool] = {name: k.block for name, k in registry.KINDS.items()}
 #: The two directives that delimit an instructor region (not rendered by ``render``).
 REGION = ("instructor", "end")
 #: What an instructor region's start becomes in the instructor edition (and its end: ``</div>``).
@@ -58,22 +57,12 @@ DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->
 LOOSE = re.compile(r"<!--\s*fourbar\b")
 FENCE = re.compile(r"^(?P<indent>[ \t]*)(?P<fence>`{3,}|~{3,})")
 CODE_SPAN = re.compile(r"(?<!`)(`+)(?!`).+?(?<!`)\1(?!`)")
-ARGS = {
-    "eq": re.compile(r"^(?P<n>[1-9][0-9]*|[a-z][a-z0-9_]*)$"),
-    "table": re.compile(r"^(?P<n>[1-4]|I|II|III|IV)$"),
-    "figure": re.compile(r"^(?P<name>[a-z][a-z0-9_-]*)$"),
-    "cli": re.compile(r"^(?P<command>[a-z][a-z0-9_-]*)?$"),
-    "verify": re.compile(r"^$"),
-    "explorer": re.compile(
-        r"^(?P<links>[0-9]+(?:\.[0-9]+)?(?:\s+[0-9]+(?:\.[0-9]+)?){3})"
-        r"(?P<options>(?:\s+(?:theta1=-?[0-9]+(?:\.[0-9]+)?|mode=(?:minus|plus)))*)$"
-    ),
-    "exercise": re.compile(r"^(?P<set>[a-z][a-z0-9-]*)(?:\s+level=(?P<level>[1-5]))?$"),
-    "coursepack": re.compile(r"^$"),
-    "instructor": re.compile(r"^$"),
-    "end": re.compile(r"^(?:instructor)?$"),
-}
-ROMAN = {"I": "1", "II": "2", "III": "3", "IV": "4"}
+#: Each kind's argument pattern (``value`` takes an expression, not a pattern).
+ARGS = {name: k.pattern for name, k in registry.KINDS.items() if k.pattern is not None}
+ROMAN = registry.ROMAN
+ExplorerArgs = registry.ExplorerArgs
+explorer_args = registry.explorer_args
+exercise_args = registry.exercise_args
 
 
 @dataclass(frozen=True)
@@ -96,36 +85,6 @@ class Directive:
         if self.kind == "value":
             return f"{self.kind} page={self.page.removesuffix('.md')} {self.args}"
         return f"{self.kind} {self.args}"
-
-
-@dataclass(frozen=True)
-class ExplorerArgs:
-    """The arguments of ``<!-- fourbar:explorer A1 A2 A3 A4 [theta1=DEG] [mode=M] -->``."""
-
-    links: tuple[float, float, float, float]
-    theta1: float | None
-    mode: str
-
-    @property
-    def stem(self) -> str:
-        """File name stem of the linkage's data: ``linkage-5-6-8-2``."""
-        return "linkage-" + "-".join(f"{a:g}" for a in self.links)
-
-
-def explorer_args(args: str) -> ExplorerArgs:
-    """Parse the (checked, normalised) argument string of an explorer directive."""
-    words = args.split()
-    links = tuple(float(w) for w in words[:4])
-    opts = dict(w.split("=", 1) for w in words[4:])
-    theta1 = float(opts["theta1"]) if "theta1" in opts else None
-    return ExplorerArgs(links, theta1, opts.get("mode", "minus"))  # type: ignore[arg-type]
-
-
-def exercise_args(args: str) -> tuple[str, int]:
-    """(set name, heading level) of an exercise directive (level 2 unless given)."""
-    m = ARGS["exercise"].match(args)
-    assert m is not None
-    return m["set"], int(m["level"] or 2)
 
 
 def _code_mask(lines: list[str]) -> list[bool]:
@@ -154,29 +113,7 @@ def _code_mask(lines: list[str]) -> list[bool]:
 
 
 def _check_args(kind: str, args: str, where: str) -> str:
-    if kind not in KINDS:
-        known = ", ".join(sorted(KINDS))
-        raise SiteError(f"{where}: unknown fourbar directive {kind!r} (known: {known})")
-    if kind == "value":
-        if not args:
-            raise SiteError(f"{where}: fourbar:value needs an expression")
-        return args
-    m = ARGS[kind].match(args)
-    if m is None and kind in REGION:
-        what = "fourbar:end takes nothing or 'instructor'" if kind == "end" else (
-            "fourbar:instructor takes no arguments")
-        raise SiteError(f"{where}: {what}, got {args!r}")
-    if m is None:
-        raise SiteError(f"{where}: bad arguments for fourbar:{kind}: {args!r}")
-    if kind == "table":
-        return ROMAN.get(args, args)
-    if kind == "explorer":
-        opts = m["options"].split()
-        names = [o.split("=")[0] for o in opts]
-        if len(set(names)) != len(names):
-            raise SiteError(f"{where}: fourbar:explorer gives an option twice: {args!r}")
-        return " ".join([*m["links"].split(), *sorted(opts)])
-    return " ".join(args.split())
+    return registry.parse(kind, args, where)
 
 
 def iter_directives(text: str, page: str) -> Iterator[tuple[int, re.Match[str], Directive]]:

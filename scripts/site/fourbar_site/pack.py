@@ -20,8 +20,11 @@ import re
 from dataclasses import dataclass
 from urllib.parse import urlsplit
 
+from . import text
+
 PLACEHOLDER = '<div class="fb-pack" id="fb-pack"></div>'
-_ATTR = re.compile(r'(?P<pre>\s(?P<name>xlink:href|href|src|data-src|id|for|name)=")(?P<value>[^"]*)"')
+_ATTR = re.compile(
+    r'(?P<pre>\s(?P<name>xlink:href|href|src|data-src|id|for|name)=")(?P<value>[^"]*)"')
 _URL_REF = re.compile(r"url\(#(?P<id>[^)]+)\)")
 
 
@@ -85,7 +88,7 @@ def rebase(lecture: Lecture, pack_url: str, in_pack: dict[str, str]) -> str:
             else:
                 new = _relative(target, pack_url) + (f"?{parts.query}" if parts.query else "")
                 new += f"#{parts.fragment}" if parts.fragment else ""
-        return f'{m["pre"]}{html.escape(new)}"'
+        return f'{m["pre"]}{text.html(new)}"'
 
     out = _ATTR.sub(attr, lecture.html)
     return _URL_REF.sub(
@@ -95,7 +98,7 @@ def rebase(lecture: Lecture, pack_url: str, in_pack: dict[str, str]) -> str:
 def assemble(lectures: list[Lecture], pack_url: str) -> str:
     """The pack's HTML: a contents list, then each lecture in its own section."""
     in_pack = {lec.url: lec.stem for lec in lectures}
-    items = "".join(f'<li><a href="#{lec.stem}">{html.escape(lec.title)}</a></li>'
+    items = "".join(f'<li><a href="#{lec.stem}">{text.html(lec.title)}</a></li>'
                     for lec in lectures)
     parts = [f'<nav class="fb-pack-contents"><ol>{items}</ol></nav>']
     for lec in lectures:

@@ -39,6 +39,7 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+from . import text
 from .errors import SiteError
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -92,8 +93,8 @@ def value_namespace(page: str | None = None) -> dict[str, Any]:
     names["extrema"] = lambda lk, omega1=10.0: extrema(lk, omega1)
     names.update(abs=abs, min=min, max=max, len=len, round=round)
     # the trigonometry a worked example needs (degrees helpers included)
-    names.update({k: getattr(math, k) for k in
-                  ("cos", "sin", "tan", "atan2", "acos", "asin", "sqrt", "radians", "degrees", "pi")})
+    trig = ("cos", "sin", "tan", "atan2", "acos", "asin", "sqrt", "radians", "degrees", "pi")
+    names.update({k: getattr(math, k) for k in trig})
     if page is not None:
         names.update(page_values(page))
     return names
@@ -114,15 +115,12 @@ def equation_latex(eq: str) -> str:
 
 
 def printed_number(x: float) -> str:
-    """The paper's printed text of a transcribed number.
+    """The paper's printed text of a transcribed number (``text.printed``).
 
     The paper prints integers bare (5, 45°, 1) and every other entry with four decimals, so a
     float that is integral prints as an integer and any other with four decimals; infinity is ∞.
     """
-    x = float(x)
-    if math.isinf(x):
-        return "∞" if x > 0 else "-∞"
-    return f"{x:.0f}" if x == int(x) else f"{x:.4f}"
+    return text.printed(x)
 
 
 def printed_table(number: int) -> dict[str, str]:
@@ -259,6 +257,19 @@ def explorer_json(links: tuple[float, float, float, float]) -> str:
     mod = _module("fourbar.content.explorer", purpose)
     data, to_json = _attr(mod, "data", purpose), _attr(mod, "to_json", purpose)
     return to_json(data(core("Linkage")(*links), EXPLORER_SAMPLES))
+
+
+def explorer_pose(links: tuple[float, float, float, float], theta1: float, mode: str) -> str:
+    """Check that the pose an explorer opens in exists: ``analyze`` at ``theta1`` in ``mode``.
+
+    Returns the pose's angles as JSON (cacheable text); an input angle outside the range of
+    motion is a ``SiteError`` naming the range (as ``fourbar`` states it)."""
+    lk = core("Linkage")(*links)
+    try:
+        st = core("analyze")(lk, theta1, mode=mode)
+    except ValueError as exc:
+        raise SiteError(f"fourbar:explorer theta1={theta1:g} (mode {mode}): {exc}") from None
+    return json.dumps({str(i): float(st.theta[i]) for i in (1, 2, 3, 4)})
 
 
 @dataclass(frozen=True)

@@ -6,17 +6,14 @@ Math is written with the ``\\( \\)`` and ``\\[ \\]`` delimiters that pymdownx.ar
 
 from __future__ import annotations
 
-import html
 import math
 import re
 
+from . import text
 from .errors import SiteError
 from .tables import Cell, Table, _parse_number, _wrap180, decimals
 
-
-def _tex(tex: str) -> str:
-    """Escape TeX for an HTML text node (the browser gives KaTeX the unescaped text)."""
-    return html.escape(tex, quote=False)
+_tex = text.html  # TeX in an HTML text node
 
 
 TAG = re.compile(r"\s*\\tag\{(?P<n>[^}]*)\}\s*$")
@@ -45,11 +42,7 @@ def equation_html(eq: str, tex: str) -> str:
     )
 
 
-def _fmt(x: float, dec: int) -> str:
-    if math.isinf(x):
-        return "∞" if x > 0 else "-∞"
-    text = f"{x:.{dec}f}"
-    return text[1:] if text.startswith("-") and float(text) == 0 else text
+_fmt = text.decimals
 
 
 def cell_text(cell: Cell) -> tuple[str, str | None]:
@@ -78,9 +71,9 @@ def _value_td(cell: Cell, note: int | None, table: int) -> str:
     if cell.kind == "tex":
         body = f"\\({_tex(str(cell.computed))}\\)"
     else:
-        body = html.escape(cell_text(cell)[0]) + (html.escape(unit) if unit == "°" else "")
+        body = text.html(cell_text(cell)[0]) + (text.html(unit) if unit == "°" else "")
         if unit and unit != "°":
-            body += f" {html.escape(unit)}"
+            body += f" {text.html(unit)}"
     if note is None:
         return f'<td class="fb-value">{body}</td>'
     ref = f"table-{table}-note-{note}"
@@ -103,7 +96,7 @@ def _printed_note(cell: Cell) -> str:
     if cell.kind == "tex":
         return f"\\({_tex(cell.printed or '')}\\)"
     p = (cell.printed or "").strip()
-    return html.escape(p)
+    return text.html(p)
 
 
 def table_html(table: Table) -> str:
@@ -116,7 +109,7 @@ def table_html(table: Table) -> str:
     lines = [f'<div class="fb-table" id="table-{n}">', "<table>"]
     lines.append(
         f'<caption><span class="fb-table-no">Table {roman}.</span> '
-        f"{html.escape(table.caption)}</caption>"
+        f"{text.html(table.caption)}</caption>"
     )
     notes: list[str] = []
     width = max(len(r) for r in table.rows)
@@ -140,7 +133,7 @@ def table_html(table: Table) -> str:
                 note = len(notes)
             tds.append(f'<th scope="row">\\({_tex(cell.label)}\\)</th>')
             if table.separator:
-                tds.append(f'<td class="fb-sep">{html.escape(table.separator)}</td>')
+                tds.append(f'<td class="fb-sep">{text.html(table.separator)}</td>')
             tds.append(_value_td(cell, note, n))
         lines.append("<tr>" + "".join(tds) + "</tr>")
     lines.append("</tbody>")
@@ -156,18 +149,18 @@ def table_html(table: Table) -> str:
 def figure_html(name: str, src: str, alt: str, caption: str) -> str:
     """A figure with alt text and caption; ``src`` is relative to the page."""
     return (
-        f'<figure class="fb-figure" id="{html.escape(name)}">'
-        f'<img src="{html.escape(src)}" alt="{html.escape(alt)}">'
-        f"<figcaption>{html.escape(caption, quote=False)}</figcaption></figure>"
+        f'<figure class="fb-figure" id="{text.html(name)}">'
+        f'<img src="{text.html(src)}" alt="{text.html(alt)}">'
+        f"<figcaption>{text.html(caption)}</figcaption></figure>"
     )
 
 
 def cli_markdown(helps: list[tuple[str, str]]) -> str:
     """Markdown for (command line, help text) pairs, one section each."""
     parts = []
-    for i, (cmd, text) in enumerate(helps):
+    for i, (cmd, help_text) in enumerate(helps):
         level = "##" if i == 0 else "###"
-        parts.append(f"{level} `{cmd}`\n\n````text\n{text.rstrip()}\n````\n")
+        parts.append(f"{level} `{cmd}`\n\n````text\n{help_text.rstrip()}\n````\n")
     return "\n".join(parts)
 
 
@@ -199,8 +192,8 @@ def _verify_value(item: dict, key: str) -> str:
         tex = TAG.sub("", value.strip())
         return f'<div class="arithmatex">\\[{_tex(tex)}\\]</div>'
     if isinstance(value, float):
-        return f"<p>{html.escape(_fmt(value, 4) if math.isfinite(value) else _fmt(value, 0))}</p>"
-    return f"<p>{html.escape(str(value))}</p>"
+        return f"<p>{text.html(_fmt(value, 4) if math.isfinite(value) else _fmt(value, 0))}</p>"
+    return f"<p>{text.html(str(value))}</p>"
 
 
 def verify_markdown(report: list[dict]) -> str:
@@ -223,14 +216,14 @@ def verify_markdown(report: list[dict]) -> str:
             f"{_verify_value(it, 'printed')}</div>"
             '<div class="fb-correct"><p><strong>Correct</strong></p>'
             f"{_verify_value(it, 'correct')}</div>"
-            f'<p class="fb-evidence">{html.escape(str(it.get("evidence", "")))}</p></div>'
+            f'<p class="fb-evidence">{text.html(str(it.get("evidence", "")))}</p></div>'
         )
         out.append("")
     out.append("## Verified")
     out.append("")
     rows = "".join(
-        f'<tr id="{_verify_anchor(it["id"])}"><td>{html.escape(_verify_title(it["id"]))}</td>'
-        f'<td>{html.escape(str(it.get("evidence", "")))}</td></tr>'
+        f'<tr id="{_verify_anchor(it["id"])}"><td>{text.html(_verify_title(it["id"]))}</td>'
+        f'<td>{text.html(str(it.get("evidence", "")))}</td></tr>'
         for it in verified
     )
     out.append(f'<div class="fb-verified"><table><thead><tr><th>Item</th><th>Evidence</th></tr>'
@@ -245,8 +238,8 @@ def explorer_html(src: str, links: tuple[float, ...], theta1: float | None, mode
     attrs = f' data-theta1="{theta1:g}"' if theta1 is not None else ""
     return (
         f'<div class="fb-explorer">'
-        f'<div class="fourbar-explorer" data-src="{html.escape(src)}"{attrs} '
-        f'data-mode="{html.escape(mode)}" aria-label="Linkage explorer for a = {lengths}">'
+        f'<div class="fourbar-explorer" data-src="{text.html(src)}"{attrs} '
+        f'data-mode="{text.html(mode)}" aria-label="Linkage explorer for a = {lengths}">'
         "<noscript><p>The linkage explorer needs JavaScript.</p></noscript></div>"
         f'<p class="fb-print-only">An interactive explorer of the linkage a = ({lengths}) is on '
         "this page of the web edition.</p></div>"
@@ -277,7 +270,7 @@ def exercise_markdown(name: str, student: str, answers: list[tuple[str, str]],
     """An exercise: the student text with each final answer behind a click, plus (instructor
     edition, ``solution`` given) the worked solution in a ``fb-solution`` block."""
     body = _INLINE_SVG.sub(lambda m: scope_svg(m.group(0), f"ex-{name}"), student)
-    out = [f'<div class="fb-exercise" markdown="1" id="exercise-{html.escape(name)}">', "",
+    out = [f'<div class="fb-exercise" markdown="1" id="exercise-{text.html(name)}">', "",
            body, ""]
     out.append('??? success "Answers"')
     out.append("")
@@ -292,5 +285,4 @@ def exercise_markdown(name: str, student: str, answers: list[tuple[str, str]],
     return "\n".join(out)
 
 
-def _md_escape(text: str) -> str:
-    return re.sub(r"([\\`*_#|!<>])", r"\\\1", text)  # not [ ]: \[ starts display math
+_md_escape = text.markdown

@@ -318,6 +318,51 @@ def test_no_lecture_value_expression_is_over_80_characters():
     assert found == [], f"{len(found)} long expressions, first: {found[:3]}"
 
 
+def test_format_value_keeps_every_sign_but_a_zero_s():
+    """Issue 22: a formatter that rewrote ``-0.xxx`` would print wrong signs in the book."""
+    assert values.format_value(-0.2532, ".4f") == "-0.2532"
+    assert values.format_value(-0.99996, ".4f") == "-1.0000"
+    assert values.format_value(-0.00005, ".4f") == "-0.0001"  # rounds away from zero: kept
+    assert values.format_value(-0.000049, ".4f") == "0.0000"
+    assert values.format_value(-3, ".4f") == "-3"  # integers exactly, whatever the spec
+    assert values.format_value(float("-inf"), ".4f") == "-∞"
+    import numpy as np
+
+    assert values.format_value(np.float64(-0.5), ".2f") == "-0.50"
+    assert values.format_value(np.array(-1.25), ".1f") == "-1.2"  # 0-d array; half to even
+    with pytest.raises(SiteError, match="not a number or text"):
+        values.format_value(np.array([1.0, 2.0]), ".4f")
+    with pytest.raises(SiteError, match="computed True"):
+        values.format_value(True, ".4f")
+
+
+def test_table_cells_round_to_the_printed_decimals_or_four():
+    """Issue 22: a cell without printed text (or with a non-numeric one) has 4 decimals."""
+    assert render.cell_text(Cell("x", "x", 1.06574, None)) == ("1.0657", None)
+    assert render.cell_text(Cell("x", "x", -3.14159, "∞")) == ("-3.1416", "∞")  # no digits
+    assert render.cell_text(Cell("x", "x", 1.06574, "1.07")) == ("1.07", "1.07")
+    assert render.cell_text(Cell("x", "x", -0.00004, "0.0000")) == ("0.0000", "0.0000")
+    assert render.cell_text(Cell("x", "x", float("inf"), "∞")) == ("∞", "∞")
+    # angles compare modulo 360, shown in the printed range: (-180, 180] if printed negative
+    angle = {"unit": "°", "kind": "angle"}
+    assert render.cell_text(Cell("t", "t", 205.6864, "-154.3136°", **angle))[0] == "-154.3136"
+    assert render.cell_text(Cell("t", "t", -154.3136, "205.6864°", **angle))[0] == "205.6864"
+    assert render.cell_text(Cell("t", "t", 540.0, "-1.0000°", **angle))[0] == "180.0000"
+    assert render.cell_text(Cell("t", "t", 720.00001, "0.0000°", **angle))[0] == "0.0000"
+
+
+@pytest.mark.parametrize("deg, wrapped", [
+    (180.0, 180.0), (-180.0, 180.0), (540.0, 180.0), (-540.0, 180.0), (190.0, -170.0),
+    (-190.0, 170.0), (0.0, 0.0), (360.0, 0.0), (-179.5, -179.5), (179.5, 179.5),
+    (900.25, -179.75),
+])
+def test_wrap180_maps_into_minus_180_exclusive_to_180_inclusive(deg, wrapped):
+    from fourbar_site.tables import _wrap180
+
+    assert _wrap180(deg) == pytest.approx(wrapped, abs=1e-12)
+    assert -180.0 < _wrap180(deg) <= 180.0
+
+
 # --- renderers (fast) --------------------------------------------------------------------
 
 

@@ -9,6 +9,7 @@ The build is the README's: ``mkdocs build --strict`` from the repository root, w
 from __future__ import annotations
 
 import fcntl
+import importlib.util
 import json
 import os
 import shutil
@@ -23,7 +24,10 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 SOURCE_DATE_EPOCH = "1700000000"
 sys.path.insert(0, str(ROOT / "scripts"))
-sys.path.insert(0, str(ROOT / "scripts" / "site"))
+# The site layer is found in scripts/site unless it is importable already: the mutation run
+# (scripts/mutation.py) puts its mutated copy first on the path, and it must stay first.
+if importlib.util.find_spec("fourbar_site") is None:
+    sys.path.insert(0, str(ROOT / "scripts" / "site"))
 
 # The site layer and the checker live in scripts/ (not a package): re-exported for the tests.
 from check_site import check_site  # noqa: E402

@@ -16,6 +16,9 @@ A directive is an HTML comment whose text starts with ``fourbar:``::
     <!-- fourbar:instructor -->                start of a region kept in the instructor edition
     <!-- fourbar:end -->                       only (``<!-- fourbar:end instructor -->`` too)
 
+Each kind's argument syntax and renderer live in one table, ``registry.KINDS``; this module
+finds directives in a page, checks them with that table, and expands them.
+
 HTML comments cannot collide with LaTeX braces or with Jinja, and a page that is read without
 the hook shows nothing where a block goes (rather than half-rendered markup).
 

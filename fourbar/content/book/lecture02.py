@@ -120,7 +120,8 @@ def _through_180() -> dict[str, Any]:
     st = analyze(lk, 180.0)
     return {
         "v4_squared_at_180": v4_sq, "v4_root_at_180": math.sqrt(v4_sq),
-        "theta4_at_180": st.theta[4], "theta4_plus_at_180": analyze(lk, 180.0, mode="plus").theta[4],
+        "theta4_at_180": st.theta[4],
+        "theta4_plus_at_180": analyze(lk, 180.0, mode="plus").theta[4],
         "theta4_root_at_180": theta4, "theta4_root_plus_at_180": 360 - theta4,
         "p23_x_at_180": p23[0], "p23_y_at_180": p23[1],
         # (P23 - P12) x (P34 - P12) with P12 = (-a1, 0), P34 = (a4, 0): -(a1 + a4) a3 sin(theta4)

@@ -48,6 +48,7 @@ nav:
       - Hosting the book: instructors/hosting.md
   - Reference:
       - reference/index.md
+      - Notation: notation.md
       - Python API: reference/api.md
       - Command line: reference/cli.md
       - Verification and errata: reference/verification.md

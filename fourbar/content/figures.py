@@ -27,6 +27,7 @@ from fourbar.algebraic import IO_EQUATIONS, io_residual
 from fourbar.content import draw, style
 from fourbar.extrema import extrema
 from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous, ratios_from_centres
+from fourbar.kinematics.circuits import follow_circuit
 from fourbar.kinematics.position import MODES
 
 #: The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4.
@@ -211,7 +212,7 @@ def fig1_chain() -> Figure:
         "and θ₄ from the x₀ axis, θ₂ from the extension of a₁, θ₃ from the extension of a₂ to "
         f"the direction P₂₃→P₃₄. Drawn for a = ({', '.join(f'{x:g}' for x in lk.a)}) at "
         f"Table I's configuration: {_describe_pose(c)}; θ₁ + θ₂ + θ₃ − θ₄ = "
-        f"{_deg((t[1] + t[2] + t[3] - t[4]) % 360.0)}."
+        f"{_deg((t[1] + t[2] + t[3] - t[4]) % 360.0)} (mod 360°)."
     )
     return _finish(fig, name, 1, "The planar 4R chain", alt, cap)
 
@@ -828,6 +829,68 @@ def centrodes() -> Figure:
     return _finish(fig, name, None, "Centrodes of P13 and P24", alt, cap)
 
 
+@_styled
+def circuit() -> Figure:
+    """One circuit of the triple-rocker (7, 13, 8, 16), traced by
+    :func:`fourbar.kinematics.circuits.follow_circuit`: the motion passes the input's dead
+    centres, where the input's assembly mode changes (issue 11, item 4)."""
+    name = "circuit"
+    lk = Linkage(7.0, 13.0, 8.0, 16.0)
+    path = follow_circuit(lk, 60.0, step=0.5)
+    th1 = (path.theta[:, 0] + 180.0) % 360.0 - 180.0  # driver angles in (-180, 180]
+    th4 = path.theta[:, 3]
+    modes = path.input_mode
+    changes = path.mode_changes()
+    dc = lk.range_of_motion(1)[0][1]
+    fig = _new(8.4, 3.9, name)
+    ax, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.1, 1.0]})
+    for m in MODES:
+        x = np.where(np.array(modes) == m, th1, np.nan)
+        ax.plot(x, th4, color=style.MODE_COLOURS[m], lw=1.8, label=f"input mode {m}")
+    for x in (-dc, dc):
+        ax.axvline(x, color=style.MUTED, lw=0.8, ls="--")
+    for ch in changes:
+        ax.plot([(ch.theta[0] + 180.0) % 360.0 - 180.0], [ch.theta[3]], "o", ms=5,
+                color=style.INK)
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("θ₄ (deg)")
+    ax.set_xlim(-180, 180)
+    ax.set_title("one circuit in (θ₁, θ₄)")
+    ax.grid(True)
+    ax.legend(loc="upper right", fontsize=7.5)
+    # the pose at the first dead centre, and the poses a little before and after it
+    first = changes[0]
+    k = first.index
+    for idx, alpha in ((max(k - 12, 0), 0.45), (min(k + 13, len(th1) - 1), 0.45)):
+        cfg = draw.config(lk, float(th1[idx]), modes[idx])
+        draw.chain(ax2, cfg, colours={i: style.MODE_COLOURS[modes[idx]] for i in (1, 2, 3)},
+                   alpha=alpha, lw=1.8)
+    cfg = draw.config(lk, float((first.theta[0] + 180.0) % 360.0 - 180.0), first.before)
+    draw.chain(ax2, cfg, labels=True)
+    pts = np.array([cfg.point(n) for n in ("P14", "P12", "P23", "P34")])
+    (x0, x1), (y0, y1) = _auto_view(pts, 3.0)
+    draw.equal_view(ax2, (x0, x1), (y0, y1))
+    ax2.set_title("the input's dead centre (θ₃ = 0)")
+    ax2.set_axis_off()
+    t1c, t4c = _deg((first.theta[0] + 180.0) % 360.0 - 180.0), _deg(first.theta[3])
+    alt = (
+        "Left: a closed curve of output angle theta4 against input angle theta1 for the "
+        "triple-rocker a = (7, 13, 8, 16), drawn in two colours for the input's two assembly "
+        "modes; the curve touches the dashed lines theta1 = plus and minus the input's limit, "
+        "where the colour changes. Right: the linkage at that dead centre, coupler and output "
+        "in one line, with fainter poses just before and after it in the two modes."
+    )
+    cap = (
+        f"One circuit of the triple-rocker a = ({', '.join(f'{x:g}' for x in lk.a)}), traced "
+        f"by follow_circuit (the fastest of input and output drives). The input swings between "
+        f"θ₁ = ±{_deg(dc)} (dashed), its dead centres; there the output keeps turning and the "
+        f"pose passes from one input assembly mode to the other (dots: θ₁ = {t1c}, "
+        f"θ₄ = {t4c}). Right: the linkage at that dead centre, with the poses shortly before "
+        "and after it in the two modes' colours."
+    )
+    return _finish(fig, name, None, "A circuit through the input's dead centre", alt, cap)
+
+
 #: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
@@ -842,6 +905,7 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
     io_curves,
     p13_path,
     centrodes,
+    circuit,
 )
 
 

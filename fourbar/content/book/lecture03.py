@@ -100,7 +100,24 @@ def _table_i() -> dict[str, Any]:
     m1, n2, m4 = basis_m1_n2_m4(lk, st.theta)
     out["m1_at_45"], out["n2_at_45"], out["m4_at_45"] = m1, n2, m4
     out["loop_ratio32_at_45"] = (m4 - n2) / (n2 - m1)
+    out.update(_eq30_source(st))
     return out
+
+
+def _eq30_source(st: Any) -> dict[str, Any]:
+    """Where Eq. (30)'s printed -1.2595 comes from: Eq. (29)'s instant-centre formula
+    theta3-dot / theta2-dot = -d / (d + d_P12P23), d = d_P13P12, evaluated with Table I's printed
+    distance (the paper's numbers as transcribed) and with the true one."""
+    from fourbar.paper.printed import EQ30, TABLE1
+
+    line = st.kennedy["P13-P12-P23"]
+    d_true, d_printed, d_12_23 = line["P13P12"], TABLE1["d_P13P12"], line["P12P23"]
+    return {
+        "table1_d13_12_printed": d_printed, "d13_12_at_45": d_true,
+        "eq29_ratio32_printed_distance": -d_printed / (d_printed + d_12_23),
+        "eq29_ratio32_true_distance": -d_true / (d_true + d_12_23),
+        "eq30_ratio32_printed": float(EQ30[3, 2]),
+    }
 
 
 def _dead_centre() -> dict[str, Any]:

@@ -195,7 +195,7 @@ def _circuit() -> dict[str, Any]:
     """Section 1.3.1: the triple-rocker driven by its output through the input's dead centre."""
     lk = Linkage(7, 13, 8, 16)
     path = follow_circuit(lk, 60.0)
-    lo, hi = path.theta[:, 3].min(), path.theta[:, 3].max()
+    (lo, hi), = lk.range_of_motion(4)  # the circuit covers the output's whole range
     crossing = path.mode_changes()[0]
     return {
         "circuit_theta1_dead_centre": lk.range_of_motion(1)[0][1],
@@ -203,5 +203,14 @@ def _circuit() -> dict[str, Any]:
         "circuit_mode_changes": len(path.mode_changes()),
         "circuit_theta4_at_change": crossing.theta[3],
         "circuit_theta1_at_change": crossing.theta[0],
-        "circuit_loop_residual_max": path.max_loop_residual(),
+        "circuit_mode_before": crossing.before, "circuit_mode_after": crossing.after,
+        "circuit_loop_bound_exp": _checked_bound(path.max_loop_residual(), -12),
     }
+
+
+def _checked_bound(x: float, exponent: int) -> int:
+    """``exponent`` after checking 0 <= x < 10**exponent: the page prints the bound, not the
+    rounding noise (whose digits depend on the machine), and the build stops if it fails."""
+    if not 0.0 <= x < 10.0**exponent:
+        raise ValueError(f"{x!r} is not below 10^{exponent}")
+    return exponent

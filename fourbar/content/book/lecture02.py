@@ -136,7 +136,7 @@ def _exercise_2_3_and_2_4() -> dict[str, Any]:
     a1, a2, a3, a4 = lk.a
     n = a1**2 + a2**2 - a3**2 - a4**2
     st = analyze(lk, 45.0)
-    mirror = solve(lk, 315.0, mode="plus")
+    mirror = solve(lk, -45.0, mode="plus")  # the mirror image of theta1 = 45 deg
     t9 = io_terms(lk, 9, st.v)
     cross = -8 * a1 * a3 * st.v[1] * st.v[4]
     return {
@@ -147,8 +147,8 @@ def _exercise_2_3_and_2_4() -> dict[str, Any]:
         "eq9_r_5682": n + 2 * a1 * a2 + 2 * a3 * a4, "eq9_t_5682": n + 2 * a1 * a2 - 2 * a3 * a4,
         "eq9_term_p_at_45": t9[0], "eq9_term_q_at_45": t9[1], "eq9_term_r_at_45": t9[2],
         "mirror_theta2_at_45": 360 - st.theta[2], "mirror_theta4_at_45": 360 - st.theta[4],
-        "theta2_mirror_315": float(mirror.theta[1]), "theta4_mirror_315": float(mirror.theta[3]),
-        "v4_mirror_315": float(mirror.v[3]),
+        "theta2_mirror_m45": float(mirror.theta[1]), "theta4_mirror_m45": float(mirror.theta[3]),
+        "v4_mirror_m45": float(mirror.v[3]),
         "eq5_cross_flipped_at_45": -cross, "eq5_flip_residual_at_45": -2 * cross,
     }
 

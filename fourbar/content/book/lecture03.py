@@ -44,6 +44,11 @@ def basis_m1_n2_m4(lk: Linkage, theta: dict[int, float]) -> tuple[float, float, 
             a1 * a2 * s[2])
 
 
+def _driver_range(theta: float) -> float:
+    """A driver angle in (-180, 180] degrees (the notation page's range for driver angles)."""
+    return 180.0 - (180.0 - theta) % 360.0
+
+
 def _to_theta(vdot: float, vi: float, vj: float) -> float:
     """Eq. (14): theta_j-dot / theta_i-dot = (v_j-dot / v_i-dot) (1 + v_i^2) / (1 + v_j^2)."""
     return vdot * (1 + vi**2) / (1 + vj**2)
@@ -175,7 +180,7 @@ def _rocker_stops() -> dict[str, Any]:
     out: dict[str, Any] = {
         "theta4_min_2768": lo, "theta4_max_2768": hi, "swing4_2768": hi - lo,
         "theta1_at_theta4_min_2768": analyze(lk, lo, driver=4).theta[1],
-        "theta1_at_theta4_max_2768": analyze(lk, hi, driver=4).theta[1],
+        "theta1_at_theta4_max_2768": _driver_range(analyze(lk, hi, driver=4).theta[1]),
         "e_stretched_2768": a1 + a2, "e_folded_2768": a2 - a1,
     }
     th1 = {}
@@ -183,12 +188,14 @@ def _rocker_stops() -> dict[str, Any]:
         c4 = (e**2 - a3**2 - a4**2) / (2 * a3 * a4)
         t4 = math.degrees(math.acos(c4))
         x, y = a4 + a3 * math.cos(math.radians(t4)), a3 * math.sin(math.radians(t4))
-        # stretched: the crank points at P23; folded: away from it
-        th1[name] = math.degrees(math.atan2(y, x)) + (180 if name == "folded" else 0)
+        # stretched: the crank points at P23; folded: away from it (a half turn back, so that
+        # the driver angle stays in (-180, 180], the book's range for driver angles)
+        th1[name] = math.degrees(math.atan2(y, x)) - (180 if name == "folded" else 0)
         out.update({f"cos4_{name}_2768": c4, f"theta4_{name}_2768": t4,
                     f"p23_x_{name}_2768": x, f"p23_y_{name}_2768": y,
                     f"theta1_{name}_2768": th1[name]})
     out["swing4_closed_form_2768"] = out["theta4_folded_2768"] - out["theta4_stretched_2768"]
-    out["crank_turn_forward_2768"] = th1["folded"] - th1["stretched"]
-    out["crank_turn_return_2768"] = 360 - (th1["folded"] - th1["stretched"])
+    forward = (th1["folded"] - th1["stretched"]) % 360.0  # counter-clockwise, stretched -> folded
+    out["crank_turn_forward_2768"] = forward
+    out["crank_turn_return_2768"] = 360 - forward
     return out

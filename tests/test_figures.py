@@ -127,7 +127,7 @@ def test_fig1_and_fig2_show_table_i(figs):
     cap1 = _text(_by_number(figs, 1).caption)
     for printed in ("θ₁ = 45°", "θ₂ = 308.0304°", "θ₃ = 207.5141°", "θ₄ = 20.5445°"):
         assert printed in cap1
-    assert "θ₁ + θ₂ + θ₃ − θ₄ = 180°.".replace("−", "-") in cap1
+    assert "θ₁ + θ₂ + θ₃ − θ₄ = 180° (mod 360°).".replace("−", "-") in cap1
     cap2 = _text(_by_number(figs, 2).caption)
     assert "P₁₃ = (32.4571, 0)" in cap2  # Table I: d_P13P14 = -32.4571, P14 at the origin
     for printed in ("θ₄′/θ₁′ = 1.0657", "θ₁′/θ₂′ = -3.9492", "θ₄′/θ₃′ = 3.3419"):  # Eq. (29)

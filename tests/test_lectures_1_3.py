@@ -135,3 +135,14 @@ def test_one_notation(name):
     assert text.count('??? note "Checking the source') == 1
     assert "!!! warning" not in text
     assert "misprint" not in text.split("## ")[0].lower()  # no misprint hunting as an objective
+
+
+def test_circuit_figure_marks_the_dead_centres():
+    from fourbar.content import figures
+
+    fig = figures.circuit()
+    a1, a2, a3, a4 = 7.0, 13.0, 8.0, 16.0
+    dc = math.degrees(math.acos((a1**2 + a4**2 - (a2 + a3) ** 2) / (2 * a1 * a4)))
+    assert f"±{dc:.4f}°" in fig.caption
+    assert figures.circuit in figures.FIGURES
+    assert fig.svg == figures.circuit().svg  # deterministic

@@ -204,6 +204,11 @@ def _circuit() -> dict[str, Any]:
         "circuit_theta4_at_change": crossing.theta[3],
         "circuit_theta1_at_change": crossing.theta[0],
         "circuit_mode_before": crossing.before, "circuit_mode_after": crossing.after,
+        "circuit_theta3_at_change": abs(math.remainder(float(crossing.theta[2]), 360.0)),
+        # Exercise 1.6 by hand: the input's dead centre has d = |P12 P34| = a2 + a3
+        "a2_plus_a3_713816": lk.a2 + lk.a3,
+        "dc_numerator_713816": lk.a1**2 + lk.a4**2 - (lk.a2 + lk.a3) ** 2,
+        "two_a1a4_713816": 2 * lk.a1 * lk.a4,
         "circuit_loop_bound_exp": _checked_bound(path.max_loop_residual(), -12),
     }
 

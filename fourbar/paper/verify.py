@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import random
+import re
 from pathlib import Path
 from typing import Any
 
@@ -42,7 +43,7 @@ def report(refresh: bool = False) -> list[dict[str, Any]]:
     """The verification report (see the module docstring); cached on disk."""
     key = report_key()
     if not refresh:
-        data = _cache.load("report", key)
+        data = _cache.load("report", key, validate=_valid_report)
         if data is not None:
             return data
     data = _build()
@@ -144,6 +145,63 @@ class _Checker:
         self.derived = equations()
         self.configs = configurations()
         self.rng = random.Random(SEED + 1)
+
+    def rate_text(self) -> str:
+        """Eqs. (13), (14), (41) by numerical differentiation of positions (see independent)."""
+        from fourbar.paper.independent import rate_identities
+
+        if not hasattr(self, "_rate"):
+            ps = self.configs[:: max(1, len(self.configs) // 6)]
+            self._rate = (len(ps), max(rate_identities(
+                tuple(float(x) for x in p.a), math.degrees(float(p.theta[0])),
+                "minus" if math.sin(float(p.theta[2])) < 0 else "plus",
+                float(p.omega[0]), float(p.alpha[0])) for p in ps))
+        n, worst = self._rate
+        return (f"at {n} of the configurations, theta_i(t) and v_i(t) = tan(theta_i/2) "
+                "from loop-closure positions only along the motion, differentiated numerically "
+                f"(mpmath.diff, 30 digits) for i = 1..4: largest relative residual of Eqs. "
+                f"(13), (14), (41) {worst:.1g}.")
+
+    def parallel_text(self, eq_id: str) -> str:
+        """Eqs. (33), (34), (36), (37) at poses found from the coupler's direction."""
+        from fourbar.paper.independent import parallel_conditions
+
+        if not hasattr(self, "_par"):
+            self._par = parallel_conditions()
+        r = self._par
+        links = sorted({a for a, _, n in r["linkages"] if n})
+        n = r["plus_x"] + r["minus_x"]
+        where = (f"the {n} poses of the linkages a = " + ", ".join(str(a) for a in links)
+                 + " (both modes) where the coupler is parallel to x0, found as roots of "
+                 "sin(theta1 + theta2) from loop-closure positions (30 digits)")
+        if eq_id in ("eq33", "eq34"):
+            return (f"at the {r['plus_x']} of {where} where it points along +x0, "
+                    f"|theta1 + theta2 - 2 pi| <= {r['eq33']:.1g} and |v1 + v2| <= "
+                    f"{r['eq34']:.1g}; at the {r['minus_x']} where it points along -x0, "
+                    f"theta1 + theta2 = pi and |v1 + v2| >= {r['eq34_on_minus_x']:.4g} "
+                    "(Condition 1 is the +x0 half of the parallel poses).")
+        k = "eq36" if eq_id == "eq36" else "eq37"
+        return (f"at all {where}, the residual of Eq. ({k[2:]}) divided by a1 + a3 is at most "
+                f"{r[k]:.1g}; at generic poses of the same linkages it is at least "
+                f"{r['control36']:.3g} (the condition is not an identity).")
+
+    def absolute_text(self, eq_id: str) -> str:
+        """The paper's 'absolute values' of distances cannot give its Eq. (29) numbers."""
+        from fourbar.paper import numbers as NB
+
+        if not hasattr(self, "_t1"):
+            self._t1 = NB.table1_pose()
+        k = AK_ABS[eq_id]
+        line = P.EQ29[k - 1]
+        f = self.parse(P.EQUATIONS[eq_id]["rhs"])
+        dist = {s_.name: float(self._t1.dist[s_.name]) for s_ in f.free_symbols}
+        signed = float(f.subs({self.ns[n]: v for n, v in dist.items()}))
+        absval = float(f.subs({self.ns[n]: abs(v) for n, v in dist.items()}))
+        return (f"Signed distances are needed: the text calls the d_XY 'absolute values' of "
+                f"relative locations, but at the Table I configuration the printed fraction "
+                f"gives {absval:.4f} with absolute values and {signed:.4f} with directed "
+                f"distances (Eq. 29 prints {line['value']}); with absolute values such a "
+                "fraction p/(p + q) always lies in [0, 1].")
 
     def parse(self, s: str):
         e = self.sp.sympify(s, locals=self.ns)
@@ -293,38 +351,103 @@ def _equation_items(ck: _Checker) -> list[dict[str, Any]]:
                             "factor (exact test at random points, 50 digits).")
         else:
             evidence.append("Printed form equals the derived one"
-                            + (" up to a constant factor." if zero_form else ".")
-                            + " (exact test at random points, 50 digits)")
+                            + (" up to a constant factor" if zero_form else "")
+                            + " (exact test at random points, 50 digits).")
+        if eq_id in ("eq33", "eq34", "eq36", "eq37"):
+            evidence.append("That comparison is of a definition with the same definition; the "
+                            "independent check is: " + ck.parallel_text(eq_id))
+        damage = None
         if not lhs_ok and rhs_ok:
-            evidence.append(f"The left side is misprinted: printed '{pr['lhs']}', derived "
-                            f"'{drec['lhs']}'.")
+            damage = _transcription_damage(ck, pr["lhs"], dlhs)
+            if damage is None:
+                evidence.append(f"The left side is misprinted: printed '{pr['lhs']}', derived "
+                                f"'{drec['lhs']}'.")
         if num is not None:
+            if generic:
+                source = ("rates from the differentiated loop closure; vdot_i, vddot_i of the "
+                          "pose computed from them by the chain rule, so this part is not "
+                          "independent of the identity")
+            elif any(n_.startswith("vd") for n_ in _names(plhs, prhs, dlhs)):
+                source = ("loop-closure geometry; thetadot, thetaddot from the differentiated "
+                          "loop closure, vdot, vddot from them by Eqs. (13), (41)")
+            else:
+                source = "loop-closure geometry"
             if num["fails"]:
                 p, env, _ = num["worst_env"]
                 evidence.append(f"Numeric check at {num['n']} random configurations (both "
-                                f"modes): fails at {num['fails']}; e.g. {_config_text(p)}: "
-                                f"relative error {num['worst']:.3g}.")
+                                f"modes, {source}): fails at {num['fails']}; e.g. "
+                                f"{_config_text(p)}: relative error {num['worst']:.3g}.")
             else:
                 evidence.append(f"Numeric check at {num['n']} random configurations (both "
-                                f"modes, loop-closure geometry): max relative error "
-                                f"{num['worst']:.2g}.")
-            if not lhs_ok and rhs_ok and num_l is not None and num_l["fails"]:
+                                f"modes, {source}): max relative error {num['worst']:.2g}.")
+            if not lhs_ok and rhs_ok and num_l is not None and num_l["fails"] and not damage:
                 evidence.append(f"With the printed left side it fails at {num_l['fails']} of "
                                 f"{num_l['n']} configurations.")
+        if generic:
+            evidence.append("Independent check: " + ck.rate_text())
+        if eq_id in AK_ABS:
+            evidence.append(ck.absolute_text(eq_id))
         sev = "" if ok else ("typo" if rhs_ok and (num is None or num["fails"] == 0) else "error")
+        verdict = "verified" if ok else "erratum"
+        if damage is not None and (num is None or num["fails"] == 0):
+            verdict, sev = "transcription", ""
+            evidence.insert(0, _transcription_text(damage, pr["lhs"], drec["lhs"]))
         items.append({
-            "id": eq_id, "kind": "equation", "status": "verified" if ok else "erratum",
+            "id": eq_id, "kind": "equation", "verdict": verdict,
+            "status": "erratum" if verdict == "erratum" else "verified",
             "severity": sev, "printed": pr["latex"], "correct": drec["latex"],
             "evidence": " ".join(evidence), "note": pr["note"],
         })
     return items
 
 
+#: The Aronhold-Kennedy ratios whose printed text speaks of "absolute values" of distances.
+AK_ABS = {"eq21": 1, "eq24": 2, "eq25": 3, "eq26": 4}
+
+#: The verdicts of the report (see the module docstring).
+VERDICTS = ("verified", "erratum", "transcription", "quoted")
+
+
+def _names(*exprs) -> set[str]:
+    return {s.name for e in exprs for s in e.free_symbols}
+
+
+def _transcription_damage(ck: _Checker, printed_lhs: str, derived_lhs) -> str | None:
+    """Which known damage pattern of the text conversion turns the derived left side into the
+    printed one, or None: a dotted partial sign for a dotted theta (the \\t of \\theta eaten),
+    or a dot lost on a fraction's numerator."""
+    if "partialdot" in printed_lhs:
+        fixed = printed_lhs.replace("partialdot", "thd")
+        if ck.parse(fixed) == derived_lhs:
+            return "a dotted partial sign where a dotted theta belongs"
+    m = re.fullmatch(r"th(\d)/thd(\d)", printed_lhs)
+    if m and ck.parse(f"thd{m[1]}/thd{m[2]}") == derived_lhs:
+        return "the dot lost on the fraction's numerator"
+    return None
+
+
+def _transcription_text(damage: str, printed_lhs: str, derived_lhs: str) -> str:
+    dotted = ", ".join(k[2:] for k, e in P.EQUATIONS.items()
+                       if re.search(r"\\frac\{\\dot\{\\theta\}", e["latex"]))
+    return (f"Transcription damage, not the paper's error: our source text (a text conversion "
+            f"of the published paper) reads {_plain_sym(printed_lhs)}, {damage}; repaired to "
+            f"{_plain_sym(derived_lhs)} the equation equals the derivation and holds "
+            f"numerically. The same text keeps the dot on fraction numerators in Eqs. "
+            f"({dotted}). Check the published PDF.")
+
+
+def _plain_sym(s: str) -> str:
+    """A sympy-string left side in words: thd4/thd1 -> thetadot4/thetadot1."""
+    s = re.sub(r"\bthd(\d)", r"thetadot\1", s)
+    return re.sub(r"\bth(\d)", r"theta\1", s)
+
+
 def _value_item(item_id: str, printed: float, true: float, evidence: str, note: str = "",
                 correct_text: str | None = None) -> dict[str, Any]:
     ok = _rounds_to(printed, true)
     return {"id": item_id, "kind": "value", "status": "verified" if ok else "erratum",
-            "severity": "" if ok else "error", "printed": printed,
+            "verdict": "verified" if ok else "erratum", "severity": "" if ok else "error",
+            "printed": printed,
             "correct": correct_text if correct_text is not None else round(true, 4),
             "evidence": evidence, "note": note}
 
@@ -384,16 +507,25 @@ def _numeric_items(ck: _Checker) -> list[dict[str, Any]]:
         value_ok = _rounds_to(line["value"], true)
         ok = formula_ok and value_ok and lhs_ok
         sev = "" if ok else ("typo" if formula_ok and value_ok else "error")
+        verdict = "verified" if ok else "erratum"
+        damage = None
+        if formula_ok and value_ok and not lhs_ok:
+            damage = _transcription_damage(ck, line["lhs"], ck.parse(f"thd{i}/thd{j}"))
+        evidence = (f"Table I configuration: the printed formula gives {fv:.6f} with the "
+                    f"true distances ({fvp:.6f} with Table I's printed ones); the true "
+                    f"ratio thetadot{i}/thetadot{j} from the velocity loop closure is "
+                    f"{true:.6f}.")
+        if damage is not None:
+            verdict, sev = "transcription", ""
+            evidence = _transcription_text(damage, line["lhs"], f"thd{i}/thd{j}") + " " + evidence
+        elif not lhs_ok:
+            evidence += f" Left side misprinted '{line['lhs']}'."
         items.append({
-            "id": f"eq29.{k}", "kind": "value", "status": "verified" if ok else "erratum",
+            "id": f"eq29.{k}", "kind": "value", "verdict": verdict,
+            "status": "erratum" if verdict == "erratum" else "verified",
             "severity": sev, "printed": f"{line['formula']} = {line['value']} = {line['lhs']}",
             "correct": f"{correct_forms[(i, j)][0]} = {cv:.4f} = thd{i}/thd{j}",
-            "evidence": (f"Table I configuration: the printed formula gives {fv:.6f} with the "
-                         f"true distances ({fvp:.6f} with Table I's printed ones); the true "
-                         f"ratio thetadot{i}/thetadot{j} from the velocity loop closure is "
-                         f"{true:.6f}." + ("" if lhs_ok else " Left side misprinted "
-                                           f"'{line['lhs']}'.")),
-            "note": ""})
+            "evidence": evidence, "note": ""})
     for (i, j), val in P.EQ30.items():
         true = om[i - 1] / om[j - 1]
         items.append(_value_item(f"eq30.thd{i}_thd{j}", val, true,
@@ -404,6 +536,7 @@ def _numeric_items(ck: _Checker) -> list[dict[str, Any]]:
     for cell, eq_id in P.TABLE2.items():
         src_it = rep[eq_id]
         items.append({"id": f"table2.{cell}", "kind": "equation", "status": src_it["status"],
+                      "verdict": src_it["verdict"],
                       "severity": src_it["severity"], "printed": src_it["printed"],
                       "correct": src_it["correct"],
                       "evidence": f"Same as {eq_id}: " + src_it["evidence"], "note": ""})
@@ -445,40 +578,100 @@ def _numeric_items(ck: _Checker) -> list[dict[str, Any]]:
                                  ev, note="sign: the printed value is that of mode plus at "
                                  "-theta1" if not _rounds_to(pr["thetaddot4"], tr["thetaddot4"])
                                  else ""))
-    # Eq. (32) claim
+    items.append(_eq32_item(ck))
+    items.append(_eq39_item(t4))
+    return items
+
+
+def _eq32_item(ck: _Checker) -> dict[str, Any]:
+    """Eq. (32)'s claims: degree, number of critical values, how many are real."""
+    from fourbar.paper.geometry import pose
+
     facts = ck.derived["eq32"]["facts"]
     case = facts["cases"][0]
-    deg_ok = facts["degree"] == P.EQ32["degree"] and case["real_roots"] == P.EQ32["real_roots"]
-    items.append({
-        "id": "eq32", "kind": "claim", "status": "verified" if deg_ok else "erratum",
-        "severity": "" if deg_ok else "error",
+    u = case["u"]
+    # the assembly mode of each real critical value: the mode whose pose has that P13
+    modes: dict[str, list[float]] = {"minus": [], "plus": []}
+    for r in case["roots"]:
+        for m in modes:
+            p = pose(tuple(case["a"]), r["theta1_deg"], m)
+            if p is not None and p.icv["P13"] is not None and abs(
+                    float(p.icv["P13"][0]) - r["P13"]) < 1e-6 * (1 + abs(r["P13"])):
+                modes[m].append(r["theta1_deg"])
+    per_mode = {m: len(v) for m, v in modes.items()}
+    per_mode_ok = all(n == P.EQ32["real_roots"] for n in per_mode.values())
+    deg_ok = facts["degree"] == P.EQ32["degree"]
+    ok = deg_ok and per_mode_ok
+    imag = 2 * u["negative"]
+    mode_txt = "; ".join(f"mode {m}: theta1 = " + ", ".join(f"{t:.4f}" for t in sorted(v))
+                         + " deg" for m, v in modes.items())
+    br = case["branches"]
+    split = " and ".join(f"{b['real']} real + {b['nonreal']} non-real" for b in br.values())
+    n_real = sorted(set(per_mode.values()))
+    correct = (
+        f"True: per assembly mode there are {n_real[0] if len(n_real) == 1 else per_mode} real "
+        f"critical values ({mode_txt}; mirror images v1 -> -v1), as the paper says. Not true "
+        f"as stated: eliminating v4 between dP13/dv1 = 0 and Eq. (5) gives one polynomial of "
+        f"degree {facts['degree']} in v1 for both modes together (a = {tuple(case['a'])}); it "
+        f"is even, of degree {u['degree']} in u = v1^2, whose roots are "
+        f"{u['positive'] + u['negative']} real ({u['positive']} positive, {u['negative']} "
+        f"negative) and {u['nonreal'] // 2} complex-conjugate pair; in v1 that is "
+        f"{case['real_roots']} real roots, {imag} purely imaginary and {2 * u['nonreal']} other "
+        "complex. A single mode's equation carries the square root of Eq. (5)'s solution for "
+        "v4, so it has no degree, and its non-real roots cannot be assigned to a mode: with the "
+        f"principal square root they split {split}, not 2 + 4 in each.")
+    return {
+        "id": "eq32", "kind": "claim", "verdict": "verified" if ok else "erratum",
+        "status": "verified" if ok else "erratum", "severity": "" if ok else "error",
         "printed": "Eq. (32) is of degree 6 in v1: six critical values, two real, four in two "
                    "complex-conjugate pairs.",
-        "correct": (f"After eliminating v4, dP13/dv1 = 0 is a polynomial of degree "
-                    f"{facts['degree']} in v1 (even: degree {facts['degree'] // 2} in v1^2) "
-                    f"covering both assembly modes, with {case['real_roots']} real roots for "
-                    "a = (5, 6, 8, 2) (two per mode, mirror images v1 -> -v1) and "
-                    f"{facts['degree'] - case['real_roots']} complex; in v1^2: 6 roots, 2 real "
-                    "positive, 4 complex."),
-        "evidence": " ".join(ck.derived["eq32"]["steps"]), "note": ""})
-    # Eq. (39) claim (cited)
+        "correct": correct,
+        "evidence": " ".join(ck.derived["eq32"]["steps"]) + " Root counts in u by Sturm "
+                    "sequences (exact); the mode of each real root from the loop-closure pose "
+                    "with the same P13.", "note": ""}
+
+
+def _eq39_item(t4: dict) -> dict[str, Any]:
+    """Eq. (39): Freudenstein's formulas, quoted by the paper (which disputes them)."""
+    from fourbar.paper import numbers as NB
+    from fourbar.paper.freudenstein import eq39_analysis
+
+    w = P.TABLE4["thetadot1"]
+    dl = eq39_analysis(NB.TABLE1_A, w, "minus")
     t4max = max(abs(r["thetaddot4"]) for r in t4["minus"])
-    a1, a2, a3, a4 = NB.TABLE1_A
-    dl = 100 * a4 * (a2 + a4) / (a2 * a3)
-    cr = (2, 7, 6, 8)
-    crm = NB.max_abs_output_acceleration(cr, 10.0, "minus")
-    crf = 100 * cr[0] * (cr[0] + cr[1]) / (cr[1] * cr[2])
-    items.append({
-        "id": "eq39", "kind": "claim", "status": "erratum", "severity": "error",
-        "printed": P.EQ39["latex"],
-        "correct": "No such closed form holds in general (a cited result the paper itself "
-                   "calls into question).",
-        "evidence": (f"Drag-link a = (5, 6, 8, 2), thetadot1 = 10: the formula gives "
-                     f"{dl:.4f} rad/s^2, the true maximum |thetaddot4| is {t4max:.4f}. "
-                     f"Crank-rocker a = {cr}: formula {crf:.4f}, true maximum |thetaddot4| "
-                     f"{abs(crm[1]):.4f} at theta1 = {crm[0]:.2f} deg (0.05 deg grid)."),
-        "note": "Freudenstein's formula, quoted; the paper says his conditions are incorrect."})
-    return items
+    parts = [f"Drag-link a = {NB.TABLE1_A} (the paper's Table I), thetadot1 = {w:g}: the "
+             f"drag-link formula gives {dl.drag_link_formula:.4f} rad/s^2, the true maximum "
+             f"|thetaddot4| is {dl.max_abs_thetaddot4:.4f} at theta1 = {dl.theta1_at_max:.4f} "
+             f"deg (Table IV: {t4max:.4f}); the output of a drag-link never rests "
+             f"(|thetadot4/thetadot1| >= {dl.min_abs_ratio:.4f}), so the formula is the value "
+             "of no rest pose."]
+    for a in (EQ39_CRANK_ROCKER, EQ39_EXACT):
+        r = eq39_analysis(a, w, "minus")
+        ext = [q for q in r.rest_poses if q.kind == "extended"]
+        at = (f"at the extended rest pose (theta2 = 0, theta1 = {ext[0].theta1:.4f} deg, "
+              f"theta3 = {ext[0].theta3:.4f} deg) |thetaddot4| = {abs(ext[0].thetaddot4):.4f}"
+              if ext else "it has no extended rest pose")
+        parts.append(f"Crank-rocker a = {a}: the crank-rocker formula gives "
+                     f"{r.crank_rocker_formula:.4f}; {at}; (a1 + a2)^2 + a3^2 - a4^2 = "
+                     f"{r.exact_condition:g}; the true maximum |thetaddot4| is "
+                     f"{r.max_abs_thetaddot4:.4f} at theta1 = {r.theta1_at_max:.4f} deg.")
+    correct = ("Quoted, not claimed: the paper cites Freudenstein and says his conditions are "
+               "incorrect. Derived (acceleration loop closure at constant thetadot1): where "
+               "the output rests (theta2 = 0 or pi), thetaddot4 = -thetadot1^2 a1 (a1 + a2 "
+               "cos theta2) / (a2 a3 sin theta3). The crank-rocker expression is therefore "
+               "|thetaddot4| at the extended rest pose exactly when the transmission angle "
+               "there is 90 deg, (a1 + a2)^2 + a3^2 = a4^2, and |sin theta3| times it "
+               "otherwise; it is not the maximum over a turn in general. The drag-link "
+               "expression is the value of no pose (a drag-link's output never rests).")
+    return {"id": "eq39", "kind": "claim", "verdict": "quoted", "status": "verified",
+            "severity": "", "printed": P.EQ39["latex"], "correct": correct,
+            "evidence": " ".join(parts),
+            "note": "Freudenstein's formula, quoted; the paper says his conditions are incorrect."}
+
+
+#: A crank-rocker for Eq. (39), and one built to satisfy (a1 + a2)^2 + a3^2 = a4^2.
+EQ39_CRANK_ROCKER = (2, 7, 6, 8)
+EQ39_EXACT = (1, 7, 6, 10)
 
 
 def _order(item: dict[str, Any]) -> tuple:
@@ -492,15 +685,42 @@ def _order(item: dict[str, Any]) -> tuple:
 
 
 def _build() -> list[dict[str, Any]]:
+    from fourbar.paper.labels import label, plain
+
     ck = _Checker()
     ck.eq_items = _equation_items(ck)
     items = ck.eq_items + _numeric_items(ck)
+    titles = {k: v["title"] for k, v in ck.derived.items()}
+    for k, line in enumerate(P.EQ29, start=1):
+        i, j = line["ratio"]
+        titles[f"eq29.{k}"] = f"thetadot{i}/thetadot{j} on an Aronhold-Kennedy line"
+    titles["eq32"] = "the critical values of v1 (P13 extreme)"
+    titles["eq39"] = "Freudenstein's maximum output acceleration (quoted)"
     for it in items:
         it["correct"] = it["correct"] if not isinstance(it["correct"], float) or math.isfinite(
             it["correct"]) else "inf"
         if isinstance(it["printed"], float) and not math.isfinite(it["printed"]):
             it["printed"] = "inf"
+        it["evidence"] = plain(it["evidence"])
+        if it["kind"] == "value" and isinstance(it["printed"], str):
+            it["printed"], it["correct"] = _plain_sym(it["printed"]), _plain_sym(it["correct"])
+        it["label"] = label(it["id"], titles)
+        it["title"] = it["label"]
     return sorted(items, key=_order)
+
+
+#: Keys of every report item (``status`` is the legacy two-valued form of ``verdict``).
+ITEM_KEYS = frozenset({"id", "kind", "verdict", "status", "severity", "printed", "correct",
+                       "evidence", "note", "label", "title"})
+
+
+def _valid_report(data: Any) -> bool:
+    """The shape of a cached report (a damaged or planted-looking entry is recomputed)."""
+    return isinstance(data, list) and bool(data) and all(
+        isinstance(it, dict) and set(it) == ITEM_KEYS and it["verdict"] in VERDICTS
+        and it["status"] == ("erratum" if it["verdict"] == "erratum" else "verified")
+        and all(isinstance(it[k], str) for k in ("id", "kind", "evidence", "label"))
+        for it in data)
 
 
 def core_crosscheck(n: int = 8) -> dict[str, Any] | None:

@@ -33,6 +33,17 @@ def derivation_key() -> str:
     return source_hash(sorted(_HERE.glob("*.py")))
 
 
+_RECORD_KEYS = {"id", "number", "title", "lhs", "rhs", "latex", "steps", "facts"}
+
+
+def _valid_equations(data: Any) -> bool:
+    """The shape of a cached :func:`equations` result (a damaged entry is recomputed)."""
+    return isinstance(data, dict) and bool(data) and all(
+        isinstance(k, str) and isinstance(v, dict) and set(v) >= _RECORD_KEYS
+        and v["id"] == k and isinstance(v["latex"], str) and isinstance(v["number"], int)
+        for k, v in data.items())
+
+
 def equations(refresh: bool = False) -> dict[str, dict[str, Any]]:
     """Every derived equation, keyed by id (see the module docstring).
 
@@ -45,7 +56,7 @@ def equations(refresh: bool = False) -> dict[str, dict[str, Any]]:
     if not refresh:
         if _MEMO.get("key") == key:
             return _MEMO["equations"]
-        data = load("symbolic", key)
+        data = load("symbolic", key, validate=_valid_equations)
         if data is not None:
             _MEMO.update(key=key, equations=data)
             return data

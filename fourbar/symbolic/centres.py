@@ -134,6 +134,80 @@ def p13_equations() -> list[Derived]:
     return [eq22, eq31]
 
 
+def u_root_counts(pc: sp.Poly) -> dict[str, int]:
+    """Exact root counts of an even polynomial in v1 as a polynomial in u = v1^2: degree, real
+    positive, real negative, zero, and non-real roots (with multiplicity; Sturm counting)."""
+    u = sp.Symbol("u")
+    pu = sp.Poly(sum(c * u ** (m[0] // 2) for m, c in pc.terms()), u)
+    real = pu.count_roots()
+    zero = pu.as_expr().subs(u, 0) == 0
+    positive = pu.count_roots(0, None) - (1 if zero else 0)
+    return {"degree": pu.degree(), "positive": positive, "negative": real - positive - zero,
+            "zero": int(zero), "nonreal": pu.degree() - real}
+
+
+def _critical(f: sp.Expr, g: sp.Expr, sub: dict) -> tuple[sp.Poly, list[str]]:
+    """Res_v4(G, F) at the lengths ``sub`` without its factors (1 + v1^2)^e."""
+    v1, v4 = V[0], V[3]
+    res = sp.resultant(sp.expand(g.subs(sub)), sp.expand(f.subs(sub)), v4)
+    _, factors = sp.factor_list(res)
+    crit = sp.Integer(1)
+    dropped = []
+    for fac, e in factors:
+        if sp.expand(fac - (1 + v1**2)) == 0:
+            dropped.append(f"(1 + v1^2)^{e}")
+            continue
+        crit *= fac**e
+    return sp.Poly(crit, v1), dropped
+
+
+def critical_system() -> tuple[sp.Expr, sp.Expr]:
+    """(F, G): Eq. (5) in the lengths and G = (N_v1 D - N D_v1) F_v4 - (N_v4 D - N D_v4) F_v1,
+    the numerator of dP13/dv1 along F = 0 (Eq. 32 before elimination)."""
+    v1, v4 = V[0], V[3]
+    n, d = p13_rational()
+    f = expand_factors(io_factored()[(1, 4)])
+    g = ((sp.diff(n, v1) * d - n * sp.diff(d, v1)) * sp.diff(f, v4)
+         - (sp.diff(n, v4) * d - n * sp.diff(d, v4)) * sp.diff(f, v1))
+    return f, g
+
+
+def critical_polynomial(lengths: tuple[int, int, int, int]) -> sp.Poly:
+    """Eq. (32) eliminated: the critical-point polynomial in v1 at integer lengths (both
+    assembly modes together)."""
+    f, g = critical_system()
+    return _critical(f, g, dict(zip((a1, a2, a3, a4), lengths, strict=True)))[0]
+
+
+def branch_counts(pc: sp.Poly, f: sp.Expr, g: sp.Expr) -> dict[str, dict]:
+    """Split the roots of the critical polynomial between the two solutions of Eq. (5) for v4,
+    v4 = (-b +- sqrt(b^2 - 4 a c)) / (2 a) with the principal square root (one per assembly
+    mode): for each branch, how many roots are real, non-real, and whether its non-real roots
+    are closed under complex conjugation (so come in conjugate pairs)."""
+    v1, v4 = V[0], V[3]
+    fq = sp.Poly(f, v4)
+    qa, qb, qc = (fq.coeff_monomial(v4**k) for k in (2, 1, 0))
+    out: dict[str, list[complex]] = {"+": [], "-": []}
+    for r in pc.nroots(n=30, maxsteps=200):
+        z = complex(r)
+        fr = sp.Poly(f.subs(v1, r), v4)
+        gr = sp.Poly(g.subs(v1, r), v4)
+        w = min((complex(x) for x in fr.nroots(n=30)), key=lambda x: abs(complex(gr.eval(x))))
+        av, bv, cv = (complex(sp.N(e.subs(v1, r), 30)) for e in (qa, qb, qc))
+        root = (bv * bv - 4 * av * cv) ** 0.5
+        plus = (-bv + root) / (2 * av)
+        minus = (-bv - root) / (2 * av)
+        out["+" if abs(w - plus) <= abs(w - minus) else "-"].append(z)
+    res = {}
+    for k, zs in out.items():
+        nonreal = [z for z in zs if abs(z.imag) > 1e-12 * (1 + abs(z))]
+        closed = all(any(abs(z.conjugate() - y) < 1e-9 * (1 + abs(z)) for y in nonreal)
+                     for z in nonreal)
+        res[k] = {"roots": len(zs), "real": len(zs) - len(nonreal), "nonreal": len(nonreal),
+                  "conjugate_closed": closed}
+    return res
+
+
 def critical_equation(lengths_sets: tuple[tuple[int, int, int, int], ...] = (
         (5, 6, 8, 2), (3, 7, 9, 11), (4, 5, 7, 9))) -> Derived:
     """Eq. (32): dP13/dv1 = 0 along Eq. (5), eliminated to one polynomial in v1.
@@ -152,16 +226,7 @@ def critical_equation(lengths_sets: tuple[tuple[int, int, int, int], ...] = (
     table_poly = None
     for lengths in lengths_sets:
         sub = dict(zip((a1, a2, a3, a4), lengths, strict=True))
-        res = sp.resultant(sp.expand(g.subs(sub)), sp.expand(f.subs(sub)), v4)
-        _, factors = sp.factor_list(res)
-        crit = sp.Integer(1)
-        dropped = []
-        for fac, e in factors:
-            if sp.expand(fac - (1 + v1**2)) == 0:
-                dropped.append(f"(1 + v1^2)^{e}")
-                continue
-            crit *= fac**e
-        pc = sp.Poly(crit, v1)
+        pc, dropped = _critical(f, g, sub)
         real = sorted(float(r) for r in pc.real_roots())
         even = all(m[0] % 2 == 0 for m in pc.monoms())
         roots = []
@@ -175,9 +240,12 @@ def critical_equation(lengths_sets: tuple[tuple[int, int, int, int], ...] = (
             roots.append({"v1": r, "theta1_deg": float(2 * sp.atan(r) * 180 / sp.pi),
                           "v4": best, "theta4_deg": float(2 * sp.atan(best) * 180 / sp.pi),
                           "P13": p13})
-        facts["cases"].append({"a": list(lengths), "degree": pc.degree(),
-                               "even_in_v1": even, "real_roots": len(real), "roots": roots,
-                               "dropped": dropped})
+        case = {"a": list(lengths), "degree": pc.degree(), "even_in_v1": even,
+                "real_roots": len(real), "roots": roots, "dropped": dropped}
+        if even:
+            case["u"] = u_root_counts(pc)
+        case["branches"] = branch_counts(pc, sp.expand(f.subs(sub)), sp.expand(g.subs(sub)))
+        facts["cases"].append(case)
         if table_poly is None:
             table_poly = pc
     degs = sorted({c["degree"] for c in facts["cases"]})

@@ -233,3 +233,53 @@ def test_core_crosscheck():
     res = core_crosscheck(4)
     assert res is not None, "the numeric core must be importable"
     assert res["max_theta_diff_deg"] < 1e-9 and res["max_rate_rel_diff"] < 1e-9
+
+
+@pytest.fixture(scope="module")
+def checker():
+    from fourbar.paper.verify import _Checker
+
+    return _Checker()
+
+
+@pytest.mark.parametrize("rel,fails", [(3e-7, True), (3e-8, False)])
+def test_numeric_verdict_threshold(checker, rel, fails):
+    """Issue 22 (paper/verify.py:230): a relative error of 3e-7 must fail the numeric check
+    and 3e-8 must pass, so the threshold cannot be 10x looser or 10x tighter unnoticed."""
+    rel = checker.sp.Rational(str(rel))
+    lhs, rhs = checker.derived_pair("eq15")
+    num = checker.numeric(lhs, rhs * (1 + rel), False)
+    assert num["n"] == 32
+    assert (num["fails"] == num["n"]) if fails else (num["fails"] == 0)
+    # the zero form uses the same threshold on the residual relative to its terms
+    zl, zr = checker.derived_pair("eq5")
+    lead = next(iter(checker.sp.Add.make_args(checker.sp.expand(zl))))
+    z = checker.numeric(zl + 2 * rel * lead, zr, True)
+    assert (z["fails"] > 0) if fails else (z["fails"] == 0)
+
+
+def test_rounds_to_tolerance():
+    """The table-cell verdict: the printed digits (at least 4 decimals) must round the truth."""
+    from fourbar.paper.verify import _rounds_to
+
+    assert _rounds_to(1.0657, 1.06574) and _rounds_to(1.0657, 1.06566)
+    assert not _rounds_to(1.0657, 1.06576) and not _rounds_to(1.0657, 1.06564)
+    assert not _rounds_to(-1.2595, -1.2593)
+    assert _rounds_to(1.26, 1.26004) and not _rounds_to(1.26, 1.2593)  # 4 decimals at least
+    assert _rounds_to(96.1559, 96.155878) and not _rounds_to(96.1559, -96.155878)
+    assert _rounds_to(math.inf, math.inf) and not _rounds_to(math.inf, 4.6987)
+    assert not _rounds_to(4.6987, math.inf)
+
+
+def test_symbolic_comparisons(checker):
+    """same() and proportional() reject near misses at the 50-digit level."""
+    sp = checker.sp
+    lhs, rhs = checker.derived_pair("eq15")
+    assert checker.same(rhs, rhs) and not checker.same(rhs, rhs * (1 + sp.Rational(1, 10**20)))
+    zl, _ = checker.derived_pair("eq5")
+    assert checker.proportional(3 * zl, zl) and checker.proportional(-zl, zl)
+    assert not checker.proportional(zl + sp.Rational(1, 10**20), zl)
+    assert not checker.proportional(0 * zl, zl)
+    pm = checker.ns["pm"]
+    v38l, v38r = checker.derived_pair("eq38")
+    assert checker.same(v38r, v38r.subs(pm, -pm))  # the +- branches as a set

@@ -225,12 +225,19 @@ class _Checker:
         sub = dict(pt)
         if pm is not None:
             sub[self.ns["pm"]] = pm
-        return complex(self.sp.N(e.subs(sub), 50))
+        # keep all 50 digits (a Python complex would round to 16 and blunt the 1e-28 tests)
+        re_, im_ = self.sp.N(e.subs(sub), 50).as_real_imag()
+        with self.mp.workdps(60):
+            return self.mp.mpc(self.mp.mpf(str(re_)), self.mp.mpf(str(im_)))
 
     def same(self, p, d) -> bool:
         """p == d identically (both branches of pm as a set)."""
+        with self.mp.workdps(60):
+            return self._same(p, d)
+
+    def _same(self, p, d) -> bool:
         if isinstance(p, self.sp.Tuple) or isinstance(d, self.sp.Tuple):
-            return len(p) == len(d) and all(self.same(x, y) for x, y in zip(p, d, strict=True))
+            return len(p) == len(d) and all(self._same(x, y) for x, y in zip(p, d, strict=True))
         p, d = self.expand_factors(p), self.expand_factors(d)
         has_pm = self.ns["pm"] in p.free_symbols | d.free_symbols
         for pt in self._points([p, d]):
@@ -245,6 +252,10 @@ class _Checker:
 
     def proportional(self, p, d) -> bool:
         """p = c d for a non-zero constant c."""
+        with self.mp.workdps(60):
+            return self._proportional(p, d)
+
+    def _proportional(self, p, d) -> bool:
         p, d = self.expand_factors(p), self.expand_factors(d)
         ratios = []
         for pt in self._points([p, d]):

@@ -139,11 +139,11 @@ def u_root_counts(pc: sp.Poly) -> dict[str, int]:
     positive, real negative, zero, and non-real roots (with multiplicity; Sturm counting)."""
     u = sp.Symbol("u")
     pu = sp.Poly(sum(c * u ** (m[0] // 2) for m, c in pc.terms()), u)
-    real = pu.count_roots()
-    zero = pu.as_expr().subs(u, 0) == 0
-    positive = pu.count_roots(0, None) - (1 if zero else 0)
-    return {"degree": pu.degree(), "positive": positive, "negative": real - positive - zero,
-            "zero": int(zero), "nonreal": pu.degree() - real}
+    real = int(pu.count_roots())
+    zero = int(pu.as_expr().subs(u, 0) == 0)
+    positive = int(pu.count_roots(0, None)) - zero
+    return {"degree": int(pu.degree()), "positive": positive, "negative": real - positive - zero,
+            "zero": zero, "nonreal": int(pu.degree()) - real}
 
 
 def _critical(f: sp.Expr, g: sp.Expr, sub: dict) -> tuple[sp.Poly, list[str]]:

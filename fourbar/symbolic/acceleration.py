@@ -37,10 +37,10 @@ def angular_acceleration() -> Derived:
     target = 2 * vddi / (1 + vi**2) - thdi**2 * vi
     if sp.simplify(sol - target) != 0:
         raise RuntimeError(f"Eq. (41) derivation gave {sol}")
+    show = L.add(2 * vddi / L.add(1, vi**2), -thdi**2 * vi)
     return Derived(
         "eq41", 41, "Angular acceleration from the parameter acceleration", thddi, target,
-        L.tagged(r"\ddot{\theta}_{i} = \frac{2\ddot{v}_{i}}{1 + v_{i}^{2}} - "
-                 r"\dot{\theta}_{i}^{2} v_{i}", 41),
+        L.tagged(L.equation(thddi, show), 41), display=(thddi, show, {}), steps=
         ["vddot = d/dt[thetadot (1 + v^2)/2] = thetaddot (1 + v^2)/2 + thetadot^2 v (1 + v^2)/2;"
          " solve for thetaddot."])
 
@@ -55,7 +55,7 @@ def acceleration_equations() -> list[Derived]:
         out.append(Derived(
             f"eq{n}", n, f"Second time derivative of the v{i}-v{j} IO equation",
             expr, sp.Integer(0),
-            L.tagged(L.grouped(expr, outer, (V[i - 1], V[j - 1])) + " = 0", n),
+            L.tagged(L.break_sum(L.grouped_terms(expr, outer, (V[i - 1], V[j - 1]))), n),
             [f"d/dt of the velocity relation of the pair ({i}, {j}) (half of dF/dt) by the "
              "chain rule."]))
     return sorted(out, key=lambda r: r.number)

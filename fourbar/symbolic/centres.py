@@ -123,14 +123,17 @@ def p13_equations() -> list[Derived]:
         L.tagged(rf"P_{{13}} = {x}", 31),
         ["P13 = P12 + s (P23 - P12) with zero y: x = (Bx Cy - By Cx) / (Cy - By), "
          "B = a1 (cos th1, sin th1), C = (a4 + a3 cos th4, a3 sin th4), tangent half-angles."])
+    # flattened (issue 14): P13 / (P13 - a4) with P13 given on its own line, not a fraction of
+    # fractions
+    show = P13 / L.add(P13, -a4)
     eq22 = Derived(
         "eq22", 22, "thetadot4/thetadot1 from P13 (Freudenstein's theorem 1 in v1, v4)",
         THD[3] / THD[0], (n / d) / (n / d - a4),
-        L.tagged(rf"\frac{{\dot{{\theta}}_{{4}}}}{{\dot{{\theta}}_{{1}}}} = "
-                 rf"\frac{{{x}}}{{{x} - a_{{4}}}}", 22),
+        L.tagged(rf"\begin{{aligned}}\frac{{\dot{{\theta}}_{{4}}}}{{\dot{{\theta}}_{{1}}}} &= "
+                 rf"{L.ptex(show)}, \\ P_{{13}} &= {x}\end{{aligned}}", 22),
         ["Eq. (21) with d_P13P14 = -P13 and d_P14P34 = a4 gives P13 / (P13 - a4).",
          "Proof: the numerator of P13/(P13 - a4) minus Eq. (15) leaves remainder 0 on division "
-         "by Eq. (5) with respect to v4."])
+         "by Eq. (5) with respect to v4."], display=(THD[3] / THD[0], show, {P13: n / d}))
     return [eq22, eq31]
 
 
@@ -250,11 +253,26 @@ def critical_equation(lengths_sets: tuple[tuple[int, int, int, int], ...] = (
             table_poly = pc
     degs = sorted({c["degree"] for c in facts["cases"]})
     facts["degree"] = degs[0] if len(degs) == 1 else degs
-    body = (r"\begin{aligned}\frac{dP_{13}}{dv_{1}} &= \frac{\partial P_{13}}{\partial v_{1}} - "
-            r"\frac{\partial P_{13}}{\partial v_{4}}\,\frac{\partial F/\partial v_{1}}"
-            r"{\partial F/\partial v_{4}} = 0, \quad F = 0 \text{ (Eq. 5)} \\ "
-            r"a = (5, 6, 8, 2):\ " + L.poly(table_poly.as_expr(), (v1,)) + r" &= 0"
-            r"\end{aligned}")
+    # dP13/dv1 along F = 0, printed from the derivative symbols; then the eliminated polynomial
+    # broken at top-level terms (issue 14)
+    pf, ff = sp.Function("P_{13}")(v1, v4), sp.Function("F")(v1, v4)
+    # dP13/dv1 = P_v1 - P_v4 F_v1 / F_v4 along F = 0; its numerator, without nested fractions
+    total = L.add(sp.Derivative(pf, v1) * sp.Derivative(ff, v4),
+                  -sp.Derivative(pf, v4) * sp.Derivative(ff, v1))
+    terms = L.poly_terms(table_poly.as_expr(), (v1,))
+    lines = [rf"\frac{{dP_{{13}}}}{{dv_{{1}}}} = 0 \iff {{}} & {L.ptex(total)} = 0, \quad F = 0"]
+    cur: list = []
+    for t in terms:
+        if cur and L.width(L._join(cur + [t])) > L.MAX_WIDTH - 8:
+            lines.append(("a = (5, 6, 8, 2){:}\\ " if len(lines) == 1 else "")
+                         + "&" + ("" if len(lines) == 1 else r"\quad ")
+                         + L._join(cur if len(lines) == 1 else [(1, "")] + cur).lstrip())
+            cur = []
+        cur.append(t)
+    lines.append(("a = (5, 6, 8, 2){:}\\ " if len(lines) == 1 else "") + "&"
+                 + ("" if len(lines) == 1 else r"\quad ")
+                 + L._join(cur if len(lines) == 1 else [(1, "")] + cur).lstrip() + " = 0")
+    body = r"\begin{aligned}" + r" \\ ".join(lines) + r"\end{aligned}"
     steps = [
         "G = (N_v1 D - N D_v1) F_v4 - (N_v4 D - N D_v4) F_v1 with P13 = N/D (Eq. 31) and F of "
         "Eq. (5); v4 eliminated by the resultant Res_v4(G, F).",

@@ -19,11 +19,12 @@ def condition1() -> tuple[Derived, Derived]:
         raise RuntimeError("Eq. (34) derivation failed")
     steps = ["Coupler direction theta1 + theta2 = 2 pi (parallel to +x0): "
              "v2 = tan(pi - theta1/2) = -tan(theta1/2) = -v1."]
+    s33, s34 = L.add(th1, th2), L.add(V[0], V[1])
     return (
         Derived("eq33", 33, "Condition 1, angles", th1 + th2, 2 * sp.pi,
-                L.tagged(r"\theta_{1} + \theta_{2} = 2\pi", 33), steps),
+                L.tagged(L.equation(s33, 2 * sp.pi), 33), steps, display=(s33, 2 * sp.pi, {})),
         Derived("eq34", 34, "Condition 1, algebraic", V[0] + V[1], sp.Integer(0),
-                L.tagged(r"v_{1} + v_{2} = 0", 34), steps),
+                L.tagged(L.equation(s34, 0), 34), steps, display=(s34, sp.Integer(0), {})),
     )
 
 
@@ -77,19 +78,26 @@ def condition2() -> list[Derived]:
     rhs = (2 * half_b + pm * sp.sqrt(disc4)) / (2 * lead)
     if sp.expand(disc4 - (a3**2 * (1 + v1**2) ** 2 - 4 * a1**2 * v1**2)) != 0:
         raise RuntimeError("Eq. (38) discriminant")
-    rad = r"a_{3}^{2}\left(v_{1}^{4} + 2 v_{1}^{2} + 1\right) - 4 a_{1}^{2} v_{1}^{2}"
-    body = (rf"v_{{4}} = \frac{{a_{{3}}\left(1 + v_{{1}}^{{2}}\right) \pm \sqrt{{{rad}}}}}"
-            rf"{{2 a_{{1}} v_{{1}}}}")
+    # printed as the paper arranges it: a3 (1 + v1^2) +- sqrt(a3^2 (v1^4 + 2 v1^2 + 1) - ...)
+    rad = L.add(a3**2 * L.add(v1**4, 2 * v1**2, 1), -4 * a1**2 * v1**2)
+    if sp.expand(rad - disc4) != 0:
+        raise RuntimeError("Eq. (38) display radicand")
+    show38 = L.add(a3 * L.add(1, v1**2), pm * sp.sqrt(rad)) / (2 * a1 * v1)
+    body = L.equation(v4, show38)
     steps36 = ["Coupler parallel to x0: P12 and P23 have equal y0: a1 sin th1 = a3 sin th4."]
+    s36 = L.add(a1 * sp.sin(th1), -a3 * sp.sin(th4))
+    s37 = L.add(2 * a1 * v1 / L.add(1, v1**2), -2 * a3 * v4 / L.add(1, v4**2))
+    zero = sp.Integer(0)
     return [
-        Derived("eq36", 36, "Condition 2, angles", e36, sp.Integer(0),
-                L.tagged(r"a_{1}\sin\theta_{1} - a_{3}\sin\theta_{4} = 0", 36), steps36),
-        Derived("eq37", 37, "Condition 2, algebraic", e37, sp.Integer(0),
-                L.tagged(r"a_{1}\frac{2 v_{1}}{1 + v_{1}^{2}} - a_{3}\frac{2 v_{4}}{1 + v_{4}^{2}}"
-                         r" = 0", 37), steps36 + ["sin th = 2v/(1 + v^2)."]),
+        Derived("eq36", 36, "Condition 2, angles", e36, zero,
+                L.tagged(L.equation(s36, zero), 36), steps36, display=(s36, zero, {})),
+        Derived("eq37", 37, "Condition 2, algebraic", e37, zero,
+                L.tagged(L.equation(s37, zero), 37), steps36 + ["sin th = 2v/(1 + v^2)."],
+                display=(s37, zero, {})),
         Derived("eq38", 38, "Condition 2 solved for v4", v4, rhs, L.tagged(body, 38),
                 steps36 + ["Clear denominators: a1 v1 v4^2 - a3 (1 + v1^2) v4 + a1 v1 = 0; "
-                           "quadratic formula; discriminant a3^2 (1 + v1^2)^2 - 4 a1^2 v1^2."]),
+                           "quadratic formula; discriminant a3^2 (1 + v1^2)^2 - 4 a1^2 v1^2."],
+                display=(v4, show38, {})),
     ]
 
 

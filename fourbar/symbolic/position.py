@@ -83,12 +83,12 @@ def freudenstein() -> tuple[Derived, Derived]:
         f"Constant term k1 = {sp.sstr(const)}; cos th4 term k2 = {kk2}; "
         f"cos th1 term -k3 = {-kk3}; cos th1 cos th4 + sin th1 sin th4 = cos(th4 - th1).",
     ]
+    d_lhs = L.add(k1, k2 * sp.cos(th4), -k3 * sp.cos(th1))
+    d_rhs = sp.cos(L.add(th4, -th1), evaluate=False)
     eq1 = Derived(
         "eq1", 1, "Freudenstein's input-output equation",
         k1 + k2 * sp.cos(th4) - k3 * sp.cos(th1), sp.cos(th4 - th1),
-        L.tagged(r"k_{1} + k_{2}\cos\theta_{4} - k_{3}\cos\theta_{1} = "
-                 r"\cos\left(\theta_{4} - \theta_{1}\right)", 1),
-        steps,
+        L.tagged(L.equation(d_lhs, d_rhs), 1), steps, display=(d_lhs, d_rhs, {}),
     )
     eq2 = Derived(
         "eq2", 2, "Freudenstein parameters k1, k2, k3",
@@ -120,12 +120,12 @@ def freudenstein_coupler() -> tuple[Derived, Derived]:
         f"cos th2' coefficient = {kcp} (this is k2 of Eq. 2, not k1); "
         f"cos th1 coefficient k4 = {kk4}; constant k5 = {sp.sstr(kk5)}.",
     ]
+    d_lhs = L.add(k2 * sp.cos(th2abs), k4 * sp.cos(th1), k5)
+    d_rhs = sp.cos(L.add(th1, -th2abs), evaluate=False)
     eq3 = Derived(
         "eq3", 3, "Freudenstein equation between theta1 and the absolute coupler angle",
         k2 * sp.cos(th2abs) + k4 * sp.cos(th1) + k5, sp.cos(th1 - th2abs),
-        L.tagged(r"k_{2}\cos\theta'_{2} + k_{4}\cos\theta_{1} + k_{5} = "
-                 r"\cos\left(\theta_{1} - \theta'_{2}\right)", 3),
-        steps,
+        L.tagged(L.equation(d_lhs, d_rhs), 3), steps, display=(d_lhs, d_rhs, {}),
     )
     eq4 = Derived(
         "eq4", 4, "Freudenstein parameters k4, k5",
@@ -271,7 +271,7 @@ def io_equations() -> list[Derived]:
             "common content removed; sign fixed so the v_i^2 v_j^2 term is positive."]
         recs.append(Derived(
             f"eq{n}", n, f"Algebraic IO equation v{pair[0]}-v{pair[1]}",
-            expr, sp.Integer(0), L.tagged(L.poly(expr, gens) + " = 0", n), steps))
+            expr, sp.Integer(0), L.tagged(L.break_sum(L.poly_terms(expr, gens)), n), steps))
     return recs
 
 

@@ -29,6 +29,11 @@ class Derived:
         Human-readable derivation steps (the evidence of the report).
     facts : dict
         JSON-serialisable extra results (degrees, root counts, ...).
+    display : tuple or None
+        ``(lhs, rhs, where)``: the sympy expressions the LaTeX was printed from (``where`` maps
+        a symbol of a flattened display, such as P13 in Eq. 22, to its expression); None when
+        the LaTeX was printed from ``lhs`` and ``rhs`` themselves. Tests check that it equals
+        the derived equation.
     """
 
     id: str
@@ -39,6 +44,7 @@ class Derived:
     latex: str
     steps: list[str] = field(default_factory=list)
     facts: dict[str, Any] = field(default_factory=dict)
+    display: tuple | None = None
 
     def to_json(self) -> dict[str, Any]:
         """Serialise (the sympy parts as ``sympy.sstr`` strings, parsed back by sympify)."""

@@ -48,13 +48,14 @@ def tangent_rates() -> tuple[Derived, Derived]:
     inv = sp.solve(sp.Eq(vdi, target), thdi)[0]
     steps = ["d/dt tan(theta/2) = thetadot / (2 cos^2(theta/2)) "
              "= thetadot (1 + tan^2(theta/2)) / 2."]
+    show13 = thdi * L.add(1, vi**2) / 2
+    show14 = 2 * vdi / L.add(1, vi**2)
     eq13 = Derived("eq13", 13, "Rate of the tangent half-angle parameter",
-                   vdi, target,
-                   L.tagged(r"\dot{v}_{i} = \frac{\dot{\theta}_{i}\left(1 + v_{i}^{2}\right)}{2}",
-                            13), steps)
+                   vdi, target, L.tagged(L.equation(vdi, show13), 13), steps,
+                   display=(vdi, show13, {}))
     eq14 = Derived("eq14", 14, "Angular velocity from the parameter rate", thdi, inv,
-                   L.tagged(r"\dot{\theta}_{i} = \frac{2\dot{v}_{i}}{1 + v_{i}^{2}}", 14),
-                   steps + ["Solve Eq. (13) for thetadot_i."])
+                   L.tagged(L.equation(thdi, show14), 14),
+                   steps + ["Solve Eq. (13) for thetadot_i."], display=(thdi, show14, {}))
     return eq13, eq14
 
 
@@ -65,7 +66,7 @@ def velocity_equations() -> list[Derived]:
     rel = rate_relation((1, 4))
     out.append(Derived(
         "eq11", 11, "First time derivative of the v1-v4 IO equation", rel, sp.Integer(0),
-        L.tagged(L.grouped(rel, (VD[0], VD[3]), (v1, v4)) + " = 0", 11),
+        L.tagged(L.break_sum(L.grouped_terms(rel, (VD[0], VD[3]), (v1, v4))), 11),
         ["d/dt of Eq. (5) by the chain rule, divided by 2."]))
     out.extend(tangent_rates())
     for pair, n in sorted(RATIO_NUMBER.items(), key=lambda kv: kv[1]):
@@ -82,8 +83,8 @@ def velocity_equations() -> list[Derived]:
         if pair in THETA_RATIO_NUMBER:
             m = THETA_RATIO_NUMBER[pair]
             vi, vj = gens
-            wi = rf"\left(1 + {LATEX_NAMES[vi]}^{{2}}\right)"
-            wj = rf"\left(1 + {LATEX_NAMES[vj]}^{{2}}\right)"
+            wi = rf"\left({L.ptex(L.add(1, vi**2))}\right)"
+            wj = rf"\left({L.ptex(L.add(1, vj**2))}\right)"
             out.append(Derived(
                 f"eq{m}", m, f"Angular-velocity ratio thetadot{j}/thetadot{i}",
                 THD[j - 1] / THD[i - 1], -gi * (1 + vi**2) / (gj * (1 + vj**2)),

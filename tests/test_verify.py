@@ -266,6 +266,7 @@ def test_rounds_to_tolerance():
     assert not _rounds_to(1.0657, 1.06576) and not _rounds_to(1.0657, 1.06564)
     assert not _rounds_to(-1.2595, -1.2593)
     assert _rounds_to(1.26, 1.26004) and not _rounds_to(1.26, 1.2593)  # 4 decimals at least
+    assert not _rounds_to(1.26, 1.2597) and not _rounds_to(1.26, 1.2603)
     assert _rounds_to(96.1559, 96.155878) and not _rounds_to(96.1559, -96.155878)
     assert _rounds_to(math.inf, math.inf) and not _rounds_to(math.inf, 4.6987)
     assert not _rounds_to(4.6987, math.inf)
@@ -280,6 +281,9 @@ def test_symbolic_comparisons(checker):
     assert checker.proportional(3 * zl, zl) and checker.proportional(-zl, zl)
     assert not checker.proportional(zl + sp.Rational(1, 10**20), zl)
     assert not checker.proportional(0 * zl, zl)
+    small = zl / 10**12  # values far below 1 at the test points are still compared
+    assert checker.proportional(2 * small, small)
     pm = checker.ns["pm"]
     v38l, v38r = checker.derived_pair("eq38")
     assert checker.same(v38r, v38r.subs(pm, -pm))  # the +- branches as a set
+    assert not checker.same(v38r, v38r * (1 + sp.Rational(1, 10**20)))

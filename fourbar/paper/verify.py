@@ -596,24 +596,18 @@ def _numeric_items(ck: _Checker) -> list[dict[str, Any]]:
 
 def _eq32_item(ck: _Checker) -> dict[str, Any]:
     """Eq. (32)'s claims: degree, number of critical values, how many are real."""
-    from fourbar.paper.geometry import pose
+    from fourbar.paper.claims import eq32_roots
 
     facts = ck.derived["eq32"]["facts"]
     case = facts["cases"][0]
     u = case["u"]
-    # the assembly mode of each real critical value: the mode whose pose has that P13
-    modes: dict[str, list[float]] = {"minus": [], "plus": []}
-    for r in case["roots"]:
-        for m in modes:
-            p = pose(tuple(case["a"]), r["theta1_deg"], m)
-            if p is not None and p.icv["P13"] is not None and abs(
-                    float(p.icv["P13"][0]) - r["P13"]) < 1e-6 * (1 + abs(r["P13"])):
-                modes[m].append(r["theta1_deg"])
+    roots = eq32_roots()
+    modes = {m: list(v) for m, v in roots.per_mode.items()}
     per_mode = {m: len(v) for m, v in modes.items()}
     per_mode_ok = all(n == P.EQ32["real_roots"] for n in per_mode.values())
     deg_ok = facts["degree"] == P.EQ32["degree"]
     ok = deg_ok and per_mode_ok
-    imag = 2 * u["negative"]
+    imag = roots.v1_imaginary
     mode_txt = "; ".join(f"mode {m}: theta1 = " + ", ".join(f"{t:.4f}" for t in sorted(v))
                          + " deg" for m, v in modes.items())
     br = case["branches"]

@@ -13,6 +13,12 @@ Each record of :func:`equations` has ``id``, ``number``, ``title``, ``lhs``/``rh
 strings in the names of :mod:`fourbar.symbolic.symbols`), ``latex``, ``steps`` (the
 derivation) and ``facts`` (extra results such as the degree of Eq. 32). Ids are ``"eqN"`` for
 the paper's Eq. (N) and ``"coef"`` for the definitions of A..D2 printed with Eq. (5).
+
+Every LaTeX string is printed from sympy expressions (:class:`fourbar.symbolic.render.
+PaperPrinter` and the polynomial printers of :mod:`fourbar.symbolic.render`); sums too wide
+for one line are broken into ``aligned`` lines at top-level terms. The disk cache lives in a
+private directory and each entry is checked by its content hash: a damaged entry is
+recomputed, with one line on stderr that says so (:mod:`fourbar.symbolic.cache`).
 """
 
 from __future__ import annotations

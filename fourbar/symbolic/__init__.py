@@ -13,6 +13,12 @@ Each record of :func:`equations` has ``id``, ``number``, ``title``, ``lhs``/``rh
 strings in the names of :mod:`fourbar.symbolic.symbols`), ``latex``, ``steps`` (the
 derivation) and ``facts`` (extra results such as the degree of Eq. 32). Ids are ``"eqN"`` for
 the paper's Eq. (N) and ``"coef"`` for the definitions of A..D2 printed with Eq. (5).
+
+Every LaTeX string is printed from sympy expressions (:class:`fourbar.symbolic.render.
+PaperPrinter` and the polynomial printers of :mod:`fourbar.symbolic.render`); sums too wide
+for one line are broken into ``aligned`` lines at top-level terms. The disk cache lives in a
+private directory and each entry is checked by its content hash: a damaged entry is
+recomputed, with one line on stderr that says so (:mod:`fourbar.symbolic.cache`).
 """
 
 from __future__ import annotations
@@ -33,6 +39,17 @@ def derivation_key() -> str:
     return source_hash(sorted(_HERE.glob("*.py")))
 
 
+_RECORD_KEYS = {"id", "number", "title", "lhs", "rhs", "latex", "steps", "facts"}
+
+
+def _valid_equations(data: Any) -> bool:
+    """The shape of a cached :func:`equations` result (a damaged entry is recomputed)."""
+    return isinstance(data, dict) and bool(data) and all(
+        isinstance(k, str) and isinstance(v, dict) and set(v) >= _RECORD_KEYS
+        and v["id"] == k and isinstance(v["latex"], str) and isinstance(v["number"], int)
+        for k, v in data.items())
+
+
 def equations(refresh: bool = False) -> dict[str, dict[str, Any]]:
     """Every derived equation, keyed by id (see the module docstring).
 
@@ -45,7 +62,7 @@ def equations(refresh: bool = False) -> dict[str, dict[str, Any]]:
     if not refresh:
         if _MEMO.get("key") == key:
             return _MEMO["equations"]
-        data = load("symbolic", key)
+        data = load("symbolic", key, validate=_valid_equations)
         if data is not None:
             _MEMO.update(key=key, equations=data)
             return data

@@ -206,4 +206,21 @@ def _freudenstein(lk: Linkage, alpha4_largest: float) -> dict[str, Any]:
         "eq39_crank_rocker": OMEGA1**2 * b1 * (b1 + b2) / (b2 * b3),
         "eq39_crank_rocker_true": cr_max["alpha4"],
         "eq39_crank_rocker_true_theta1": cr_max["theta1"],
+        **_freudenstein_exact(),
+    }
+
+
+def _freudenstein_exact() -> dict[str, Any]:
+    """Eq. (39) where it is exact: a crank-rocker built so that (a1 + a2)^2 + a3^2 = a4^2
+    (the transmission angle is 90 deg at the extended rest pose), from the verification
+    layer's rest-pose analysis (fourbar.paper.freudenstein)."""
+    from fourbar.paper.freudenstein import eq39_analysis
+
+    r = eq39_analysis((1, 7, 6, 10), omega1=OMEGA1)
+    ext = next(p for p in r.rest_poses if p.kind == "extended")
+    return {
+        "eq39_exact_formula": r.crank_rocker_formula,
+        "eq39_exact_rest_thetaddot4": abs(ext.thetaddot4),
+        "eq39_exact_true_max": r.max_abs_thetaddot4,
+        "eq39_exact_rest_theta1": ext.theta1,
     }

@@ -23,8 +23,12 @@ and Eq. (25) reads theta3'/theta2' = -d_P13P12/(d_P13P12 + d_P12P23). See the ve
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
+
+from fourbar.kinematics.position import points_from_angles
 
 #: A homogeneous point whose W, relative to the lines that meet there, is below this is at
 #: infinity (the two lines are parallel to within about 1e-12 rad).
@@ -50,19 +54,51 @@ def _cross(p: NDArray, q: NDArray) -> NDArray:
 
 
 def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
-    """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``."""
-    a1, a2, _, a4 = a
-    t1, t2 = th[..., 0], th[..., 1]
-    one = np.ones_like(t1)
-    zero = np.zeros_like(t1)
-    bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
-    cx, cy = bx + a2 * np.cos(t1 + t2), by + a2 * np.sin(t1 + t2)
+    """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``, from
+    :func:`fourbar.kinematics.position.points_from_angles` (the one home of the joint points)."""
+    bx, by, cx, cy = points_from_angles(a, th)
+    one = np.ones_like(bx)
+    zero = np.zeros_like(bx)
     return {
         "P14": np.stack([zero, zero, one], -1),
-        "P34": np.stack([a4 * one, zero, one], -1),
+        "P34": np.stack([a[3] * one, zero, one], -1),
         "P12": np.stack([bx, by, one], -1),
         "P23": np.stack([cx, cy, one], -1),
     }
+
+
+def _cross3(p, q):
+    """Cross product of two 3-tuples of floats."""
+    return (p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0])
+
+
+def _meet_one(p, q, r, s):
+    """:func:`_meet` for one pose, on 3-tuples of floats."""
+    l1, l2 = _cross3(p, q), _cross3(r, s)
+    x = _cross3(l1, l2)
+    norm = math.hypot(l1[0], l1[1]) * math.hypot(l2[0], l2[1])
+    return (x[0], x[1], 0.0 if abs(x[2]) <= PARALLEL_TOL * norm else x[2])
+
+
+def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float, float, float]]:
+    """:func:`icv_homogeneous` for one pose, in plain floats, from the joint points
+    ``pts = (bx, by, cx, cy)`` of P12 and P23."""
+    bx, by, cx, cy = pts
+    j = {"P12": (bx, by, 1.0), "P14": (0.0, 0.0, 1.0), "P23": (cx, cy, 1.0),
+         "P34": (a[3], 0.0, 1.0)}
+    j["P13"] = _meet_one(j["P12"], j["P23"], j["P14"], j["P34"])
+    j["P24"] = _meet_one(j["P14"], j["P12"], j["P34"], j["P23"])
+    return {k: j[k] for k in ICV_NAMES}
+
+
+def _line_direction_one(p, q) -> tuple[float, float]:
+    """:func:`line_direction` for one pair of homogeneous 3-tuples."""
+    ln = _cross3(p, q)
+    dx, dy = ln[1], -ln[0]
+    if dx < 0 or (dx == 0 and dy < 0):
+        dx, dy = -dx, -dy
+    n = math.hypot(dx, dy)
+    return (dx / n, dy / n)
 
 
 def _meet(p: NDArray, q: NDArray, r: NDArray, s: NDArray) -> NDArray:
@@ -166,16 +202,17 @@ def kennedy_distances(
     out: dict[str, dict[str, float | None]] = {}
     for name, (pts, _) in KENNEDY_LINES.items():
         _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
-        u = line_direction(c[q], c[r])
+        ux, uy = _line_direction_one(tuple(map(float, c[q])), tuple(map(float, c[r])))
+        # coordinates along the line of the finite centres (None at infinity)
+        tc = {x: (None if c[x][2] == 0.0 else
+                  float(c[x][0] / c[x][2]) * ux + float(c[x][1] / c[x][2]) * uy) for x in pts}
         d: dict[str, float | None] = {}
         for x in pts:
             for y in pts:
                 if x == y:
                     continue
-                if c[x][2] == 0.0 or c[y][2] == 0.0:
-                    d[x + y] = None
-                else:
-                    d[x + y] = float(signed_distance(c[x], c[y], u))
+                tx, ty = tc[x], tc[y]
+                d[x + y] = None if tx is None or ty is None else ty - tx
         out[name] = d
     return out
 

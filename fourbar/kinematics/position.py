@@ -45,36 +45,143 @@ def mode_name(sigma: int) -> str:
     return "minus" if sigma < 0 else "plus"
 
 
-def _apex(px, py, r1, qx, qy, r2, side, scale):
-    """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
-    (+1: left of P->Q). Returns its x, y and g = h / d (height over base length, 0 at a toggle).
+#: Relative tolerance (of the linkage's size) on a triangle's *excess*, the sum of its two
+#: shorter sides minus the longest: at or below it the triangle is flat (a toggle, exactly), and
+#: below minus it the chain cannot close. It is first order in the lengths (64 units in the last
+#: place of the size), so the decision is the same at every size and for every shape: a tall
+#: triangle on a short base (a kite, a rhombus) is never mistaken for a flat one.
+FLAT_TOL = 64 * 2.0**-52
 
-    With d^2 = |Q - P|^2, Heron's formula in the form 16 A^2 = ((r1 + r2)^2 - d^2)(d^2 -
-    (r1 - r2)^2) gives the height without a square root of d, and X = P + k (Q - P) + g n with
-    k = (r1^2 - r2^2 + d^2) / (2 d^2) and n the left normal of Q - P: one square root in all.
+
+def triangle_excess(d2, r1: float, r2, scale: float = 1.0):
+    """Classify the triangle with sides ``sqrt(d2)``, ``r1``, ``r2`` (scalars or arrays) by its
+    excess e = (sum of the two shorter sides) - (the longest), exactly and scale-free.
+
+    Returns ``(f1, f2, flat, out)``: ``f1 = (r1 + r2)^2 - d^2`` and ``f2 = d^2 - (r1 - r2)^2``
+    (Heron's formula is 16 A^2 = f1 f2), and whether the triangle is flat (``|e| <=``
+    :data:`FLAT_TOL` ``* scale``) or cannot close (``e < -FLAT_TOL * scale``). The tests are on
+    f1 = e (2s - e) and f2 = e (2t + e) themselves (s = r1 + r2, t = |r1 - r2|), which are
+    monotonic in e, so no square root is taken and no area is compared with a fixed number.
     """
-    dx, dy = qx - px, qy - py
+    s, t = r1 + r2, abs(r1 - r2)
+    tol = FLAT_TOL * scale
+    f1 = s * s - d2  # = (s - d)(s + d): the excess when d is the longest side
+    f2 = d2 - t * t  # = (d - t)(d + t): the excess when r1 or r2 is the longest side
+    flat = (f1 <= tol * (2.0 * s - tol)) | (f2 <= tol * (2.0 * t + tol))
+    out = (f1 < -tol * (2.0 * s + tol)) | (f2 < -tol * np.maximum(2.0 * t - tol, 0.0))
+    return f1, f2, flat, out
+
+
+#: Squared diagonal (relative to the size squared) below which the diagonal is recomputed
+#: without cancellation (:func:`_p_plus_qc`): a tall triangle on a short base amplifies the
+#: base's rounding by height / base.
+SHORT_BASE = 1e-4
+
+
+def _p_plus_qc(p: float, q: float, c, s):
+    """p + q cos(theta) without cancellation, from c = cos(theta), s = sin(theta): with
+    1 - c = s^2 / (1 + c) for c > 0 and 1 + c = s^2 / (1 - c) otherwise (floats or arrays)."""
+    if np.ndim(c) == 0:
+        return (p + q) - q * (s * s) / (1.0 + c) if c > 0 else (p - q) + q * (s * s) / (1.0 - c)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(c > 0, (p + q) - q * (s * s) / (1.0 + c), (p - q) + q * (s * s) / (1.0 - c))
+
+
+def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
+    """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
+    (+1: left of P->Q). Returns its x, y and whether the triangle is flat (a toggle).
+
+    With d^2 = |Q - P|^2 and Heron's 16 A^2 = f1 f2 (:func:`triangle_excess`), the apex is
+    X = P + k (Q - P) + g n with k = (r1^2 - r2^2 + d^2) / (2 d^2), g = sqrt(16 A^2) / (2 d^2)
+    and n the left normal of Q - P: one square root in all. A flat triangle (decided from the
+    sides, not the area) has g = 0 exactly; its apex still lies within FLAT_TOL of both circles.
+    """
+    dx = qx - px if dx is None else dx  # the caller's accurate base, if it has one
+    dy = qy - py
     d2 = dx * dx + dy * dy
     if np.min(d2) <= (REL_TOL * scale) ** 2:  # a reduction, no boolean temporary
-        raise SingularPoseError(
+        bad = np.flatnonzero(np.ravel(d2) <= (REL_TOL * scale) ** 2)
+        err = SingularPoseError(
             "two joints coincide at this driving angle (the diagonal opposite the driver has "
             "zero length), so the links on it can turn freely about them: the pose is not "
             "determined"
         )
-    s, t = r1 + r2, r1 - r2
-    h2 = (s * s - d2) * (d2 - t * t)  # 16 A^2
-    tol = REL_TOL * scale**4
-    low = np.min(h2)
-    if low < -tol:
-        raise OutOfRangeError("the chain cannot close at this driving angle")
-    if low <= tol:
-        # Within the tolerance the triangle is flat: the driver is at the end of its range (to
-        # about 1e-12 rad, since h^2 is linear in the angle there), and the toggle is exact.
-        h2 = np.where(h2 <= tol, 0.0, h2)
+        err.index = int(bad[0]) if bad.size else 0
+        raise err
+    if np.ndim(r1) == 0 and np.ndim(r2) == 0:
+        # scalar sides: two reductions decide whether any angle needs a closer look
+        s, t = r1 + r2, abs(r1 - r2)
+        tol = FLAT_TOL * scale
+        f1 = s * s - d2
+        f2 = d2 - t * t
+        near = np.min(f1) <= tol * (2.0 * s - tol) or np.min(f2) <= tol * (2.0 * t + tol)
+    else:
+        near = True
+    flat = False
+    if near:
+        f1, f2, flat, out = triangle_excess(d2, r1, r2, scale)
+        if np.any(out):
+            err = OutOfRangeError("the chain cannot close at this driving angle")
+            err.index = int(np.flatnonzero(np.ravel(out))[0])
+            raise err
+        if not np.any(flat):
+            flat = False
+    h2 = f1 * f2  # 16 A^2
+    if flat is not False:
+        h2 = np.where(flat, 0.0, h2)
     inv = 0.5 / d2
     g = np.sqrt(h2) * (side * inv)
     k = (r1 * r1 - r2 * r2 + d2) * inv
-    return px + k * dx - g * dy, py + k * dy + g * dx, g
+    return px + k * dx - g * dy, py + k * dy + g * dx, flat
+
+
+def _points(a, th, driver: int, sigma: int):
+    """:func:`joint_points` and the two flatness decisions: ``(bx, by, cx, cy, toggle, fold)``.
+
+    ``toggle``: the triangle of the three joints other than the driver's is flat (the driver at
+    a dead centre); ``fold``: the driver's own triangle (its two links and the diagonal opposite
+    it) is flat too, so all four joints are collinear (a change point)."""
+    a1, a2, a3, a4 = a
+    scale = a1 + a2 + a3 + a4
+    zero = 0.0  # scalars broadcast: no arrays of zeros
+    c, s = np.cos(th), np.sin(th)
+    if driver == 1:
+        bx, by = a1 * c, a1 * s
+        dx = a4 - bx
+        if np.min(dx * dx + by * by) < SHORT_BASE * scale * scale:
+            dx = _p_plus_qc(a4, -a1, c, s)
+        cx, cy, toggle = _apex(bx, by, a2, a4, zero, a3, -sigma, scale, dx)
+        d2, sides = None if toggle is False else dx * dx + by * by, (a1, a4)
+    elif driver == 4:
+        cx, cy = a4 + a3 * c, a3 * s
+        if np.min(cx * cx + cy * cy) < SHORT_BASE * scale * scale:
+            cx = _p_plus_qc(a4, a3, c, s)
+        bx, by, toggle = _apex(zero, zero, a1, cx, cy, a2, -sigma, scale)
+        d2, sides = None if toggle is False else cx * cx + cy * cy, (a3, a4)
+    elif driver == 2:
+        # P23 in the frame of link 1 is w = a1 + a2 e^{i t2}; |w| closes with a3 over the ground.
+        wx, wy = a1 + a2 * c, a2 * s
+        if np.min(wx * wx + wy * wy) < SHORT_BASE * scale * scale:
+            wx = _p_plus_qc(a1, a2, c, s)
+        r = np.hypot(wx, wy)
+        cx, cy, toggle = _apex(zero, zero, r, a4, zero, a3, -sigma, scale)
+        t1 = np.arctan2(cy, cx) - np.arctan2(wy, wx)
+        bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
+        d2, sides = r * r, (a1, a2)
+    elif driver == 3:
+        # P34 seen from P12 in the coupler's frame is w = a2 + a3 e^{i t3}.
+        wx, wy = a2 + a3 * c, a3 * s
+        if np.min(wx * wx + wy * wy) < SHORT_BASE * scale * scale:
+            wx = _p_plus_qc(a2, a3, c, s)
+        r = np.hypot(wx, wy)
+        bx, by, toggle = _apex(zero, zero, a1, a4, zero, r, -sigma, scale)
+        phi = np.arctan2(-by, a4 - bx) - np.arctan2(wy, wx)
+        cx, cy = bx + a2 * np.cos(phi), by + a2 * np.sin(phi)
+        d2, sides = r * r, (a2, a3)
+    else:  # pragma: no cover - guarded by solve()
+        raise FourbarError(f"driver must be 1, 2, 3 or 4, got {driver!r}")
+    fold = toggle if toggle is False else toggle & triangle_excess(d2, *sides, scale)[2]
+    return bx, by, cx, cy, toggle, fold
 
 
 def joint_points(
@@ -82,35 +189,109 @@ def joint_points(
 ) -> tuple[NDArray, NDArray, NDArray, NDArray]:
     """Kernel: the moving joints P12 = (bx, by) and P23 = (cx, cy) from the driver's angle.
 
-    Raises :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
+    Raises :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion
+    (its ``index`` attribute is the position of the first such angle in ``th``, flattened).
+    """
+    return _points(a, th, driver, sigma)[:4]
+
+
+def points_from_angles(a: tuple[float, float, float, float], th):
+    """The one home of the joint points from the four joint angles (radians, last axis of
+    ``th``, or a sequence of four floats): ``(bx, by, cx, cy)`` of P12 and P23 with P14 = (0, 0)
+    and P34 = (a4, 0) (the paper's conventions; Eq. 1's loop a1 + a2 = a4 + a3).
+
+    Works on floats (``math``) and arrays (``numpy``) alike."""
+    a1, a2 = a[0], a[1]
+    if isinstance(th, (list, tuple)):
+        t1, t12 = th[0], th[0] + th[1]
+        bx, by = a1 * math.cos(t1), a1 * math.sin(t1)
+        return bx, by, bx + a2 * math.cos(t12), by + a2 * math.sin(t12)
+    t1, t12 = th[..., 0], th[..., 0] + th[..., 1]
+    bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
+    return bx, by, bx + a2 * np.cos(t12), by + a2 * np.sin(t12)
+
+
+def _apex_one(px, py, r1, qx, qy, r2, side, scale, dx=None):
+    """:func:`_apex` for one triangle, in plain floats (the same arithmetic, no arrays)."""
+    dx = qx - px if dx is None else dx
+    dy = qy - py
+    d2 = dx * dx + dy * dy
+    if d2 <= (REL_TOL * scale) ** 2:
+        raise SingularPoseError(
+            "two joints coincide at this driving angle (the diagonal opposite the driver has "
+            "zero length), so the links on it can turn freely about them: the pose is not "
+            "determined"
+        )
+    f1, f2, flat, out = _excess_one(d2, r1, r2, scale)
+    if out:
+        raise OutOfRangeError("the chain cannot close at this driving angle")
+    inv = 0.5 / d2
+    g = 0.0 if flat else math.sqrt(f1 * f2) * (side * inv)
+    k = (r1 * r1 - r2 * r2 + d2) * inv
+    return px + k * dx - g * dy, py + k * dy + g * dx, flat
+
+
+def _excess_one(d2: float, r1: float, r2: float, scale: float):
+    """:func:`triangle_excess` for one triangle, in plain floats."""
+    s, t = r1 + r2, abs(r1 - r2)
+    tol = FLAT_TOL * scale
+    f1, f2 = s * s - d2, d2 - t * t
+    flat = f1 <= tol * (2.0 * s - tol) or f2 <= tol * (2.0 * t + tol)
+    out = f1 < -tol * (2.0 * s + tol) or f2 < -tol * max(2.0 * t - tol, 0.0)
+    return f1, f2, flat, out
+
+
+def pose_one(a: tuple[float, float, float, float], th: float, driver: int, sigma: int):
+    """The single-configuration path of :func:`angles`: plain floats and :mod:`math`, the same
+    arithmetic as the array kernel (:func:`_points`, :func:`angles_from_points`).
+
+    Returns ``([t1, t2, t3, t4], (bx, by, cx, cy), toggle, fold)``: joint angles in radians in
+    [0, 2 pi), the joint points, and the flatness decisions of :func:`_points`.
     """
     a1, a2, a3, a4 = a
     scale = a1 + a2 + a3 + a4
-    zero = 0.0  # scalars broadcast: no arrays of zeros
-    c, s = np.cos(th), np.sin(th)
+    c, s = math.cos(th), math.sin(th)
     if driver == 1:
         bx, by = a1 * c, a1 * s
-        cx, cy, _ = _apex(bx, by, a2, a4, zero, a3, -sigma, scale)
+        dx = a4 - bx
+        if dx * dx + by * by < SHORT_BASE * scale * scale:
+            dx = _p_plus_qc(a4, -a1, c, s)
+        cx, cy, toggle = _apex_one(bx, by, a2, a4, 0.0, a3, -sigma, scale, dx)
+        d2, sides = dx * dx + by * by, (a1, a4)
     elif driver == 4:
         cx, cy = a4 + a3 * c, a3 * s
-        bx, by, _ = _apex(zero, zero, a1, cx, cy, a2, -sigma, scale)
+        if cx * cx + cy * cy < SHORT_BASE * scale * scale:
+            cx = _p_plus_qc(a4, a3, c, s)
+        bx, by, toggle = _apex_one(0.0, 0.0, a1, cx, cy, a2, -sigma, scale)
+        d2, sides = cx * cx + cy * cy, (a3, a4)
     elif driver == 2:
-        # P23 in the frame of link 1 is w = a1 + a2 e^{i t2}; |w| closes with a3 over the ground.
         wx, wy = a1 + a2 * c, a2 * s
-        r = np.hypot(wx, wy)
-        cx, cy, _ = _apex(zero, zero, r, a4, zero, a3, -sigma, scale)
-        t1 = np.arctan2(cy, cx) - np.arctan2(wy, wx)
-        bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
+        if wx * wx + wy * wy < SHORT_BASE * scale * scale:
+            wx = _p_plus_qc(a1, a2, c, s)
+        r = math.hypot(wx, wy)
+        cx, cy, toggle = _apex_one(0.0, 0.0, r, a4, 0.0, a3, -sigma, scale)
+        t1 = math.atan2(cy, cx) - math.atan2(wy, wx)
+        bx, by = a1 * math.cos(t1), a1 * math.sin(t1)
+        d2, sides = r * r, (a1, a2)
     elif driver == 3:
-        # P34 seen from P12 in the coupler's frame is w = a2 + a3 e^{i t3}.
         wx, wy = a2 + a3 * c, a3 * s
-        r = np.hypot(wx, wy)
-        bx, by, _ = _apex(zero, zero, a1, a4, zero, r, -sigma, scale)
-        phi = np.arctan2(-by, a4 - bx) - np.arctan2(wy, wx)
-        cx, cy = bx + a2 * np.cos(phi), by + a2 * np.sin(phi)
-    else:  # pragma: no cover - guarded by solve()
+        if wx * wx + wy * wy < SHORT_BASE * scale * scale:
+            wx = _p_plus_qc(a2, a3, c, s)
+        r = math.hypot(wx, wy)
+        bx, by, toggle = _apex_one(0.0, 0.0, a1, a4, 0.0, r, -sigma, scale)
+        phi = math.atan2(-by, a4 - bx) - math.atan2(wy, wx)
+        cx, cy = bx + a2 * math.cos(phi), by + a2 * math.sin(phi)
+        d2, sides = r * r, (a2, a3)
+    else:  # pragma: no cover - guarded by the callers
         raise FourbarError(f"driver must be 1, 2, 3 or 4, got {driver!r}")
-    return bx, by, cx, cy
+    fold = toggle and _excess_one(d2, *sides, scale)[2]
+    t1 = th if driver == 1 else math.atan2(by, bx)
+    phi = math.atan2(cy - by, cx - bx)
+    t4 = th if driver == 4 else math.atan2(cy, cx - a4)
+    out = [t1, phi - t1, t4 - phi + math.pi, t4]
+    out[driver - 1] = th
+    out = [x - TWO_PI * math.floor(x * (1.0 / TWO_PI)) for x in out]
+    return out, (bx, by, cx, cy), toggle, fold
 
 
 def angles_from_points(

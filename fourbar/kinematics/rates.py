@@ -19,6 +19,8 @@ This module is the loop-closure route. The paper's algebraic route (Eqs. 11-20, 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -34,14 +36,99 @@ _E = {
 def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
     """Velocity basis m (shape ``th.shape``): theta_i' / theta_j' = m_i / m_j.
 
-    ``th`` holds theta1..theta4 in radians on its last axis.
+    ``th`` holds theta1..theta4 in radians on its last axis. Each joint's rate is proportional
+    to the sine of the *opposite* joint's angle times the two links that meet there,
+
+        m = (a2 a3 sin(theta3), a3 a4 sin(theta4), -a1 a4 sin(theta1), a1 a2 sin(theta2)),
+
+    which is the cross-product form (n1, n2 - n1, n3 - n2, n3) of the module docstring with
+    the loop closure used to remove the differences: every component is accurate relative to
+    itself (no cancellation), and a joint is at rest exactly when the opposite angle is 0 or
+    180 deg.
     """
-    a1, a2, a3, _ = a
-    t1, t2, t3, t4 = np.moveaxis(th, -1, 0)
-    n1 = a2 * a3 * np.sin(t3)
-    n2 = a1 * a3 * np.sin(t4 - t1)
-    n3 = a1 * a2 * np.sin(t2)
-    return np.stack([n1, n2 - n1, n3 - n2, n3], axis=-1)
+    a1, a2, a3, a4 = a
+    s = np.sin(th)
+    out = np.empty(np.shape(th))
+    out[..., 0] = (a2 * a3) * s[..., 2]
+    out[..., 1] = (a3 * a4) * s[..., 3]
+    out[..., 2] = (-a1 * a4) * s[..., 0]
+    out[..., 3] = (a1 * a2) * s[..., 1]
+    return out
+
+
+def basis_one(a: tuple[float, float, float, float], th) -> list[float]:
+    """:func:`basis` for one pose (four floats, radians), in plain floats."""
+    a1, a2, a3, a4 = a
+    return [a2 * a3 * math.sin(th[2]), a3 * a4 * math.sin(th[3]), -a1 * a4 * math.sin(th[0]),
+            a1 * a2 * math.sin(th[1])]
+
+
+def derivatives(
+    a: tuple[float, float, float, float],
+    pts: tuple[float, float, float, float],
+    m: list[float],
+    driver: int,
+    given: tuple[float, ...],
+) -> list[list[float]]:
+    """Joint-angle derivatives of every order the driver's are given for, one pose, floats.
+
+    The loop closure z1 + z2 + z3 = a4 with z1 = a1 e^{i psi1}, z2 = a2 e^{i psi2},
+    z3 = -a3 e^{i psi4} (module docstring) differentiated n times is, by Faa di Bruno's
+    formula, sum_k z_k B_n(i psi_k', ..., i psi_k^(n)) = 0 with B_n the complete Bell
+    polynomial. Its only term in the unknown psi^(n) is i psi_k^(n); the rest, R_n, holds lower
+    orders. So every order solves the same 3 x 3 system J psi^(n) = -sum z_k R_n,k,
+    e_d . psi^(n) = given[n - 1], by Cramer's rule with determinant m_d: order 1 gives the
+    rates (Eq. 21's ratios m_i / m_d), order 2 the accelerations, order 3 the jerk.
+
+    Parameters
+    ----------
+    a : the link lengths
+    pts : (bx, by, cx, cy), the joint points P12 and P23 of the pose
+    m : the velocity basis of the pose (:func:`basis_one`)
+    driver : 1..4
+    given : the driver's derivatives (theta_d', theta_d'', ...); one output order each.
+
+    Returns
+    -------
+    list of [theta1^(n), ..., theta4^(n)] for n = 1..len(given). At a dead centre (m_d = 0)
+    the division gives infinities: callers flag it first.
+    """
+    bx, by, cx, cy = pts
+    z = (complex(bx, by), complex(cx - bx, cy - by), complex(a[3] - cx, -cy))
+    r1 = (-by, by - cy, cy)
+    r2 = (bx, cx - bx, a[3] - cx)
+    e = _E[driver]
+    n = (r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2],
+         r1[0] * r2[1] - r1[1] * r2[0])
+    x = (r2[1] * e[2] - r2[2] * e[1], r2[2] * e[0] - r2[0] * e[2], r2[0] * e[1] - r2[1] * e[0])
+    y = (e[1] * r1[2] - e[2] * r1[1], e[2] * r1[0] - e[0] * r1[2], e[0] * r1[1] - e[1] * r1[0])
+    md = m[driver - 1]
+    out: list[list[float]] = []
+    xs: list[tuple[complex, complex, complex]] = []  # i psi^(j) per order j
+    bell: list[tuple[complex, complex, complex]] = [(1.0, 1.0, 1.0)]  # B_0 .. B_{n-1}
+    for order, g in enumerate(given, start=1):
+        if order == 1:  # no lower orders: the rates are the basis itself (exact, no cancel)
+            w = g / md
+            out.append([g if i == driver - 1 else w * m[i] for i in range(4)])
+            p = tuple(w * nk for nk in n)
+        else:
+            rest = [sum(_binom(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
+                        for q in range(order - 1)) for k in range(3)]
+            qc = -(z[0] * rest[0] + z[1] * rest[1] + z[2] * rest[2])
+            qr, qi = qc.real, qc.imag
+            p = tuple((qr * x[k] + qi * y[k] + g * n[k]) / md for k in range(3))
+            th = [p[0], p[1] - p[0], p[2] - p[1], p[2]]
+            th[driver - 1] = g  # given exactly
+            out.append(th)
+            bell.append(tuple(rest[k] + 1j * p[k] for k in range(3)))
+        if order == 1:
+            bell.append(tuple(1j * pk for pk in p))
+        xs.append(tuple(1j * pk for pk in p))
+    return out
+
+
+def _binom(n: int, k: int) -> int:
+    return math.comb(n, k)
 
 
 def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:

@@ -10,8 +10,9 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fourbar.errors import FourbarError
+from fourbar.errors import FourbarError, OutOfRangeError
 from fourbar.kinematics import centres
+from fourbar.kinematics.centres import icv_one
 from fourbar.kinematics.position import (
     angles_from_points,
     check_angles,
@@ -19,12 +20,13 @@ from fourbar.kinematics.position import (
     joint_points,
     mode_name,
     mode_sign,
+    pose_one,
     solve,
     to_degrees,
     wrap360,
 )
-from fourbar.kinematics.rates import basis, rates, rates_from_points
-from fourbar.linkage import REL_TOL, Linkage, _check_joint
+from fourbar.kinematics.rates import basis, basis_one, derivatives, rates_from_points
+from fourbar.linkage import Linkage, _check_joint
 
 #: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
 SWEEP_BLOCK = 8192
@@ -122,15 +124,53 @@ def _scaled_axis(axis: dict | None, size: float) -> dict | None:
             "direction": axis["direction"]}
 
 
-def _ratio_table(m: NDArray, scale: float) -> dict[tuple[int, int], float]:
-    tol = REL_TOL * scale * scale
+#: |sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
+#: 0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size.
+REST_TOL = 8 * 2.0**-52
+
+_OPPOSITE = (2, 3, 0, 1)  # joint i's rate is proportional to sin(theta of this joint)
+
+
+def _wrap360_one(x: float) -> float:
+    """:func:`wrap360` for one float."""
+    if 0.0 <= x < 360.0:
+        return x
+    x %= 360.0
+    return x - 360.0 if x >= 360.0 else x
+
+
+def _half_angle_one(t: float) -> float:
+    """:func:`half_angle` for one angle in [0, 360) degrees."""
+    if t == 180.0:
+        return math.inf
+    if t == 90.0:
+        return 1.0
+    if t == 270.0:
+        return -1.0
+    return math.tan(math.radians(t) / 2.0)
+
+
+def range_message(linkage: Linkage, driver: int, prefix: str = "") -> str:
+    """The out-of-range sentence: the driver's range, rounded inward (so that the printed ends
+    are themselves inside it)."""
+    rom = linkage.range_of_motion(driver)
+    ranges = " or ".join(
+        f"[{math.ceil(lo * 1e4) / 1e4:.4f}, {math.floor(hi * 1e4) / 1e4:.4f}]"
+        for lo, hi in rom or []
+    )
+    who = prefix or f"theta{driver}"
+    return f"{who} outside the range of motion of {linkage}: it must lie in {ranges} deg"
+
+
+def _ratio_table(m: list[float], zero: list[bool]) -> dict[tuple[int, int], float]:
+    """theta_i'/theta_j' = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
     out = {}
     for i, j in PAIRS:
-        mi, mj = float(m[i - 1]), float(m[j - 1])
-        if abs(mj) <= tol:
-            out[(i, j)] = math.nan if abs(mi) <= tol else math.copysign(math.inf, mi * (mj or 1.0))
+        mi, mj = m[i - 1], m[j - 1]
+        if zero[j - 1]:
+            out[(i, j)] = math.nan if zero[i - 1] else math.copysign(math.inf, mi * (mj or 1.0))
         else:
-            out[(i, j)] = mi / mj
+            out[(i, j)] = 0.0 if zero[i - 1] else mi / mj
     return out
 
 
@@ -145,6 +185,11 @@ def analyze(
     """Positions, the twelve velocity ratios, instant centres, rates and accelerations of one
     configuration.
 
+    This is the single-configuration path: plain floats and :mod:`math` throughout
+    (:func:`~fourbar.kinematics.position.pose_one`, :func:`~fourbar.kinematics.rates.derivatives`,
+    :func:`~fourbar.kinematics.centres.icv_one`), the same arithmetic as the array kernels of
+    :func:`sweep`, with which it agrees to rounding.
+
     Parameters
     ----------
     linkage : Linkage
@@ -157,6 +202,13 @@ def analyze(
     omega, alpha : float
         The driver's rate theta_driver' (rad/s) and acceleration theta_driver'' (rad/s^2).
 
+    Raises
+    ------
+    OutOfRangeError
+        If the angle is outside the driver's range of motion (the message gives the range).
+    SingularPoseError
+        If the angle makes two joints coincide (the pose is not determined).
+
     Examples
     --------
     >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
@@ -166,56 +218,61 @@ def analyze(
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
-    t = _number(f"theta{driver}", theta)
+    t = _wrap360_one(_number(f"theta{driver}", theta))  # reduce first: radians of 1e12 deg
     w = _number("omega", omega, MAX_RATE)
     al = _number("alpha", alpha, MAX_RATE**2)
-    pose = solve(linkage, t, driver, sigma)
-    th = np.radians(pose.theta)
     unit, size = linkage.unit, linkage.scale  # kernels on lengths of sum 1; centres scaled back
-    om, acc, m = rates(unit, th, driver, w, al)
-    tol = REL_TOL  # the basis of lengths of sum 1 is of order 1
+    d = driver - 1
+    try:
+        th, pts, toggle, fold = pose_one(unit, math.radians(t), driver, sigma)
+    except OutOfRangeError:
+        raise OutOfRangeError(range_message(linkage, driver)) from None
+    deg = [_wrap360_one(math.degrees(x)) for x in th]
+    deg[d] = t  # the given angle exactly, without a radian trip
+    m = basis_one(unit, th)
+    # a joint is at rest where the angle opposite it is 0 or 180 deg; the driver where the
+    # triangle opposite it is flat (decided from its sides: the toggle of pose_one)
+    zero = [abs(math.sin(th[_OPPOSITE[i]])) <= REST_TOL for i in range(4)]
+    zero[d] = zero[d] or toggle
     flags: list[str] = []
-    if np.all(np.abs(m) <= tol):
+    if fold:
         flags.append("change-point")
-    elif abs(m[driver - 1]) <= tol:
+        om = [math.nan] * 4
+        acc = [math.nan] * 4
+        om[d], acc[d] = w, al
+    elif toggle:
         flags.append("dead-centre")
-    hom = centres.icv_homogeneous(unit, th)  # on unit lengths: no product of sizes overflows
+        # omega_i = omega_d m_i / m_d with m_d = 0: infinite wherever m_i is not zero
+        sgn = math.copysign(1.0, m[d]) if m[d] != 0 else 1.0
+        om = [math.nan if zero[i] or w == 0 else math.copysign(math.inf, w * m[i] * sgn)
+              for i in range(4)]
+        acc = [math.nan] * 4
+        om[d], acc[d] = w, al
+    else:
+        om, acc = derivatives(unit, pts, m, driver, (w, al))
+        om = [0.0 if zero[i] and i != d else om[i] for i in range(4)]
+    hom = icv_one(unit, pts)  # on unit lengths: no product of sizes overflows
     icvs: dict[str, tuple[float, float] | None] = {}
     for name, p in hom.items():
         if p[2] == 0.0:
             icvs[name] = None
-            flags.append(f"{name}-at-infinity")
+            if not fold:  # the flat fold: the centres' notes would promise a ratio of 1
+                flags.append(f"{name}-at-infinity")
         else:
-            icvs[name] = (float(p[0] / p[2]) * size + 0.0, float(p[1] / p[2]) * size + 0.0)
-    om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
-    # a joint at rest by the basis is exactly at rest (one tolerance for rates and ratios)
-    om = np.where((np.abs(m) <= tol) & (np.arange(4) != driver - 1), 0.0, om)
-    if "change-point" in flags:  # the flat fold: the centres' notes would promise a ratio of 1
-        flags = [f for f in flags if not f.endswith("-at-infinity")]
-    if "dead-centre" in flags:
-        # omega_i = omega_d m_i / m_d with m_d = 0: infinite wherever m_i is not zero
-        sgn = math.copysign(1.0, float(m[driver - 1])) if m[driver - 1] != 0 else 1.0
-        for i in range(4):
-            if i != driver - 1:
-                om[i] = math.nan if abs(m[i]) <= tol or w == 0 else math.copysign(
-                    math.inf, w * float(m[i]) * sgn)
-    if "dead-centre" in flags or "change-point" in flags:
-        if "change-point" in flags:
-            om = np.where(np.arange(4) == driver - 1, w, np.nan)
-        acc = np.full(4, np.nan)
-        acc[driver - 1] = al
+            icvs[name] = (p[0] / p[2] * size + 0.0, p[1] / p[2] * size + 0.0)
+    ratios = ({k: math.nan for k in PAIRS} if fold else _ratio_table(m, zero))
     return State(
         linkage=linkage,
-        mode=pose.mode,
+        mode=mode_name(sigma),
         driver=driver,
-        theta={i + 1: float(pose.theta[i]) for i in range(4)},
-        v={i + 1: float(pose.v[i]) for i in range(4)},
-        omega={i + 1: float(om[i]) for i in range(4)},
-        alpha={i + 1: float(acc[i]) for i in range(4)},
-        ratios=_ratio_table(m, 1.0),
+        theta={1: deg[0], 2: deg[1], 3: deg[2], 4: deg[3]},
+        v={i + 1: _half_angle_one(deg[i]) for i in range(4)},
+        omega={1: om[0], 2: om[1], 3: om[2], 4: om[3]},
+        alpha={1: acc[0], 2: acc[1], 3: acc[2], 4: acc[3]},
+        ratios=ratios,
         icv=icvs,
-        kennedy=_scaled_distances(centres.kennedy_distances(unit, th, hom), size),
-        collineation=_scaled_axis(centres.collineation_axis(unit, th, hom), size),
+        kennedy=_scaled_distances(centres.kennedy_distances(unit, None, hom), size),
+        collineation=_scaled_axis(centres.collineation_axis(unit, None, hom), size),
         flags=flags,
     )
 

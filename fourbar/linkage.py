@@ -199,8 +199,16 @@ class Linkage:
             return None
         if lo > 1.0 + tol or hi < -1.0 - tol:
             raise FourbarError(f"joint {joint} has no position at which the chain closes")
-        t_max = math.degrees(math.acos(max(-1.0, lo)))  # |theta| <= t_max from the lower bound
-        t_min = math.degrees(math.acos(min(1.0, hi)))  # |theta| >= t_min from the upper bound
+        # the ends from the triangle of the joint's two links and the extreme diagonals, by
+        # half-angle formulas: acos of the cosine bounds loses digits near 0 and 180 deg
+        ip, iq, sgn, (ir, is_) = _DIAGONALS[_check_joint(joint)]
+        a = self.a
+        p, q, r, s = a[ip], a[iq], a[ir], a[is_]
+        i_lo, i_hi = interior_angle(abs(r - s), p, q), interior_angle(r + s, p, q)
+        if sgn < 0:  # theta is the interior angle itself
+            t_min, t_max = math.degrees(i_lo), math.degrees(i_hi)
+        else:  # theta is its supplement
+            t_min, t_max = 180.0 - math.degrees(i_hi), 180.0 - math.degrees(i_lo)
         if t_min <= 0.0 and t_max >= 180.0:
             return [(-180.0, 180.0)]
         if t_min <= 0.0:
@@ -211,6 +219,19 @@ class Linkage:
 
     def __str__(self) -> str:
         return f"Linkage(a1={self.a1:g}, a2={self.a2:g}, a3={self.a3:g}, a4={self.a4:g})"
+
+
+def interior_angle(d: float, p: float, q: float) -> float:
+    """The angle (radians, [0, pi]) between sides p and q of the triangle whose third side is
+    d, by the half-angle form tan(t/2) = sqrt((d^2 - (p - q)^2) / ((p + q)^2 - d^2)) (the law of
+    cosines without its cancellation near 0 and pi); 0 or pi beyond the triangle's limits."""
+    u = (d - (p - q)) * (d + (p - q))
+    v = ((p + q) - d) * ((p + q) + d)
+    if u <= 0.0:
+        return 0.0
+    if v <= 0.0:
+        return math.pi
+    return 2.0 * math.atan2(math.sqrt(u), math.sqrt(v))
 
 
 def _check_joint(joint: object) -> int:

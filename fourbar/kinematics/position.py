@@ -286,8 +286,13 @@ def pose_one(a: tuple[float, float, float, float], th: float, driver: int, sigma
         raise FourbarError(f"driver must be 1, 2, 3 or 4, got {driver!r}")
     fold = toggle and _excess_one(d2, *sides, scale)[2]
     t1 = th if driver == 1 else math.atan2(by, bx)
-    phi = math.atan2(cy - by, cx - bx)
     t4 = th if driver == 4 else math.atan2(cy, cx - a4)
+    if driver == 2:  # as in angles_from_points
+        phi = t1 + th
+    elif driver == 3:
+        phi = t4 - th + math.pi
+    else:
+        phi = math.atan2(cy - by, cx - bx)
     out = [t1, phi - t1, t4 - phi + math.pi, t4]
     out[driver - 1] = th
     out = [x - TWO_PI * math.floor(x * (1.0 / TWO_PI)) for x in out]
@@ -302,8 +307,15 @@ def angles_from_points(
     written into ``out`` if given."""
     # the driver's own angle is given: no arctan2 for it
     t1 = th if driver == 1 else np.arctan2(by, bx)
-    phi = np.arctan2(cy - by, cx - bx)
     t4 = th if driver == 4 else np.arctan2(cy, cx - a[3])
+    # the coupler's direction from the given angle where it is one (a short coupler's points
+    # are too close to give its direction to full precision)
+    if driver == 2:
+        phi = t1 + th
+    elif driver == 3:
+        phi = t4 - th + np.pi
+    else:
+        phi = np.arctan2(cy - by, cx - bx)
     if out is None:
         out = np.empty(np.shape(th) + (4,))
     out[..., 0] = t1

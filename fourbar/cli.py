@@ -34,7 +34,7 @@ examples:
 
 #: What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
 #: -1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line).
-NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.I)
+NEGATIVE_NUMBER = re.compile(r"^-[\d_.]+([eE][-+]?[\d_]+)?$|^-(inf|infinity|nan)$", re.I)
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -83,6 +83,8 @@ def main(argv: list[str] | None = None) -> int:
     except FourbarError as exc:
         print(f"fourbar {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # (an OSError: before the next clause) e.g. `| head`
+        return 0
     except OSError as exc:  # a file the user named cannot be read or written
         where = f" {exc.filename}" if exc.filename else ""
         print(f"fourbar {args.command}: error:{where}: {exc.strerror or exc}", file=sys.stderr)
@@ -90,8 +92,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("fourbar: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

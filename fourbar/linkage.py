@@ -10,6 +10,8 @@ import math
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
+
 from fourbar.errors import FourbarError
 
 #: Relative tolerance, scaled by the sum of the link lengths, under which two length sums
@@ -235,6 +237,7 @@ def interior_angle(d: float, p: float, q: float) -> float:
 
 
 def _check_joint(joint: object) -> int:
-    if joint not in (1, 2, 3, 4) or isinstance(joint, bool):
+    """A joint number 1..4 (any number equal to one), never a bool (``True == 1``)."""
+    if isinstance(joint, (bool, np.bool_)) or joint not in (1, 2, 3, 4):
         raise FourbarError(f"joint must be 1, 2, 3 or 4, got {joint!r}")
-    return int(joint)  # type: ignore[arg-type]
+    return int(joint)  # type: ignore[call-overload]

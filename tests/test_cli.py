@@ -105,3 +105,26 @@ def test_help_teaches():
 def test_negative_numbers_in_any_notation(capsys):
     assert main(["analyze", "5", "6", "8", "2", "--theta1", "-1e2", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["theta"]["1"] == pytest.approx(260.0)
+
+
+@pytest.mark.parametrize("bad", ["1_000", "-1_0", "\u0661\u0662", "x" * 100_000])
+def test_numbers_are_plain_ascii_and_errors_short(bad):
+    """Issue 13.7: underscores refused with or without a sign, Arabic-Indic digits refused, a
+    huge bad number not echoed whole."""
+    r = run("analyze", "5", "6", "8", "2", "--theta1", bad)
+    assert r.returncode == 2 and r.stdout == ""
+    assert len(r.stderr.strip().splitlines()) == 1 and len(r.stderr) < 300, r.stderr[:300]
+
+
+def test_tiny_angle_prints_no_warning():
+    r = run("analyze", "3", "3", "3", "3", "--theta2", "1e-320", "--json")
+    assert r.returncode == 0 and r.stderr == ""
+
+
+def test_omega_options_agree_or_are_refused(capsys):
+    """Issue 22: the --omega1/--omega check, both outcomes."""
+    base = ["analyze", "5", "6", "8", "2", "--theta1", "45", "--json"]
+    assert main(base + ["--omega1", "3", "--omega", "3"]) == 0
+    assert json.loads(capsys.readouterr().out)["omega"]["1"] == 3.0
+    r = run(*base, "--omega1", "3", "--omega", "4")
+    assert r.returncode == 2 and "disagree" in r.stderr

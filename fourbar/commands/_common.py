@@ -5,17 +5,30 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
+
+#: A number as a person types it: ASCII digits, optional sign, point and exponent. Python's
+#: float() also takes "1_000" and non-ASCII digits; the command line takes neither (nor "-1_0").
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)",
+                    re.ASCII | re.IGNORECASE)
+
+
+def _shown(text: str, limit: int = 40) -> str:
+    """The user's text for an error line, cut short (never a 100,000-character echo)."""
+    return repr(text) if len(text) <= limit else repr(text[:limit]) + f"... ({len(text)} chars)"
 
 
 def finite(text: str) -> float:
     """An argparse type: a finite real number (rejects NaN, inf and non-numbers)."""
+    if not NUMBER.fullmatch(text.strip()):
+        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a number")
     try:
         x = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a number") from None
     if not math.isfinite(x):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a finite number")
+        raise argparse.ArgumentTypeError(f"{_shown(text)} is not a finite number")
     return x
 
 

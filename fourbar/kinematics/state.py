@@ -21,7 +21,6 @@ from fourbar.kinematics.position import (
     mode_name,
     mode_sign,
     pose_one,
-    solve,
     to_degrees,
     wrap360,
 )
@@ -277,6 +276,37 @@ def analyze(
     )
 
 
+#: Sweeps of at most this many angles take the single-configuration path angle by angle
+#: (below it numpy's per-call overhead costs more than the arithmetic).
+SMALL_SWEEP = 32
+
+
+def _small_sweep(a, t, driver, sigma, w, al, degrees_out):
+    """A short sweep by :func:`~fourbar.kinematics.position.pose_one` and
+    :func:`~fourbar.kinematics.rates.derivatives`, or None (the array path then decides) when
+    an angle is out of range, singular or at a toggle, or the rates are arrays."""
+    if np.ndim(w) or np.ndim(al):
+        return None
+    w, al = float(w), float(al)
+    ths, oms, accs = [], [], []
+    for x in t.tolist():
+        deg = _wrap360_one(x)
+        try:
+            ang, pts, toggle, _ = pose_one(a, math.radians(deg), driver, sigma)
+        except FourbarError:
+            return None
+        if toggle:
+            return None
+        o, c = derivatives(a, pts, basis_one(a, ang), driver, (w, al))
+        if degrees_out:
+            ang = [_wrap360_one(math.degrees(y)) for y in ang]
+            ang[driver - 1] = deg
+        ths.append(ang)
+        oms.append(o)
+        accs.append(c)
+    return ths, oms, accs
+
+
 @dataclass(frozen=True)
 class Sweep:
     """A vectorized sweep. Arrays have shape (N, 4); column i-1 is joint i.
@@ -354,8 +384,13 @@ def sweep(
     n = t.shape[0]
     w = np.broadcast_to(w, shape).ravel() if np.ndim(w) else w
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
-    th, om, acc = (np.empty((n, 4)) for _ in range(3))
     a = linkage.unit  # angles and rates depend only on the length ratios
+    if n <= SMALL_SWEEP:
+        small = _small_sweep(a, t, driver, sigma, w, al, degrees_out)
+        if small is not None:
+            th, om, acc = (np.array(x, dtype=float).reshape(shape + (4,)) for x in small)
+            return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)
+    th, om, acc = (np.empty((n, 4)) for _ in range(3))
     # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
     # some 60 passes over N-long arrays that each fault in fresh memory.
     for i in range(0, n, SWEEP_BLOCK):
@@ -364,9 +399,13 @@ def sweep(
         r = np.radians(tdeg)
         try:
             pts = joint_points(a, r, driver, sigma)
-        except FourbarError:
-            solve(linkage, t, driver, sigma)  # re-raises with the range in the message
-            raise
+        except OutOfRangeError as exc:  # name the angle and its index, without re-solving
+            k = i + getattr(exc, "index", 0)
+            raise OutOfRangeError(range_message(
+                linkage, driver, f"theta{driver} = {t[k]:.17g} (index {k})")) from None
+        except FourbarError as exc:
+            k = i + getattr(exc, "index", 0)
+            raise type(exc)(f"theta{driver} = {t[k]:.17g} (index {k}): {exc}") from None
         angles_from_points(a, r, driver, *pts, out=th[i:j])
         rates_from_points(a, *pts, driver, w[i:j] if np.ndim(w) else w,
                           al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], None))

@@ -170,7 +170,8 @@ def rates(
     p2 = t1 + t2
     r1 = (-a1 * np.sin(t1), -a2 * np.sin(p2), a3 * np.sin(t4))
     r2 = (a1 * np.cos(t1), a2 * np.cos(p2), -a3 * np.cos(t4))
-    return rates_from_rows(r1, r2, driver, omega, alpha)
+    om, al, _ = rates_from_rows(r1, r2, driver, omega, alpha, None)
+    return om, al, basis(a, th)  # the basis in its cancellation-free form, as analyze uses
 
 
 def rates_from_points(

@@ -10,13 +10,27 @@ Kinematics of Planar 4R Linkages*. Degrees at every interface a person sees, rad
 """
 
 from fourbar.errors import FourbarError, OutOfRangeError, SingularPoseError
-from fourbar.kinematics.position import Pose, solve
-from fourbar.kinematics.state import State, Sweep, analyze, sweep
-from fourbar.linkage import Linkage
+from fourbar.kinematics.position import MODES, Pose, solve
+from fourbar.kinematics.state import FLAG_DOC, PAIRS, State, Sweep, analyze, sweep
+from fourbar.linkage import (
+    GRASHOF_CLASSES,
+    MIN_RELATIVE_LENGTH,
+    Linkage,
+    freudenstein_k,
+    grashof_class,
+    io_factors,
+)
 
 __version__ = "0.1.0"
 
+#: The public API. Numeric kernels on plain arrays are in :mod:`fourbar.kinematics` (its
+#: docstring names the one home of each concept); everything else is internal.
 __all__ = [
+    "FLAG_DOC",
+    "GRASHOF_CLASSES",
+    "MIN_RELATIVE_LENGTH",
+    "MODES",
+    "PAIRS",
     "FourbarError",
     "Linkage",
     "OutOfRangeError",
@@ -25,6 +39,9 @@ __all__ = [
     "State",
     "Sweep",
     "analyze",
+    "freudenstein_k",
+    "grashof_class",
+    "io_factors",
     "solve",
     "sweep",
 ]

@@ -55,6 +55,63 @@ def _as_length(name: str, value: object) -> float:
     return x
 
 
+def grashof_class(a: tuple[float, float, float, float]) -> str:
+    """The one home of the Grashof class of link lengths ``a = (a1, a2, a3, a4)``: one of
+    :data:`GRASHOF_CLASSES`.
+
+    With ``s`` the shortest and ``l`` the longest link and ``p, q`` the others: ``s + l < p + q``
+    is Grashof, and the shortest link names the class (input: crank-rocker, ground: drag-link,
+    output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a non-Grashof
+    triple-rocker; equality (within :data:`REL_TOL` of the sum) is a change-point linkage.
+
+    >>> grashof_class((5, 6, 8, 2))
+    'drag-link'
+    """
+    a = tuple(float(x) for x in a)
+    s, l = min(a), max(a)
+    excess = (s + l) - (sum(a) - s - l)
+    if abs(excess) <= REL_TOL * sum(a):
+        return "change-point"
+    if excess > 0:
+        return "triple-rocker"
+    return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)]
+
+
+def freudenstein_k(a: tuple[float, float, float, float]) -> dict[str, float]:
+    """Freudenstein's parameters k1..k5 of link lengths ``a`` (Eqs. 2 and 4)."""
+    a1, a2, a3, a4 = a
+    return {
+        "k1": (a1**2 - a2**2 + a3**2 + a4**2) / (2 * a1 * a3),
+        "k2": a4 / a1,
+        "k3": a4 / a3,
+        "k4": a4 / a2,
+        "k5": (a3**2 - a1**2 - a2**2 - a4**2) / (2 * a1 * a2),
+    }
+
+
+def io_factors(a: tuple[float, float, float, float]) -> dict[str, float]:
+    """The one home of the factors A1..D2 and products A, B, C, D of the algebraic IO
+    equations (Eq. 5) of link lengths ``a``.
+
+    >>> io_factors((5.0, 6.0, 8.0, 2.0))["A"]   # A = A1 A2 = (a1 - a2 - a3 + a4)(a1 + a2 - a3 + a4)
+    -35.0
+    """
+    a1, a2, a3, a4 = a
+    f = {
+        "A1": a1 - a2 - a3 + a4,
+        "A2": a1 + a2 - a3 + a4,
+        "B1": a1 - a2 + a3 + a4,
+        "B2": a1 + a2 + a3 + a4,
+        "C1": a1 - a2 + a3 - a4,
+        "C2": a1 + a2 + a3 - a4,
+        "D1": a1 + a2 - a3 - a4,
+        "D2": a1 - a2 - a3 - a4,
+    }
+    for p in "ABCD":
+        f[p] = f[p + "1"] * f[p + "2"]
+    return f
+
+
 @dataclass(frozen=True)
 class Linkage:
     """A planar 4R linkage with link lengths ``a1`` (input), ``a2`` (coupler), ``a3`` (output)
@@ -128,44 +185,17 @@ class Linkage:
         non-Grashof triple-rocker; equality (within :data:`REL_TOL`) is a change-point linkage,
         which can fold into a flat pose where both assembly modes meet.
         """
-        a = self.a
-        s, l = min(a), max(a)
-        excess = (s + l) - (sum(a) - s - l)
-        if abs(excess) <= REL_TOL * self.scale:
-            return "change-point"
-        if excess > 0:
-            return "triple-rocker"
-        return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)]
+        return grashof_class(self.a)
 
     @property
     def k(self) -> dict[str, float]:
         """Freudenstein's parameters k1..k5 (Eqs. 2 and 4)."""
-        a1, a2, a3, a4 = self.a
-        return {
-            "k1": (a1**2 - a2**2 + a3**2 + a4**2) / (2 * a1 * a3),
-            "k2": a4 / a1,
-            "k3": a4 / a3,
-            "k4": a4 / a2,
-            "k5": (a3**2 - a1**2 - a2**2 - a4**2) / (2 * a1 * a2),
-        }
+        return freudenstein_k(self.a)
 
     @property
     def coefficients(self) -> dict[str, float]:
         """The factors A1..D2 and products A, B, C, D of the algebraic IO equations (Eq. 5)."""
-        a1, a2, a3, a4 = self.a
-        f = {
-            "A1": a1 - a2 - a3 + a4,
-            "A2": a1 + a2 - a3 + a4,
-            "B1": a1 - a2 + a3 + a4,
-            "B2": a1 + a2 + a3 + a4,
-            "C1": a1 - a2 + a3 - a4,
-            "C2": a1 + a2 + a3 - a4,
-            "D1": a1 + a2 - a3 - a4,
-            "D2": a1 - a2 - a3 - a4,
-        }
-        for p in "ABCD":
-            f[p] = f[p + "1"] * f[p + "2"]
-        return f
+        return io_factors(self.a)
 
     def cos_bounds(self, joint: int = 1) -> tuple[float, float]:
         """Bounds ``(lo, hi)`` on cos(theta_joint) for which the chain closes.

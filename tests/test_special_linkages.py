@@ -279,3 +279,29 @@ def test_single_configuration_path_matches_the_array_kernel(pose, omega, alpha):
     assert np.array_equal(small.theta[0] % 360.0, big.theta[0] % 360.0) or \
         np.max(np.abs(np.remainder(small.theta[0] - big.theta[0] + 180, 360) - 180)) <= 1e-11
     assert _agree(small.omega[0], om)
+
+
+@given(poses(), st.floats(-10, 10), st.floats(-20, 20), st.floats(-50, 50))
+def test_third_order_is_the_derivative_of_the_second(pose, omega, alpha, jerk):
+    """Issue 10: derivative order is a parameter; order 3 (jerk) from the same kernel matches
+    central differences of the accelerations along t(s) = t + w s + al s^2/2 + j s^3/6."""
+    from fourbar.kinematics import basis_one, derivatives, mode_sign, pose_one
+
+    lk, d, t, mode = pose
+    a = lk.unit
+    th, pts, toggle, _ = pose_one(a, math.radians(t), d, mode_sign(mode))
+    assume(not toggle)
+    w1, a1, j1 = derivatives(a, pts, basis_one(a, th), d, (omega, alpha, jerk))
+    fastest = max(1.0, max(abs(x) for x in w1))
+    assume(fastest < 1e3)
+    ds = 1e-5 / fastest
+
+    def acc(s):
+        tt = t + math.degrees(omega * s + alpha * s * s / 2 + jerk * s**3 / 6)
+        return analyze(lk, tt, d, mode, omega + alpha * s + jerk * s * s / 2, alpha + jerk * s)
+
+    pp, pm = acc(ds), acc(-ds)
+    fd = [(pp.alpha[i] - pm.alpha[i]) / (2 * ds) for i in range(1, 5)]
+    scale = max(1.0, max(abs(x) for x in j1), fastest**3)
+    assert np.allclose(j1, fd, rtol=1e-4, atol=1e-4 * scale)
+    assert j1[d - 1] == jerk

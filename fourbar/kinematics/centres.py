@@ -122,18 +122,6 @@ def icv_homogeneous(a: tuple[float, float, float, float], th: NDArray) -> dict[s
     return {k: j[k] for k in ICV_NAMES}
 
 
-def icv(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
-    """All six ICVs as Cartesian points ``(..., 2)``; ``nan`` rows where a centre is at infinity
-    (use :func:`icv_homogeneous` to tell, or the public :func:`fourbar.analyze`, which reports
-    such a centre as ``None``)."""
-    out = {}
-    for k, p in icv_homogeneous(a, th).items():
-        w = p[..., 2:3]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out[k] = np.where(w == 0.0, np.nan, p[..., :2] / w)
-    return out
-
-
 def line_direction(p: NDArray, q: NDArray) -> NDArray:
     """Unit direction of the line through homogeneous points p, q, oriented to positive x
     (positive y if vertical): the convention of the signed distances d_XY."""
@@ -145,8 +133,11 @@ def line_direction(p: NDArray, q: NDArray) -> NDArray:
     return np.stack([dx / n, dy / n], axis=-1)
 
 
-def signed_distance(p: NDArray, q: NDArray, u: NDArray) -> NDArray:
-    """d_PQ: coordinate of Q minus that of P along the unit direction u (finite points only)."""
+def signed_distance(p, q, u):
+    """The one home of d_PQ: the coordinate of Q minus that of P along the unit direction u
+    (finite homogeneous points only; arrays ``(..., 3)`` or 3-tuples of floats)."""
+    if isinstance(p, tuple):
+        return (q[0] / q[2] * u[0] + q[1] / q[2] * u[1]) - (p[0] / p[2] * u[0] + p[1] / p[2] * u[1])
     return (q[..., 0] / q[..., 2] - p[..., 0] / p[..., 2]) * u[..., 0] + (
         q[..., 1] / q[..., 2] - p[..., 1] / p[..., 2]
     ) * u[..., 1]
@@ -202,17 +193,15 @@ def kennedy_distances(
     out: dict[str, dict[str, float | None]] = {}
     for name, (pts, _) in KENNEDY_LINES.items():
         _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
-        ux, uy = _line_direction_one(tuple(map(float, c[q])), tuple(map(float, c[r])))
-        # coordinates along the line of the finite centres (None at infinity)
-        tc = {x: (None if c[x][2] == 0.0 else
-                  float(c[x][0] / c[x][2]) * ux + float(c[x][1] / c[x][2]) * uy) for x in pts}
+        u = _line_direction_one(tuple(map(float, c[q])), tuple(map(float, c[r])))
+        pt = {x: tuple(map(float, c[x])) for x in pts}
         d: dict[str, float | None] = {}
         for x in pts:
             for y in pts:
                 if x == y:
                     continue
-                tx, ty = tc[x], tc[y]
-                d[x + y] = None if tx is None or ty is None else ty - tx
+                finite = pt[x][2] != 0.0 and pt[y][2] != 0.0
+                d[x + y] = signed_distance(pt[x], pt[y], u) if finite else None
         out[name] = d
     return out
 

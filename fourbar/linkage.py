@@ -163,12 +163,12 @@ class Linkage:
         """The link lengths ``(a1, a2, a3, a4)``."""
         return (self.a1, self.a2, self.a3, self.a4)
 
-    @property
+    @cached_property
     def scale(self) -> float:
         """Sum of the link lengths, the length scale of every tolerance."""
         return self.a1 + self.a2 + self.a3 + self.a4
 
-    @property
+    @cached_property
     def unit(self) -> tuple[float, float, float, float]:
         """The lengths divided by :attr:`scale` (sum 1): what the numeric kernels work on, so
         that no product of lengths can overflow or underflow."""

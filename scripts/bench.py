@@ -66,8 +66,13 @@ if str(ROOT) not in sys.path:
 A = (5.0, 6.0, 8.0, 2.0)
 OMEGA = 10.0
 CHECK_DEG = (0.0, 45.0, 100.0, 200.0, 300.0)
-PARTS = ("kernel", "extrema", "symbolic", "site", "assignment", "profile")
+PARTS = ("kernel", "latency", "extrema", "symbolic", "site", "assignment", "profile")
 TWO_PI = 2.0 * math.pi
+
+#: Hook point for parts added later (build times, extrema latency, assignments per student):
+#: ``EXTRA_PARTS["name"] = fn(quick: bool, reps: int) -> dict``; ``--parts name`` runs it and
+#: its dict lands under ``res["name"]`` in the JSON (the text report prints it as key=value).
+EXTRA_PARTS: dict[str, Callable[[bool, int], dict]] = {}
 
 # ----------------------------------------------------------------------------------------------
 # The hand-written closed form (independent of fourbar's code)
@@ -123,6 +128,42 @@ def closed_form(a, t1, omega1=OMEGA, alpha1=0.0, side=1.0):
     ac[:, 2] = al4 - al2
     ac[:, 3] = al4
     return th, om, ac
+
+
+def closed_form_one(a, t1, omega1=OMEGA, alpha1=0.0, side=1.0):
+    """The plain-Python baseline for one configuration (floats and :mod:`math`, independent of
+    fourbar's code): what ``fourbar.analyze`` returns, computed the shortest way. Angles,
+    rates and accelerations as :func:`closed_form`; the six instant centres by intersecting the
+    lines directly (P13 on the ground line y = 0, P24 where P14-P12 meets P34-P23); the twelve
+    ratios theta_i'/theta_j'. Returns (theta, omega, alpha, icv, ratios)."""
+    a1, a2, a3, a4 = a
+    bx, by = a1 * math.cos(t1), a1 * math.sin(t1)
+    dx, dy = a4 - bx, -by
+    d2 = dx * dx + dy * dy
+    k = (a2 * a2 - a3 * a3 + d2) / (2.0 * d2)
+    g = side * math.sqrt(a2 * a2 / d2 - k * k)
+    ux, uy = k * dx - g * dy, k * dy + g * dx
+    rx, ry = bx + ux - a4, by + uy
+    psi2, psi4 = math.atan2(uy, ux), math.atan2(ry, rx)
+    den = ux * ry - uy * rx
+    w1 = omega1
+    w4 = w1 * (ux * by - uy * bx) / den
+    w2 = w1 * (rx * by - ry * bx) / den
+    qx = alpha1 * by + w1 * w1 * bx + w2 * w2 * ux - w4 * w4 * rx
+    qy = -alpha1 * bx + w1 * w1 * by + w2 * w2 * uy - w4 * w4 * ry
+    al4, al2 = (qx * ux + qy * uy) / den, (qx * rx + qy * ry) / den
+    th = [x % TWO_PI for x in (t1, psi2 - t1, psi4 - psi2 + math.pi, psi4)]
+    om = [w1, w2 - w1, w4 - w2, w4]
+    ac = [alpha1, al2 - alpha1, al4 - al2, al4]
+    cx, cy = bx + ux, by + uy
+    p13 = (bx - by * ux / uy, 0.0) if uy != 0.0 else None
+    cr = bx * ry - by * rx  # P24 = t b with t = (D x r) / (b x r)
+    p24 = ((a4 * ry) / cr * bx, (a4 * ry) / cr * by) if cr != 0.0 else None
+    icv = {"P12": (bx, by), "P13": p13, "P14": (0.0, 0.0), "P23": (cx, cy), "P24": p24,
+           "P34": (a4, 0.0)}
+    ratios = {(i, j): om[i - 1] / om[j - 1] if om[j - 1] else math.inf
+              for i in range(1, 5) for j in range(1, 5) if i != j}
+    return th, om, ac, icv, ratios
 
 
 BLOCK = 4096
@@ -642,6 +683,85 @@ def bench_assignment() -> dict:
 
 
 # ----------------------------------------------------------------------------------------------
+# Latency where people wait: one configuration, small sweeps (issue 21)
+# ----------------------------------------------------------------------------------------------
+
+SWEEP_SIZES = (1, 10, 100, 10_000, 1_000_000)
+
+
+def _per_call(fn, reps: int, budget: float = 0.05) -> float:
+    """Median seconds per call of ``fn``, each repetition a loop sized to ~``budget`` s."""
+    fn()
+    t0 = time.perf_counter()
+    fn()
+    one = max(time.perf_counter() - t0, 1e-7)
+    loops = max(1, int(budget / one))
+    ts = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        for _ in range(loops):
+            fn()
+        ts.append((time.perf_counter() - t0) / loops)
+    return statistics.median(ts)
+
+
+def bench_latency(quick: bool, reps: int) -> dict:
+    """``fourbar.analyze`` per call against the plain-Python baseline :func:`closed_form_one`
+    (same outputs); ``fourbar.sweep`` at the sizes of :data:`SWEEP_SIZES` against the blocked
+    numpy closed form at the same size, and its one-angle call against the plain-Python
+    baseline. Values must agree before anything is timed."""
+    from fourbar import Linkage, analyze, sweep
+
+    lk = Linkage(*A)
+    worst = 0.0
+    for deg in CHECK_DEG[1:]:  # (at 0 deg theta3' = 0: infinite ratios)
+        st = analyze(lk, deg, omega=OMEGA)
+        th, om, ac, icv, ratios = closed_form_one(A, math.radians(deg))
+        worst = max(worst, max(abs(angdiff(math.radians(st.theta[i + 1]), th[i]))
+                               for i in range(4)))
+        worst = max(worst, max(abs(st.omega[i + 1] - om[i]) / OMEGA for i in range(4)))
+        worst = max(worst, max(abs(st.ratios[k] - r) / max(1.0, abs(r))
+                               for k, r in ratios.items() if math.isfinite(r)))
+    if worst > 1e-9:
+        raise SystemExit(f"bench: analyze and the plain-Python baseline disagree by {worst:.2e}")
+    t45 = math.radians(45.0)
+    base = _per_call(lambda: closed_form_one(A, t45), reps)
+    ana = _per_call(lambda: analyze(lk, 45.0, omega=OMEGA), reps)
+    sweep1 = _per_call(lambda: sweep(lk, [45.0], omega=OMEGA), reps)
+    sizes = [n for n in SWEEP_SIZES if not (quick and n > 100_000)]
+    per_n = {}
+    for n in sizes:
+        deg = np.linspace(0.0, 360.0, n, endpoint=False)
+        rad = np.radians(deg)
+        r = max(1, reps if n <= 10_000 else min(reps, 3))
+        fb = _per_call(lambda deg=deg: sweep(lk, deg, omega=OMEGA, degrees_out=False), r)
+        cf = _per_call(lambda rad=rad: closed_form_blocked(A, rad), r)
+        per_n[str(n)] = {"fourbar_s": fb, "numpy_closed_form_s": cf,
+                         "numpy_over_fourbar": cf / fb}
+    return {
+        "agreement_max": worst,
+        "analyze_s": ana,
+        "plain_python_baseline_s": base,
+        "analyze_over_baseline": ana / base,
+        "sweep1_s": sweep1,
+        "sweep1_over_baseline": sweep1 / base,
+        "sweep": per_n,
+    }
+
+
+def _latency_text(lat: dict) -> list[str]:
+    lines = ["", f"analyze, one configuration: {1e6 * lat['analyze_s']:.1f} us per call, "
+             f"{lat['analyze_over_baseline']:.2f}x the plain-Python baseline "
+             f"({1e6 * lat['plain_python_baseline_s']:.1f} us); sweep of one angle "
+             f"{1e6 * lat['sweep1_s']:.1f} us, {lat['sweep1_over_baseline']:.2f}x",
+             f"{'sweep N':>10s} {'fourbar s':>11s} {'numpy cf s':>11s} {'numpy/fourbar':>14s}"]
+    for n, d in lat["sweep"].items():
+        lines.append(f"{n:>10s} {d['fourbar_s']:11.3g} {d['numpy_closed_form_s']:11.3g} "
+                     f"{d['numpy_over_fourbar']:14.3f}")
+    return lines
+
+
+# ----------------------------------------------------------------------------------------------
 # Profile of the fourbar kernel: where a sweep's time goes, stage by stage
 # ----------------------------------------------------------------------------------------------
 
@@ -767,6 +887,8 @@ def report_text(res: dict) -> str:
                          f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}")
         for name, why in k["skipped"].items():
             lines.append(f"  {name}: skipped: {why}")
+    if "latency" in res:
+        lines += _latency_text(res["latency"])
     if "extrema" in res:
         lines.append("")
         lines.append(f"{'extrema, linkage':20s} {'fourbar ms':>11s} {'grid ms':>9s} {'speedup':>8s}"
@@ -803,7 +925,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--reps", type=int, default=None, help="repetitions (median is reported)")
     args = ap.parse_args(argv)
     parts = [p.strip() for p in args.parts.split(",") if p.strip()]
-    bad = [p for p in parts if p not in PARTS]
+    bad = [p for p in parts if p not in PARTS and p not in EXTRA_PARTS]
     if bad or args.reps is not None and args.reps < 1:
         print(f"bench: unknown part(s) {bad}: choose from {', '.join(PARTS)}" if bad
               else "bench: --reps must be at least 1", file=sys.stderr)
@@ -814,6 +936,8 @@ def main(argv: list[str] | None = None) -> int:
         details = bench_kernel(args.quick, not args.no_peers, reps)
         res["kernel"] = details["rates"]  # {"fourbar": rate, ...}, configurations per second
         res["kernel_details"] = details
+    if "latency" in parts:
+        res["latency"] = bench_latency(args.quick, reps)
     if "extrema" in parts:
         res["extrema"] = bench_extrema(args.quick, reps)
     if "symbolic" in parts:
@@ -830,6 +954,9 @@ def main(argv: list[str] | None = None) -> int:
             res["assignment"] = bench_assignment()
     if "profile" in parts:
         res["profile"] = bench_profile(args.quick, reps)
+    for name, fn in EXTRA_PARTS.items():  # parts registered by other modules (hook point)
+        if name in parts:
+            res[name] = fn(args.quick, reps)
     if args.json:
         print(json.dumps(res, indent=1, sort_keys=True, default=float))
     else:

@@ -133,14 +133,18 @@ def line_direction(p: NDArray, q: NDArray) -> NDArray:
     return np.stack([dx / n, dy / n], axis=-1)
 
 
+def line_coordinate(p, u):
+    """The coordinate t = x u_x + y u_y of the finite homogeneous point p along the unit
+    direction u (3-tuples of floats, or arrays ``(..., 3)`` and ``(..., 2)``)."""
+    if isinstance(p, tuple):
+        return p[0] / p[2] * u[0] + p[1] / p[2] * u[1]
+    return p[..., 0] / p[..., 2] * u[..., 0] + p[..., 1] / p[..., 2] * u[..., 1]
+
+
 def signed_distance(p, q, u):
     """The one home of d_PQ: the coordinate of Q minus that of P along the unit direction u
-    (finite homogeneous points only; arrays ``(..., 3)`` or 3-tuples of floats)."""
-    if isinstance(p, tuple):
-        return (q[0] / q[2] * u[0] + q[1] / q[2] * u[1]) - (p[0] / p[2] * u[0] + p[1] / p[2] * u[1])
-    return (q[..., 0] / q[..., 2] - p[..., 0] / p[..., 2]) * u[..., 0] + (
-        q[..., 1] / q[..., 2] - p[..., 1] / p[..., 2]
-    ) * u[..., 1]
+    (finite homogeneous points only; arrays or 3-tuples of floats)."""
+    return line_coordinate(q, u) - line_coordinate(p, u)
 
 
 def kennedy_ratio(p: NDArray, q: NDArray, r: NDArray, u: NDArray) -> NDArray:
@@ -193,15 +197,15 @@ def kennedy_distances(
     out: dict[str, dict[str, float | None]] = {}
     for name, (pts, _) in KENNEDY_LINES.items():
         _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
-        u = _line_direction_one(tuple(map(float, c[q])), tuple(map(float, c[r])))
         pt = {x: tuple(map(float, c[x])) for x in pts}
+        u = _line_direction_one(pt[q], pt[r])
+        # d_XY = t_Y - t_X (signed_distance) from each centre's coordinate, computed once
+        t = {x: (line_coordinate(pt[x], u) if pt[x][2] != 0.0 else None) for x in pts}
         d: dict[str, float | None] = {}
         for x in pts:
             for y in pts:
-                if x == y:
-                    continue
-                finite = pt[x][2] != 0.0 and pt[y][2] != 0.0
-                d[x + y] = signed_distance(pt[x], pt[y], u) if finite else None
+                if x != y:
+                    d[x + y] = None if t[x] is None or t[y] is None else t[y] - t[x]
         out[name] = d
     return out
 

@@ -112,8 +112,11 @@ def derivatives(
             out.append([g if i == driver - 1 else w * m[i] for i in range(4)])
             p = tuple(w * nk for nk in n)
         else:
-            rest = [sum(_binom(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
-                        for q in range(order - 1)) for k in range(3)]
+            if order == 2:  # R_2 = (i psi')^2: the centripetal terms, without the general sum
+                rest = [xs[0][k] * xs[0][k] for k in range(3)]
+            else:
+                rest = [sum(math.comb(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
+                            for q in range(order - 1)) for k in range(3)]
             qc = -(z[0] * rest[0] + z[1] * rest[1] + z[2] * rest[2])
             qr, qi = qc.real, qc.imag
             p = tuple((qr * x[k] + qi * y[k] + g * n[k]) / md for k in range(3))
@@ -125,10 +128,6 @@ def derivatives(
             bell.append(tuple(1j * pk for pk in p))
         xs.append(tuple(1j * pk for pk in p))
     return out
-
-
-def _binom(n: int, k: int) -> int:
-    return math.comb(n, k)
 
 
 def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:

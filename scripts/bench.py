@@ -690,18 +690,21 @@ SWEEP_SIZES = (1, 10, 100, 10_000, 1_000_000)
 
 
 def _per_call(fn, reps: int, budget: float = 0.05) -> float:
-    """Median seconds per call of ``fn``, each repetition a loop sized to ~``budget`` s."""
+    """Median CPU seconds per call of ``fn`` (``time.process_time``: on a shared machine wall
+    time mostly measures the other processes), each repetition a loop of ~``budget`` s."""
     fn()
-    t0 = time.perf_counter()
-    fn()
-    one = max(time.perf_counter() - t0, 1e-7)
-    loops = max(1, int(budget / one))
+    t0 = time.process_time()
+    k = 0
+    while time.process_time() - t0 < 0.01:
+        fn()
+        k += 1
+    loops = max(1, int(budget / (0.01 / max(k, 1))))
     ts = []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(loops):
             fn()
-        ts.append((time.perf_counter() - t0) / loops)
+        ts.append((time.process_time() - t0) / loops)
     return statistics.median(ts)
 
 

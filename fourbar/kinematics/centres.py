@@ -72,23 +72,29 @@ def _cross3(p, q):
     return (p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0])
 
 
-def _meet_one(p, q, r, s):
-    """:func:`_meet` for one pose, on 3-tuples of floats."""
-    l1, l2 = _cross3(p, q), _cross3(r, s)
-    x = _cross3(l1, l2)
-    norm = math.hypot(l1[0], l1[1]) * math.hypot(l2[0], l2[1])
-    return (x[0], x[1], 0.0 if abs(x[2]) <= PARALLEL_TOL * norm else x[2])
-
-
 def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float, float, float]]:
     """:func:`icv_homogeneous` for one pose, in plain floats, from the joint points
-    ``pts = (bx, by, cx, cy)`` of P12 and P23."""
+    ``pts = (bx, by, cx, cy)`` of P12 and P23: :func:`_meet`'s cross products written out with
+    the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the same values, bit for
+    bit, since x - 0 = x and 0 * y = 0)."""
     bx, by, cx, cy = pts
-    j = {"P12": (bx, by, 1.0), "P14": (0.0, 0.0, 1.0), "P23": (cx, cy, 1.0),
-         "P34": (a[3], 0.0, 1.0)}
-    j["P13"] = _meet_one(j["P12"], j["P23"], j["P14"], j["P34"])
-    j["P24"] = _meet_one(j["P14"], j["P12"], j["P34"], j["P23"])
-    return {k: j[k] for k in ICV_NAMES}
+    a4 = a[3]
+    # P13: the coupler line P12 x P23 = (by - cy, cx - bx, bx cy - by cx) meets the ground line
+    # P14 x P34 = (0, a4, 0)
+    l0, l1, l2 = by - cy, cx - bx, bx * cy - by * cx
+    w13 = l0 * a4
+    if abs(w13) <= PARALLEL_TOL * (math.hypot(l0, l1) * math.hypot(0.0, a4)):
+        w13 = 0.0
+    p13 = (-(l2 * a4), 0.0, w13)
+    # P24: the input line P14 x P12 = (-by, bx, 0) meets the output line
+    # P34 x P23 = (-cy, cx - a4, a4 cy)
+    m1, m2 = cx - a4, a4 * cy
+    w24 = -by * m1 - bx * -cy
+    if abs(w24) <= PARALLEL_TOL * (math.hypot(-by, bx) * math.hypot(-cy, m1)):
+        w24 = 0.0
+    p24 = (bx * m2, -(-by * m2), w24)
+    return {"P12": (bx, by, 1.0), "P13": p13, "P14": (0.0, 0.0, 1.0), "P23": (cx, cy, 1.0),
+            "P24": p24, "P34": (a4, 0.0, 1.0)}
 
 
 def _line_direction_one(p, q) -> tuple[float, float]:

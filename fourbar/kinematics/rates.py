@@ -94,39 +94,53 @@ def derivatives(
     the division gives infinities: callers flag it first.
     """
     bx, by, cx, cy = pts
-    z = (complex(bx, by), complex(cx - bx, cy - by), complex(a[3] - cx, -cy))
-    r1 = (-by, by - cy, cy)
+    d = driver - 1
+    r1 = (-by, by - cy, cy)  # the rows of J: -y and x components of z1, z2, z3
     r2 = (bx, cx - bx, a[3] - cx)
-    e = _E[driver]
+    e0, e1, e2 = _E[driver]
     n = (r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2],
          r1[0] * r2[1] - r1[1] * r2[0])
-    x = (r2[1] * e[2] - r2[2] * e[1], r2[2] * e[0] - r2[0] * e[2], r2[0] * e[1] - r2[1] * e[0])
-    y = (e[1] * r1[2] - e[2] * r1[1], e[2] * r1[0] - e[0] * r1[2], e[0] * r1[1] - e[1] * r1[0])
-    md = m[driver - 1]
-    out: list[list[float]] = []
-    xs: list[tuple[complex, complex, complex]] = []  # i psi^(j) per order j
-    bell: list[tuple[complex, complex, complex]] = [(1.0, 1.0, 1.0)]  # B_0 .. B_{n-1}
-    for order, g in enumerate(given, start=1):
-        if order == 1:  # no lower orders: the rates are the basis itself (exact, no cancel)
-            w = g / md
-            out.append([g if i == driver - 1 else w * m[i] for i in range(4)])
-            p = tuple(w * nk for nk in n)
-        else:
-            if order == 2:  # R_2 = (i psi')^2: the centripetal terms, without the general sum
-                rest = [xs[0][k] * xs[0][k] for k in range(3)]
-            else:
-                rest = [sum(math.comb(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
-                            for q in range(order - 1)) for k in range(3)]
-            qc = -(z[0] * rest[0] + z[1] * rest[1] + z[2] * rest[2])
-            qr, qi = qc.real, qc.imag
-            p = tuple((qr * x[k] + qi * y[k] + g * n[k]) / md for k in range(3))
-            th = [p[0], p[1] - p[0], p[2] - p[1], p[2]]
-            th[driver - 1] = g  # given exactly
-            out.append(th)
-            bell.append(tuple(rest[k] + 1j * p[k] for k in range(3)))
-        if order == 1:
-            bell.append(tuple(1j * pk for pk in p))
-        xs.append(tuple(1j * pk for pk in p))
+    md = m[d]
+    # order 1: the rates are the basis itself (each m_i exact, no differences)
+    g = given[0]
+    lam = g / md
+    om = [lam * m[0], lam * m[1], lam * m[2], lam * m[3]]
+    om[d] = g
+    out = [om]
+    if len(given) == 1:
+        return out
+    # Cramer's columns for the right-hand side: x = r2 x e, y = e x r1
+    x = (r2[1] * e2 - r2[2] * e1, r2[2] * e0 - r2[0] * e2, r2[0] * e1 - r2[1] * e0)
+    y = (e1 * r1[2] - e2 * r1[1], e2 * r1[0] - e0 * r1[2], e0 * r1[1] - e1 * r1[0])
+    p1 = (lam * n[0], lam * n[1], lam * n[2])  # psi' = (psi1', psi2', psi4')
+    # order 2: R_2 = (i psi')^2 = -psi'^2, so the right-hand side is sum z_k psi_k'^2 (the
+    # centripetal terms), real part from r2 (x components), imaginary part from -r1
+    k0, k1, k2 = p1[0] * p1[0], p1[1] * p1[1], p1[2] * p1[2]
+    qr = k0 * r2[0] + k1 * r2[1] + k2 * r2[2]
+    qi = -(k0 * r1[0] + k1 * r1[1] + k2 * r1[2])
+    g = given[1]
+    p2 = ((qr * x[0] + qi * y[0] + g * n[0]) / md, (qr * x[1] + qi * y[1] + g * n[1]) / md,
+          (qr * x[2] + qi * y[2] + g * n[2]) / md)
+    acc = [p2[0], p2[1] - p2[0], p2[2] - p2[1], p2[2]]
+    acc[d] = g  # given exactly
+    out.append(acc)
+    if len(given) == 2:
+        return out
+    # order 3 and up: the general Faa di Bruno recursion on complex numbers
+    z = (complex(bx, by), complex(cx - bx, cy - by), complex(a[3] - cx, -cy))
+    xs = [tuple(1j * v for v in p1), tuple(1j * v for v in p2)]  # i psi^(j) per order j
+    bell = [(1.0, 1.0, 1.0), xs[0], tuple(xs[0][k] * xs[0][k] + xs[1][k] for k in range(3))]
+    for order in range(3, len(given) + 1):
+        g = given[order - 1]
+        rest = [sum(math.comb(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
+                    for q in range(order - 1)) for k in range(3)]
+        qc = -(z[0] * rest[0] + z[1] * rest[1] + z[2] * rest[2])
+        pn = tuple((qc.real * x[k] + qc.imag * y[k] + g * n[k]) / md for k in range(3))
+        th = [pn[0], pn[1] - pn[0], pn[2] - pn[1], pn[2]]
+        th[d] = g
+        out.append(th)
+        xs.append(tuple(1j * v for v in pn))
+        bell.append(tuple(rest[k] + xs[-1][k] for k in range(3)))
     return out
 
 

@@ -50,6 +50,7 @@ FLAG_DOC = {
 #: Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
 #: centripetal terms (rate squared times length) would overflow a float.
 MAX_RATE = 1e100
+_MAX_ACC = MAX_RATE**2
 
 
 def _number(name: str, value: object, limit: float = math.inf) -> float:
@@ -96,9 +97,21 @@ class State:
     alpha: dict[int, float]
     ratios: dict[tuple[int, int], float]
     icv: dict[str, tuple[float, float] | None]
-    kennedy: dict[str, dict[str, float | None]] = field(default_factory=dict)
-    collineation: dict | None = None
     flags: list[str] = field(default_factory=list)
+    #: the six centres as homogeneous points on unit lengths, and the size they scale by:
+    #: what :attr:`kennedy` and :attr:`collineation` are computed from, on first use
+    _hom: dict | None = field(default=None, repr=False, compare=False)
+    _size: float = field(default=1.0, repr=False, compare=False)
+
+    @cached_property
+    def kennedy(self) -> dict[str, dict[str, float | None]]:
+        """Signed distances d_XY along each Aronhold-Kennedy line (computed on first use)."""
+        return _scaled_distances(centres.kennedy_distances(None, None, self._hom), self._size)
+
+    @cached_property
+    def collineation(self) -> dict | None:
+        """The collineation axis through P13 and P24 (computed on first use)."""
+        return _scaled_axis(centres.collineation_axis(None, None, self._hom), self._size)
 
     @property
     def grashof(self) -> str:
@@ -127,7 +140,8 @@ def _scaled_axis(axis: dict | None, size: float) -> dict | None:
 #: 0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size.
 REST_TOL = 8 * 2.0**-52
 
-_OPPOSITE = (2, 3, 0, 1)  # joint i's rate is proportional to sin(theta of this joint)
+_DEG = 180.0 / math.pi
+_PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
 
 
 def _wrap360_one(x: float) -> float:
@@ -163,6 +177,8 @@ def range_message(linkage: Linkage, driver: int, prefix: str = "") -> str:
 
 def _ratio_table(m: list[float], zero: list[bool]) -> dict[tuple[int, int], float]:
     """theta_i'/theta_j' = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
+    if not (zero[0] or zero[1] or zero[2] or zero[3]):
+        return {k: m[i] / m[j] for k, i, j in _PAIR_INDEX}
     out = {}
     for i, j in PAIRS:
         mi, mj = m[i - 1], m[j - 1]
@@ -215,23 +231,32 @@ def analyze(
     >>> [round(st.ratios[k], 4) for k in pairs]
     [1.0657, -1.2593, -3.9492, -4.2085, 0.3189, 3.3419]
     """
-    driver = _check_joint(driver)
-    sigma = mode_sign(mode)
-    t = _wrap360_one(_number(f"theta{driver}", theta))  # reduce first: radians of 1e12 deg
-    w = _number("omega", omega, MAX_RATE)
-    al = _number("alpha", alpha, MAX_RATE**2)
+    # fast paths for the usual types; the checking functions for everything else
+    if driver.__class__ is not int or not 0 < driver < 5:
+        driver = _check_joint(driver)
+    sigma = -1 if mode == "minus" else 1 if mode == "plus" else mode_sign(mode)
+    t = theta if theta.__class__ is float and -1e300 < theta < 1e300 else _number(
+        f"theta{driver}", theta)
+    t = _wrap360_one(t)  # reduce first: radians of 1e12 deg lose digits
+    w = omega if omega.__class__ is float and -MAX_RATE <= omega <= MAX_RATE else _number(
+        "omega", omega, MAX_RATE)
+    al = alpha if alpha.__class__ is float and -_MAX_ACC <= alpha <= _MAX_ACC else _number(
+        "alpha", alpha, _MAX_ACC)
     unit, size = linkage.unit, linkage.scale  # kernels on lengths of sum 1; centres scaled back
     d = driver - 1
     try:
         th, pts, toggle, fold = pose_one(unit, math.radians(t), driver, sigma)
     except OutOfRangeError:
         raise OutOfRangeError(range_message(linkage, driver)) from None
-    deg = [_wrap360_one(math.degrees(x)) for x in th]
+    # th is in [0, 2 pi): degrees in [0, 360], 360 only by rounding (then 0, as wrap360 does)
+    deg = [x * _DEG if x * _DEG < 360.0 else 0.0 for x in th]
     deg[d] = t  # the given angle exactly, without a radian trip
     m = basis_one(unit, th)
     # a joint is at rest where the angle opposite it is 0 or 180 deg; the driver where the
     # triangle opposite it is flat (decided from its sides: the toggle of pose_one)
-    zero = [abs(math.sin(th[_OPPOSITE[i]])) <= REST_TOL for i in range(4)]
+    a1, a2, a3, a4 = unit  # m_i = (two links) sin(opposite angle): at rest if that sine is 0
+    zero = [abs(m[0]) <= REST_TOL * (a2 * a3), abs(m[1]) <= REST_TOL * (a3 * a4),
+            abs(m[2]) <= REST_TOL * (a1 * a4), abs(m[3]) <= REST_TOL * (a1 * a2)]
     zero[d] = zero[d] or toggle
     flags: list[str] = []
     if fold:
@@ -249,12 +274,16 @@ def analyze(
         om[d], acc[d] = w, al
     else:
         om, acc = derivatives(unit, pts, m, driver, (w, al))
-        om = [0.0 if zero[i] and i != d else om[i] for i in range(4)]
+        if zero[0] or zero[1] or zero[2] or zero[3]:
+            om = [0.0 if zero[i] and i != d else om[i] for i in range(4)]
     hom = icv_one(unit, pts)  # on unit lengths: no product of sizes overflows
-    icvs: dict[str, tuple[float, float] | None] = {}
-    for name, p in hom.items():
+    bx, by, cx, cy = pts
+    icvs: dict[str, tuple[float, float] | None] = {
+        "P12": (bx * size + 0.0, by * size + 0.0), "P13": None, "P14": (0.0, 0.0),
+        "P23": (cx * size + 0.0, cy * size + 0.0), "P24": None, "P34": (a4 * size, 0.0)}
+    for name in ("P13", "P24"):  # the secondary centres, possibly at infinity
+        p = hom[name]
         if p[2] == 0.0:
-            icvs[name] = None
             if not fold:  # the flat fold: the centres' notes would promise a ratio of 1
                 flags.append(f"{name}-at-infinity")
         else:
@@ -265,14 +294,15 @@ def analyze(
         mode=mode_name(sigma),
         driver=driver,
         theta={1: deg[0], 2: deg[1], 3: deg[2], 4: deg[3]},
-        v={i + 1: _half_angle_one(deg[i]) for i in range(4)},
+        v={1: _half_angle_one(deg[0]), 2: _half_angle_one(deg[1]), 3: _half_angle_one(deg[2]),
+           4: _half_angle_one(deg[3])},
         omega={1: om[0], 2: om[1], 3: om[2], 4: om[3]},
         alpha={1: acc[0], 2: acc[1], 3: acc[2], 4: acc[3]},
         ratios=ratios,
         icv=icvs,
-        kennedy=_scaled_distances(centres.kennedy_distances(unit, None, hom), size),
-        collineation=_scaled_axis(centres.collineation_axis(unit, None, hom), size),
         flags=flags,
+        _hom=hom,
+        _size=size,
     )
 
 
@@ -289,7 +319,7 @@ def _small_sweep(a, t, driver, sigma, w, al, degrees_out):
         return None
     w, al = float(w), float(al)
     ths, oms, accs = [], [], []
-    for x in t.tolist():
+    for x in t:
         deg = _wrap360_one(x)
         try:
             ang, pts, toggle, _ = pose_one(a, math.radians(deg), driver, sigma)
@@ -374,11 +404,26 @@ def sweep(
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
+    scalar_rates = isinstance(omega, (int, float)) and isinstance(alpha, (int, float))
+    if scalar_rates:  # plain numbers: checked without array machinery
+        w, al = _number("omega", omega, MAX_RATE), _number("alpha", alpha, _MAX_ACC)
+    else:
+        w = check_angles(omega, "omega")
+        al = check_angles(alpha, "alpha")
+        if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > _MAX_ACC:
+            raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {_MAX_ACC:g}")
+    if scalar_rates and isinstance(theta, (list, tuple)) and len(theta) <= SMALL_SWEEP:
+        # a short list of angles: the single-configuration path, no arrays until the end
+        try:
+            vals = [float(x) for x in theta]
+        except (TypeError, ValueError):
+            vals = None
+        if vals is not None and all(math.isfinite(x) for x in vals) and vals:
+            small = _small_sweep(linkage.unit, vals, driver, sigma, w, al, degrees_out)
+            if small is not None:
+                th, om, acc = (np.array(x, dtype=float) for x in small)
+                return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)
     t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
-    w = check_angles(omega, "omega")
-    al = check_angles(alpha, "alpha")
-    if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > MAX_RATE**2:
-        raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {MAX_RATE**2:g}")
     shape = t.shape
     t = t.ravel()
     n = t.shape[0]
@@ -386,7 +431,7 @@ def sweep(
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
     a = linkage.unit  # angles and rates depend only on the length ratios
     if n <= SMALL_SWEEP:
-        small = _small_sweep(a, t, driver, sigma, w, al, degrees_out)
+        small = _small_sweep(a, t.tolist(), driver, sigma, w, al, degrees_out)
         if small is not None:
             th, om, acc = (np.array(x, dtype=float).reshape(shape + (4,)) for x in small)
             return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)

@@ -149,7 +149,7 @@ def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:
     0 and +-1, so most of the generic Cramer products vanish: they cost no array pass)."""
     acc = None
     for c, v in zip(coef, vec, strict=True):
-        if c == 0.0 or (np.isscalar(v) and v == 0.0):
+        if c == 0.0 or (v.__class__ is float and v == 0.0):
             continue
         t = v if c == 1.0 else (-v if c == -1.0 else c * v)
         acc = t if acc is None else acc + t
@@ -260,9 +260,8 @@ def rates_from_rows(
 
 
 def _mul(u: NDArray | float, v: NDArray | float) -> NDArray | float:
-    """u * v, or a scalar 0.0 when either is a scalar zero (no array pass)."""
-    if (np.isscalar(u) or np.ndim(u) == 0) and u == 0.0:
-        return 0.0
-    if (np.isscalar(v) or np.ndim(v) == 0) and v == 0.0:
+    """u * v, or a scalar 0.0 when either is a float zero (no array pass). Callers pass
+    Python floats for scalars (0-d arrays are converted by :func:`fourbar.sweep`)."""
+    if (u.__class__ is float and u == 0.0) or (v.__class__ is float and v == 0.0):
         return 0.0
     return u * v

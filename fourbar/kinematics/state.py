@@ -92,7 +92,6 @@ class State:
     mode: str
     driver: int
     theta: dict[int, float]
-    v: dict[int, float]
     omega: dict[int, float]
     alpha: dict[int, float]
     ratios: dict[tuple[int, int], float]
@@ -102,6 +101,11 @@ class State:
     #: what :attr:`kennedy` and :attr:`collineation` are computed from, on first use
     _hom: dict | None = field(default=None, repr=False, compare=False)
     _size: float = field(default=1.0, repr=False, compare=False)
+
+    @cached_property
+    def v(self) -> dict[int, float]:
+        """v_i = tan(theta_i/2), ``inf`` at 180 deg (Eq. 5; computed on first use)."""
+        return {i: _half_angle_one(t) for i, t in self.theta.items()}
 
     @cached_property
     def kennedy(self) -> dict[str, dict[str, float | None]]:
@@ -294,8 +298,6 @@ def analyze(
         mode=mode_name(sigma),
         driver=driver,
         theta={1: deg[0], 2: deg[1], 3: deg[2], 4: deg[3]},
-        v={1: _half_angle_one(deg[0]), 2: _half_angle_one(deg[1]), 3: _half_angle_one(deg[2]),
-           4: _half_angle_one(deg[3])},
         omega={1: om[0], 2: om[1], 3: om[2], 4: om[3]},
         alpha={1: acc[0], 2: acc[1], 3: acc[2], 4: acc[3]},
         ratios=ratios,
@@ -412,6 +414,8 @@ def sweep(
         al = check_angles(alpha, "alpha")
         if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > _MAX_ACC:
             raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {_MAX_ACC:g}")
+        w = float(w) if np.ndim(w) == 0 else w  # the kernels take scalars as Python floats
+        al = float(al) if np.ndim(al) == 0 else al
     if scalar_rates and isinstance(theta, (list, tuple)) and len(theta) <= SMALL_SWEEP:
         # a short list of angles: the single-configuration path, no arrays until the end
         try:

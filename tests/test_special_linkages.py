@@ -181,7 +181,9 @@ def test_rates_agree_with_finite_differences(pose, omega):
     e = complex(math.cos(math.radians(t)), math.sin(math.radians(t)))
     a1, a2, a3, a4 = lk.unit
     diag = {1: abs(a1 * e - a4), 2: abs(a1 + a2 * e), 3: abs(a2 + a3 * e), 4: abs(a4 + a3 * e)}[d]
-    if diag < 1e-3 or min(lk.unit) < 1e-6:  # (and the short-link limit noted above)
+    # a link of relative length L has its direction to ~eps / L: over a step of 1e-6 that
+    # is noise of eps / (L 1e-6) in the differences, so short links are checked elsewhere
+    if diag < 1e-3 or min(lk.unit) < 1e-4:
         return
     # next to a change point's fold the two branches cross, and a mode (an orientation) does
     # not say which one a step follows: a known limit, flagged at the fold itself

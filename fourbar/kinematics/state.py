@@ -86,6 +86,9 @@ class State:
         The collineation axis through P13 and P24 (a point and a unit direction).
     flags : list[str]
         Singular features of the pose; see :data:`FLAG_DOC`.
+
+    ``v``, ``kennedy`` and ``collineation`` are computed on first use (most callers never
+    read them, and one configuration is the call people wait for).
     """
 
     linkage: Linkage

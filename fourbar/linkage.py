@@ -10,6 +10,8 @@ import math
 from dataclasses import dataclass
 from functools import cached_property
 
+import numpy as np
+
 from fourbar.errors import FourbarError
 
 #: Relative tolerance, scaled by the sum of the link lengths, under which two length sums
@@ -51,6 +53,63 @@ def _as_length(name: str, value: object) -> float:
     if x <= 0.0:
         raise FourbarError(f"{name} must be positive, got {value!r}")
     return x
+
+
+def grashof_class(a: tuple[float, float, float, float]) -> str:
+    """The one home of the Grashof class of link lengths ``a = (a1, a2, a3, a4)``: one of
+    :data:`GRASHOF_CLASSES`.
+
+    With ``s`` the shortest and ``l`` the longest link and ``p, q`` the others: ``s + l < p + q``
+    is Grashof, and the shortest link names the class (input: crank-rocker, ground: drag-link,
+    output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a non-Grashof
+    triple-rocker; equality (within :data:`REL_TOL` of the sum) is a change-point linkage.
+
+    >>> grashof_class((5, 6, 8, 2))
+    'drag-link'
+    """
+    a = tuple(float(x) for x in a)
+    s, l = min(a), max(a)
+    excess = (s + l) - (sum(a) - s - l)
+    if abs(excess) <= REL_TOL * sum(a):
+        return "change-point"
+    if excess > 0:
+        return "triple-rocker"
+    return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)]
+
+
+def freudenstein_k(a: tuple[float, float, float, float]) -> dict[str, float]:
+    """Freudenstein's parameters k1..k5 of link lengths ``a`` (Eqs. 2 and 4)."""
+    a1, a2, a3, a4 = a
+    return {
+        "k1": (a1**2 - a2**2 + a3**2 + a4**2) / (2 * a1 * a3),
+        "k2": a4 / a1,
+        "k3": a4 / a3,
+        "k4": a4 / a2,
+        "k5": (a3**2 - a1**2 - a2**2 - a4**2) / (2 * a1 * a2),
+    }
+
+
+def io_factors(a: tuple[float, float, float, float]) -> dict[str, float]:
+    """The one home of the factors A1..D2 and products A, B, C, D of the algebraic IO
+    equations (Eq. 5) of link lengths ``a``.
+
+    >>> io_factors((5.0, 6.0, 8.0, 2.0))["A"]   # A = A1 A2 = (a1 - a2 - a3 + a4)(a1 + a2 - a3 + a4)
+    -35.0
+    """
+    a1, a2, a3, a4 = a
+    f = {
+        "A1": a1 - a2 - a3 + a4,
+        "A2": a1 + a2 - a3 + a4,
+        "B1": a1 - a2 + a3 + a4,
+        "B2": a1 + a2 + a3 + a4,
+        "C1": a1 - a2 + a3 - a4,
+        "C2": a1 + a2 + a3 - a4,
+        "D1": a1 + a2 - a3 - a4,
+        "D2": a1 - a2 - a3 - a4,
+    }
+    for p in "ABCD":
+        f[p] = f[p + "1"] * f[p + "2"]
+    return f
 
 
 @dataclass(frozen=True)
@@ -104,12 +163,12 @@ class Linkage:
         """The link lengths ``(a1, a2, a3, a4)``."""
         return (self.a1, self.a2, self.a3, self.a4)
 
-    @property
+    @cached_property
     def scale(self) -> float:
         """Sum of the link lengths, the length scale of every tolerance."""
         return self.a1 + self.a2 + self.a3 + self.a4
 
-    @property
+    @cached_property
     def unit(self) -> tuple[float, float, float, float]:
         """The lengths divided by :attr:`scale` (sum 1): what the numeric kernels work on, so
         that no product of lengths can overflow or underflow."""
@@ -126,44 +185,17 @@ class Linkage:
         non-Grashof triple-rocker; equality (within :data:`REL_TOL`) is a change-point linkage,
         which can fold into a flat pose where both assembly modes meet.
         """
-        a = self.a
-        s, l = min(a), max(a)
-        excess = (s + l) - (sum(a) - s - l)
-        if abs(excess) <= REL_TOL * self.scale:
-            return "change-point"
-        if excess > 0:
-            return "triple-rocker"
-        return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)]
+        return grashof_class(self.a)
 
     @property
     def k(self) -> dict[str, float]:
         """Freudenstein's parameters k1..k5 (Eqs. 2 and 4)."""
-        a1, a2, a3, a4 = self.a
-        return {
-            "k1": (a1**2 - a2**2 + a3**2 + a4**2) / (2 * a1 * a3),
-            "k2": a4 / a1,
-            "k3": a4 / a3,
-            "k4": a4 / a2,
-            "k5": (a3**2 - a1**2 - a2**2 - a4**2) / (2 * a1 * a2),
-        }
+        return freudenstein_k(self.a)
 
     @property
     def coefficients(self) -> dict[str, float]:
         """The factors A1..D2 and products A, B, C, D of the algebraic IO equations (Eq. 5)."""
-        a1, a2, a3, a4 = self.a
-        f = {
-            "A1": a1 - a2 - a3 + a4,
-            "A2": a1 + a2 - a3 + a4,
-            "B1": a1 - a2 + a3 + a4,
-            "B2": a1 + a2 + a3 + a4,
-            "C1": a1 - a2 + a3 - a4,
-            "C2": a1 + a2 + a3 - a4,
-            "D1": a1 + a2 - a3 - a4,
-            "D2": a1 - a2 - a3 - a4,
-        }
-        for p in "ABCD":
-            f[p] = f[p + "1"] * f[p + "2"]
-        return f
+        return io_factors(self.a)
 
     def cos_bounds(self, joint: int = 1) -> tuple[float, float]:
         """Bounds ``(lo, hi)`` on cos(theta_joint) for which the chain closes.
@@ -199,8 +231,16 @@ class Linkage:
             return None
         if lo > 1.0 + tol or hi < -1.0 - tol:
             raise FourbarError(f"joint {joint} has no position at which the chain closes")
-        t_max = math.degrees(math.acos(max(-1.0, lo)))  # |theta| <= t_max from the lower bound
-        t_min = math.degrees(math.acos(min(1.0, hi)))  # |theta| >= t_min from the upper bound
+        # the ends from the triangle of the joint's two links and the extreme diagonals, by
+        # half-angle formulas: acos of the cosine bounds loses digits near 0 and 180 deg
+        ip, iq, sgn, (ir, is_) = _DIAGONALS[_check_joint(joint)]
+        a = self.a
+        p, q, r, s = a[ip], a[iq], a[ir], a[is_]
+        i_lo, i_hi = interior_angle(abs(r - s), p, q), interior_angle(r + s, p, q)
+        if sgn < 0:  # theta is the interior angle itself
+            t_min, t_max = math.degrees(i_lo), math.degrees(i_hi)
+        else:  # theta is its supplement
+            t_min, t_max = 180.0 - math.degrees(i_hi), 180.0 - math.degrees(i_lo)
         if t_min <= 0.0 and t_max >= 180.0:
             return [(-180.0, 180.0)]
         if t_min <= 0.0:
@@ -213,7 +253,21 @@ class Linkage:
         return f"Linkage(a1={self.a1:g}, a2={self.a2:g}, a3={self.a3:g}, a4={self.a4:g})"
 
 
+def interior_angle(d: float, p: float, q: float) -> float:
+    """The angle (radians, [0, pi]) between sides p and q of the triangle whose third side is
+    d, by the half-angle form tan(t/2) = sqrt((d^2 - (p - q)^2) / ((p + q)^2 - d^2)) (the law of
+    cosines without its cancellation near 0 and pi); 0 or pi beyond the triangle's limits."""
+    u = (d - (p - q)) * (d + (p - q))
+    v = ((p + q) - d) * ((p + q) + d)
+    if u <= 0.0:
+        return 0.0
+    if v <= 0.0:
+        return math.pi
+    return 2.0 * math.atan2(math.sqrt(u), math.sqrt(v))
+
+
 def _check_joint(joint: object) -> int:
-    if joint not in (1, 2, 3, 4) or isinstance(joint, bool):
+    """A joint number 1..4 (any number equal to one), never a bool (``True == 1``)."""
+    if isinstance(joint, (bool, np.bool_)) or joint not in (1, 2, 3, 4):
         raise FourbarError(f"joint must be 1, 2, 3 or 4, got {joint!r}")
-    return int(joint)  # type: ignore[arg-type]
+    return int(joint)  # type: ignore[call-overload]

@@ -23,8 +23,12 @@ and Eq. (25) reads theta3'/theta2' = -d_P13P12/(d_P13P12 + d_P12P23). See the ve
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
+
+from fourbar.kinematics.position import points_from_angles
 
 #: A homogeneous point whose W, relative to the lines that meet there, is below this is at
 #: infinity (the two lines are parallel to within about 1e-12 rad).
@@ -50,19 +54,57 @@ def _cross(p: NDArray, q: NDArray) -> NDArray:
 
 
 def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
-    """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``."""
-    a1, a2, _, a4 = a
-    t1, t2 = th[..., 0], th[..., 1]
-    one = np.ones_like(t1)
-    zero = np.zeros_like(t1)
-    bx, by = a1 * np.cos(t1), a1 * np.sin(t1)
-    cx, cy = bx + a2 * np.cos(t1 + t2), by + a2 * np.sin(t1 + t2)
+    """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``, from
+    :func:`fourbar.kinematics.position.points_from_angles` (the one home of the joint points)."""
+    bx, by, cx, cy = points_from_angles(a, th)
+    one = np.ones_like(bx)
+    zero = np.zeros_like(bx)
     return {
         "P14": np.stack([zero, zero, one], -1),
-        "P34": np.stack([a4 * one, zero, one], -1),
+        "P34": np.stack([a[3] * one, zero, one], -1),
         "P12": np.stack([bx, by, one], -1),
         "P23": np.stack([cx, cy, one], -1),
     }
+
+
+def _cross3(p, q):
+    """Cross product of two 3-tuples of floats."""
+    return (p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0])
+
+
+def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float, float, float]]:
+    """:func:`icv_homogeneous` for one pose, in plain floats, from the joint points
+    ``pts = (bx, by, cx, cy)`` of P12 and P23: :func:`_meet`'s cross products written out with
+    the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the same values, bit for
+    bit, since x - 0 = x and 0 * y = 0)."""
+    bx, by, cx, cy = pts
+    a4 = a[3]
+    # P13: the coupler line P12 x P23 = (by - cy, cx - bx, bx cy - by cx) meets the ground line
+    # P14 x P34 = (0, a4, 0)
+    l0, l1, l2 = by - cy, cx - bx, bx * cy - by * cx
+    w13 = l0 * a4
+    if abs(w13) <= PARALLEL_TOL * (math.hypot(l0, l1) * math.hypot(0.0, a4)):
+        w13 = 0.0
+    p13 = (-(l2 * a4), 0.0, w13)
+    # P24: the input line P14 x P12 = (-by, bx, 0) meets the output line
+    # P34 x P23 = (-cy, cx - a4, a4 cy)
+    m1, m2 = cx - a4, a4 * cy
+    w24 = -by * m1 - bx * -cy
+    if abs(w24) <= PARALLEL_TOL * (math.hypot(-by, bx) * math.hypot(-cy, m1)):
+        w24 = 0.0
+    p24 = (bx * m2, -(-by * m2), w24)
+    return {"P12": (bx, by, 1.0), "P13": p13, "P14": (0.0, 0.0, 1.0), "P23": (cx, cy, 1.0),
+            "P24": p24, "P34": (a4, 0.0, 1.0)}
+
+
+def _line_direction_one(p, q) -> tuple[float, float]:
+    """:func:`line_direction` for one pair of homogeneous 3-tuples."""
+    ln = _cross3(p, q)
+    dx, dy = ln[1], -ln[0]
+    if dx < 0 or (dx == 0 and dy < 0):
+        dx, dy = -dx, -dy
+    n = math.hypot(dx, dy)
+    return (dx / n, dy / n)
 
 
 def _meet(p: NDArray, q: NDArray, r: NDArray, s: NDArray) -> NDArray:
@@ -86,18 +128,6 @@ def icv_homogeneous(a: tuple[float, float, float, float], th: NDArray) -> dict[s
     return {k: j[k] for k in ICV_NAMES}
 
 
-def icv(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
-    """All six ICVs as Cartesian points ``(..., 2)``; ``nan`` rows where a centre is at infinity
-    (use :func:`icv_homogeneous` to tell, or the public :func:`fourbar.analyze`, which reports
-    such a centre as ``None``)."""
-    out = {}
-    for k, p in icv_homogeneous(a, th).items():
-        w = p[..., 2:3]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out[k] = np.where(w == 0.0, np.nan, p[..., :2] / w)
-    return out
-
-
 def line_direction(p: NDArray, q: NDArray) -> NDArray:
     """Unit direction of the line through homogeneous points p, q, oriented to positive x
     (positive y if vertical): the convention of the signed distances d_XY."""
@@ -109,11 +139,18 @@ def line_direction(p: NDArray, q: NDArray) -> NDArray:
     return np.stack([dx / n, dy / n], axis=-1)
 
 
-def signed_distance(p: NDArray, q: NDArray, u: NDArray) -> NDArray:
-    """d_PQ: coordinate of Q minus that of P along the unit direction u (finite points only)."""
-    return (q[..., 0] / q[..., 2] - p[..., 0] / p[..., 2]) * u[..., 0] + (
-        q[..., 1] / q[..., 2] - p[..., 1] / p[..., 2]
-    ) * u[..., 1]
+def line_coordinate(p, u):
+    """The coordinate t = x u_x + y u_y of the finite homogeneous point p along the unit
+    direction u (3-tuples of floats, or arrays ``(..., 3)`` and ``(..., 2)``)."""
+    if isinstance(p, tuple):
+        return p[0] / p[2] * u[0] + p[1] / p[2] * u[1]
+    return p[..., 0] / p[..., 2] * u[..., 0] + p[..., 1] / p[..., 2] * u[..., 1]
+
+
+def signed_distance(p, q, u):
+    """The one home of d_PQ: the coordinate of Q minus that of P along the unit direction u
+    (finite homogeneous points only; arrays or 3-tuples of floats)."""
+    return line_coordinate(q, u) - line_coordinate(p, u)
 
 
 def kennedy_ratio(p: NDArray, q: NDArray, r: NDArray, u: NDArray) -> NDArray:
@@ -166,16 +203,15 @@ def kennedy_distances(
     out: dict[str, dict[str, float | None]] = {}
     for name, (pts, _) in KENNEDY_LINES.items():
         _, q, r = pts  # the first is the secondary centre (may be at infinity); q, r: primary
-        u = line_direction(c[q], c[r])
+        pt = {x: tuple(map(float, c[x])) for x in pts}
+        u = _line_direction_one(pt[q], pt[r])
+        # d_XY = t_Y - t_X (signed_distance) from each centre's coordinate, computed once
+        t = {x: (line_coordinate(pt[x], u) if pt[x][2] != 0.0 else None) for x in pts}
         d: dict[str, float | None] = {}
         for x in pts:
             for y in pts:
-                if x == y:
-                    continue
-                if c[x][2] == 0.0 or c[y][2] == 0.0:
-                    d[x + y] = None
-                else:
-                    d[x + y] = float(signed_distance(c[x], c[y], u))
+                if x != y:
+                    d[x + y] = None if t[x] is None or t[y] is None else t[y] - t[x]
         out[name] = d
     return out
 

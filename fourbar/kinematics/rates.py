@@ -19,6 +19,8 @@ This module is the loop-closure route. The paper's algebraic route (Eqs. 11-20, 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -34,14 +36,112 @@ _E = {
 def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
     """Velocity basis m (shape ``th.shape``): theta_i' / theta_j' = m_i / m_j.
 
-    ``th`` holds theta1..theta4 in radians on its last axis.
+    ``th`` holds theta1..theta4 in radians on its last axis. Each joint's rate is proportional
+    to the sine of the *opposite* joint's angle times the two links that meet there,
+
+        m = (a2 a3 sin(theta3), a3 a4 sin(theta4), -a1 a4 sin(theta1), a1 a2 sin(theta2)),
+
+    which is the cross-product form (n1, n2 - n1, n3 - n2, n3) of the module docstring with
+    the loop closure used to remove the differences: every component is accurate relative to
+    itself (no cancellation), and a joint is at rest exactly when the opposite angle is 0 or
+    180 deg.
     """
-    a1, a2, a3, _ = a
-    t1, t2, t3, t4 = np.moveaxis(th, -1, 0)
-    n1 = a2 * a3 * np.sin(t3)
-    n2 = a1 * a3 * np.sin(t4 - t1)
-    n3 = a1 * a2 * np.sin(t2)
-    return np.stack([n1, n2 - n1, n3 - n2, n3], axis=-1)
+    a1, a2, a3, a4 = a
+    s = np.sin(th)
+    out = np.empty(np.shape(th))
+    out[..., 0] = (a2 * a3) * s[..., 2]
+    out[..., 1] = (a3 * a4) * s[..., 3]
+    out[..., 2] = (-a1 * a4) * s[..., 0]
+    out[..., 3] = (a1 * a2) * s[..., 1]
+    return out
+
+
+def basis_one(a: tuple[float, float, float, float], th) -> list[float]:
+    """:func:`basis` for one pose (four floats, radians), in plain floats."""
+    a1, a2, a3, a4 = a
+    return [a2 * a3 * math.sin(th[2]), a3 * a4 * math.sin(th[3]), -a1 * a4 * math.sin(th[0]),
+            a1 * a2 * math.sin(th[1])]
+
+
+def derivatives(
+    a: tuple[float, float, float, float],
+    pts: tuple[float, float, float, float],
+    m: list[float],
+    driver: int,
+    given: tuple[float, ...],
+) -> list[list[float]]:
+    """Joint-angle derivatives of every order the driver's are given for, one pose, floats.
+
+    The loop closure z1 + z2 + z3 = a4 with z1 = a1 e^{i psi1}, z2 = a2 e^{i psi2},
+    z3 = -a3 e^{i psi4} (module docstring) differentiated n times is, by Faa di Bruno's
+    formula, sum_k z_k B_n(i psi_k', ..., i psi_k^(n)) = 0 with B_n the complete Bell
+    polynomial. Its only term in the unknown psi^(n) is i psi_k^(n); the rest, R_n, holds lower
+    orders. So every order solves the same 3 x 3 system J psi^(n) = -sum z_k R_n,k,
+    e_d . psi^(n) = given[n - 1], by Cramer's rule with determinant m_d: order 1 gives the
+    rates (Eq. 21's ratios m_i / m_d), order 2 the accelerations, order 3 the jerk.
+
+    Parameters
+    ----------
+    a : the link lengths
+    pts : (bx, by, cx, cy), the joint points P12 and P23 of the pose
+    m : the velocity basis of the pose (:func:`basis_one`)
+    driver : 1..4
+    given : the driver's derivatives (theta_d', theta_d'', ...); one output order each.
+
+    Returns
+    -------
+    list of [theta1^(n), ..., theta4^(n)] for n = 1..len(given). At a dead centre (m_d = 0)
+    the division gives infinities: callers flag it first.
+    """
+    bx, by, cx, cy = pts
+    d = driver - 1
+    r1 = (-by, by - cy, cy)  # the rows of J: -y and x components of z1, z2, z3
+    r2 = (bx, cx - bx, a[3] - cx)
+    e0, e1, e2 = _E[driver]
+    n = (r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2],
+         r1[0] * r2[1] - r1[1] * r2[0])
+    md = m[d]
+    # order 1: the rates are the basis itself (each m_i exact, no differences)
+    g = given[0]
+    lam = g / md
+    om = [lam * m[0], lam * m[1], lam * m[2], lam * m[3]]
+    om[d] = g
+    out = [om]
+    if len(given) == 1:
+        return out
+    # Cramer's columns for the right-hand side: x = r2 x e, y = e x r1
+    x = (r2[1] * e2 - r2[2] * e1, r2[2] * e0 - r2[0] * e2, r2[0] * e1 - r2[1] * e0)
+    y = (e1 * r1[2] - e2 * r1[1], e2 * r1[0] - e0 * r1[2], e0 * r1[1] - e1 * r1[0])
+    p1 = (lam * n[0], lam * n[1], lam * n[2])  # psi' = (psi1', psi2', psi4')
+    # order 2: R_2 = (i psi')^2 = -psi'^2, so the right-hand side is sum z_k psi_k'^2 (the
+    # centripetal terms), real part from r2 (x components), imaginary part from -r1
+    k0, k1, k2 = p1[0] * p1[0], p1[1] * p1[1], p1[2] * p1[2]
+    qr = k0 * r2[0] + k1 * r2[1] + k2 * r2[2]
+    qi = -(k0 * r1[0] + k1 * r1[1] + k2 * r1[2])
+    g = given[1]
+    p2 = ((qr * x[0] + qi * y[0] + g * n[0]) / md, (qr * x[1] + qi * y[1] + g * n[1]) / md,
+          (qr * x[2] + qi * y[2] + g * n[2]) / md)
+    acc = [p2[0], p2[1] - p2[0], p2[2] - p2[1], p2[2]]
+    acc[d] = g  # given exactly
+    out.append(acc)
+    if len(given) == 2:
+        return out
+    # order 3 and up: the general Faa di Bruno recursion on complex numbers
+    z = (complex(bx, by), complex(cx - bx, cy - by), complex(a[3] - cx, -cy))
+    xs = [tuple(1j * v for v in p1), tuple(1j * v for v in p2)]  # i psi^(j) per order j
+    bell = [(1.0, 1.0, 1.0), xs[0], tuple(xs[0][k] * xs[0][k] + xs[1][k] for k in range(3))]
+    for order in range(3, len(given) + 1):
+        g = given[order - 1]
+        rest = [sum(math.comb(order - 1, q) * bell[order - 1 - q][k] * xs[q][k]
+                    for q in range(order - 1)) for k in range(3)]
+        qc = -(z[0] * rest[0] + z[1] * rest[1] + z[2] * rest[2])
+        pn = tuple((qc.real * x[k] + qc.imag * y[k] + g * n[k]) / md for k in range(3))
+        th = [pn[0], pn[1] - pn[0], pn[2] - pn[1], pn[2]]
+        th[d] = g
+        out.append(th)
+        xs.append(tuple(1j * v for v in pn))
+        bell.append(tuple(rest[k] + xs[-1][k] for k in range(3)))
+    return out
 
 
 def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:
@@ -49,7 +149,7 @@ def _dot(coef: tuple[float, ...], vec: tuple) -> NDArray | float:
     0 and +-1, so most of the generic Cramer products vanish: they cost no array pass)."""
     acc = None
     for c, v in zip(coef, vec, strict=True):
-        if c == 0.0 or (np.isscalar(v) and v == 0.0):
+        if c == 0.0 or (v.__class__ is float and v == 0.0):
             continue
         t = v if c == 1.0 else (-v if c == -1.0 else c * v)
         acc = t if acc is None else acc + t
@@ -83,7 +183,8 @@ def rates(
     p2 = t1 + t2
     r1 = (-a1 * np.sin(t1), -a2 * np.sin(p2), a3 * np.sin(t4))
     r2 = (a1 * np.cos(t1), a2 * np.cos(p2), -a3 * np.cos(t4))
-    return rates_from_rows(r1, r2, driver, omega, alpha)
+    om, al, _ = rates_from_rows(r1, r2, driver, omega, alpha, None)
+    return om, al, basis(a, th)  # the basis in its cancellation-free form, as analyze uses
 
 
 def rates_from_points(
@@ -159,9 +260,8 @@ def rates_from_rows(
 
 
 def _mul(u: NDArray | float, v: NDArray | float) -> NDArray | float:
-    """u * v, or a scalar 0.0 when either is a scalar zero (no array pass)."""
-    if (np.isscalar(u) or np.ndim(u) == 0) and u == 0.0:
-        return 0.0
-    if (np.isscalar(v) or np.ndim(v) == 0) and v == 0.0:
+    """u * v, or a scalar 0.0 when either is a float zero (no array pass). Callers pass
+    Python floats for scalars (0-d arrays are converted by :func:`fourbar.sweep`)."""
+    if (u.__class__ is float and u == 0.0) or (v.__class__ is float and v == 0.0):
         return 0.0
     return u * v

@@ -10,8 +10,9 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from fourbar.errors import FourbarError
+from fourbar.errors import FourbarError, OutOfRangeError
 from fourbar.kinematics import centres
+from fourbar.kinematics.centres import icv_one
 from fourbar.kinematics.position import (
     angles_from_points,
     check_angles,
@@ -19,12 +20,12 @@ from fourbar.kinematics.position import (
     joint_points,
     mode_name,
     mode_sign,
-    solve,
+    pose_one,
     to_degrees,
     wrap360,
 )
-from fourbar.kinematics.rates import basis, rates, rates_from_points
-from fourbar.linkage import REL_TOL, Linkage, _check_joint
+from fourbar.kinematics.rates import basis, basis_one, derivatives, rates_from_points
+from fourbar.linkage import Linkage, _check_joint
 
 #: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
 SWEEP_BLOCK = 8192
@@ -49,6 +50,7 @@ FLAG_DOC = {
 #: Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
 #: centripetal terms (rate squared times length) would overflow a float.
 MAX_RATE = 1e100
+_MAX_ACC = MAX_RATE**2
 
 
 def _number(name: str, value: object, limit: float = math.inf) -> float:
@@ -84,20 +86,39 @@ class State:
         The collineation axis through P13 and P24 (a point and a unit direction).
     flags : list[str]
         Singular features of the pose; see :data:`FLAG_DOC`.
+
+    ``v``, ``kennedy`` and ``collineation`` are computed on first use (most callers never
+    read them, and one configuration is the call people wait for).
     """
 
     linkage: Linkage
     mode: str
     driver: int
     theta: dict[int, float]
-    v: dict[int, float]
     omega: dict[int, float]
     alpha: dict[int, float]
     ratios: dict[tuple[int, int], float]
     icv: dict[str, tuple[float, float] | None]
-    kennedy: dict[str, dict[str, float | None]] = field(default_factory=dict)
-    collineation: dict | None = None
     flags: list[str] = field(default_factory=list)
+    #: the six centres as homogeneous points on unit lengths, and the size they scale by:
+    #: what :attr:`kennedy` and :attr:`collineation` are computed from, on first use
+    _hom: dict | None = field(default=None, repr=False, compare=False)
+    _size: float = field(default=1.0, repr=False, compare=False)
+
+    @cached_property
+    def v(self) -> dict[int, float]:
+        """v_i = tan(theta_i/2), ``inf`` at 180 deg (Eq. 5; computed on first use)."""
+        return {i: _half_angle_one(t) for i, t in self.theta.items()}
+
+    @cached_property
+    def kennedy(self) -> dict[str, dict[str, float | None]]:
+        """Signed distances d_XY along each Aronhold-Kennedy line (computed on first use)."""
+        return _scaled_distances(centres.kennedy_distances(None, None, self._hom), self._size)
+
+    @cached_property
+    def collineation(self) -> dict | None:
+        """The collineation axis through P13 and P24 (computed on first use)."""
+        return _scaled_axis(centres.collineation_axis(None, None, self._hom), self._size)
 
     @property
     def grashof(self) -> str:
@@ -122,15 +143,56 @@ def _scaled_axis(axis: dict | None, size: float) -> dict | None:
             "direction": axis["direction"]}
 
 
-def _ratio_table(m: NDArray, scale: float) -> dict[tuple[int, int], float]:
-    tol = REL_TOL * scale * scale
+#: |sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
+#: 0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size.
+REST_TOL = 8 * 2.0**-52
+
+_DEG = 180.0 / math.pi
+_PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
+
+
+def _wrap360_one(x: float) -> float:
+    """:func:`wrap360` for one float."""
+    if 0.0 <= x < 360.0:
+        return x
+    x %= 360.0
+    return x - 360.0 if x >= 360.0 else x
+
+
+def _half_angle_one(t: float) -> float:
+    """:func:`half_angle` for one angle in [0, 360) degrees."""
+    if t == 180.0:
+        return math.inf
+    if t == 90.0:
+        return 1.0
+    if t == 270.0:
+        return -1.0
+    return math.tan(math.radians(t) / 2.0)
+
+
+def range_message(linkage: Linkage, driver: int, prefix: str = "") -> str:
+    """The out-of-range sentence: the driver's range, rounded inward (so that the printed ends
+    are themselves inside it)."""
+    rom = linkage.range_of_motion(driver)
+    ranges = " or ".join(
+        f"[{math.ceil(lo * 1e4) / 1e4:.4f}, {math.floor(hi * 1e4) / 1e4:.4f}]"
+        for lo, hi in rom or []
+    )
+    who = prefix or f"theta{driver}"
+    return f"{who} outside the range of motion of {linkage}: it must lie in {ranges} deg"
+
+
+def _ratio_table(m: list[float], zero: list[bool]) -> dict[tuple[int, int], float]:
+    """theta_i'/theta_j' = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
+    if not (zero[0] or zero[1] or zero[2] or zero[3]):
+        return {k: m[i] / m[j] for k, i, j in _PAIR_INDEX}
     out = {}
     for i, j in PAIRS:
-        mi, mj = float(m[i - 1]), float(m[j - 1])
-        if abs(mj) <= tol:
-            out[(i, j)] = math.nan if abs(mi) <= tol else math.copysign(math.inf, mi * (mj or 1.0))
+        mi, mj = m[i - 1], m[j - 1]
+        if zero[j - 1]:
+            out[(i, j)] = math.nan if zero[i - 1] else math.copysign(math.inf, mi * (mj or 1.0))
         else:
-            out[(i, j)] = mi / mj
+            out[(i, j)] = 0.0 if zero[i - 1] else mi / mj
     return out
 
 
@@ -145,6 +207,11 @@ def analyze(
     """Positions, the twelve velocity ratios, instant centres, rates and accelerations of one
     configuration.
 
+    This is the single-configuration path: plain floats and :mod:`math` throughout
+    (:func:`~fourbar.kinematics.position.pose_one`, :func:`~fourbar.kinematics.rates.derivatives`,
+    :func:`~fourbar.kinematics.centres.icv_one`), the same arithmetic as the array kernels of
+    :func:`sweep`, with which it agrees to rounding.
+
     Parameters
     ----------
     linkage : Linkage
@@ -157,6 +224,13 @@ def analyze(
     omega, alpha : float
         The driver's rate theta_driver' (rad/s) and acceleration theta_driver'' (rad/s^2).
 
+    Raises
+    ------
+    OutOfRangeError
+        If the angle is outside the driver's range of motion (the message gives the range).
+    SingularPoseError
+        If the angle makes two joints coincide (the pose is not determined).
+
     Examples
     --------
     >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
@@ -164,60 +238,108 @@ def analyze(
     >>> [round(st.ratios[k], 4) for k in pairs]
     [1.0657, -1.2593, -3.9492, -4.2085, 0.3189, 3.3419]
     """
-    driver = _check_joint(driver)
-    sigma = mode_sign(mode)
-    t = _number(f"theta{driver}", theta)
-    w = _number("omega", omega, MAX_RATE)
-    al = _number("alpha", alpha, MAX_RATE**2)
-    pose = solve(linkage, t, driver, sigma)
-    th = np.radians(pose.theta)
+    # fast paths for the usual types; the checking functions for everything else
+    if driver.__class__ is not int or not 0 < driver < 5:
+        driver = _check_joint(driver)
+    sigma = -1 if mode == "minus" else 1 if mode == "plus" else mode_sign(mode)
+    t = theta if theta.__class__ is float and -1e300 < theta < 1e300 else _number(
+        f"theta{driver}", theta)
+    t = _wrap360_one(t)  # reduce first: radians of 1e12 deg lose digits
+    w = omega if omega.__class__ is float and -MAX_RATE <= omega <= MAX_RATE else _number(
+        "omega", omega, MAX_RATE)
+    al = alpha if alpha.__class__ is float and -_MAX_ACC <= alpha <= _MAX_ACC else _number(
+        "alpha", alpha, _MAX_ACC)
     unit, size = linkage.unit, linkage.scale  # kernels on lengths of sum 1; centres scaled back
-    om, acc, m = rates(unit, th, driver, w, al)
-    tol = REL_TOL  # the basis of lengths of sum 1 is of order 1
+    d = driver - 1
+    try:
+        th, pts, toggle, fold = pose_one(unit, math.radians(t), driver, sigma)
+    except OutOfRangeError:
+        raise OutOfRangeError(range_message(linkage, driver)) from None
+    # th is in [0, 2 pi): degrees in [0, 360], 360 only by rounding (then 0, as wrap360 does)
+    deg = [x * _DEG if x * _DEG < 360.0 else 0.0 for x in th]
+    deg[d] = t  # the given angle exactly, without a radian trip
+    m = basis_one(unit, th)
+    # a joint is at rest where the angle opposite it is 0 or 180 deg; the driver where the
+    # triangle opposite it is flat (decided from its sides: the toggle of pose_one)
+    a1, a2, a3, a4 = unit  # m_i = (two links) sin(opposite angle): at rest if that sine is 0
+    zero = [abs(m[0]) <= REST_TOL * (a2 * a3), abs(m[1]) <= REST_TOL * (a3 * a4),
+            abs(m[2]) <= REST_TOL * (a1 * a4), abs(m[3]) <= REST_TOL * (a1 * a2)]
+    zero[d] = zero[d] or toggle
     flags: list[str] = []
-    if np.all(np.abs(m) <= tol):
+    if fold:
         flags.append("change-point")
-    elif abs(m[driver - 1]) <= tol:
+        om = [math.nan] * 4
+        acc = [math.nan] * 4
+        om[d], acc[d] = w, al
+    elif toggle:
         flags.append("dead-centre")
-    hom = centres.icv_homogeneous(unit, th)  # on unit lengths: no product of sizes overflows
-    icvs: dict[str, tuple[float, float] | None] = {}
-    for name, p in hom.items():
-        if p[2] == 0.0:
-            icvs[name] = None
-            flags.append(f"{name}-at-infinity")
-        else:
-            icvs[name] = (float(p[0] / p[2]) * size + 0.0, float(p[1] / p[2]) * size + 0.0)
-    om[driver - 1], acc[driver - 1] = w, al  # exactly as given, not recomputed
-    # a joint at rest by the basis is exactly at rest (one tolerance for rates and ratios)
-    om = np.where((np.abs(m) <= tol) & (np.arange(4) != driver - 1), 0.0, om)
-    if "change-point" in flags:  # the flat fold: the centres' notes would promise a ratio of 1
-        flags = [f for f in flags if not f.endswith("-at-infinity")]
-    if "dead-centre" in flags:
         # omega_i = omega_d m_i / m_d with m_d = 0: infinite wherever m_i is not zero
-        sgn = math.copysign(1.0, float(m[driver - 1])) if m[driver - 1] != 0 else 1.0
-        for i in range(4):
-            if i != driver - 1:
-                om[i] = math.nan if abs(m[i]) <= tol or w == 0 else math.copysign(
-                    math.inf, w * float(m[i]) * sgn)
-    if "dead-centre" in flags or "change-point" in flags:
-        if "change-point" in flags:
-            om = np.where(np.arange(4) == driver - 1, w, np.nan)
-        acc = np.full(4, np.nan)
-        acc[driver - 1] = al
+        sgn = math.copysign(1.0, m[d]) if m[d] != 0 else 1.0
+        om = [math.nan if zero[i] or w == 0 else math.copysign(math.inf, w * m[i] * sgn)
+              for i in range(4)]
+        acc = [math.nan] * 4
+        om[d], acc[d] = w, al
+    else:
+        om, acc = derivatives(unit, pts, m, driver, (w, al))
+        if zero[0] or zero[1] or zero[2] or zero[3]:
+            om = [0.0 if zero[i] and i != d else om[i] for i in range(4)]
+    hom = icv_one(unit, pts)  # on unit lengths: no product of sizes overflows
+    bx, by, cx, cy = pts
+    icvs: dict[str, tuple[float, float] | None] = {
+        "P12": (bx * size + 0.0, by * size + 0.0), "P13": None, "P14": (0.0, 0.0),
+        "P23": (cx * size + 0.0, cy * size + 0.0), "P24": None, "P34": (a4 * size, 0.0)}
+    for name in ("P13", "P24"):  # the secondary centres, possibly at infinity
+        p = hom[name]
+        if p[2] == 0.0:
+            if not fold:  # the flat fold: the centres' notes would promise a ratio of 1
+                flags.append(f"{name}-at-infinity")
+        else:
+            icvs[name] = (p[0] / p[2] * size + 0.0, p[1] / p[2] * size + 0.0)
+    ratios = ({k: math.nan for k in PAIRS} if fold else _ratio_table(m, zero))
     return State(
         linkage=linkage,
-        mode=pose.mode,
+        mode=mode_name(sigma),
         driver=driver,
-        theta={i + 1: float(pose.theta[i]) for i in range(4)},
-        v={i + 1: float(pose.v[i]) for i in range(4)},
-        omega={i + 1: float(om[i]) for i in range(4)},
-        alpha={i + 1: float(acc[i]) for i in range(4)},
-        ratios=_ratio_table(m, 1.0),
+        theta={1: deg[0], 2: deg[1], 3: deg[2], 4: deg[3]},
+        omega={1: om[0], 2: om[1], 3: om[2], 4: om[3]},
+        alpha={1: acc[0], 2: acc[1], 3: acc[2], 4: acc[3]},
+        ratios=ratios,
         icv=icvs,
-        kennedy=_scaled_distances(centres.kennedy_distances(unit, th, hom), size),
-        collineation=_scaled_axis(centres.collineation_axis(unit, th, hom), size),
         flags=flags,
+        _hom=hom,
+        _size=size,
     )
+
+
+#: Sweeps of at most this many angles take the single-configuration path angle by angle
+#: (below it numpy's per-call overhead costs more than the arithmetic).
+SMALL_SWEEP = 32
+
+
+def _small_sweep(a, t, driver, sigma, w, al, degrees_out):
+    """A short sweep by :func:`~fourbar.kinematics.position.pose_one` and
+    :func:`~fourbar.kinematics.rates.derivatives`, or None (the array path then decides) when
+    an angle is out of range, singular or at a toggle, or the rates are arrays."""
+    if np.ndim(w) or np.ndim(al):
+        return None
+    w, al = float(w), float(al)
+    ths, oms, accs = [], [], []
+    for x in t:
+        deg = _wrap360_one(x)
+        try:
+            ang, pts, toggle, _ = pose_one(a, math.radians(deg), driver, sigma)
+        except FourbarError:
+            return None
+        if toggle:
+            return None
+        o, c = derivatives(a, pts, basis_one(a, ang), driver, (w, al))
+        if degrees_out:
+            ang = [_wrap360_one(math.degrees(y)) for y in ang]
+            ang[driver - 1] = deg
+        ths.append(ang)
+        oms.append(o)
+        accs.append(c)
+    return ths, oms, accs
 
 
 @dataclass(frozen=True)
@@ -287,18 +409,40 @@ def sweep(
     """
     driver = _check_joint(driver)
     sigma = mode_sign(mode)
+    scalar_rates = isinstance(omega, (int, float)) and isinstance(alpha, (int, float))
+    if scalar_rates:  # plain numbers: checked without array machinery
+        w, al = _number("omega", omega, MAX_RATE), _number("alpha", alpha, _MAX_ACC)
+    else:
+        w = check_angles(omega, "omega")
+        al = check_angles(alpha, "alpha")
+        if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > _MAX_ACC:
+            raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {_MAX_ACC:g}")
+        w = float(w) if np.ndim(w) == 0 else w  # the kernels take scalars as Python floats
+        al = float(al) if np.ndim(al) == 0 else al
+    if scalar_rates and isinstance(theta, (list, tuple)) and len(theta) <= SMALL_SWEEP:
+        # a short list of angles: the single-configuration path, no arrays until the end
+        try:
+            vals = [float(x) for x in theta]
+        except (TypeError, ValueError):
+            vals = None
+        if vals is not None and all(math.isfinite(x) for x in vals) and vals:
+            small = _small_sweep(linkage.unit, vals, driver, sigma, w, al, degrees_out)
+            if small is not None:
+                th, om, acc = (np.array(x, dtype=float) for x in small)
+                return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)
     t = np.atleast_1d(check_angles(theta, f"theta{driver}"))
-    w = check_angles(omega, "omega")
-    al = check_angles(alpha, "alpha")
-    if np.max(np.abs(w)) > MAX_RATE or np.max(np.abs(al)) > MAX_RATE**2:
-        raise FourbarError(f"|omega| must be at most {MAX_RATE:g} and |alpha| {MAX_RATE**2:g}")
     shape = t.shape
     t = t.ravel()
     n = t.shape[0]
     w = np.broadcast_to(w, shape).ravel() if np.ndim(w) else w
     al = np.broadcast_to(al, shape).ravel() if np.ndim(al) else al
-    th, om, acc = (np.empty((n, 4)) for _ in range(3))
     a = linkage.unit  # angles and rates depend only on the length ratios
+    if n <= SMALL_SWEEP:
+        small = _small_sweep(a, t.tolist(), driver, sigma, w, al, degrees_out)
+        if small is not None:
+            th, om, acc = (np.array(x, dtype=float).reshape(shape + (4,)) for x in small)
+            return Sweep(linkage, mode_name(sigma), driver, th, om, acc, degrees_out)
+    th, om, acc = (np.empty((n, 4)) for _ in range(3))
     # Blocks of SWEEP_BLOCK angles: every temporary stays in cache and is reused, instead of
     # some 60 passes over N-long arrays that each fault in fresh memory.
     for i in range(0, n, SWEEP_BLOCK):
@@ -307,9 +451,13 @@ def sweep(
         r = np.radians(tdeg)
         try:
             pts = joint_points(a, r, driver, sigma)
-        except FourbarError:
-            solve(linkage, t, driver, sigma)  # re-raises with the range in the message
-            raise
+        except OutOfRangeError as exc:  # name the angle and its index, without re-solving
+            k = i + getattr(exc, "index", 0)
+            raise OutOfRangeError(range_message(
+                linkage, driver, f"theta{driver} = {t[k]:.17g} (index {k})")) from None
+        except FourbarError as exc:
+            k = i + getattr(exc, "index", 0)
+            raise type(exc)(f"theta{driver} = {t[k]:.17g} (index {k}): {exc}") from None
         angles_from_points(a, r, driver, *pts, out=th[i:j])
         rates_from_points(a, *pts, driver, w[i:j] if np.ndim(w) else w,
                           al[i:j] if np.ndim(al) else al, out=(om[i:j], acc[i:j], None))

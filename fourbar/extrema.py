@@ -1,42 +1,204 @@
-"""Extremes, found as roots of polynomials rather than by sampling: the extreme velocity ratios
-theta4'/theta1' (Eq. 32, Table III), the poses where the ratio is 1 because the coupler is
-parallel to the ground (Table II, Eqs. 33-38), and the extremes of theta4'' at constant theta1'
-(Table IV).
+"""Extremes, found as roots rather than by sampling: the extreme velocity ratios theta4'/theta1'
+(Eq. 32, Table III), the poses where the ratio is 1 because the coupler is parallel to the ground
+(Table II, Eqs. 33-38), and the extremes of theta4'' at constant theta1' (Table IV).
 
 Method. Along the motion the angles obey Freudenstein's equation (Eq. 1), written here as
 F(t1, t4) = K + 2 a3 a4 cos t4 - 2 a1 a4 cos t1 - 2 a1 a3 cos(t4 - t1) = 0. Each condition is a
 trigonometric polynomial g(t1, t4) of degree (p, q) (the numerator of dP13/dt1, of P13's
-denominator, or of theta4''' once cleared of F4 = dF/dt4). Substituting v = tan(t/2) turns both
-into polynomials; eliminating v4 leaves one polynomial in v1, the resultant
+denominator, or of theta4''' once cleared of F4 = dF/dt4). Two sources of candidate roots:
 
-    R(v1) = (A v1^2 + C)^(2q) * prod over the two roots v4 of Eq. (5) of G(v1, v4),
+1. The paper's elimination: substituting v = tan(t/2) turns both into polynomials; eliminating
+   v4 leaves one polynomial in v1, the resultant
 
-of degree at most 4(p + q). With z = e^{i t1} (so v1 = -i (z - 1)/(z + 1)), R(v1) (z + 1)^D is
-a polynomial in z whose roots on the unit circle are the real critical t1; its coefficients come
-exactly from an FFT of samples of R on that circle (the two v4 roots by the quadratic formula).
-When a1 turns fully, the roots of the branch's own trigonometric interpolant are added as
-candidates, for linkages whose clustered roots make the resultant ill-conditioned. Each
-candidate is then assigned to the assembly mode in which g vanishes and polished by secant
-steps on g itself, so the result is as exact as the floating-point evaluation of g.
+       R(v1) = (A v1^2 + C)^(2q) * prod over the two roots v4 of Eq. (5) of G(v1, v4),
 
-Known limit: next to a change-point pose (a linkage within about 1e-3 of s + l = p + q) the
-extremes of theta4'' crowd together and one may be missed; change-point poses themselves are
-left out with a note.
+   of degree at most 4(p + q). With z = e^{i t1}, R(v1) (z + 1)^D is a polynomial in z whose
+   roots on the unit circle are the real critical t1; its coefficients come exactly from an FFT
+   of samples of R on that circle (the two v4 roots by the quadratic formula).
+2. The branch itself: g(t1, theta4(t1)) is analytic along each branch, so on short pieces it is
+   a Chebyshev series of low degree (pieces are halved until the series has converged to
+   rounding level); the real roots of each piece's series are the eigenvalues of a small
+   colleague matrix (at most 31 x 31, so no BLAS thread contention), and a piece whose constant
+   term outweighs the sum of the others has none. A rocker's branch is parametrised by
+   t1 = centre - half cos(u), so the square-root behaviour at its toggles becomes analytic in u;
+   every branch is cut at theta1 = 0 and 180 deg, where a change-point linkage's branches cross.
+   This source is complete where the resultant is ill-conditioned (clustered roots, rocker
+   inputs, linkages next to a change point).
+
+Each candidate is polished by secant steps on g along its branch and kept only where g changes
+sign across it (an extremum, not a tangency). Special linkages (parallelograms, kites, rhombi)
+have branches on which the ratio is identically constant (1 on a parallelogram branch, 0 on a
+kite's folded branch); these are reported as such, with no extremes. Change-point poses
+themselves (flat, where the branches cross) are left out with a note.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
+from numpy.polynomial import chebyshev as cheb
 
 from fourbar.errors import FourbarError
 from fourbar.kinematics.position import MODES, angles, mode_sign
-from fourbar.kinematics.rates import basis
 from fourbar.linkage import REL_TOL, Linkage
 
 Trig = Callable[[np.ndarray, np.ndarray], np.ndarray]
+
+# ---------------------------------------------------------------------------------------------
+# Typed results (dict-style read access kept for the transition from the JSON-shaped dicts)
+# ---------------------------------------------------------------------------------------------
+
+
+class _Record:
+    """``rec["key"]`` and ``rec.get("key")`` read the field named like the JSON key."""
+
+    _KEYS: tuple[str, ...] = ()
+
+    def _value(self, key: str) -> object:
+        return getattr(self, key)
+
+    def __getitem__(self, key: str) -> object:
+        if key not in self._KEYS:
+            raise KeyError(key)
+        return self._value(key)
+
+    def get(self, key: str, default: object = None) -> object:
+        return self[key] if key in self._KEYS else default
+
+    def keys(self) -> tuple[str, ...]:
+        return self._KEYS
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._KEYS
+
+    def to_dict(self) -> dict:
+        """The JSON shape: plain dicts, lists, floats, strings and None."""
+        def plain(x: object) -> object:
+            if isinstance(x, _Record):
+                return x.to_dict()
+            if isinstance(x, tuple):
+                return [plain(v) for v in x]
+            return x
+
+        return {k: plain(self._value(k)) for k in self._KEYS}
+
+
+@dataclass(frozen=True)
+class RatioExtremum(_Record):
+    """An extreme of theta4'/theta1' (Eq. 32): theta1 in degrees, P13's x-coordinate (None at
+    infinity), kind "max" or "min"."""
+
+    theta1: float
+    ratio: float
+    P13: float | None
+    kind: str
+    _KEYS = ("theta1", "ratio", "P13", "kind")
+
+
+@dataclass(frozen=True)
+class UnitRatio(_Record):
+    """A pose with the coupler parallel to the ground, theta4'/theta1' = 1 (Table II), degrees."""
+
+    theta1: float
+    theta4: float
+    _KEYS = ("theta1", "theta4")
+
+
+@dataclass(frozen=True)
+class Alpha4Extremum(_Record):
+    """An extreme of theta4'' at constant theta1' (Table IV): theta1 in degrees, omega4 in rad/s,
+    alpha4 in rad/s^2, kind "max" or "min"."""
+
+    theta1: float
+    omega4: float
+    alpha4: float
+    kind: str
+    _KEYS = ("theta1", "omega4", "alpha4", "kind")
+
+
+@dataclass(frozen=True)
+class ConstantRatio(_Record):
+    """A stretch theta1_from < theta1 < theta1_to (degrees) of one mode on which the mode runs
+    on a special branch where theta4'/theta1' is identically ``ratio``."""
+
+    theta1_from: float
+    theta1_to: float
+    ratio: float
+    branch: str
+    _KEYS = ("theta1_from", "theta1_to", "ratio", "branch")
+
+
+@dataclass(frozen=True)
+class ModeExtrema(_Record):
+    """The extremes of one assembly mode, each tuple sorted by theta1."""
+
+    mode: str
+    ratio_extrema: tuple[RatioExtremum, ...]
+    unit_ratio: tuple[UnitRatio, ...]
+    alpha4_extrema: tuple[Alpha4Extremum, ...]
+    notes: tuple[str, ...]
+    constant_ratio: tuple[ConstantRatio, ...] = ()
+    _KEYS = ("mode", "ratio_extrema", "unit_ratio", "alpha4_extrema", "notes", "constant_ratio")
+
+    def _unique(self, items: tuple, kind: str, what: str):
+        hits = [e for e in items if e.kind == kind]
+        if len(hits) != 1:
+            at = ", ".join(f"{e.theta1:.4f}" for e in hits) or "none"
+            raise FourbarError(f"mode {self.mode} has {len(hits)} {what} {kind}ima (theta1 = "
+                               f"{at} deg), not one: pick from the tuple instead")
+        return hits[0]
+
+    @property
+    def ratio_max(self) -> RatioExtremum:
+        return self._unique(self.ratio_extrema, "max", "ratio")
+
+    @property
+    def ratio_min(self) -> RatioExtremum:
+        return self._unique(self.ratio_extrema, "min", "ratio")
+
+    @property
+    def alpha4_max(self) -> Alpha4Extremum:
+        return self._unique(self.alpha4_extrema, "max", "theta4''")
+
+    @property
+    def alpha4_min(self) -> Alpha4Extremum:
+        return self._unique(self.alpha4_extrema, "min", "theta4''")
+
+
+@dataclass(frozen=True)
+class Extrema(_Record):
+    """What :func:`extrema` returns: per assembly mode, the extremes (Tables II-IV)."""
+
+    linkage: Linkage
+    omega1: float
+    modes: tuple[ModeExtrema, ...]
+    special: str | None = None
+    _KEYS = ("linkage", "omega1", "modes", "special")
+
+    def _value(self, key: str) -> object:
+        return list(self.linkage.a) if key == "linkage" else getattr(self, key)
+
+    def mode(self, name: object) -> ModeExtrema:
+        """The results of one mode (``"minus"``/``"plus"`` or an alias)."""
+        want = MODES[0] if mode_sign(name) < 0 else MODES[1]
+        return next(m for m in self.modes if m.mode == want)
+
+
+# ---------------------------------------------------------------------------------------------
+# Freudenstein's equation and the conditions
+# ---------------------------------------------------------------------------------------------
+
+
+def _series_sincos(x: list[float]) -> tuple[list[float], list[float]]:
+    """Taylor coefficients of sin and cos of a truncated series x (from s' = c x', c' = -s x')."""
+    s, c = [math.sin(x[0])], [math.cos(x[0])]
+    for k in range(1, len(x)):
+        s.append(sum(j * x[j] * c[k - j] for j in range(1, k + 1)) / k)
+        c.append(-sum(j * x[j] * s[k - j] for j in range(1, k + 1)) / k)
+    return s, c
 
 
 class _Freudenstein:
@@ -65,21 +227,21 @@ class _Freudenstein:
             "444": p * s4 - r * sd,
         }
 
-    def derivatives(self, t1, t4):
-        """theta4', theta4'', theta4''' with respect to theta1 along the motion (implicit
-        differentiation of Eq. 1; theta4'' is theta4'' / theta1'^2 at constant theta1')."""
-        f = self.partials(t1, t4)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            d1 = -f["1"] / f["4"]
-            d2 = -(f["11"] + 2 * f["14"] * d1 + f["44"] * d1**2) / f["4"]
-            d3 = -(
-                f["111"]
-                + 3 * f["114"] * d1
-                + 3 * f["144"] * d1**2
-                + f["444"] * d1**3
-                + 3 * (f["14"] + f["44"] * d1) * d2
-            ) / f["4"]
-        return d1, d2, d3
+    def taylor(self, t1: float, t4: float, order: int) -> list[float]:
+        """d^k theta4 / d theta1^k, k = 1..order, along the motion through (t1, t4): Eq. (1)
+        held to every order of a truncated Taylor series (the implicit differentiation that
+        gives Eqs. 15 and 39 at orders 1 and 2, continued; order 3 is the jerk)."""
+        f4 = float(self.partials(t1, t4)["4"])
+        x1 = [t1, 1.0] + [0.0] * (order - 1)  # theta1 = t1 + s
+        x4 = [t4] + [0.0] * order
+        for k in range(1, order + 1):
+            s4, c4 = _series_sincos(x4)
+            _, c1 = _series_sincos(x1)
+            _, cd = _series_sincos([b - a for a, b in zip(x1, x4, strict=True)])
+            # coefficient k of F with x4[k] = 0; F's coefficient k is linear in x4[k] with slope F4
+            fk = self.p * c4[k] - self.q * c1[k] - self.r * cd[k]
+            x4[k] = -fk / f4
+        return [math.factorial(k) * x4[k] for k in range(1, order + 1)]
 
     # -- the conditions, as trigonometric polynomials in (t1, t4) ------------------------------
 
@@ -150,7 +312,7 @@ class _Freudenstein:
                 res = res * g(t1, 2 * np.arctan(v4)) * (1 + v4 * v4) ** q
         if not np.all(np.isfinite(res)):
             # A = C = 0 (e.g. a rhombus): Eq. (5) is linear in v4 and the formula above does not
-            # apply; the branch interpolant supplies the candidates instead.
+            # apply; the branch pieces supply the candidates instead.
             return np.array([])
         coef = np.fft.fft(res) / n * np.exp(-1j * delta * np.arange(n))  # coef[k]: z^k
         coef = coef[: deg_r + 1]  # the degree bound; the rest is rounding noise
@@ -160,121 +322,433 @@ class _Freudenstein:
             return np.array([])
         try:
             roots = np.roots(coef[: nz[-1] + 1][::-1])
-        except np.linalg.LinAlgError:
+        except np.linalg.LinAlgError:  # pragma: no cover - non-finite input is excluded above
             return np.array([])
         # generous: a candidate that is not a root on a real branch is rejected after polishing
-        keep = np.abs(np.abs(roots) - 1.0) <= 2e-2  # clustered roots sit slightly off the circle
+        keep = np.abs(np.abs(roots) - 1.0) <= UNIT_CIRCLE_TOL
         return np.sort(np.angle(roots[keep]))
 
 
-def _polish(fn: Callable[[float], float], t0: float, step: float = 1e-6) -> float:
-    """Secant iterations on a smooth scalar function from t0 (radians)."""
-    x0, x1 = t0, t0 + step
-    f0, f1 = fn(x0), fn(x1)
-    for _ in range(30):
-        if f1 == f0 or not np.isfinite(f1):
-            break
-        x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
-        if abs(x2 - x1) < 1e-15 * max(1.0, abs(x1)):
-            x1 = x2
-            break
-        x0, f0, x1, f1 = x1, f1, x2, fn(x2)
-    return x1
+#: How far from the unit circle a root z of the resultant may lie and still be a candidate:
+#: clustered roots (a double root split by rounding) sit up to about 1e-2 off the circle.
+UNIT_CIRCLE_TOL = 2e-2
 
 
-def _branch(lk: Linkage, sigma: int):
-    """theta4 of theta1 (radians) on one branch, or None outside the range."""
+@dataclass(frozen=True)
+class _Condition:
+    """One extremum condition: the trigonometric polynomial g (a method of _Freudenstein) and
+    its degree (p, q) in (t1, t4)."""
 
-    def t4_of(t1: float) -> float | None:
-        try:
-            return float(angles(lk.a, np.array([t1]), 1, sigma)[0, 3])
-        except FourbarError:
-            return None
-
-    return t4_of
+    key: str
+    g: str
+    degree: tuple[int, int]
 
 
-def _branch_angles(lk: Linkage, g: Trig, sigma: int) -> list[float]:
-    """Real roots theta1 of g along one crank branch, from the branch's own trigonometric
-    interpolant: g(theta1, theta4(theta1)) is analytic and 2 pi-periodic when a1 turns fully,
-    so its Fourier coefficients decay geometrically (the sample count doubles until they have);
-    the roots of that trigonometric polynomial on the unit circle complete the resultant's
-    candidates where clustered roots make the resultant ill-conditioned. Each candidate is
-    still polished on g itself."""
-    if lk.range_of_motion(1) is not None:
-        return []  # a rocker's branch is not periodic in theta1
-    n = 32
-    while True:
-        t1 = 2 * math.pi * np.arange(n) / n
-        c = np.fft.fft(g(t1, angles(lk.a, t1, 1, sigma)[:, 3])) / n
-        c = np.concatenate([c[n // 2 + 1:], c[: n // 2]])  # z^-(n/2-1) .. z^(n/2-1)
-        top = np.max(np.abs(c))
-        tail = max(np.max(np.abs(c[: n // 8])), np.max(np.abs(c[-n // 8:])))
-        if tail <= 1e-13 * top or n >= 512:
-            break
-        n *= 2
-    big = np.nonzero(np.abs(c) > 1e-14 * top)[0]
-    if big.size < 2:
+RATIO = _Condition("ratio", "g_p13", (3, 3))
+UNIT = _Condition("unit", "g_parallel", (1, 1))
+ALPHA4 = _Condition("alpha4", "g_jerk", (5, 5))
+CONDITIONS = (RATIO, UNIT, ALPHA4)
+
+# ---------------------------------------------------------------------------------------------
+# Branch pieces and their Chebyshev series
+# ---------------------------------------------------------------------------------------------
+
+_N = 32  # Chebyshev points per piece (first kind: a piece's ends are never evaluated)
+_X = np.cos(np.pi * (np.arange(_N) + 0.5) / _N)
+_DCT = (2.0 / _N) * np.cos(np.outer(np.arange(_N), np.pi * (np.arange(_N) + 0.5) / _N))
+_DCT[0] *= 0.5
+_SERIES_TOL = 1e-12  # a piece is resolved when its last coefficients are this small (relative)
+_MIN_WIDTH = 1e-7  # radians of u: narrower pieces are taken as they are
+_MAX_PIECES = 3000
+
+
+@dataclass(frozen=True)
+class _Segment:
+    """One smooth stretch of mode sigma's branch, parametrised by u in [u0, u1]: theta1 = u for
+    a crank; theta1 = s (centre - half cos u) for a rocker interval, which makes the square
+    root at its toggles (u = 0 and pi) analytic in u. ``kind`` says which closed form of the
+    triangle's height is exact there ("crank", or the rocker interval "A" (-tmax, tmax), "B"
+    (tmin, 2 pi - tmin), "C" tmin < |theta1| < tmax)."""
+
+    sigma: int
+    u0: float
+    u1: float
+    kind: str = "crank"
+    centre: float = 0.0
+    half: float = 0.0
+    s: float = 1.0
+
+    def t1(self, u):
+        if self.kind == "crank":
+            return u
+        return self.s * (self.centre - self.half * np.cos(u))
+
+    def u_of(self, t1: float) -> float | None:
+        """The u of an angle theta1 (radians) on this segment, or None."""
+        if self.kind == "crank":
+            u = math.remainder(t1, 2 * math.pi)
+            if u == -math.pi and self.u1 > 0:
+                u = math.pi
+        else:
+            t = self.centre + math.remainder(self.s * t1 - self.centre, 2 * math.pi)
+            x = (self.centre - t) / self.half
+            if abs(x) > 1.0:
+                return None
+            u = math.acos(x)
+        return u if self.u0 <= u <= self.u1 else None
+
+
+class _Branch:
+    """theta4 along a segment by the circle intersection of the kernel (P23 is the apex over the
+    diagonal P12-P34), with the triangle's squared height 16 A^2 = (S^2 - d^2)(d^2 - T^2),
+    S = a2 + a3, T = a2 - a3, written so that it keeps its relative accuracy where it vanishes:
+    at a rocker's toggles (through the exact offsets theta1 - toggle = 2 half sin^2(u/2)) and at
+    the flat poses theta1 = 0, 180 deg (through 1 -+ cos theta1 = 2 sin^2, 2 cos^2). A private
+    kernel: the public one snaps nearly flat triangles to flat, which would put a kink into the
+    otherwise analytic branch."""
+
+    def __init__(self, lk: Linkage):
+        a1, a2, a3, a4 = lk.a
+        self.a = lk.a
+        S, T, P = a2 + a3, a2 - a3, 2 * a1 * a4
+        self.P = P
+        # 1 - c and 1 + c of the cosine bounds c_S (outer toggle), c_T (inner), factored
+        self.one_minus = {"S": (S - a1 + a4) * (S + a1 - a4) / P,
+                          "T": (T - a1 + a4) * (T + a1 - a4) / P}
+        self.one_plus = {"S": (a1 + a4 - S) * (a1 + a4 + S) / P,
+                         "T": (a1 + a4 - T) * (a1 + a4 + T) / P}
+        self.cS, self.cT = 1.0 - self.one_minus["S"], 1.0 - self.one_minus["T"]
+        self.t_max = math.acos(max(-1.0, min(1.0, self.cS)))
+        self.t_min = math.acos(max(-1.0, min(1.0, self.cT)))
+
+    def factors(self, seg: _Segment, u: np.ndarray, t1: np.ndarray):
+        """(cos t1 - c_S, c_T - cos t1): both >= 0 on the motion."""
+        s2 = np.sin(0.5 * t1) ** 2
+        c2 = np.cos(0.5 * t1) ** 2
+        near0 = np.abs(np.remainder(t1 + math.pi, 2 * math.pi) - math.pi) <= 0.5 * math.pi
+        fs = np.where(near0, self.one_minus["S"] - 2 * s2, 2 * c2 - self.one_plus["S"])
+        ft = np.where(near0, 2 * s2 - self.one_minus["T"], self.one_plus["T"] - 2 * c2)
+        if seg.kind != "crank":
+            e_lo = 2 * seg.half * np.sin(0.5 * u) ** 2  # exact offsets from the two ends
+            e_hi = 2 * seg.half * np.cos(0.5 * u) ** 2
+            if seg.kind == "A":
+                fs = 2 * np.sin(0.5 * e_lo) * np.sin(0.5 * e_hi)
+            elif seg.kind == "B":
+                ft = 2 * np.sin(0.5 * e_lo) * np.sin(0.5 * e_hi)
+            else:  # |t1| = t_min + e_lo = t_max - e_hi
+                at = np.abs(t1)
+                ft = 2 * np.sin(0.5 * (at + self.t_min)) * np.sin(0.5 * e_lo)
+                fs = 2 * np.sin(0.5 * (self.t_max + at)) * np.sin(0.5 * e_hi)
+        return fs, ft
+
+    def t4(self, seg: _Segment, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        a1, a2, a3, a4 = self.a
+        u = np.asarray(u, float)
+        t1 = seg.t1(u)
+        fs, ft = self.factors(seg, u, t1)
+        h2 = np.maximum(self.P * self.P * fs * ft, 0.0)
+        s2 = np.sin(0.5 * t1) ** 2
+        dx = (a4 - a1) + 2 * a1 * s2  # D = P34 - P12, without cancellation at theta1 = 0
+        dy = -a1 * np.sin(t1)
+        d2 = (a1 - a4) ** 2 + 4 * a1 * a4 * s2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            km1 = (a2 * a2 - a3 * a3 - d2) / (2 * d2)  # k - 1: P23 - P34 = (k - 1) D + g n
+            g = -seg.sigma * np.sqrt(h2) / (2 * d2)
+        return t1, np.arctan2(km1 * dy + g * dx, km1 * dx - g * dy)
+
+
+def _segments(lk: Linkage, sigma: int) -> list[_Segment]:
+    """The segments of mode sigma's branch, cut at theta1 = 0 and 180 deg (the only possible
+    flat poses, where a change-point linkage's branches cross)."""
+    br = _Branch(lk)
+    rom = lk.range_of_motion(1)
+    if rom is None or rom == [(-180.0, 180.0)]:
+        return [_Segment(sigma, -math.pi, 0.0), _Segment(sigma, 0.0, math.pi)]
+    pi, h = math.pi, 0.5 * math.pi
+    if len(rom) == 2:  # tmin < |theta1| < tmax: no flat pose inside
+        half, centre = 0.5 * (br.t_max - br.t_min), 0.5 * (br.t_max + br.t_min)
+        return [_Segment(sigma, 0.0, pi, "C", centre, half, s) for s in (1.0, -1.0)]
+    if rom[0][0] < 0.0:  # (-tmax, tmax), cut at theta1 = 0 (u = pi/2)
+        return [_Segment(sigma, a, b, "A", 0.0, br.t_max) for a, b in ((0.0, h), (h, pi))]
+    return [_Segment(sigma, a, b, "B", pi, pi - br.t_min) for a, b in ((0.0, h), (h, pi))]
+
+
+def _branch_values(lk: Linkage, fr: _Freudenstein, seg: _Segment, u: np.ndarray,
+                   conds: tuple[_Condition, ...], br: _Branch | None = None) -> np.ndarray:
+    """g of each condition along the segment at parameters u (shape (len(conds), len(u)))."""
+    t1, t4 = (br or _Branch(lk)).t4(seg, u)
+    return np.array([getattr(fr, c.g)(t1, t4) for c in conds])
+
+
+def _pieces(values: Callable[[np.ndarray], np.ndarray], u0: float, u1: float):
+    """Adaptive Chebyshev pieces: [(a, b, coef)] with coef of shape (conditions, _N), halving a
+    piece until every condition's series has decayed to _SERIES_TOL of its largest term."""
+    stack, out = [(u0, u1)], []
+    while stack:
+        a, b = stack.pop()
+        coef = values(0.5 * (a + b) + 0.5 * (b - a) * _X) @ _DCT.T
+        big = np.max(np.abs(coef), axis=1)
+        tail = np.max(np.abs(coef[:, -4:]), axis=1)
+        done = bool(np.all(tail <= _SERIES_TOL * big)) or not np.all(np.isfinite(coef))
+        if done or b - a < _MIN_WIDTH or len(out) + len(stack) > _MAX_PIECES:
+            out.append((a, b, coef))
+        else:
+            m = 0.5 * (a + b)
+            stack += [(m, b), (a, m)]
+    return sorted(out, key=lambda p: p[0])
+
+
+def _series_roots(c: np.ndarray, a: float, b: float) -> list[float]:
+    """Real roots in [a, b] of a Chebyshev series on [a, b]."""
+    if not np.all(np.isfinite(c)):
         return []
-    roots = np.roots(c[big[0]: big[-1] + 1][::-1])
-    keep = np.abs(np.abs(roots) - 1.0) <= 1e-2
-    return list(np.angle(roots[keep]))
+    if abs(c[0]) > np.sum(np.abs(c[1:])):  # |T_k| <= 1: the series cannot vanish on [-1, 1]
+        return []
+    big = np.max(np.abs(c))
+    nz = np.nonzero(np.abs(c) > 1e-14 * big)[0]
+    if nz.size == 0 or nz[-1] == 0:
+        return []
+    x = cheb.chebroots(c[: nz[-1] + 1])
+    x = x[(np.abs(x.imag) <= 1e-6) & (np.abs(x.real) <= 1.0 + 1e-9)].real
+    return list(0.5 * (a + b) + 0.5 * (b - a) * np.clip(x, -1.0, 1.0))
 
 
-def _critical(
-    lk: Linkage, fr: _Freudenstein, g: Trig, deg: tuple[int, int], power: int, sigma: int
-) -> list[float]:
-    """theta1 values (radians, sorted, in (-pi, pi]) on branch sigma where g vanishes."""
-    t4_of = _branch(lk, sigma)
-    cands = list(fr.resultant_angles(g, deg))
-    if g.__name__ == "g_jerk" or not cands:  # clusters occur in the high-degree condition
-        cands += _branch_angles(lk, g, sigma)
-    found: list[tuple[float, float]] = []  # (residual, theta1)
-    # g's magnitude along the branch, to judge "zero" (a normalisation, not a search)
-    probe = [(x, t4_of(x)) for x in np.linspace(-math.pi, math.pi, 17)]
-    mags = [abs(float(g(np.array(x), np.array(y)))) for x, y in probe if y is not None]
-    scale = max(mags) if mags and max(mags) > 0 else lk.scale**power
-    for t1 in cands:
-        t4 = t4_of(t1)
-        if t4 is None:
+# ---------------------------------------------------------------------------------------------
+# Special linkages
+# ---------------------------------------------------------------------------------------------
+
+
+def special(linkage: Linkage) -> str | None:
+    """``"rhombus"``, ``"parallelogram"`` (a1 = a3, a2 = a4), ``"kite"`` (a1 = a2 and a3 = a4,
+    or a1 = a4 and a2 = a3) or None; lengths equal to :data:`~fourbar.linkage.REL_TOL` of the
+    size, the tolerance of the change-point class to which all of them belong."""
+    a1, a2, a3, a4 = linkage.a
+    tol = REL_TOL * linkage.scale
+
+    def eq(x: float, y: float) -> bool:
+        return abs(x - y) <= tol
+
+    para = eq(a1, a3) and eq(a2, a4)
+    kite = (eq(a1, a2) and eq(a3, a4)) or (eq(a1, a4) and eq(a2, a3))
+    if para and kite:
+        return "rhombus"
+    return "parallelogram" if para else "kite" if kite else None
+
+
+def _constant_branch(lk: Linkage, seg: _Segment) -> ConstantRatio | None:
+    """Whether a crank segment (0 < |theta1| < 180) runs on a branch with a constant ratio: the
+    parallelogram branch (theta4 = theta1, ratio 1) of a1 = a3, a2 = a4, or the folded branch
+    (P23 on P14, theta4 = 180 deg, ratio 0) of a1 = a2, a3 = a4. Decided at the segment's middle
+    from the pose itself; both branches are exact solutions of Eq. (1) for such lengths."""
+    kind = special(lk)
+    if kind is None or seg.half != 0.0:
+        return None
+    a1, a2, a3, a4 = lk.a
+    tol = REL_TOL * lk.scale
+    t1 = 0.5 * (seg.u0 + seg.u1)
+    t4 = float(angles(lk.a, np.array([t1]), 1, seg.sigma)[0, 3])
+    lo, hi = math.degrees(seg.u0), math.degrees(seg.u1)
+    def near(x: float) -> bool:
+        return abs(math.remainder(x, 2 * math.pi)) < 1e-6
+
+    if abs(a1 - a3) <= tol and abs(a2 - a4) <= tol and near(t4 - t1):
+        return ConstantRatio(lo, hi, 1.0, "parallelogram")
+    if abs(a1 - a2) <= tol and abs(a3 - a4) <= tol and near(t4 - math.pi):
+        return ConstantRatio(lo, hi, 0.0, "folded")
+    return None
+
+
+# ---------------------------------------------------------------------------------------------
+# Roots along a mode
+# ---------------------------------------------------------------------------------------------
+
+
+def _mode_roots(lk: Linkage, sigma: int, conds: tuple[_Condition, ...]):
+    """{condition key: sorted (theta1, theta4) (radians, theta1 in (-pi, pi])} of the sign
+    changes of g along mode sigma, and the constant-ratio stretches. ``lk`` has unit size."""
+    fr, br = _Freudenstein(lk), _Branch(lk)
+    segs, constant = [], []
+    for seg in _segments(lk, sigma):
+        c = _constant_branch(lk, seg)
+        (constant if c else segs).append(c or seg)
+    cands: list[tuple[int, _Segment, float]] = []
+    for seg in segs:
+        for a, b, coef in _pieces(lambda u, s=seg: _branch_values(lk, fr, s, u, conds, br),
+                                  seg.u0, seg.u1):
+            for i in range(len(conds)):
+                cands += [(i, seg, u) for u in _series_roots(coef[i], a, b)]
+    if segs:
+        for i, c in enumerate(conds):
+            for t1 in fr.resultant_angles(getattr(fr, c.g), c.degree):
+                cands += [(i, s, u) for s in segs if (u := s.u_of(float(t1))) is not None]
+    return _accept(fr, br, conds, cands), constant
+
+
+def _secant(fn: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, step: float) -> np.ndarray:
+    """Secant iterations on a smooth function, for many starting points at once; a point keeps
+    its start where the iterations do not reduce |fn| or wander off."""
+    f_start = fn(x0)
+    xa, fa = x0, f_start
+    x, f = x0 + step, fn(x0 + step)
+    for _ in range(12):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            nxt = x - f * (x - xa) / (f - fa)
+        nxt = np.where(np.isfinite(nxt) & (f != fa), nxt, x)
+        if np.all(np.abs(nxt - x) <= 1e-15 * np.maximum(1.0, np.abs(x))):
+            x, f = nxt, fn(nxt)
+            break
+        xa, fa, x, f = x, f, nxt, fn(nxt)
+    ok = np.isfinite(f) & (np.abs(f) <= np.abs(f_start)) & (np.abs(x - x0) <= 1e3 * step)
+    return np.where(ok, x, x0)
+
+
+def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
+            cands: list[tuple[int, _Segment, float]]) -> dict[str, list[tuple[float, float]]]:
+    """Polish each candidate (condition index, segment, u) on its g along its segment and keep
+    the sign changes, once each: {condition key: sorted (theta1, theta4)}. All candidates of a
+    segment are polished together (one evaluation of the branch per step)."""
+    gs = [getattr(fr, c.g) for c in conds]
+    polished: list[list[tuple[float, float, _Segment, float]]] = [[] for _ in conds]
+    for seg in dict.fromkeys(s for _, s, _ in cands):
+        which = np.array([i for i, s, _ in cands if s is seg])
+
+        def along(u: np.ndarray, seg: _Segment = seg, which: np.ndarray = which) -> np.ndarray:
+            t1, t4 = br.t4(seg, u)
+            return np.choose(which, [g(t1, t4) for g in gs])
+
+        u = np.array([v for _, s, v in cands if s is seg])
+        u = np.clip(_secant(along, u, 1e-7 * (seg.u1 - seg.u0)), seg.u0, seg.u1)
+        for i, t, r, x in zip(which, seg.t1(u), along(u), u, strict=True):
+            polished[i].append((float(t), abs(float(r)), seg, float(x)))
+    # several candidates polish onto one root: keep the best of each cluster
+    distinct = []
+    for i, found in enumerate(polished):
+        found.sort(key=lambda p: (p[0], p[1]))
+        mine: list[tuple[float, float, _Segment, float]] = []
+        for p in found:
+            if mine and p[0] - mine[-1][0] <= 1e-9 and p[2] is mine[-1][2]:
+                continue  # sorted by residual within a tie: the first is the best
+            mine.append(p)
+        if not mine:
             continue
-        if abs(float(g(np.array(t1), np.array(t4)))) > 0.5 * scale:  # far from any root
-            continue
+        t1s = np.array([p[0] for p in mine])
+        gap = np.minimum(np.r_[np.inf, np.diff(t1s)], np.r_[np.diff(t1s), np.inf])
+        distinct += [(i, p, min(1e-7, 0.4 * float(d))) for p, d in zip(mine, gap, strict=True)]
+    roots: list[list[tuple[float, float]]] = [[] for _ in conds]
+    for seg in dict.fromkeys(p[2] for _, p, _ in distinct):
+        rows = [(i, p, d) for i, p, d in distinct if p[2] is seg]
+        which = np.array([i for i, _, _ in rows])
+        u, d = np.array([p[3] for _, p, _ in rows]), np.array([d for _, _, d in rows])
+        # an extremum is a sign change of g (a tangency is not); tested in u, because theta1
+        # folds back at a rocker's toggle
+        t1, t4 = br.t4(seg, np.concatenate([u - d, u + d, u]))
+        vals = np.choose(np.tile(which, 3), [g(t1, t4) for g in gs])
+        n = len(rows)
+        lo, hi = vals[:n], vals[n: 2 * n]
+        for k in np.nonzero(np.isfinite(lo) & np.isfinite(hi) & (lo * hi < 0))[0]:
+            x = math.remainder(float(t1[2 * n + k]), 2 * math.pi)
+            roots[which[k]].append((x + 2 * math.pi if x <= -math.pi else x,
+                                    float(t4[2 * n + k])))
+    out = {}
+    for c, found in zip(conds, roots, strict=True):
+        found.sort()
+        mine2: list[tuple[float, float]] = []
+        for r in found:  # a root on a cut between two segments is found on both sides
+            if all(abs(math.remainder(r[0] - q[0], 2 * math.pi)) > 1e-9 for q in mine2):
+                mine2.append(r)
+        out[c.key] = mine2
+    return out
 
-        def along(x: float) -> float:
-            y = t4_of(x)
-            return math.nan if y is None else float(g(np.array(x), np.array(y)))
 
-        x = _polish(along, t1)
-        x = math.remainder(x, 2 * math.pi)
-        if x <= -math.pi:
-            x += 2 * math.pi
-        res = abs(along(x))
-        if math.isfinite(res) and res <= 1e-10 * scale:
-            found.append((res, x))
-    # several candidates may polish onto one root: keep the best of each cluster
-    roots: list[float] = []
-    for _, x in sorted(found):
-        if all(abs(math.remainder(x - r, 2 * math.pi)) > 1e-4 for r in roots):
-            roots.append(x)
-    return sorted(roots)
+#: On a change-point linkage, roots within this many radians of theta1 = 0 or 180 deg are the
+#: flat pose itself seen through rounding (every joint rate vanishes there).
+FLAT_TOL = 1e-6
 
 
-def _regular(lk: Linkage, roots: list[float], sigma: int, what: str, notes: list[str]) -> list:
-    """Drop flat change-point poses, where every joint rate vanishes (the velocity basis is
-    zero), the ratio is 0/0 and the motion branches. On a change-point linkage the roots found
-    within about 0.06 deg of the flat pose are artefacts of the two branches crossing there, so
-    the tolerance is wider (1e-3 of the squared length scale)."""
+def _regular(lk: Linkage, roots: list[tuple[float, float]], what: str,
+             notes: list[str]) -> list[tuple[float, float]]:
+    """Drop flat change-point poses, where every joint rate vanishes, the ratio is 0/0 and the
+    mode passes from one branch to the other: on a change-point linkage these are theta1 = 0
+    or 180 deg exactly (all four joints on the ground line)."""
+    if lk.grashof != "change-point":
+        return roots
     keep = []
-    tol = (1e-3 if lk.grashof == "change-point" else REL_TOL) * lk.scale**2
-    for t1 in roots:
-        m = basis(lk.a, angles(lk.a, np.array([t1]), 1, sigma))[0]
-        if np.all(np.abs(m) <= tol):
+    for t1, t4 in roots:
+        if min(abs(t1), abs(math.remainder(t1 - math.pi, 2 * math.pi))) < FLAT_TOL:
             notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is at (or next to) a change "
                          "point (flat pose, branches cross, ratio undefined); left out")
         else:
-            keep.append(t1)
+            keep.append((t1, t4))
     return keep
+
+
+def _kind(d_next: float) -> str:
+    """An extremum is a maximum where the next derivative is negative."""
+    return "max" if d_next < 0 else "min"
+
+
+@dataclass(frozen=True)
+class _ModeResult:
+    ratio: tuple[RatioExtremum, ...]
+    unit: tuple[UnitRatio, ...]
+    alpha4: tuple[Alpha4Extremum, ...]
+    constant: tuple[ConstantRatio, ...]
+    notes: tuple[str, ...]
+
+
+def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
+                conds: tuple[_Condition, ...] = CONDITIONS) -> _ModeResult:
+    """All extremes of one mode for the conditions asked for."""
+    size, lk = linkage.scale, Linkage(*linkage.unit)  # angles depend on ratios only
+    fr = _Freudenstein(lk)
+    notes: list[str] = []
+    roots, constant = _mode_roots(lk, sigma, conds)
+    w = float(omega1)
+    ratio, unit, alpha4 = [], [], []
+    for t1, t4 in _regular(lk, roots.get("ratio", []), "ratio", notes):
+        d1, _, d3 = fr.taylor(t1, t4, 3)
+        xn, xd, *_ = fr.p13_parts(t1, t4)
+        ratio.append(RatioExtremum(math.degrees(t1), float(d1),
+                                   float(xn / xd) * size if xd != 0 else None, _kind(d3)))
+    for t1, t4 in _regular(lk, roots.get("unit", []), "unit", notes):
+        unit.append(UnitRatio(math.degrees(t1), math.degrees(t4) % 360.0))
+    for t1, t4 in _regular(lk, roots.get("alpha4", []), "alpha4", notes):
+        d1, d2, _, d4 = fr.taylor(t1, t4, 4)
+        alpha4.append(Alpha4Extremum(math.degrees(t1), d1 * w, d2 * w * w, _kind(d4)))
+    for c in constant:
+        what = ("the parallelogram branch: theta4 = theta1" if c.branch == "parallelogram"
+                else "the folded branch: P23 stays on P14, theta4 = 180")
+        notes.append(f"for theta1 in ({c.theta1_from:g}, {c.theta1_to:g}) this mode runs on "
+                     f"{what}, so theta4'/theta1' = {c.ratio:g} identically and theta4'' = 0: "
+                     "no extremes and no isolated unit-ratio poses there")
+    return _ModeResult(tuple(ratio), tuple(unit), tuple(alpha4), tuple(constant), tuple(notes))
+
+
+def output_derivatives(linkage: Linkage, theta1: float, mode: object = "minus",
+                       omega1: float = 1.0, order: int = 3) -> tuple[float, ...]:
+    """Time derivatives of theta4 up to ``order`` at constant theta1' = omega1 (rad/s): order 1
+    is omega4 (Eq. 15), 2 is alpha4 (Eq. 39), 3 the output jerk, and so on.
+
+    Implicit differentiation of Freudenstein's equation (Eq. 1) carried to any order by
+    truncated Taylor series: d^k theta4/dt^k = (d^k theta4/d theta1^k) omega1^k.
+
+    >>> lk = Linkage(5, 6, 8, 2)
+    >>> [round(x, 4) for x in output_derivatives(lk, 12.368510, "minus", 10.0, 2)]
+    [14.7804, -96.1559]
+    """
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 1:
+        raise FourbarError(f"order must be a positive integer, got {order!r}")
+    lk = Linkage(*linkage.unit)
+    sigma = mode_sign(mode)
+    t1 = math.radians(float(theta1))
+    try:
+        t4 = float(angles(lk.a, np.array([t1]), 1, sigma)[0, 3])
+    except FourbarError:
+        raise FourbarError(f"theta1 = {theta1} is outside the range of motion of "
+                           f"{linkage}") from None
+    d = _Freudenstein(lk).taylor(t1, t4, int(order))
+    w = float(omega1)
+    return tuple(float(x) * w ** (k + 1) for k, x in enumerate(d))
 
 
 def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
@@ -283,32 +757,19 @@ def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None =
     Returns ``[{"theta1", "ratio", "P13", "kind"}]`` sorted by theta1 (degrees in (-180, 180]);
     ``P13`` is the x-coordinate of the centre on the ground line, ``kind`` "max" or "min".
     """
-    size, linkage = linkage.scale, Linkage(*linkage.unit)  # angles depend on ratios only
-    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
-    notes = [] if notes is None else notes
-    t4_of = _branch(linkage, sigma)
-    out = []
-    roots = _critical(linkage, fr, fr.g_p13, (3, 3), 6, sigma)
-    for t1 in _regular(linkage, roots, sigma, "ratio", notes):
-        t4 = t4_of(t1)
-        d1, _, d3 = fr.derivatives(np.array(t1), np.array(t4))
-        xn, xd, *_ = fr.p13_parts(t1, t4)
-        out.append({"theta1": math.degrees(t1), "ratio": float(d1),
-                    "P13": float(xn / xd) * size if xd != 0 else None,
-                    "kind": "max" if d3 < 0 else "min"})
-    return out
+    r = _solve_mode(linkage, mode_sign(mode), 1.0, (RATIO,))
+    if notes is not None:
+        notes += r.notes
+    return [e.to_dict() for e in r.ratio]
 
 
 def unit_ratio_poses(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
     """Poses where the coupler is parallel to the ground line, so P13 is at infinity and
     theta4'/theta1' = 1 (Table II, Eqs. 33-38): ``[{"theta1", "theta4"}]`` in degrees."""
-    linkage = Linkage(*linkage.unit)
-    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
-    notes = [] if notes is None else notes
-    t4_of = _branch(linkage, sigma)
-    roots = _critical(linkage, fr, fr.g_parallel, (1, 1), 1, sigma)
-    return [{"theta1": math.degrees(t1), "theta4": math.degrees(t4_of(t1))}
-            for t1 in _regular(linkage, roots, sigma, "unit", notes)]
+    r = _solve_mode(linkage, mode_sign(mode), 1.0, (UNIT,))
+    if notes is not None:
+        notes += r.notes
+    return [e.to_dict() for e in r.unit]
 
 
 def alpha4_extrema(
@@ -318,25 +779,21 @@ def alpha4_extrema(
 
     Returns ``[{"theta1", "omega4", "alpha4", "kind"}]`` (degrees, rad/s, rad/s^2).
     """
-    linkage = Linkage(*linkage.unit)
-    fr, sigma = _Freudenstein(linkage), mode_sign(mode)
-    notes = [] if notes is None else notes
-    t4_of = _branch(linkage, sigma)
-    w = float(omega1)
-    out = []
-    roots = _critical(linkage, fr, fr.g_jerk, (5, 5), 10, sigma)
-    for t1 in _regular(linkage, roots, sigma, "alpha4", notes):
-        d1, d2, _ = fr.derivatives(np.array(t1), np.array(t4_of(t1)))
-        # max or min: the sign of a central second difference of theta4''
-        h = 1e-3
-        side = [fr.derivatives(np.array(x), np.array(t4_of(x)))[1] for x in (t1 - h, t1 + h)]
-        out.append({"theta1": math.degrees(t1), "omega4": float(d1) * w,
-                    "alpha4": float(d2) * w * w,
-                    "kind": "max" if side[0] + side[1] < 2 * d2 else "min"})
-    return out
+    r = _solve_mode(linkage, mode_sign(mode), _check_omega(omega1), (ALPHA4,))
+    if notes is not None:
+        notes += r.notes
+    return [e.to_dict() for e in r.alpha4]
 
 
-def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
+def _check_omega(omega1: object) -> float:
+    w = float(omega1)  # type: ignore[arg-type]
+    if not math.isfinite(w) or w == 0.0 or abs(w) > 1e100:
+        raise FourbarError("omega1 must be a finite, non-zero rate of at most 1e100 rad/s "
+                           "(at rest theta4'' is zero everywhere)")
+    return w
+
+
+def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1',
     in both assembly modes (:func:`ratio_extrema`, :func:`unit_ratio_poses`,
     :func:`alpha4_extrema`).
@@ -349,31 +806,36 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> dict:
 
     Returns
     -------
-    dict
-        ``{"linkage", "omega1", "modes": [{"mode", "ratio_extrema", "unit_ratio",
-        "alpha4_extrema", "notes"}, ...]}`` with angles in degrees in (-180, 180].
+    Extrema
+        Typed: ``.modes`` (one :class:`ModeExtrema` per mode, also ``.mode("minus")``) with
+        ``.ratio_extrema``, ``.unit_ratio``, ``.alpha4_extrema``, ``.constant_ratio`` and
+        ``.notes``; ``.special`` names a parallelogram, kite or rhombus. ``.to_dict()`` is the
+        JSON shape ``{"linkage", "omega1", "modes": [{"mode", "ratio_extrema", "unit_ratio",
+        "alpha4_extrema", "notes", "constant_ratio"}, ...], "special"}``, and ``ex["modes"]``
+        style reads still work. Angles in degrees in (-180, 180].
 
     Examples
     --------
     >>> ex = extrema(Linkage(5, 6, 8, 2), omega1=10.0)
-    >>> [round(e["theta1"], 4) for e in ex["modes"][0]["ratio_extrema"]]
+    >>> [round(e.theta1, 4) for e in ex.mode("minus").ratio_extrema]
     [-154.3136, -11.7026]
+    >>> round(ex.mode("minus").alpha4_max.alpha4, 4)
+    92.5833
+    >>> round(ex["modes"][0]["ratio_extrema"][1]["ratio"], 4)
+    1.7411
     """
-    w = float(omega1)
-    if not math.isfinite(w) or w == 0.0 or abs(w) > 1e100:
-        raise FourbarError("omega1 must be a finite, non-zero rate of at most 1e100 rad/s "
-                           "(at rest theta4'' is zero everywhere)")
-    out = []
+    w = _check_omega(omega1)
+    kind = special(linkage)
+    modes = []
     for mode in MODES:
+        r = _solve_mode(linkage, mode_sign(mode), w)
         notes: list[str] = []
+        if kind is not None:
+            notes.append(f"{kind}: special lengths, with branches on which theta4'/theta1' is "
+                         "constant (see constant_ratio) or given by a closed form")
         if linkage.grashof == "change-point":
-            notes.append("change-point linkage: the two modes cross at the flat pose(s), where "
-                         "extremes next to the crossing may be left out")
-        out.append({
-            "mode": mode,
-            "ratio_extrema": ratio_extrema(linkage, mode, notes),
-            "unit_ratio": unit_ratio_poses(linkage, mode, notes),
-            "alpha4_extrema": alpha4_extrema(linkage, mode, w, notes),
-            "notes": notes,
-        })
-    return {"linkage": list(linkage.a), "omega1": w, "modes": out}
+            notes.append("change-point linkage: the two modes cross at the flat pose(s), "
+                         "theta1 = 0 or 180 deg, where each mode passes to the other branch")
+        modes.append(ModeExtrema(mode, r.ratio, r.unit, r.alpha4, tuple(notes) + r.notes,
+                                 r.constant))
+    return Extrema(linkage, w, tuple(modes), kind)

@@ -38,11 +38,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     lk = Linkage(args.a1, args.a2, args.a3, args.a4)
-    ex = extrema(lk, args.omega1)
+    ex = extrema(lk, args.omega1).to_dict()
     if args.json:
         dump(ex)
         return 0
-    print(f"{lk}: {lk.grashof}, theta1' = {args.omega1:g} rad/s")
+    kind = f" ({ex['special']})" if ex["special"] else ""
+    print(f"{lk}: {lk.grashof}{kind}, theta1' = {args.omega1:g} rad/s")
     for m in ex["modes"]:
         print(f"\nmode {m['mode']}")
         print("  extreme ratios theta4'/theta1' (collineation axis perpendicular to the coupler):")
@@ -63,6 +64,9 @@ def run(args: argparse.Namespace) -> int:
                 continue
             print(f"    theta1 = {e['theta1']:10.4f}  theta4' = {e['omega4']:9.4f} rad/s"
                   f"  theta4'' = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+        for c in m["constant_ratio"]:
+            print(f"  theta1 in ({c['theta1_from']:g}, {c['theta1_to']:g}): {c['branch']} branch,"
+                  f" theta4'/theta1' = {c['ratio']:g} identically")
         for note in m["notes"]:
             print(f"  note: {note}")
     return 0

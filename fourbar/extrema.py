@@ -359,7 +359,7 @@ _DCT = (2.0 / _N) * np.cos(np.outer(np.arange(_N), np.pi * (np.arange(_N) + 0.5)
 _DCT[0] *= 0.5
 _SERIES_TOL = 1e-12  # a piece is resolved when its last coefficients are this small (relative)
 _MIN_WIDTH = 1e-7  # radians of u: narrower pieces are taken as they are
-_MAX_PIECES = 3000
+_MAX_PIECES = 400
 
 
 @dataclass(frozen=True)
@@ -457,18 +457,24 @@ class _Branch:
         return t1, np.arctan2(km1 * dy + g * dx, km1 * dx - g * dy)
 
 
+#: How far inside [-1, 1] a cosine bound of theta1 must be to make the input a rocker (a
+#: change-point linkage's bound is 1 or -1 up to rounding, and its input turns fully).
+_BOUND_TOL = 1e-12
+
+
 def _segments(lk: Linkage, sigma: int) -> list[_Segment]:
     """The segments of mode sigma's branch, cut at theta1 = 0 and 180 deg (the only possible
     flat poses, where a change-point linkage's branches cross)."""
     br = _Branch(lk)
-    rom = lk.range_of_motion(1)
-    if rom is None or rom == [(-180.0, 180.0)]:
-        return [_Segment(sigma, -math.pi, 0.0), _Segment(sigma, 0.0, math.pi)]
+    outer = br.one_plus["S"] > _BOUND_TOL  # |theta1| <= t_max < pi
+    inner = br.one_minus["T"] > _BOUND_TOL  # |theta1| >= t_min > 0
     pi, h = math.pi, 0.5 * math.pi
-    if len(rom) == 2:  # tmin < |theta1| < tmax: no flat pose inside
+    if not (outer or inner):
+        return [_Segment(sigma, -pi, 0.0), _Segment(sigma, 0.0, pi)]
+    if outer and inner:  # tmin < |theta1| < tmax: no flat pose inside
         half, centre = 0.5 * (br.t_max - br.t_min), 0.5 * (br.t_max + br.t_min)
         return [_Segment(sigma, 0.0, pi, "C", centre, half, s) for s in (1.0, -1.0)]
-    if rom[0][0] < 0.0:  # (-tmax, tmax), cut at theta1 = 0 (u = pi/2)
+    if outer:  # (-tmax, tmax), cut at theta1 = 0 (u = pi/2)
         return [_Segment(sigma, a, b, "A", 0.0, br.t_max) for a, b in ((0.0, h), (h, pi))]
     return [_Segment(sigma, a, b, "B", pi, pi - br.t_min) for a, b in ((0.0, h), (h, pi))]
 

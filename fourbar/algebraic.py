@@ -7,7 +7,7 @@ Every IO equation has the same biquadratic shape in its two parameters (v_i, v_j
     P v_i^2 v_j^2 + Q v_i^2 + R v_j^2 + S v_i v_j + T = 0,
 
 with (P, Q, R, S, T) products of the factors A1..D2 of Eq. (5) permuted per pairing
-(:data:`IO_EQUATIONS`). One set of functions serves all six pairings.
+(:data:`IO_TERMS`). One set of functions serves all six pairings.
 
 Because v = tan(theta/2) is infinite at theta = 180 deg, the angle-level functions
 (:func:`theta_dot_ratio`, :func:`theta_ddot`) use the same equation multiplied through by
@@ -16,21 +16,85 @@ cos^2(theta_i/2) cos^2(theta_j/2), which is a trigonometric polynomial that stay
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from fourbar.errors import FourbarError
 from fourbar.linkage import Linkage
 
-#: (i, j) -> (equation number, names of P, Q, R, S, T). S is "+8 a2 a4" style: sign, then link
-#: pair. Eqs. (5)-(10) as printed; all six were checked against loop closure (tests).
+
+@dataclass(frozen=True)
+class Factors:
+    """A product of the named factors of Eq. (5) (``("A1", "B1")`` is A1 B1, ``("A",)`` is A)."""
+
+    names: tuple[str, ...]
+
+    def value(self, linkage: Linkage) -> float:
+        f = linkage.coefficients
+        return math.prod(f[n] for n in self.names)
+
+    @property
+    def label(self) -> str:
+        return "".join(self.names)
+
+
+@dataclass(frozen=True)
+class LinkPair:
+    """sign * 8 a_i a_j, the cross term S of Eqs. (5)-(10)."""
+
+    sign: int
+    i: int
+    j: int
+
+    def value(self, linkage: Linkage) -> float:
+        return self.sign * 8.0 * linkage.a[self.i - 1] * linkage.a[self.j - 1]
+
+    @property
+    def label(self) -> str:
+        return f"{'+' if self.sign > 0 else '-'}8a{self.i}a{self.j}"
+
+
+@dataclass(frozen=True)
+class Zero:
+    """A coefficient that vanishes (S of Eqs. 7 and 9)."""
+
+    def value(self, linkage: Linkage) -> float:
+        return 0.0
+
+    @property
+    def label(self) -> str:
+        return "0"
+
+
+Term = Factors | LinkPair | Zero
+
+
+def _f(*names: str) -> Factors:
+    return Factors(names)
+
+
+#: (i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
+#: six were checked against loop closure (tests).
+IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]] = {
+    (1, 4): (5, (_f("A"), _f("B"), _f("C"), LinkPair(-1, 1, 3), _f("D"))),
+    (1, 2): (6, (_f("A1", "B1"), _f("A2", "B2"), _f("C1", "D2"), LinkPair(+1, 2, 4),
+                 _f("C2", "D1"))),
+    (1, 3): (7, (_f("A2", "B1"), _f("A1", "B2"), _f("C1", "D1"), Zero(), _f("C2", "D2"))),
+    (2, 3): (8, (_f("B1", "C1"), _f("A1", "D2"), _f("A2", "D1"), LinkPair(-1, 1, 3),
+                 _f("B2", "C2"))),
+    (2, 4): (9, (_f("A1", "C1"), _f("B1", "D2"), _f("A2", "C2"), Zero(), _f("B2", "D1"))),
+    (3, 4): (10, (_f("A2", "C1"), _f("B1", "D1"), _f("A1", "C2"), LinkPair(-1, 2, 4),
+                  _f("B2", "D2"))),
+}
+
+#: (i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
+#: labels made from :data:`IO_TERMS`, for display only.
 IO_EQUATIONS: dict[tuple[int, int], tuple[int, tuple[str, str, str, str, str]]] = {
-    (1, 4): (5, ("A", "B", "C", "-8a1a3", "D")),
-    (1, 2): (6, ("A1B1", "A2B2", "C1D2", "+8a2a4", "C2D1")),
-    (1, 3): (7, ("A2B1", "A1B2", "C1D1", "0", "C2D2")),
-    (2, 3): (8, ("B1C1", "A1D2", "A2D1", "-8a1a3", "B2C2")),
-    (2, 4): (9, ("A1C1", "B1D2", "A2C2", "0", "B2D1")),
-    (3, 4): (10, ("A2C1", "B1D1", "A1C2", "-8a2a4", "B2D2")),
+    pair: (eq, tuple(t.label for t in terms))  # type: ignore[misc]
+    for pair, (eq, terms) in IO_TERMS.items()
 }
 
 #: Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
@@ -40,29 +104,15 @@ ACCELERATION_EQUATION = {(1, 4): 40, (1, 2): 42, (1, 3): 43, (2, 3): 44, (2, 4):
 
 
 def _pair(i: int, j: int) -> tuple[int, int]:
-    if (i, j) not in IO_EQUATIONS:
-        raise FourbarError(f"pairing ({i}, {j}) must be one of {sorted(IO_EQUATIONS)} (i < j)")
+    if (i, j) not in IO_TERMS:
+        raise FourbarError(f"pairing ({i}, {j}) must be one of {sorted(IO_TERMS)} (i < j)")
     return (i, j)
 
 
 def io_coefficients(linkage: Linkage, i: int, j: int) -> tuple[float, float, float, float, float]:
-    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10)."""
-    _, names = IO_EQUATIONS[_pair(i, j)]
-    f = linkage.coefficients
-    a = linkage.a
-
-    def value(name: str) -> float:
-        if name == "0":
-            return 0.0
-        if name[0] in "+-":
-            sgn = 1.0 if name[0] == "+" else -1.0
-            p, q = int(name[3]) - 1, int(name[5]) - 1
-            return sgn * 8.0 * a[p] * a[q]
-        if name in f:
-            return f[name]
-        return f[name[:2]] * f[name[2:]]
-
-    return tuple(value(n) for n in names)  # type: ignore[return-value]
+    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10), from :data:`IO_TERMS`."""
+    _, terms = IO_TERMS[_pair(i, j)]
+    return tuple(t.value(linkage) for t in terms)  # type: ignore[return-value]
 
 
 def io_residual(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -> NDArray:

@@ -486,16 +486,36 @@ def _branch_values(lk: Linkage, fr: _Freudenstein, seg: _Segment, u: np.ndarray,
     return np.array([getattr(fr, c.g)(t1, t4) for c in conds])
 
 
-def _pieces(values: Callable[[np.ndarray], np.ndarray], u0: float, u1: float):
+def _noisy_values(lk: Linkage, fr: _Freudenstein, seg: _Segment, u: np.ndarray,
+                  conds: tuple[_Condition, ...], br: _Branch) -> tuple[np.ndarray, np.ndarray]:
+    """g of each condition at u, and the rounding level of each row: what an error of a few
+    units in the last place of theta1 and theta4 does to g (from the partial slopes)."""
+    t1, t4 = br.t4(seg, u)
+    h = 1e-7
+    vals, noise = [], []
+    for c in conds:
+        g = getattr(fr, c.g)
+        v = g(t1, t4)
+        slope = np.abs(g(t1, t4 + h) - v) + np.abs(g(t1 + h, t4) - v)
+        vals.append(v)
+        noise.append(np.max(slope) / h * 8 * np.finfo(float).eps * (1 + np.max(np.abs(t1))))
+    return np.array(vals), np.array(noise)
+
+
+def _pieces(values: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], u0: float,
+            u1: float):
     """Adaptive Chebyshev pieces: [(a, b, coef)] with coef of shape (conditions, _N), halving a
-    piece until every condition's series has decayed to _SERIES_TOL of its largest term."""
+    piece until every condition's series has decayed to _SERIES_TOL of its largest term, or to
+    the rounding level of its samples (a branch on which g is nearly zero everywhere)."""
     stack, out = [(u0, u1)], []
     while stack:
         a, b = stack.pop()
-        coef = values(0.5 * (a + b) + 0.5 * (b - a) * _X) @ _DCT.T
+        vals, noise = values(0.5 * (a + b) + 0.5 * (b - a) * _X)
+        coef = vals @ _DCT.T
         big = np.max(np.abs(coef), axis=1)
         tail = np.max(np.abs(coef[:, -4:]), axis=1)
-        done = bool(np.all(tail <= _SERIES_TOL * big)) or not np.all(np.isfinite(coef))
+        ok = tail <= np.maximum(_SERIES_TOL * big, 10 * noise)
+        done = bool(np.all(ok)) or not np.all(np.isfinite(coef))
         if done or b - a < _MIN_WIDTH or len(out) + len(stack) > _MAX_PIECES:
             out.append((a, b, coef))
         else:
@@ -579,7 +599,7 @@ def _mode_roots(lk: Linkage, sigma: int, conds: tuple[_Condition, ...]):
         (constant if c else segs).append(c or seg)
     cands: list[tuple[int, _Segment, float]] = []
     for seg in segs:
-        for a, b, coef in _pieces(lambda u, s=seg: _branch_values(lk, fr, s, u, conds, br),
+        for a, b, coef in _pieces(lambda u, s=seg: _noisy_values(lk, fr, s, u, conds, br),
                                   seg.u0, seg.u1):
             for i in range(len(conds)):
                 cands += [(i, seg, u) for u in _series_roots(coef[i], a, b)]

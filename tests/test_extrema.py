@@ -2,13 +2,25 @@
 
 from __future__ import annotations
 
+import json
+import math
+
 import numpy as np
 import pytest
 from hypothesis import example, given, settings
+from hypothesis import strategies as st
 
-from fourbar import Linkage, sweep
-from fourbar.extrema import extrema
-from tests.strategies import linkages
+from fourbar import FourbarError, Linkage, analyze, sweep
+from fourbar.extrema import (
+    Alpha4Extremum,
+    Extrema,
+    ModeExtrema,
+    RatioExtremum,
+    UnitRatio,
+    extrema,
+    output_derivatives,
+)
+from tests.strategies import linkages, poses
 
 PRINTED = 5e-5
 
@@ -90,3 +102,125 @@ def test_extrema_match_a_dense_grid(lk):
                     gap = min((abs(((g - f) + 180) % 360 - 180) for f in found), default=999)
                     assert gap < 0.02, (key, g, found)
                 assert len(found) == len(grid), (key, grid, found)
+
+
+# -- typed results ----------------------------------------------------------------------------
+
+
+def test_typed_results_name_the_paper_extremes():
+    # Tables III and IV, mode "minus", theta1' = 10 rad/s (signs of theta4'' as in the report)
+    ex = extrema(Linkage(5, 6, 8, 2), omega1=10.0)
+    assert isinstance(ex, Extrema) and ex.omega1 == 10.0 and ex.special is None
+    m = ex.mode("minus")
+    assert m is ex.modes[0] and ex.mode("-") is m and ex.mode("plus") is ex.modes[1]
+    assert isinstance(m, ModeExtrema)
+    assert round(m.ratio_max.theta1, 4) == -11.7026 and round(m.ratio_max.ratio, 4) == 1.7411
+    assert round(m.ratio_min.theta1, 4) == -154.3136 and round(m.ratio_min.ratio, 4) == 0.7014
+    assert round(m.alpha4_max.theta1, 4) == -39.4289
+    assert round(m.alpha4_max.alpha4, 4) == 92.5833
+    assert round(m.alpha4_min.theta1, 4) == 12.3685
+    assert round(m.alpha4_min.alpha4, 4) == -96.1559
+    assert all(isinstance(e, RatioExtremum) for e in m.ratio_extrema)
+    assert all(isinstance(e, Alpha4Extremum) for e in m.alpha4_extrema)
+    assert all(isinstance(e, UnitRatio) for e in m.unit_ratio)
+    assert sorted(round(u.theta1, 4) for u in m.unit_ratio) == [-71.79, 54.9004]
+
+
+def test_dict_style_reads_give_the_same_numbers():
+    ex = extrema(Linkage(5, 6, 8, 2), omega1=10.0)
+    d = ex.to_dict()
+    json.dumps(d, allow_nan=False)  # plain JSON types only
+    assert list(d) == ["linkage", "omega1", "modes", "special"]
+    assert d["linkage"] == [5.0, 6.0, 8.0, 2.0] and ex["linkage"] == d["linkage"]
+    for k, m in enumerate(ex.modes):
+        for key in ("ratio_extrema", "unit_ratio", "alpha4_extrema"):
+            for i, e in enumerate(getattr(m, key)):
+                for f in e.keys():
+                    assert ex["modes"][k][key][i][f] == d["modes"][k][key][i][f] == getattr(e, f)
+        assert ex["modes"][k].get("notes") == m.notes and ex["modes"][k].get("nope", 7) == 7
+    assert ex["modes"][0]["alpha4_extrema"][1]["theta1"] == ex.modes[0].alpha4_extrema[1].theta1
+    with pytest.raises(KeyError):
+        ex["nope"]
+
+
+def test_unique_extremum_properties_refuse_when_not_one():
+    m = extrema(Linkage(7, 9, 10, 9)).mode("minus")  # a crank-rocker with 4 theta4'' extremes
+    assert len(m.alpha4_extrema) == 4
+    with pytest.raises(FourbarError, match="2 theta4'' maxima"):
+        _ = m.alpha4_max
+
+
+@pytest.mark.parametrize("w", [1e-300, 1e100, -1e100])
+def test_omega1_limits(w):
+    ex = extrema(Linkage(5, 6, 8, 2), omega1=w)
+    assert ex.omega1 == w
+
+
+@pytest.mark.parametrize("w", [0.0, 1.0000001e100, math.inf, math.nan])
+def test_omega1_refused(w):
+    with pytest.raises(FourbarError, match="omega1"):
+        extrema(Linkage(5, 6, 8, 2), omega1=w)
+
+
+# -- derivatives of any order -----------------------------------------------------------------
+
+
+@settings(max_examples=30)
+@given(poses(driver=1), st.floats(min_value=-50, max_value=50).filter(lambda w: abs(w) > 0.1))
+def test_output_derivatives_orders_1_2_agree_with_analyze(pose, w):
+    lk, _, t, mode = pose
+    st_ = analyze(lk, t, mode=mode, omega=w)
+    om, al = output_derivatives(lk, t, mode, omega1=w, order=2)
+    assert om == pytest.approx(st_.omega[4], rel=1e-8, abs=1e-9 * abs(w))
+    assert al == pytest.approx(st_.alpha[4], rel=1e-7, abs=1e-8 * w * w)
+
+
+@settings(max_examples=30)
+@given(poses(driver=1))
+def test_output_jerk_is_the_slope_of_alpha4(pose):
+    # order 3 against a central difference of the loop-closure route's alpha4 (omega1 = 1)
+    lk, _, t, mode = pose
+    h = 1e-4
+    try:
+        a_lo, a_hi = (sweep(lk, [t - h, t + h], mode=mode).alpha[:, 3])
+    except FourbarError:
+        return  # the step left the range of motion
+    jerk = (a_hi - a_lo) / math.radians(2 * h)
+    d = output_derivatives(lk, t, mode, order=4)
+    assert len(d) == 4
+    assert d[2] == pytest.approx(jerk, rel=1e-5, abs=1e-6 * (1 + abs(d[3])))
+
+
+@pytest.mark.parametrize("order", [0, -1, 1.5, True, "2"])
+def test_output_derivatives_order_must_be_a_positive_integer(order):
+    with pytest.raises(FourbarError, match="order"):
+        output_derivatives(Linkage(5, 6, 8, 2), 45.0, order=order)
+
+
+def test_output_derivatives_outside_the_range():
+    with pytest.raises(FourbarError, match="range"):
+        output_derivatives(Linkage(7, 13, 8, 16), 170.0)
+
+
+# -- the paper's elimination as a candidate source --------------------------------------------
+
+
+@pytest.mark.parametrize("lengths", [
+    # found by a search for resultants whose clustered roots sit 2e-3..2e-2 off the unit circle
+    (18.07782552035885, 12.14975870780784, 9.991098361592236, 14.654343041746255),
+    (19.885508083815918, 11.625443689680486, 9.79994482618875, 16.045306127476174),
+    (5, 6, 8, 2), (7, 13, 8, 16), (7, 9, 10, 9),
+])
+def test_resultant_candidates_include_every_extremum(lengths):
+    """The resultant (Eq. 32's elimination) has a candidate next to every root found, both
+    modes: its unit-circle tolerance keeps clustered roots that rounding pushed off the circle."""
+    from fourbar.extrema import CONDITIONS, _Freudenstein, _mode_roots
+
+    lk = Linkage(*Linkage(*lengths).unit)
+    fr = _Freudenstein(lk)
+    for sigma in (-1, 1):
+        roots, _ = _mode_roots(lk, sigma, CONDITIONS)
+        for c in CONDITIONS:
+            cand = fr.resultant_angles(getattr(fr, c.g), c.degree)
+            for t, _ in roots[c.key]:
+                assert min(abs(math.remainder(t - x, 2 * math.pi)) for x in cand) < 1e-3

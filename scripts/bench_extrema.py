@@ -23,9 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from fourbar import Linkage  # noqa: E402
 from fourbar.extrema import extrema  # noqa: E402
-
-GRASHOF = ("crank-rocker", "drag-link", "rocker-crank", "double-rocker", "triple-rocker",
-           "change-point")
+from fourbar.linkage import GRASHOF_CLASSES as GRASHOF  # noqa: E402
 
 
 def random_linkages(count: int, seed: int = 0) -> list[Linkage]:
@@ -60,15 +58,17 @@ def bench_extrema_latency(count: int = 1000, seed: int = 0) -> dict:
     lks = random_linkages(count, seed)
     extrema(Linkage(5, 6, 8, 2), omega1=10.0)  # warm-up: imports, first calls
     times: dict[str, list[float]] = {g: [] for g in GRASHOF}
+    cpu: list[float] = []
     worst = (0.0, None)
     for lk in lks:
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         extrema(lk, omega1=10.0)
         dt = time.perf_counter() - t0
+        cpu.append(time.process_time() - c0)
         times[lk.grashof].append(dt)
         if dt > worst[0]:
             worst = (dt, list(lk.a))
-    every = sorted(t for ts in times.values() for t in ts)
+    every = [t for ts in times.values() for t in ts]
 
     def summary(ts: list[float]) -> dict:
         ts = sorted(ts)
@@ -76,8 +76,11 @@ def bench_extrema_latency(count: int = 1000, seed: int = 0) -> dict:
                 "p99_ms": 1e3 * ts[min(len(ts) - 1, int(0.99 * len(ts)))],
                 "worst_ms": 1e3 * ts[-1]}
 
+    cpu.sort()
     return {"linkages": len(lks), "seed": seed, **summary(every),
             "worst_linkage": worst[1],
+            # CPU time of this process: what the wall time would be on an idle machine
+            "cpu_median_ms": 1e3 * statistics.median(cpu), "cpu_worst_ms": 1e3 * cpu[-1],
             "per_class": {g: summary(ts) for g, ts in times.items() if ts}}
 
 
@@ -92,7 +95,8 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(res, indent=2))
         return 0
     print(f"extrema over {res['linkages']} random linkages: median {res['median_ms']:.1f} ms, "
-          f"p99 {res['p99_ms']:.1f} ms, worst {res['worst_ms']:.1f} ms ({res['worst_linkage']})")
+          f"p99 {res['p99_ms']:.1f} ms, worst {res['worst_ms']:.1f} ms ({res['worst_linkage']}); "
+          f"CPU median {res['cpu_median_ms']:.1f} ms, worst {res['cpu_worst_ms']:.1f} ms")
     for g, s in res["per_class"].items():
         print(f"  {g:14s} n={s['count']:4d}  median {s['median_ms']:6.1f} ms  "
               f"p99 {s['p99_ms']:6.1f} ms  worst {s['worst_ms']:6.1f} ms")

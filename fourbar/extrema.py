@@ -359,7 +359,7 @@ _DCT = (2.0 / _N) * np.cos(np.outer(np.arange(_N), np.pi * (np.arange(_N) + 0.5)
 _DCT[0] *= 0.5
 _SERIES_TOL = 1e-12  # a piece is resolved when its last coefficients are this small (relative)
 _MIN_WIDTH = 1e-7  # radians of u: narrower pieces are taken as they are
-_MAX_PIECES = 400
+_MAX_PIECES = 150
 
 
 @dataclass(frozen=True)
@@ -514,7 +514,9 @@ def _pieces(values: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], u0: f
         coef = vals @ _DCT.T
         big = np.max(np.abs(coef), axis=1)
         tail = np.max(np.abs(coef[:, -4:]), axis=1)
-        ok = tail <= np.maximum(_SERIES_TOL * big, 10 * noise)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(big > 0, tail / big, 0.0)
+        ok = (ratio <= _SERIES_TOL) | (tail <= 10 * noise)  # resolved, or at rounding level
         done = bool(np.all(ok)) or not np.all(np.isfinite(coef))
         if done or b - a < _MIN_WIDTH or len(out) + len(stack) > _MAX_PIECES:
             out.append((a, b, coef))
@@ -659,22 +661,32 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
             continue
         t1s = np.array([p[0] for p in mine])
         gap = np.minimum(np.r_[np.inf, np.diff(t1s)], np.r_[np.diff(t1s), np.inf])
-        distinct += [(i, p, min(1e-7, 0.4 * float(d))) for p, d in zip(mine, gap, strict=True)]
+        distinct += [(i, p, float(d)) for p, d in zip(mine, gap, strict=True)]
     roots: list[list[tuple[float, float]]] = [[] for _ in conds]
     for seg in dict.fromkeys(p[2] for _, p, _ in distinct):
         rows = [(i, p, d) for i, p, d in distinct if p[2] is seg]
-        which = np.array([i for i, _, _ in rows])
-        u, d = np.array([p[3] for _, p, _ in rows]), np.array([d for _, _, d in rows])
+        which = np.tile(np.array([i for i, _, _ in rows]), 5)
+        u, gap = np.array([p[3] for _, p, _ in rows]), np.array([d for _, _, d in rows])
+        d, far = np.minimum(1e-7, 0.4 * gap), np.minimum(1e-4, 0.4 * gap)
         # an extremum is a sign change of g (a tangency is not); tested in u, because theta1
-        # folds back at a rocker's toggle
-        t1, t4 = br.t4(seg, np.concatenate([u - d, u + d, u]))
-        vals = np.choose(np.tile(which, 3), [g(t1, t4) for g in gs])
+        # folds back at a rocker's toggle. And a significant one: g a little way off the root
+        # must stand out of g's rounding level (else the "root" is rounding noise on a branch
+        # where g is nearly zero throughout)
+        t1, t4 = br.t4(seg, np.concatenate([u - d, u + d, u - far, u + far, u]))
+        vals = np.choose(which, [g(t1, t4) for g in gs])
+        h = 1e-7
+        slope = (np.abs(np.choose(which, [g(t1, t4 + h) for g in gs]) - vals)
+                 + np.abs(np.choose(which, [g(t1 + h, t4) for g in gs]) - vals))
+        noise = slope / h * 8 * np.finfo(float).eps * (1 + np.abs(t1))
         n = len(rows)
         lo, hi = vals[:n], vals[n: 2 * n]
-        for k in np.nonzero(np.isfinite(lo) & np.isfinite(hi) & (lo * hi < 0))[0]:
-            x = math.remainder(float(t1[2 * n + k]), 2 * math.pi)
+        size = np.maximum(np.abs(vals[2 * n: 3 * n]), np.abs(vals[3 * n: 4 * n]))
+        level = 1e3 * np.maximum.reduce([noise[k * n: (k + 1) * n] for k in range(5)])
+        keep = np.isfinite(lo) & np.isfinite(hi) & (lo * hi < 0) & (size > level)
+        for k in np.nonzero(keep)[0]:
+            x = math.remainder(float(t1[4 * n + k]), 2 * math.pi)
             roots[which[k]].append((x + 2 * math.pi if x <= -math.pi else x,
-                                    float(t4[2 * n + k])))
+                                    float(t4[4 * n + k])))
     out = {}
     for c, found in zip(conds, roots, strict=True):
         found.sort()
@@ -747,6 +759,15 @@ def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
         notes.append(f"for theta1 in ({c.theta1_from:g}, {c.theta1_to:g}) this mode runs on "
                      f"{what}, so theta4'/theta1' = {c.ratio:g} identically and theta4'' = 0: "
                      "no extremes and no isolated unit-ratio poses there")
+        other = (-180.0, 0.0) if c.theta1_from == 0.0 else (0.0, 180.0)
+        if c.branch == "parallelogram" and len(constant) == 1:
+            a1, a2 = lk.a[0], lk.a[1]
+            notes.append(f"for theta1 in ({other[0]:g}, {other[1]:g}) this mode runs on the "
+                         "anti-parallelogram branch: tan(theta4/2) = k tan(theta1/2) with "
+                         f"k = (a1 + a2)/(a1 - a2) = {(a1 + a2) / (a1 - a2):.6g}")
+        elif c.branch == "folded" and len(constant) == 1:
+            notes.append(f"for theta1 in ({other[0]:g}, {other[1]:g}) this mode runs on the "
+                         "kite branch: P23 is P14 mirrored in the line P12-P34")
     return _ModeResult(tuple(ratio), tuple(unit), tuple(alpha4), tuple(constant), tuple(notes))
 
 

@@ -129,7 +129,6 @@ def _grid_turns(t: np.ndarray, y: np.ndarray, periodic: bool):
     turn = np.nonzero(np.sign(dy[1:]) != np.sign(dy[:-1]))[0]
     if periodic and np.sign(dy[0]) != np.sign(dy[-1]):
         turn = np.r_[turn, -1]
-    lo = np.where(turn >= 0, t[turn] if len(turn) else t[:0], t[-1] - 360.0)
     lo = np.array([t[i] if i >= 0 else t[-1] - 360.0 for i in turn])
     hi = np.array([nxt[i + 1] if i >= 0 else nxt[0] for i in turn])
     kind = np.where(dy[turn] > 0, "max", "min") if len(turn) else np.array([])
@@ -148,7 +147,7 @@ def _grid_extrema(lk: Linkage, mode: str, n: int):
             lo, hi, kind = _grid_turns(t, y, periodic)
             if len(lo) == 0:
                 continue
-            # widen the bracket by one sample each side: the turn lies between the neighbours
+            # the turn lies between the neighbours of the turning sample
             root = _bisect(deriv, lo, hi)
             found[key] += [(float((r + 180.0) % 360.0 - 180.0), str(k))
                            for r, k in zip(root, kind, strict=True)]

@@ -360,6 +360,7 @@ _DCT[0] *= 0.5
 _SERIES_TOL = 1e-12  # a piece is resolved when its last coefficients are this small (relative)
 _MIN_WIDTH = 1e-7  # radians of u: narrower pieces are taken as they are
 _MAX_PIECES = 150
+_CLUSTER = 1e-6  # radians of theta1: polished roots closer than this are one cluster
 
 
 @dataclass(frozen=True)
@@ -648,45 +649,54 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
         u = np.clip(_secant(along, u, 1e-7 * (seg.u1 - seg.u0)), seg.u0, seg.u1)
         for i, t, r, x in zip(which, seg.t1(u), along(u), u, strict=True):
             polished[i].append((float(t), abs(float(r)), seg, float(x)))
-    # several candidates polish onto one root: keep the best of each cluster
-    distinct = []
+    # candidates that polish within _CLUSTER of each other are one root, or a pair of roots
+    # closer than can be told apart: the cluster is kept (once) only if g changes sign across it
+    distinct = []  # (condition, best member, cluster's u-span, gap to the next clusters)
     for i, found in enumerate(polished):
-        found.sort(key=lambda p: (p[0], p[1]))
-        mine: list[tuple[float, float, _Segment, float]] = []
+        found.sort(key=lambda p: (id(p[2]), p[0]))
+        groups: list[list[tuple[float, float, _Segment, float]]] = []
         for p in found:
-            if mine and p[0] - mine[-1][0] <= 1e-9 and p[2] is mine[-1][2]:
-                continue  # sorted by residual within a tie: the first is the best
-            mine.append(p)
-        if not mine:
-            continue
-        t1s = np.array([p[0] for p in mine])
-        gap = np.minimum(np.r_[np.inf, np.diff(t1s)], np.r_[np.diff(t1s), np.inf])
-        distinct += [(i, p, float(d)) for p, d in zip(mine, gap, strict=True)]
+            if groups and p[2] is groups[-1][-1][2] and p[0] - groups[-1][-1][0] <= _CLUSTER:
+                groups[-1].append(p)
+            else:
+                groups.append([p])
+        for k, grp in enumerate(groups):
+            near = [abs(groups[j][0][0] - grp[0][0]) for j in (k - 1, k + 1)
+                    if 0 <= j < len(groups) and groups[j][0][2] is grp[0][2]]
+            us = [p[3] for p in grp]
+            distinct.append((i, min(grp, key=lambda p: p[1]), (min(us), max(us)),
+                             min(near, default=np.inf)))
     roots: list[list[tuple[float, float]]] = [[] for _ in conds]
-    for seg in dict.fromkeys(p[2] for _, p, _ in distinct):
-        rows = [(i, p, d) for i, p, d in distinct if p[2] is seg]
-        which = np.tile(np.array([i for i, _, _ in rows]), 5)
-        u, gap = np.array([p[3] for _, p, _ in rows]), np.array([d for _, _, d in rows])
-        d, far = np.minimum(1e-7, 0.4 * gap), np.minimum(1e-4, 0.4 * gap)
+    for seg in dict.fromkeys(p[2] for _, p, _, _ in distinct):
+        rows = [r for r in distinct if r[1][2] is seg]
+        n = len(rows)
+        which = np.tile(np.array([r[0] for r in rows]), 7)
+        u = np.array([r[1][3] for r in rows])
+        lo_u, hi_u = np.array([r[2][0] for r in rows]), np.array([r[2][1] for r in rows])
+        gap = np.array([r[3] for r in rows])
+        d, far, e = np.minimum(1e-7, 0.4 * gap), np.minimum(1e-4, 0.4 * gap), 1e-9
         # an extremum is a sign change of g (a tangency is not); tested in u, because theta1
         # folds back at a rocker's toggle. And a significant one: g a little way off the root
         # must stand out of g's rounding level (else the "root" is rounding noise on a branch
-        # where g is nearly zero throughout)
-        t1, t4 = br.t4(seg, np.concatenate([u - d, u + d, u - far, u + far, u]))
+        # where g is nearly zero throughout), judged from g's slopes and from its wobble on a
+        # 1e-9 stencil (where the true g is a straight line)
+        t1, t4 = br.t4(seg, np.concatenate([lo_u - d, hi_u + d, u - far, u + far, u - e, u,
+                                            u + e]))
         vals = np.choose(which, [g(t1, t4) for g in gs])
         h = 1e-7
         slope = (np.abs(np.choose(which, [g(t1, t4 + h) for g in gs]) - vals)
                  + np.abs(np.choose(which, [g(t1 + h, t4) for g in gs]) - vals))
         noise = slope / h * 8 * np.finfo(float).eps * (1 + np.abs(t1))
-        n = len(rows)
         lo, hi = vals[:n], vals[n: 2 * n]
         size = np.maximum(np.abs(vals[2 * n: 3 * n]), np.abs(vals[3 * n: 4 * n]))
-        level = 1e3 * np.maximum.reduce([noise[k * n: (k + 1) * n] for k in range(5)])
+        wobble = np.abs(vals[4 * n: 5 * n] - 2 * vals[5 * n: 6 * n] + vals[6 * n:])
+        level = 1e3 * np.maximum(np.maximum.reduce([noise[k * n: (k + 1) * n] for k in range(7)]),
+                                 wobble)
         keep = np.isfinite(lo) & np.isfinite(hi) & (lo * hi < 0) & (size > level)
         for k in np.nonzero(keep)[0]:
-            x = math.remainder(float(t1[4 * n + k]), 2 * math.pi)
+            x = math.remainder(float(t1[5 * n + k]), 2 * math.pi)
             roots[which[k]].append((x + 2 * math.pi if x <= -math.pi else x,
-                                    float(t4[4 * n + k])))
+                                    float(t4[5 * n + k])))
     out = {}
     for c, found in zip(conds, roots, strict=True):
         found.sort()
@@ -880,6 +890,11 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
         if kind is not None:
             notes.append(f"{kind}: special lengths, with branches on which theta4'/theta1' is "
                          "constant (see constant_ratio) or given by a closed form")
+        if min(linkage.a) < 1e-8 * linkage.scale:
+            notes.append("a link shorter than 1e-8 of the linkage's size: the ratio and "
+                         "theta4'' vary at about that relative level, below which double "
+                         "precision cannot place their extremes (some may be missing or "
+                         "spurious)")
         if linkage.grashof == "change-point":
             notes.append("change-point linkage: the two modes cross at the flat pose(s), "
                          "theta1 = 0 or 180 deg, where each mode passes to the other branch")

@@ -224,3 +224,28 @@ def test_resultant_candidates_include_every_extremum(lengths):
             cand = fr.resultant_angles(getattr(fr, c.g), c.degree)
             for t, _ in roots[c.key]:
                 assert min(abs(math.remainder(t - x, 2 * math.pi)) for x in cand) < 1e-3
+
+
+def _same_poses(a, b):
+    """Two lists of (theta1 in degrees, kind) hold the same poses, to 1e-7 deg (mod 360)."""
+    a, b = sorted(a), sorted(b)
+    assert len(a) == len(b), (a, b)
+    for (x, kx), (y, ky) in zip(a, b, strict=True):
+        assert abs((x - y + 180.0) % 360.0 - 180.0) < 1e-7 and kx == ky, (a, b)
+
+
+@settings(max_examples=25)
+@example(Linkage(1, 1, 1, 1e-7))  # a tiny ground link: the output nearly follows the input
+@example(Linkage(54.66490386673748, 1.382459786168905, 54.685664224754206, 1.4032201441856258))
+@given(linkages())
+def test_modes_are_mirror_images(lk):
+    """Mirroring the linkage in the ground line maps mode minus at theta1 onto mode plus at
+    -theta1, the ratio onto itself and theta4'' onto -theta4'' (so a maximum onto a minimum)."""
+    minus, plus = extrema(lk).modes
+    flip = {"max": "min", "min": "max"}
+    _same_poses([(-e.theta1 % 360.0, e.kind) for e in plus.ratio_extrema],
+                [(e.theta1 % 360.0, e.kind) for e in minus.ratio_extrema])
+    _same_poses([(-e.theta1 % 360.0, e.kind) for e in plus.alpha4_extrema],
+                [(e.theta1 % 360.0, flip[e.kind]) for e in minus.alpha4_extrema])
+    _same_poses([(-e.theta1 % 360.0, "") for e in plus.unit_ratio],
+                [(e.theta1 % 360.0, "") for e in minus.unit_ratio])

@@ -1,6 +1,7 @@
-"""Extremes, found as roots rather than by sampling: the extreme velocity ratios theta4'/theta1'
-(Eq. 32, Table III), the poses where the ratio is 1 because the coupler is parallel to the ground
-(Table II, Eqs. 33-38), and the extremes of theta4'' at constant theta1' (Table IV).
+"""Extremes, found as roots of polynomials rather than by scanning a grid: the extreme velocity
+ratios theta4'/theta1' (Eq. 32, Table III), the poses where the ratio is 1 because the coupler
+is parallel to the ground (Table II, Eqs. 33-38), and the extremes of theta4'' at constant
+theta1' (Table IV).
 
 Method. Along the motion the angles obey Freudenstein's equation (Eq. 1), written here as
 F(t1, t4) = K + 2 a3 a4 cos t4 - 2 a1 a4 cos t1 - 2 a1 a3 cos(t4 - t1) = 0. Each condition is a
@@ -26,10 +27,20 @@ denominator, or of theta4''' once cleared of F4 = dF/dt4). Two sources of candid
    inputs, linkages next to a change point).
 
 Each candidate is polished by secant steps on g along its branch and kept only where g changes
-sign across it (an extremum, not a tangency). Special linkages (parallelograms, kites, rhombi)
-have branches on which the ratio is identically constant (1 on a parallelogram branch, 0 on a
-kite's folded branch); these are reported as such, with no extremes. Change-point poses
-themselves (flat, where the branches cross) are left out with a note.
+sign across it (an extremum, not a tangency) by more than its rounding level; candidates closer
+than 1e-6 rad are one root, or none if g does not change sign across them. The branch is
+evaluated by a private form of the kernel's circle intersection that keeps its accuracy at
+toggles and flat poses (:class:`_Branch`). Orders of theta4 derivatives beyond the paper's two
+(the jerk and on) come from :func:`output_derivatives`.
+
+Special linkages (parallelograms, kites, rhombi) have branches on which the ratio is identically
+constant (1 on a parallelogram branch, 0 on a kite's folded branch); these are reported as
+such, with no extremes. Change-point poses themselves (flat, where the branches cross) are
+left out with a note.
+
+Known limit: when a link is shorter than about 1e-8 of the linkage's size, the ratio and
+theta4'' vary at that relative level and double precision cannot place all their extremes (a
+note says so).
 """
 
 from __future__ import annotations

@@ -9,11 +9,14 @@ from fourbar.extrema import extrema
 from fourbar.linkage import Linkage
 
 HELP = """\
-For constant input rate theta1' = W, find in each assembly mode, as roots of polynomials (not
-by sampling): the extreme velocity ratios theta4'/theta1' (where dP13/dtheta1 = 0, the paper's
-Eq. 32, and the collineation axis is perpendicular to the coupler), the poses where the ratio is
-exactly 1 because the coupler is parallel to the ground (Table II), and the extremes of the
-output acceleration theta4'' (Table IV). Angles in degrees in (-180, 180]."""
+For constant input rate theta1' = W, find in each assembly mode, as roots of polynomials (the
+paper's resultant and short Chebyshev series of each branch, not a scan of a grid): the
+extreme velocity ratios theta4'/theta1' (where dP13/dtheta1 = 0, the paper's Eq. 32, and the
+collineation axis is perpendicular to the coupler), the poses where the ratio is exactly 1
+because the coupler is parallel to the ground (Table II), and the extremes of the output
+acceleration theta4'' (Table IV). Parallelograms, kites and rhombi have branches on
+which the ratio is constant: those stretches are reported instead of extremes. Angles in
+degrees in (-180, 180]."""
 
 
 def _num(x: float) -> str:

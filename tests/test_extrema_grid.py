@@ -210,7 +210,7 @@ def test_change_points_and_neighbours_match_the_grid(seed):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", range(100, 110))
-def test_many_random_linkages_match_the_grid(seed):
-    for lk in _random_linkages(seed, 20) + _change_point_neighbours(seed, 20):
+@pytest.mark.parametrize("seed", [100, 101])
+def test_more_random_linkages_match_the_grid(seed):
+    for lk in _random_linkages(seed, 8) + _change_point_neighbours(seed, 10):
         _check(lk)

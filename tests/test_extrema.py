@@ -249,3 +249,9 @@ def test_modes_are_mirror_images(lk):
                 [(e.theta1 % 360.0, flip[e.kind]) for e in minus.alpha4_extrema])
     _same_poses([(-e.theta1 % 360.0, "") for e in plus.unit_ratio],
                 [(e.theta1 % 360.0, "") for e in minus.unit_ratio])
+
+
+@pytest.mark.parametrize("shortest,noted", [(2e-8, True), (1e-7, False)])
+def test_a_note_flags_links_too_short_to_resolve_theta4_extremes(shortest, noted):
+    notes = extrema(Linkage(1, 1, 1, shortest)).modes[0].notes
+    assert any("shorter than 1e-8" in n for n in notes) == noted

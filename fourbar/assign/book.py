@@ -8,7 +8,7 @@ here is MkDocs-specific: the site layer puts the returned Markdown into the page
 from __future__ import annotations
 
 from fourbar.assign.doc import Doc
-from fourbar.assign.figure import linkage_svg
+from fourbar.assign.figure import sheet_figure
 from fourbar.assign.render import given_lines
 from fourbar.assign.sets import exercise, get_set, solve_variant
 from fourbar.assign.work import fmt
@@ -44,7 +44,9 @@ def exercise_markdown(set_name: str, solutions: bool = False, figure: bool = Tru
     for line in given_lines(ps, w):
         d.p(line)
     if figure:
-        d.raw(f'<div class="figure">\n{linkage_svg(w, "theta1" in ps.given)}</div>')
+        svg, caption = sheet_figure(ps, w, answers)  # nothing to measure the answers from
+        d.raw(f'<div class="figure">\n{svg}</div>')
+        d.p(caption)
     d.ol([f"{q['prompt']}" + (f" [{q['unit']}]" if q["unit"] else "") for q in ex["questions"]])
     if solutions:
         d.h(heading_level + 1, "Solution")

@@ -102,10 +102,16 @@ class Doc:
                 out.append(b[1].strip())
         return "\n".join(out) + "\n"
 
-    def html(self) -> str:
+    def html_head(self) -> str:
+        """The standalone page up to and including ``<body>`` (for writing a page in parts)."""
         return (
             "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             f"<title>{html.escape(self.title)}</title>\n<style>\n{CSS}</style>\n</head>\n"
-            f"<body>\n{self.html_body()}</body>\n</html>\n"
+            "<body>\n"
         )
+
+    HTML_TAIL = "</body>\n</html>\n"
+
+    def html(self) -> str:
+        return self.html_head() + self.html_body() + self.HTML_TAIL

@@ -1,158 +1,212 @@
-"""A student's own linkage, drawn to scale with matplotlib as an inline SVG.
+"""A student's linkage as a small inline SVG that cannot be measured for the answers.
 
-The figure is built once per process and only its data are changed per student (building a
-matplotlib figure costs far more than drawing one). Output is reproducible: a fixed
-``svg.hashsalt``, no date in the metadata, text kept as text (``svg.fonttype = none``), and the
-XML prologue stripped so the ``<svg>`` element can sit inside Markdown or HTML.
+A figure to scale at the student's own pose would give the answers away: from the joints'
+coordinates one reads theta4, intersects lines for the instant centres and gets the ratios. So
+a sheet's figure shows the student's linkage (their link lengths and assembly mode) at another
+input angle, chosen so that every answer measured from it, for any question of the set, is more
+than :data:`MARGIN` times that question's tolerance away from the student's answer; the joints
+are then rounded to whole pixels. The sheet says so under the figure (:func:`caption`).
+
+The SVG is written directly (no plotting library): four lines, two joints, two ground pivots,
+the input angle's arc and text labels. The same variant gives the same bytes.
 """
 
 from __future__ import annotations
 
 import html
-import io
 import math
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 
-import matplotlib
-from matplotlib.backends.backend_svg import FigureCanvasSVG
-from matplotlib.figure import Figure
-from matplotlib.patches import Arc
-
+from fourbar.assign.sets import ProblemSet, Question
 from fourbar.assign.work import Work, fmt_len
-from fourbar.content.style import SVG_METADATA
 
-_RC = {"svg.hashsalt": "fourbar-assign", "svg.fonttype": "none", "font.size": 9.0,
-       "font.family": "DejaVu Sans"}
+#: A figure's pose is accepted when every measurable value is this many tolerances away from
+#: every answer (twice the tenfold the sheets promise, to spare a careful measurer nothing).
+MARGIN = 20.0
 
-WIDTH_IN = 4.6
-
-LINK_COLOURS = {"a1": "#1f77b4", "a2": "#2ca02c", "a3": "#d62728", "a4": "#555555"}
-
-
-class _Drawing:
-    """The reusable figure: four links, four joints and the theta1 arc. The labels are SVG
-    ``<text>`` elements placed with the axes' transform after matplotlib has drawn the rest
-    (laying text out through matplotlib costs more than the whole drawing)."""
-
-    def __init__(self) -> None:
-        with matplotlib.rc_context(_RC):
-            self.fig = Figure(figsize=(WIDTH_IN, 3.2), dpi=72)
-            FigureCanvasSVG(self.fig)
-            ax = self.ax = self.fig.add_axes((0.02, 0.02, 0.96, 0.96))
-            ax.set_aspect("equal")
-            ax.axis("off")
-            self.links = {
-                k: ax.plot([], [], color=c, lw=3 if k != "a4" else 1.5,
-                           ls="-" if k != "a4" else "--", solid_capstyle="round")[0]
-                for k, c in LINK_COLOURS.items()
-            }
-            self.joints = ax.plot([], [], "o", ms=6, mfc="white", mec="black", mew=1.2)[0]
-            self.ground = ax.plot([], [], "^", ms=11, mfc="#bbbbbb", mec="black", mew=1.0)[0]
-            self.arc = Arc((0, 0), 1, 1, theta1=0, theta2=0, color="black", lw=0.8)
-            ax.add_patch(self.arc)
-        self.height = self.fig.get_figheight() * 72.0
-
-    def _labels(self, w: Work, span: float) -> list[tuple[float, float, str, str, str]]:
-        """(x, y, text, colour, anchor) in data coordinates."""
-        pts = w.points
-        a = dict(zip(("a1", "a2", "a3", "a4"), w.linkage.a, strict=True))
-        xs = [p[0] for p in pts.values()]
-        ys = [p[1] for p in pts.values()]
-        cx, cy = sum(xs) / 4, sum(ys) / 4
-        ends = {"a1": ("P14", "P12"), "a2": ("P12", "P23"), "a3": ("P34", "P23"),
-                "a4": ("P14", "P34")}
-        out = []
-        for k, (p, q) in ends.items():
-            (x0, y0), (x1, y1) = pts[p], pts[q]
-            mx, my = (x0 + x1) / 2, (y0 + y1) / 2
-            nx, ny = -(y1 - y0), x1 - x0  # label off the midpoint, outside the quadrilateral
-            norm = math.hypot(nx, ny) or 1.0
-            nx, ny = nx / norm, ny / norm
-            if (mx - cx) * nx + (my - cy) * ny < 0:
-                nx, ny = -nx, -ny
-            off = 0.07 * span * (1.4 if k == "a4" else 1.0)
-            sub = "₁₂₃₄"[int(k[1]) - 1]
-            out.append((mx + off * nx, my + off * ny, f"a{sub} = {fmt_len(a[k])}",
-                        LINK_COLOURS[k], "middle"))
-        names = {"P14": "P₁₄", "P12": "P₁₂", "P23": "P₂₃", "P34": "P₃₄"}
-        for n, label in names.items():
-            x, y = pts[n]
-            if n in ("P14", "P34"):  # ground pivots: below and outward
-                dx, dy = (-1.0 if n == "P14" else 1.0) * 0.8, -0.6
-            else:
-                dx, dy = x - cx, y - cy
-            d = math.hypot(dx, dy) or 1.0
-            out.append((x + 0.07 * span * dx / d, y + 0.07 * span * dy / d, label, "#000000",
-                        "middle"))
-        return out
-
-    def svg(self, w: Work, caption_angle: bool = True) -> str:
-        pts = w.points
-        a4 = w.linkage.a4
-        xs = [p[0] for p in pts.values()]
-        ys = [p[1] for p in pts.values()]
-        span = max(max(xs) - min(xs), max(ys) - min(ys), 1e-9)
-        pad = 0.16 * span
-        ends = {"a1": ("P14", "P12"), "a2": ("P12", "P23"), "a3": ("P34", "P23"),
-                "a4": ("P14", "P34")}
-        for k, (p, q) in ends.items():
-            (x0, y0), (x1, y1) = pts[p], pts[q]
-            self.links[k].set_data([x0, x1], [y0, y1])
-        self.joints.set_data([pts["P12"][0], pts["P23"][0]], [pts["P12"][1], pts["P23"][1]])
-        self.ground.set_data([0.0, a4], [0.0, 0.0])
-        r = 0.28 * w.linkage.a1
-        self.arc.width = self.arc.height = 2 * r
-        self.arc.theta1, self.arc.theta2 = 0.0, w.theta1
-        self.ax.set_xlim(min(xs) - pad, max(xs) + pad)
-        self.ax.set_ylim(min(ys) - pad, max(ys) + pad)
-        # the figure's height follows the drawing's aspect (within limits)
-        aspect = (max(ys) - min(ys) + 2 * pad) / (max(xs) - min(xs) + 2 * pad)
-        height_in = min(max(WIDTH_IN * aspect, 1.4), 4.2)
-        self.fig.set_size_inches(WIDTH_IN, height_in)
-        self.height = height_in * 72.0
-        labels = self._labels(w, span)
-        half = math.radians(w.theta1 / 2)
-        labels.append((1.2 * r * math.cos(half), 1.2 * r * math.sin(half),
-                       f"θ₁ = {fmt_len(w.theta1)}°" if caption_angle else "θ₁", "#000000",
-                       "start" if math.cos(half) >= 0 else "end"))
-        buf = io.StringIO()
-        self.fig.savefig(buf, format="svg", metadata=SVG_METADATA)  # no date, no RDF links
-        text = buf.getvalue()
-        self.ax.apply_aspect()
-        to_pt = self.ax.transData.transform
-        items = []
-        for x, y, s, colour, anchor in labels:
-            px, py = to_pt((x, y))
-            items.append(f'<text x="{px:.2f}" y="{self.height - py:.2f}" fill="{colour}" '
-                         f'text-anchor="{anchor}" dominant-baseline="central">'
-                         f"{html.escape(s)}</text>")
-        group = ('<g font-family="DejaVu Sans, Verdana, sans-serif" font-size="9">\n'
-                 + "\n".join(items) + "\n</g>\n")
-        text = text[text.index("<svg"):].rstrip()
-        return text[: -len("</svg>")] + group + "</svg>\n"
+WIDTH = 331.0  # px (4.6 in at 72 dpi)
+PAD = 36.0
+LINK_COLOURS = {"a1": "#3a7fc7", "a2": "#3a9350", "a3": "#cc6a1f", "a4": "#7c8089"}
+INK = "#222222"
+ENDS = {"a1": ("P14", "P12"), "a2": ("P12", "P23"), "a3": ("P34", "P23"), "a4": ("P14", "P34")}
+NAMES = {"P14": "P₁₄", "P12": "P₁₂", "P23": "P₂₃", "P34": "P₃₄"}
 
 
-_DRAWING: _Drawing | None = None
+# -- choosing a pose that gives nothing away ----------------------------------------------------
+
+
+def _measurable(ps: ProblemSet, q: Question, wf: Work) -> list[float]:
+    """What a drawing of the pose ``wf`` lets one measure that could stand in for the answer
+    to ``q``: the same question asked of the drawn pose (when the set's answers depend on the
+    pose), its input and output angles for an angle, its velocity ratios for a ratio."""
+    st = wf.state
+    vals = [q.answer(wf)] if "theta1" in ps.given else []
+    if q.angle:
+        vals += [wf.theta1, st.theta[4], (wf.theta1 + st.theta[2]) % 360.0]
+    elif not q.unit:
+        vals += [st.ratios[i, 1] for i in (2, 3, 4)]
+    return vals
+
+
+def _apart(q: Question, answer: float, value: float) -> float:
+    """|answer - value| in tolerances of q (modulo 360 for an angle)."""
+    d = abs(math.remainder(answer - value, 360.0) if q.angle else answer - value)
+    return d / max(q.tolerance(answer), 1e-12)
+
+
+def leak_margin(ps: ProblemSet, w: Work, wf: Work, answers: dict[str, float]) -> float:
+    """The smallest distance, in tolerances, between an answer of ``w`` and anything a drawing
+    of ``wf`` lets one measure for it."""
+    return min(_apart(q, answers[q.name], v) for q in ps.questions
+               for v in _measurable(ps, q, wf))
+
+
+def _candidates(w: Work) -> Iterator[float]:
+    """Whole-degree input angles in a fixed order (starting far from the student's own)."""
+    start = int(round(w.theta1)) + 137
+    for k in range(360):
+        yield float((start + 7 * k) % 360)
+
+
+def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> Work | None:
+    """The pose to draw for variant ``w``: the same links and mode at the first input angle of
+    :func:`_candidates` that is regular and farther than :data:`MARGIN` tolerances from every
+    answer (:func:`leak_margin`); ``None`` if there is none (then a schematic is drawn)."""
+    from fourbar.assign.variants import pose_ok  # variants imports this module's callers
+
+    for t in _candidates(w):
+        if abs(math.remainder(t - w.theta1, 360.0)) < 20.0:
+            continue
+        wf = Work(dict(w.params, theta1=t))
+        try:
+            if not pose_ok(wf):
+                continue
+        except Exception:  # noqa: BLE001 - out of range or singular: not a candidate
+            continue
+        if leak_margin(ps, w, wf, answers) > MARGIN:
+            return wf
+    return None
+
+
+# -- drawing ------------------------------------------------------------------------------------
+
+
+def _schematic_points() -> dict[str, tuple[float, float]]:
+    """A fixed, generic quadrilateral (not the student's): the fallback figure."""
+    return {"P14": (0.0, 0.0), "P12": (1.0, 2.0), "P23": (4.0, 2.6), "P34": (4.5, 0.0)}
+
+
+def _points(w: Work) -> dict[str, tuple[float, float]]:
+    return {k: (float(x), float(y)) for k, (x, y) in w.points.items()}
+
+
+def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: float | None
+         ) -> str:
+    xs = [p[0] for p in pts.values()]
+    ys = [p[1] for p in pts.values()]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1e-9)
+    s = (WIDTH - 2 * PAD) / max(max(xs) - min(xs), 1e-9)
+    height = min(max((max(ys) - min(ys)) * s + 2 * PAD, 100.0), 300.0)
+    s = min(s, (height - 2 * PAD) / max(max(ys) - min(ys), 1e-9))
+    x0 = (WIDTH - (max(xs) - min(xs)) * s) / 2 - min(xs) * s
+    y0 = (height + (max(ys) - min(ys)) * s) / 2 + min(ys) * s
+
+    def px(p: tuple[float, float]) -> tuple[int, int]:  # whole pixels: a coarse drawing
+        return round(x0 + p[0] * s), round(y0 - p[1] * s)
+
+    P = {k: px(p) for k, p in pts.items()}
+    cx = sum(p[0] for p in P.values()) / 4
+    cy = sum(p[1] for p in P.values()) / 4
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0f}" '
+           f'height="{height:.0f}" viewBox="0 0 {WIDTH:.0f} {height:.0f}" role="img" '
+           'aria-label="sketch of the linkage, not to be measured">']
+    for k, (a, b) in ENDS.items():
+        (ax, ay), (bx, by) = P[a], P[b]
+        dash = ' stroke-dasharray="6 4"' if k == "a4" else ""
+        w = 1.5 if k == "a4" else 3
+        out.append(f'<line x1="{ax}" y1="{ay}" x2="{bx}" y2="{by}" stroke="{LINK_COLOURS[k]}" '
+                   f'stroke-width="{w}" stroke-linecap="round"{dash}/>')
+    for k in ("P14", "P34"):
+        x, y = P[k]
+        out.append(f'<path d="M{x} {y}l-7 12h14z" fill="#bbbbbb" stroke="{INK}"/>')
+    for k in ("P12", "P23"):
+        x, y = P[k]
+        out.append(f'<circle cx="{x}" cy="{y}" r="4" fill="white" stroke="{INK}"/>')
+    if theta1 is not None:
+        r = 0.28 * math.dist(P["P14"], P["P12"])
+        t = math.radians(theta1)
+        ex, ey = P["P14"][0] + r * math.cos(t), P["P14"][1] - r * math.sin(t)
+        big = 1 if theta1 % 360.0 > 180.0 else 0
+        out.append(f'<path d="M{P["P14"][0] + r:.0f} {P["P14"][1]}A{r:.0f} {r:.0f} 0 {big} 0 '
+                   f'{ex:.0f} {ey:.0f}" fill="none" stroke="{INK}" stroke-width="0.8"/>')
+        lx, ly = P["P14"][0] + 1.3 * r * math.cos(t / 2), P["P14"][1] - 1.3 * r * math.sin(t / 2)
+        out.append(_text(lx, ly, "θ₁", INK))
+    for k, (a, b) in ENDS.items():
+        (ax, ay), (bx, by) = P[a], P[b]
+        mx, my = (ax + bx) / 2, (ay + by) / 2
+        nx, ny = -(by - ay), bx - ax
+        n = math.hypot(nx, ny) or 1.0
+        nx, ny = nx / n, ny / n
+        if (mx - cx) * nx + (my - cy) * ny < 0:
+            nx, ny = -nx, -ny
+        off = 14.0 * (1.4 if k == "a4" else 1.0)
+        sub = "₁₂₃₄"[int(k[1]) - 1]
+        out.append(_text(mx + off * nx, my + off * ny, f"a{sub} = {lengths[k]}",
+                         LINK_COLOURS[k]))
+    for k, label in NAMES.items():
+        x, y = P[k]
+        dx, dy = ((-1.0 if k == "P14" else 1.0) * 0.8, 0.9) if k in ("P14", "P34") else (
+            x - cx, y - cy)
+        d = math.hypot(dx, dy) or 1.0
+        out.append(_text(x + 16 * dx / d, y + 16 * dy / d, label, INK))
+    del span
+    return "\n".join(out) + "\n</svg>\n"
+
+
+def _text(x: float, y: float, s: str, colour: str) -> str:
+    return (f'<text x="{x:.0f}" y="{y:.0f}" fill="{colour}" text-anchor="middle" '
+            'dominant-baseline="central" font-family="DejaVu Sans, Verdana, sans-serif" '
+            f'font-size="9">{html.escape(s)}</text>')
+
+
+def _lengths(w: Work) -> dict[str, str]:
+    return {k: fmt_len(v) for k, v in zip(("a1", "a2", "a3", "a4"), w.params["links"],
+                                          strict=True)}
+
+
+def sheet_figure(ps: ProblemSet, w: Work, answers: dict[str, float]) -> tuple[str, str]:
+    """The figure of a sheet and its caption: ``(svg, caption)``."""
+    wf = figure_pose(ps, w, answers)
+    if wf is None:
+        return _svg(_schematic_points(), _lengths(w), None), caption(None)
+    return _svg(_points(wf), _lengths(w), wf.theta1), caption(wf.theta1)
+
+
+def caption(theta1: float | None) -> str:
+    """What the sheet says about its figure."""
+    if theta1 is None:
+        return ("Figure: a schematic of a four-bar linkage, not your linkage's shape or pose; "
+                "it only names the links and joints.")
+    return (f"Figure: your linkage in your assembly mode, but drawn at another input angle "
+            f"(θ₁ = {fmt_len(theta1)}°) and rounded to whole pixels, so nothing can be "
+            "measured from it: compute your answers from the givens.")
+
+
+def sheet_figures(ps: ProblemSet, works: Iterable[tuple[Work, dict[str, float]]]
+                  ) -> Iterator[tuple[str, str]]:
+    """:func:`sheet_figure` for many variants."""
+    for w, answers in works:
+        yield sheet_figure(ps, w, answers)
 
 
 def linkage_svg(w: Work, caption_angle: bool = True) -> str:
-    """The SVG (a ``<svg>`` element, no XML prologue) of the variant's pose, to scale.
-
-    ``caption_angle=False`` labels the input angle only as θ₁ (for a set whose answers do not
-    depend on the pose drawn).
-    """
-    global _DRAWING
-    if _DRAWING is None:
-        _DRAWING = _Drawing()
-    with matplotlib.rc_context(_RC):
-        return _DRAWING.svg(w, caption_angle)
+    """The SVG of the variant's own pose, to scale (to whole pixels): for a figure whose pose
+    is itself given (never a sheet that asks for an answer at that pose; see
+    :func:`sheet_figure`)."""
+    return _svg(_points(w), _lengths(w), w.theta1 if caption_angle else w.theta1)
 
 
 def linkage_svgs(works: list[Work], caption_angle: bool = True) -> Iterator[str]:
-    """:func:`linkage_svg` for many variants, under one rc context (cheaper)."""
-    global _DRAWING
-    if _DRAWING is None:
-        _DRAWING = _Drawing()
-    with matplotlib.rc_context(_RC):
-        for w in works:
-            yield _DRAWING.svg(w, caption_angle)
+    """:func:`linkage_svg` for many variants."""
+    for w in works:
+        yield linkage_svg(w, caption_angle)

@@ -8,13 +8,18 @@ import html
 import io
 
 from fourbar.assign.doc import Doc
+from fourbar.assign.safety import KEY_MARKER, csv_cell
 from fourbar.assign.sets import ProblemSet, givens
 from fourbar.assign.work import Work, fmt
 
+#: Below this size a key value is zero (rounding residue of an exact zero, e.g. 7.3e-17).
+ZERO = 1e-12
+
 
 def number(x: float) -> str:
-    """A key value in an export: ten significant digits, no exponent for ordinary sizes."""
-    return f"{x:.10g}"
+    """A key value in an export: ten significant digits, no exponent for ordinary sizes, and
+    exact zeros (|x| < :data:`ZERO`) as ``0``."""
+    return "0" if abs(x) < ZERO else f"{x:.10g}"
 
 
 def display_name(row: dict[str, str]) -> str:
@@ -48,15 +53,12 @@ def given_lines(ps: ProblemSet, w: Work) -> list[str]:
 
 
 def submission_line(ps: ProblemSet, sid: str) -> str:
-    buf = io.StringIO()
-    wr = csv.writer(buf, lineterminator="\n")
-    wr.writerow(["id", *(q.name for q in ps.questions)])
-    wr.writerow([sid, *([""] * len(ps.questions))])
-    return buf.getvalue().rstrip("\n")
+    return (template_head(ps) + template_row(ps, sid)).rstrip("\n")
 
 
-def sheet(ps: ProblemSet, row: dict[str, str], w: Work, svg: str) -> Doc:
-    """A student's sheet: givens, their figure, the questions; no answers."""
+def sheet(ps: ProblemSet, row: dict[str, str], w: Work, svg: str, caption: str = "") -> Doc:
+    """A student's sheet: givens, their figure (with ``caption`` saying what it shows), the
+    questions; no answers."""
     g = givens(w.params)
     d = Doc(f"{ps.title}: {who(row)}")
     d.h(1, f"{ps.title}: assignment")
@@ -66,6 +68,8 @@ def sheet(ps: ProblemSet, row: dict[str, str], w: Work, svg: str) -> Doc:
     for line in given_lines(ps, w):
         d.p(line)
     d.raw(f'<div class="figure">\n{svg}</div>')
+    if caption:
+        d.p(caption)
     d.h(2, "Questions")
     d.ol([f"{q.name}{' [' + q.unit + ']' if q.unit else ''}: {q.prompt.format(**g)} "
           f"Accepted {q.rule()}." for q in ps.questions])
@@ -76,87 +80,134 @@ def sheet(ps: ProblemSet, row: dict[str, str], w: Work, svg: str) -> Doc:
     return d
 
 
+def key_head(ps: ProblemSet, n: int) -> Doc:
+    """The solution key's title and note (the part before the students)."""
+    d = Doc(f"Solution key: {ps.title}")
+    d.h(1, f"Solution key: {ps.title} ({ps.name})")
+    d.p(f"{n} students. Private ({KEY_MARKER}). Numbers are rounded to 4 decimals "
+        "here; answers.json holds them in full.")
+    return d
+
+
+def key_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict) -> Doc:
+    """One student's part of the solution key: givens, worked steps, answers."""
+    d = Doc("")
+    d.h(2, who(row), cls="student")
+    for line in given_lines(ps, w):
+        d.p(line)
+    d.ol(ps.steps(w))
+    d.table(["question", "answer", "unit", "accepted ±"],
+            [[q.name, fmt(answers[q.name]), q.unit, f"{tols[q.name]:.4g}"]
+             for q in ps.questions])
+    return d
+
+
 def key_doc(ps: ProblemSet, entries: list[tuple[dict, Work, dict, dict]]) -> Doc:
     """The readable solution key: for each student the givens, the worked steps and a table of
     answers with their tolerances."""
-    d = Doc(f"Solution key: {ps.title}")
-    d.h(1, f"Solution key: {ps.title} ({ps.name})")
-    d.p(f"{len(entries)} students. Private: do not publish. Numbers are rounded to 4 decimals "
-        "here; answers.json holds them in full.")
+    d = key_head(ps, len(entries))
     for row, w, answers, tols in entries:
-        d.h(2, who(row), cls="student")
-        for line in given_lines(ps, w):
-            d.p(line)
-        d.ol(ps.steps(w))
-        d.table(["question", "answer", "unit", "accepted ±"],
-                [[q.name, fmt(answers[q.name]), q.unit, f"{tols[q.name]:.4g}"]
-                 for q in ps.questions])
+        d.blocks += key_student(ps, row, w, answers, tols).blocks
     return d
+
+
+MOODLE_HEAD = f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- {KEY_MARKER} -->\n<quiz>\n'
+MOODLE_TAIL = "</quiz>\n"
+
+
+def moodle_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict) -> str:
+    """One student's Moodle category and numerical questions."""
+    e = html.escape
+    sid = row["id"]
+    g = givens(w.params)
+    out = [
+        '  <question type="category">',
+        # Moodle splits category paths at "/", and reads "//" as a literal slash
+        f"    <category><text>$course$/fourbar/{e(ps.name)}/{e(sid.replace('/', '//'))}"
+        "</text></category>",
+        "  </question>",
+    ]
+    context = "".join(f"<p>{e(t)}</p>" for t in given_lines(ps, w))
+    for q in ps.questions:
+        unit = f" [{q.unit}]" if q.unit else ""
+        text = f"{context}<p>{e(q.prompt.format(**g))}{e(unit)}</p>"
+        out += [
+            '  <question type="numerical">',
+            f"    <name><text>{e(sid)} {e(ps.name)} {e(q.name)}</text></name>",
+            f'    <questiontext format="html"><text>{e(text)}</text></questiontext>',
+            "    <defaultgrade>1</defaultgrade>",
+            "    <penalty>0</penalty>",
+            "    <hidden>0</hidden>",
+            f'    <answer fraction="100" format="moodle_auto_format">'
+            f"<text>{number(answers[q.name])}</text>",
+            f"      <tolerance>{number(tols[q.name])}</tolerance>",
+            "      <feedback><text></text></feedback>",
+            "    </answer>",
+            "  </question>",
+        ]
+    return "\n".join(out) + "\n"
 
 
 def moodle_xml(ps: ProblemSet, entries: list[tuple[dict, Work, dict, dict]]) -> str:
     """Moodle XML: a category per student holding one numerical question per question, with the
     key's value and its absolute tolerance (Moodle's 'nominal' tolerance)."""
-    e = html.escape
-    out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
-    for row, w, answers, tols in entries:
-        sid = row["id"]
-        g = givens(w.params)
-        out += [
-            '  <question type="category">',
-            # Moodle splits category paths at "/", and reads "//" as a literal slash
-            f"    <category><text>$course$/fourbar/{e(ps.name)}/{e(sid.replace('/', '//'))}"
-            "</text></category>",
-            "  </question>",
-        ]
-        context = "".join(f"<p>{e(t)}</p>" for t in given_lines(ps, w))
-        for q in ps.questions:
-            unit = f" [{q.unit}]" if q.unit else ""
-            text = f"{context}<p>{e(q.prompt.format(**g))}{e(unit)}</p>"
-            out += [
-                '  <question type="numerical">',
-                f"    <name><text>{e(sid)} {e(ps.name)} {e(q.name)}</text></name>",
-                f'    <questiontext format="html"><text>{e(text)}</text></questiontext>',
-                "    <defaultgrade>1</defaultgrade>",
-                "    <penalty>0</penalty>",
-                "    <hidden>0</hidden>",
-                f'    <answer fraction="100" format="moodle_auto_format">'
-                f"<text>{number(answers[q.name])}</text>",
-                f"      <tolerance>{number(tols[q.name])}</tolerance>",
-                "      <feedback><text></text></feedback>",
-                "    </answer>",
-                "  </question>",
-            ]
-    out.append("</quiz>")
-    return "\n".join(out) + "\n"
+    return MOODLE_HEAD + "".join(moodle_student(ps, *e) for e in entries) + MOODLE_TAIL
+
+
+def csv_line(cells: list) -> str:
+    """One CSV line; free-text cells neutralised for spreadsheets (:func:`csv_cell`)."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow([csv_cell(c) for c in cells])
+    return buf.getvalue()
+
+
+def gradebook_head(ps: ProblemSet, columns: list[str]) -> str:
+    extra = [c for c in columns if c != "id"]
+    head = ["id", *extra, "set"]
+    for q in ps.questions:
+        head += [q.name, f"{q.name}_tolerance"]
+    return csv_line(head)
+
+
+def gradebook_row(ps: ProblemSet, columns: list[str], row: dict, answers: dict,
+                  tols: dict) -> str:
+    """A student's gradebook line: roster cells are free text; answers are numbers."""
+    extra = [c for c in columns if c != "id"]
+    line: list = [row["id"], *(row.get(c, "") for c in extra), ps.name]
+    for q in ps.questions:
+        line += [_num(answers[q.name]), _num(tols[q.name])]
+    return csv_line(line)
+
+
+class _Num(float):
+    """A float that prints as :func:`number` (a numeric cell, never neutralised)."""
+
+    def __str__(self) -> str:
+        return number(self)
+
+
+def _num(x: float) -> float:
+    return _Num(x)
 
 
 def gradebook_csv(ps: ProblemSet, columns: list[str],
                   entries: list[tuple[dict, Work, dict, dict]]) -> str:
     """One row per student: the roster's columns, the set, and each answer with its tolerance."""
-    buf = io.StringIO()
-    wr = csv.writer(buf, lineterminator="\n")
-    extra = [c for c in columns if c != "id"]
-    head = ["id", *extra, "set"]
-    for q in ps.questions:
-        head += [q.name, f"{q.name}_tolerance"]
-    wr.writerow(head)
-    for row, _w, answers, tols in entries:
-        line = [row["id"], *(row.get(c, "") for c in extra), ps.name]
-        for q in ps.questions:
-            line += [number(answers[q.name]), number(tols[q.name])]
-        wr.writerow(line)
-    return buf.getvalue()
+    return gradebook_head(ps, columns) + "".join(
+        gradebook_row(ps, columns, row, answers, tols) for row, _w, answers, tols in entries)
+
+
+def template_head(ps: ProblemSet) -> str:
+    return csv_line(["id", *(q.name for q in ps.questions)])
+
+
+def template_row(ps: ProblemSet, sid: str) -> str:
+    return csv_line([sid, *([""] * len(ps.questions))])
 
 
 def template_csv(ps: ProblemSet, ids: list[str]) -> str:
     """An empty submissions file: the id column and one column per question."""
-    buf = io.StringIO()
-    wr = csv.writer(buf, lineterminator="\n")
-    wr.writerow(["id", *(q.name for q in ps.questions)])
-    for sid in ids:
-        wr.writerow([sid, *([""] * len(ps.questions))])
-    return buf.getvalue()
+    return template_head(ps) + "".join(template_row(ps, sid) for sid in ids)
 
 
 __all__ = ["gradebook_csv", "key_doc", "moodle_xml", "sheet", "template_csv"]

@@ -15,6 +15,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from fourbar.assign.safety import MAX_CSV_BYTES, check_id, read_bounded
 from fourbar.errors import FourbarError
 
 
@@ -28,18 +29,17 @@ class Table:
     lines: list[int]
 
 
-def read_table(path: str | Path, what: str = "roster") -> Table:
-    """Read a UTF-8 CSV file (a byte-order mark is allowed) with an ``id`` column."""
-    p = Path(path)
+def read_table(path: str | Path, what: str = "roster", strict_ids: bool | None = None) -> Table:
+    """Read a UTF-8 CSV file (a byte-order mark is allowed) with an ``id`` column.
+
+    The file must be a regular file of at most :data:`~fourbar.assign.safety.MAX_CSV_BYTES`.
+    With ``strict_ids`` (the default for a roster) every id must pass
+    :func:`~fourbar.assign.safety.check_id`, since it goes into file names, XML and CSV.
+    """
     name = str(path)
-    try:
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise FourbarError(f"{what} {name}: no such file") from None
-    except IsADirectoryError:
-        raise FourbarError(f"{what} {name}: is a directory, not a CSV file") from None
-    except OSError as exc:
-        raise FourbarError(f"{what} {name}: cannot read ({exc.strerror})") from None
+    if strict_ids is None:
+        strict_ids = "roster" in what
+    raw = read_bounded(Path(path), what, MAX_CSV_BYTES)
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -88,7 +88,9 @@ def read_table(path: str | Path, what: str = "roster") -> Table:
                 raise FourbarError(
                     f"{what} {name} line {line}: duplicate id {sid!r} (first on line "
                     f"{first_line[sid]})")
-            if any(ch in sid for ch in "\r\n\t"):
+            if strict_ids:
+                check_id(sid, f"{what} {name} line {line}")
+            elif any(ch in sid for ch in "\r\n\t"):
                 raise FourbarError(f"{what} {name} line {line}: id {sid!r} holds a control "
                                    "character")
             first_line[sid] = line

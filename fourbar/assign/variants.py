@@ -21,12 +21,12 @@ import math
 
 import numpy as np
 
-from fourbar.assign.sets import ProblemSet
+from fourbar import Linkage
+from fourbar.assign.sets import DRAWABLE, ProblemSet
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
 from fourbar.kinematics.position import angles, mode_sign
 from fourbar.kinematics.rates import basis
-from fourbar.linkage import GRASHOF_CLASSES, Linkage
 
 LENGTH_STEP = 0.5
 LENGTH_MIN = 1.0
@@ -71,14 +71,10 @@ class KeyedStream:
 
 
 def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
-    """Grashof class of lengths ``a`` (as :attr:`Linkage.grashof`) and the margin |s+l-p-q|."""
+    """Grashof class of lengths ``a`` (:attr:`fourbar.Linkage.grashof`) and the sampler's
+    margin |s + l - p - q| (how far the lengths are from a change point)."""
     s, l = min(a), max(a)
-    excess = (s + l) - (sum(a) - s - l)
-    if excess == 0:
-        return "change-point", 0.0
-    if excess > 0:
-        return "triple-rocker", excess
-    return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)], -excess
+    return Linkage(*a).grashof, abs((s + l) - (sum(a) - s - l))
 
 
 def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, float]:
@@ -111,7 +107,7 @@ def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
     """Away from every singular pose (see the module docstring), from the position and
     velocity kernels alone: the cheap test run on every draw, before :func:`fourbar.analyze`."""
     try:
-        th = angles(lk.a, np.radians([theta1]), 1, mode_sign(mode))[0]
+        th = angles(lk.unit, np.radians([theta1]), 1, mode_sign(mode))[0]
     except FourbarError:
         return False
     t1, t2, t3, t4 = (float(x) for x in th)
@@ -121,7 +117,7 @@ def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
         return False
     if abs(math.sin(t1 + t2)) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
         return False
-    m = basis(lk.a, th)
+    m = basis(lk.unit, th)
     return all(abs(float(m[i])) <= MAX_RATIO * abs(float(m[0])) for i in (1, 2, 3))
 
 
@@ -149,7 +145,7 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
 
     ``taken`` holds the problem keys already handed out; the new key is added to it.
     """
-    if kind not in GRASHOF_CLASSES:
+    if kind not in DRAWABLE:
         raise FourbarError(f"--kind: unknown class {kind!r} (choose from {', '.join(ps.kinds)})")
     if kind not in ps.kinds:
         raise FourbarError(f"--kind {kind}: set {ps.name!r} needs one of {', '.join(ps.kinds)}")

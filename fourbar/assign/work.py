@@ -11,8 +11,11 @@ from __future__ import annotations
 import math
 from functools import cached_property
 
+import numpy as np
+
 from fourbar import Linkage, analyze
 from fourbar.extrema import ratio_extrema
+from fourbar.kinematics.rates import basis
 
 
 def fmt(x: float, digits: int = 4) -> str:
@@ -45,11 +48,11 @@ class Work:
     @cached_property
     def m(self) -> tuple[float, float, float]:
         """(n1, n2, n3) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2): the velocity basis
-        (theta1', theta2', theta3', theta4') ~ (n1, n2 - n1, n3 - n2, n3)."""
-        a1, a2, a3, _ = self.linkage.a
-        t = {i: math.radians(v) for i, v in self.state.theta.items()}
-        return (a2 * a3 * math.sin(t[3]), a1 * a3 * math.sin(t[4] - t[1]),
-                a1 * a2 * math.sin(t[2]))
+        (theta1', theta2', theta3', theta4') ~ (n1, n2 - n1, n3 - n2, n3) (Eq. 14), from the
+        kernel :func:`fourbar.kinematics.rates.basis` on the given lengths."""
+        th = np.radians([self.state.theta[i] for i in (1, 2, 3, 4)])
+        m = basis(self.linkage.a, th)
+        return (float(m[0]), float(m[0] + m[1]), float(m[3]))
 
     @cached_property
     def ratio_extrema(self) -> list[dict]:
@@ -67,10 +70,7 @@ class Work:
 
     @cached_property
     def points(self) -> dict[str, tuple[float, float]]:
-        """Joint positions P14, P12 (B), P23 (C), P34 of the given pose."""
-        a1, a2, _, a4 = self.linkage.a
-        t1 = math.radians(self.state.theta[1])
-        t12 = t1 + math.radians(self.state.theta[2])
-        bx, by = a1 * math.cos(t1), a1 * math.sin(t1)
-        return {"P14": (0.0, 0.0), "P12": (bx, by),
-                "P23": (bx + a2 * math.cos(t12), by + a2 * math.sin(t12)), "P34": (a4, 0.0)}
+        """Joint positions P14, P12 (B), P23 (C), P34 of the given pose: the primary instant
+        centres of :func:`fourbar.analyze`."""
+        icv = self.state.icv
+        return {k: (float(icv[k][0]), float(icv[k][1])) for k in ("P14", "P12", "P23", "P34")}

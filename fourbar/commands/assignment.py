@@ -6,9 +6,9 @@ import argparse
 import sys
 
 from fourbar.assign.roster import count_roster, read_table
-from fourbar.assign.sets import SETS, get_set
+from fourbar.assign.safety import HOW_TO_SEED, check_seed, new_secret, read_seed_file
+from fourbar.assign.sets import DRAWABLE, SETS, get_set
 from fourbar.errors import FourbarError
-from fourbar.linkage import GRASHOF_CLASSES
 
 HELP = """\
 Draw each student's linkage, input angle and assembly mode from the private SEED and the
@@ -24,7 +24,11 @@ poses, and different for every student. Writes, atomically (nothing if anything 
   DIR/key/gradebook.csv           answers and tolerances, one row per student
   DIR/key/submissions-template.csv  the file `fourbar grade` scores
 
-Same seed and roster: byte-identical output. Keep the seed and DIR/key private."""
+Same seed and roster: byte-identical output. The seed must be strong (at least 128 random
+bits): make one with --new-secret FILE (256 bits from the system's secure generator, a file of
+mode 0600 that is never overwritten) and pass --seed-file FILE. Keep the seed file and DIR/key
+private, and DIR outside the site's folders (docs/, lectures/, site/): the command refuses
+them."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -34,25 +38,31 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="per-student assignments with private solution keys",
         description=HELP,
         epilog="problem sets: " + sets + "\n\nexamples:\n"
-        "  fourbar assignment --roster class.csv --seed 'term 2025 secret' --out hw3\n"
-        "  fourbar assignment --count 30 --seed s --out hw4 --set acceleration --kind drag-link",
+        "  fourbar assignment --new-secret ~/private/course.seed\n"
+        "  fourbar assignment --roster class.csv --seed-file ~/private/course.seed --out hw3\n"
+        "  fourbar assignment --count 30 --seed-file ~/private/course.seed --out hw4 "
+        "--set acceleration --kind drag-link",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    who = p.add_mutually_exclusive_group(required=True)
+    p.add_argument("--new-secret", metavar="FILE",
+                   help="write a new random seed to FILE (mode 0600; never overwrites) and stop")
+    who = p.add_mutually_exclusive_group()
     who.add_argument("--roster", metavar="CSV", help="roster: CSV with an 'id' column (UTF-8)")
     who.add_argument("--count", metavar="N", help="N anonymous students instead of a roster")
-    seed = p.add_mutually_exclusive_group(required=True)
-    seed.add_argument("--seed", metavar="S", help="the private seed (any text)")
+    seed = p.add_mutually_exclusive_group()
     seed.add_argument("--seed-file", metavar="FILE",
-                      help="read the seed from FILE's first line (keeps it out of shell history)")
-    p.add_argument("--out", required=True, metavar="DIR", help="output directory (new or empty)")
+                      help="read the seed from FILE's first line (made by --new-secret)")
+    seed.add_argument("--seed", metavar="S",
+                      help="the seed itself (at least 128 random bits; visible in shell history "
+                      "and the process list: prefer --seed-file)")
+    p.add_argument("--out", metavar="DIR", help="output directory (new or empty)")
     p.add_argument("--set", default="velocity", metavar="NAME",
                    help=f"problem set: {', '.join(SETS)} (default velocity)")
     p.add_argument("--kind", default="crank-rocker", metavar="CLASS",
-                   help="Grashof class of every linkage: " + ", ".join(
-                       k for k in GRASHOF_CLASSES if k != "change-point")
+                   help="Grashof class of every linkage: " + ", ".join(DRAWABLE)
                    + " (default crank-rocker; extreme-ratios needs crank-rocker or drag-link)")
-    p.add_argument("--force", action="store_true", help="replace DIR if it is not empty")
+    p.add_argument("--force", action="store_true",
+                   help="replace the files of an earlier run in DIR (other files are kept)")
     bar = p.add_mutually_exclusive_group()
     bar.add_argument("--progress", dest="progress", action="store_true", default=None,
                      help="progress on stderr even when it is not a terminal")
@@ -71,36 +81,32 @@ def _count(text: str) -> int:
     return n
 
 
-def _seed_from_file(path: str) -> str:
-    try:
-        with open(path, encoding="utf-8") as f:
-            line = f.readline().strip()
-    except FileNotFoundError:
-        raise FourbarError(f"--seed-file {path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FourbarError(f"--seed-file {path}: cannot read ({exc})") from None
-    if not line:
-        raise FourbarError(f"--seed-file {path}: the first line is empty")
-    return line
-
-
 def run(args: argparse.Namespace) -> int:
     from fourbar.assign.build import generate
 
+    if args.new_secret is not None:
+        new_secret(args.new_secret)
+        print(f"new secret seed in {args.new_secret} (mode 0600): keep it private and pass "
+              f"--seed-file {args.new_secret}", file=sys.stdout)
+        return 0
+    for opt, val in (("--roster or --count", args.count if args.roster is None else args.roster),
+                     ("--seed-file", args.seed if args.seed_file is None else args.seed_file),
+                     ("--out", args.out)):
+        if val is None:
+            raise FourbarError(f"assignment: {opt} is required"
+                               + (f"; {HOW_TO_SEED}" if opt == "--seed-file" else ""))
     ps = get_set(args.set)
-    if args.kind not in GRASHOF_CLASSES or args.kind == "change-point":
+    if args.kind not in DRAWABLE:
         raise FourbarError(f"--kind: unknown class {args.kind!r} (choose from "
                            f"{', '.join(ps.kinds)})")
     if args.kind not in ps.kinds:
         raise FourbarError(f"--kind {args.kind}: set {ps.name!r} needs one of "
                            f"{', '.join(ps.kinds)}")
-    if args.seed_file is not None:
-        args.seed = _seed_from_file(args.seed_file)
-    if not args.seed:
-        raise FourbarError("--seed: must not be empty")
+    seed = read_seed_file(args.seed_file) if args.seed_file is not None else check_seed(
+        args.seed)
     table = count_roster(_count(args.count)) if args.count is not None else read_table(
         args.roster, "--roster")
-    summary = generate(ps, table, args.seed, args.kind, args.out, args.force, args.progress)
+    summary = generate(ps, table, seed, args.kind, args.out, args.force, args.progress)
     print(f"{summary['students']} students, set {ps.name} ({ps.title}), {args.kind}: "
           f"sheets in {args.out}/students, key in {args.out}/key (keep it private)",
           file=sys.stdout)

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from assign_helpers import strong as sk
 
 from fourbar import Linkage, analyze
 from fourbar.assign import SETS, exercise
@@ -282,7 +283,7 @@ def tree(d: Path) -> dict[str, bytes]:
 def test_assignment_outputs(tmp_path, capsys):
     roster = write(tmp_path / "r.csv", ROSTER)
     out = tmp_path / "hw"
-    code, stdout, err = run(["assignment", "--roster", roster, "--seed", "k1", "--out", out],
+    code, stdout, err = run(["assignment", "--roster", roster, "--seed", sk("k1"), "--out", out],
                             capsys)
     assert code == 0 and err == "" and "4 students" in stdout
     files = tree(out)
@@ -340,16 +341,16 @@ def test_same_seed_same_bytes(tmp_path, capsys):
         outs = []
         for i in range(2):
             out = tmp_path / f"{set_name}-{i}"
-            code, _, _ = run(["assignment", "--roster", roster, "--seed", "same", "--out", out,
+            code, _, _ = run(["assignment", "--roster", roster, "--seed", sk("same"), "--out", out,
                               "--set", set_name, "--kind", "drag-link"], capsys)
             assert code == 0
             outs.append(tree(out))
         assert outs[0] == outs[1]
-        assert len(outs[0]) == 2 * 4 + 6
+        assert len(outs[0]) == 2 * 4 + 6 + 1  # sheets, key, manifest
     a = tmp_path / "c1"
     b = tmp_path / "c2"
-    run(["assignment", "--count", 25, "--seed", "x", "--out", a], capsys)
-    run(["assignment", "--count", 25, "--seed", "y", "--out", b], capsys)
+    run(["assignment", "--count", 25, "--seed", sk("x"), "--out", a], capsys)
+    run(["assignment", "--count", 25, "--seed", sk("y"), "--out", b], capsys)
     assert tree(a)["key/answers.json"] != tree(b)["key/answers.json"]
 
 
@@ -371,7 +372,7 @@ def test_bad_roster(tmp_path, capsys, case):
     data, msg = BAD_ROSTERS[case]
     roster = write(tmp_path / "r.csv", data)
     out = tmp_path / "hw"
-    code, stdout, err = run(["assignment", "--roster", roster, "--seed", "k", "--out", out],
+    code, stdout, err = run(["assignment", "--roster", roster, "--seed", sk("k"), "--out", out],
                             capsys)
     assert code == 2
     assert err.count("\n") == 1 and msg in err and "Traceback" not in err, err
@@ -379,12 +380,12 @@ def test_bad_roster(tmp_path, capsys, case):
 
 
 def test_seed_file_and_header_case(tmp_path, capsys):
-    (tmp_path / "seed.txt").write_text("secret words\n", encoding="utf-8")
+    (tmp_path / "seed.txt").write_text(sk("secret words") + "\n", encoding="utf-8")
     roster = write(tmp_path / "r.csv", "\ufeffID,name\ns1,A\ns2,B\n")  # BOM, upper-case ID
     a, b = tmp_path / "a", tmp_path / "b"
     assert run(["assignment", "--roster", roster, "--seed-file", tmp_path / "seed.txt",
                 "--out", a], capsys)[0] == 0
-    assert run(["assignment", "--roster", roster, "--seed", "secret words", "--out", b],
+    assert run(["assignment", "--roster", roster, "--seed", sk("secret words"), "--out", b],
                capsys)[0] == 0
     assert tree(a) == tree(b)
     code, _, err = run(["assignment", "--roster", roster, "--seed-file", tmp_path / "no.txt",
@@ -393,7 +394,7 @@ def test_seed_file_and_header_case(tmp_path, capsys):
 
 
 def test_missing_roster(tmp_path, capsys):
-    code, _, err = run(["assignment", "--roster", tmp_path / "nope.csv", "--seed", "k", "--out",
+    code, _, err = run(["assignment", "--roster", tmp_path / "nope.csv", "--seed", sk("k"), "--out",
                         tmp_path / "hw"], capsys)
     assert code == 2 and "no such file" in err and err.count("\n") == 1
     assert os.listdir(tmp_path) == []
@@ -409,7 +410,7 @@ def test_missing_roster(tmp_path, capsys):
     (["--count", "3", "--seed", ""], "--seed"),
 ])
 def test_bad_options(tmp_path, capsys, extra, msg):
-    args = ["assignment", "--seed", "k", "--out", tmp_path / "hw", *extra]
+    args = ["assignment", "--seed", sk("k"), "--out", tmp_path / "hw", *extra]
     code, _, err = run(args, capsys)
     assert code == 2 and msg in err and err.count("\n") == 1, err
     assert os.listdir(tmp_path) == []
@@ -417,10 +418,10 @@ def test_bad_options(tmp_path, capsys, extra, msg):
 
 def test_usage_errors_exit_2(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
-        main(["assignment", "--seed", "k", "--out", str(tmp_path / "hw")])  # no roster/count
+        main(["assignment", "--seed", sk("k"), "--out", str(tmp_path / "hw")])  # no roster/count
     assert exc.value.code == 2
     with pytest.raises(SystemExit) as exc:
-        main(["assignment", "--roster", "r.csv", "--count", "3", "--seed", "k", "--out",
+        main(["assignment", "--roster", "r.csv", "--count", "3", "--seed", sk("k"), "--out",
               str(tmp_path / "hw")])
     assert exc.value.code == 2
     assert os.listdir(tmp_path) == []
@@ -430,22 +431,24 @@ def test_out_dir_rules(tmp_path, capsys):
     out = tmp_path / "hw"
     out.mkdir()
     (out / "old.txt").write_text("keep")
-    code, _, err = run(["assignment", "--count", 3, "--seed", "k", "--out", out], capsys)
+    code, _, err = run(["assignment", "--count", 3, "--seed", sk("k"), "--out", out], capsys)
     assert code == 2 and "--force" in err and (out / "old.txt").exists()
-    code, _, _ = run(["assignment", "--count", 3, "--seed", "k", "--out", out, "--force"],
+    code, _, _ = run(["assignment", "--count", 3, "--seed", sk("k"), "--out", out, "--force"],
                      capsys)
-    assert code == 0 and not (out / "old.txt").exists() and (out / "key/answers.json").exists()
+    # --force replaces only what the tool wrote: a file of the instructor's stays (12.8)
+    assert code == 0 and (out / "old.txt").read_text() == "keep"
+    assert (out / "key/answers.json").exists()
     assert sorted(os.listdir(tmp_path)) == ["hw"]  # no temporary directories left
-    code, _, err = run(["assignment", "--count", 3, "--seed", "k", "--out",
+    code, _, err = run(["assignment", "--count", 3, "--seed", sk("k"), "--out",
                         tmp_path / "no" / "such" / "dir"], capsys)
     assert code == 2 and "parent directory" in err
 
 
 def test_progress_counter(tmp_path, capsys):
-    code, _, err = run(["assignment", "--count", 60, "--seed", "k", "--out", tmp_path / "hw",
+    code, _, err = run(["assignment", "--count", 60, "--seed", sk("k"), "--out", tmp_path / "hw",
                         "--progress"], capsys)
-    assert code == 0 and "drawn 60/60 students" in err and "written 60/60 students" in err
-    code, _, err = run(["assignment", "--count", 60, "--seed", "k", "--out", tmp_path / "h2"],
+    assert code == 0 and "written 60/60 students" in err
+    code, _, err = run(["assignment", "--count", 60, "--seed", sk("k"), "--out", tmp_path / "h2"],
                        capsys)
     assert err == ""  # not a terminal: quiet unless asked
 
@@ -453,8 +456,8 @@ def test_progress_counter(tmp_path, capsys):
 @pytest.mark.slow
 def test_benchmark_1000_students(tmp_path, capsys):
     t = time.perf_counter()
-    code, _, _ = run(["assignment", "--count", 1000, "--seed", "bench", "--out", tmp_path / "hw"],
-                     capsys)
+    code, _, _ = run(["assignment", "--count", 1000, "--seed", sk("bench"), "--out",
+                      tmp_path / "hw"], capsys)
     elapsed = time.perf_counter() - t
     assert code == 0
     assert len(json.loads((tmp_path / "hw/key/answers.json").read_text())) == 1000

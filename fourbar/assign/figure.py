@@ -18,6 +18,7 @@ import math
 from collections.abc import Iterable, Iterator
 
 from fourbar.assign.sets import ProblemSet, Question
+from fourbar.assign.variants import pose_prefilter
 from fourbar.assign.work import Work, fmt_len
 
 #: A figure's pose is accepted when every measurable value is this many tolerances away from
@@ -72,16 +73,13 @@ def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> Work | No
     """The pose to draw for variant ``w``: the same links and mode at the first input angle of
     :func:`_candidates` that is regular and farther than :data:`MARGIN` tolerances from every
     answer (:func:`leak_margin`); ``None`` if there is none (then a schematic is drawn)."""
-    from fourbar.assign.variants import pose_ok  # variants imports this module's callers
-
     for t in _candidates(w):
-        if abs(math.remainder(t - w.theta1, 360.0)) < 20.0:
+        # far from the student's pose, and regular (the cheap test of the variants' sampler)
+        if abs(math.remainder(t - w.theta1, 360.0)) < 20.0 or not pose_prefilter(
+                w.linkage, t, w.mode):
             continue
         wf = Work(dict(w.params, theta1=t))
-        try:
-            if not pose_ok(wf):
-                continue
-        except Exception:  # noqa: BLE001 - out of range or singular: not a candidate
+        if wf.state.flags:
             continue
         if leak_margin(ps, w, wf, answers) > MARGIN:
             return wf

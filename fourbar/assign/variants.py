@@ -84,8 +84,10 @@ def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, flo
         longest = max(a)
         if longest > MAX_RATIO_LONGEST_SHORTEST * min(a) or longest > sum(a) - longest - 1.0:
             continue
-        k, margin = grashof_of(a)
-        if k == kind and margin >= 1.0:
+        s, l = min(a), max(a)
+        if abs(2 * (s + l) - sum(a)) < 2.0:  # |s + l - p - q| < 1: too near a change point
+            continue
+        if grashof_of(a)[0] == kind:
             return a  # type: ignore[return-value]
     raise FourbarError(f"--kind {kind}: no linkage of that class found")  # pragma: no cover
 

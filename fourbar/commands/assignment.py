@@ -68,7 +68,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                      help="progress on stderr even when it is not a terminal")
     bar.add_argument("--no-progress", dest="progress", action="store_false",
                      help="no progress bar (default: a bar when stderr is a terminal)")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, parser=p)
 
 
 def _count(text: str) -> int:
@@ -89,12 +89,12 @@ def run(args: argparse.Namespace) -> int:
         print(f"new secret seed in {args.new_secret} (mode 0600): keep it private and pass "
               f"--seed-file {args.new_secret}", file=sys.stdout)
         return 0
-    for opt, val in (("--roster or --count", args.count if args.roster is None else args.roster),
-                     ("--seed-file", args.seed if args.seed_file is None else args.seed_file),
-                     ("--out", args.out)):
-        if val is None:
-            raise FourbarError(f"assignment: {opt} is required"
-                               + (f"; {HOW_TO_SEED}" if opt == "--seed-file" else ""))
+    if args.roster is None and args.count is None:
+        args.parser.error("one of the arguments --roster --count is required")
+    if args.out is None:
+        args.parser.error("the argument --out is required")
+    if args.seed is None and args.seed_file is None:
+        raise FourbarError(f"assignment: a secret seed is required; {HOW_TO_SEED}")
     ps = get_set(args.set)
     if args.kind not in DRAWABLE:
         raise FourbarError(f"--kind: unknown class {args.kind!r} (choose from "

@@ -256,7 +256,8 @@ def csv_cell(value: object) -> str:
     if isinstance(value, (int, float)):
         return str(value)
     s = str(value)
-    if s.startswith(_FORMULA_START) and not _NUMBER.fullmatch(s):
+    # some spreadsheets skip leading spaces before reading a formula
+    if s.lstrip(" \u00a0\u3000").startswith(_FORMULA_START) and not _NUMBER.fullmatch(s):
         return "'" + s
     return s
 
@@ -342,7 +343,12 @@ def is_key_file(path: Path) -> bool:
         return False
     finally:
         os.close(fd)
-    return KEY_MARKER.encode() in head or head.startswith(SEED_PREFIX.encode())
+    if KEY_MARKER.encode() in head or head.startswith(SEED_PREFIX.encode()):
+        return True
+    # the gradebook (a CSV a spreadsheet must read, so no marker line): its header
+    first = head.split(b"\n", 1)[0].lstrip(b"\xef\xbb\xbf")
+    return first.startswith(b"id,") and b",set," in first and first.rstrip(b"\r").endswith(
+        b"_tolerance")
 
 
 def find_key_files(root: str | Path) -> list[Path]:

@@ -65,9 +65,10 @@ def seed_bits(seed: str) -> float:
 
 
 def check_seed(seed: str, where: str = "--seed") -> str:
-    """The seed if it is strong enough (at least :data:`MIN_SEED_BITS` by :func:`seed_bits`
-    and 20 characters), else FourbarError saying how to make one."""
-    if len(seed) < 20 or seed_bits(seed) < MIN_SEED_BITS or seed != seed.strip():
+    """The seed if it is strong enough (at least :data:`MIN_SEED_BITS` by :func:`seed_bits`,
+    20 characters, no white space: a phrase of words is guessable however long it is), else
+    FourbarError saying how to make one."""
+    if len(seed) < 20 or seed_bits(seed) < MIN_SEED_BITS or any(c.isspace() for c in seed):
         raise FourbarError(f"{where}: too weak to keep the variants secret (short or "
                            f"low-entropy); {HOW_TO_SEED}")
     return seed
@@ -258,8 +259,9 @@ def csv_cell(value: object) -> str:
     s = str(value)
     # some spreadsheets skip leading spaces before reading a formula
     if s.lstrip(" \u00a0\u3000").startswith(_FORMULA_START) and not _NUMBER.fullmatch(s):
-        return "'" + s
-    return s
+        s = "'" + s
+    # a bare CR is not quoted by the csv module when lines end in LF: it would split the row
+    return s.replace("\r\n", "\n").replace("\r", "\n")
 
 
 def check_id(sid: str, where: str) -> str:

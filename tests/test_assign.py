@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import time
 from pathlib import Path
 
@@ -298,13 +299,14 @@ def test_assignment_outputs(tmp_path, capsys):
         html = files[f"{stem}.html"].decode()
         assert "<svg" in md and "<svg" in html and "</html>" in html
         text = md.split("<svg")[0] + md.split("</svg>")[1]
+        # the tolerance rules ("Accepted within 0.05° ...") are not answers
+        text = re.sub(r"Accepted within [^.]*(\.\d+[^.]*)*\.", "", text)
         for v in e["answers"].values():
             for s in (f"{v:.4f}", f"{v:.3f}", f"{v:.2f}"):
                 assert s not in text, (stem, s)
-        svg_text = " ".join(html.split("<text")[1:])
+        svg_text = " ".join(html[html.index("<svg"):html.index("</svg>")].split("<text")[1:])
         for v in e["answers"].values():
             assert f"{v:.2f}" not in svg_text
-        import re
 
         assert "src=" not in html and "@import" not in html and "url(http" not in html
         assert all(h.startswith("#") for h in re.findall(r'href="([^"]*)"', html))

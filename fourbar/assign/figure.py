@@ -16,10 +16,16 @@ from __future__ import annotations
 import html
 import math
 from collections.abc import Iterable, Iterator
+from types import SimpleNamespace
 
+import numpy as np
+
+from fourbar import sweep
 from fourbar.assign.sets import ProblemSet, Question
-from fourbar.assign.variants import pose_prefilter
+from fourbar.assign.variants import regular_poses
 from fourbar.assign.work import Work, fmt_len
+from fourbar.errors import FourbarError
+from fourbar.kinematics.centres import icv as centres_icv
 
 #: A figure's pose is accepted when every measurable value is this many tolerances away from
 #: every answer (twice the tenfold the sheets promise, to spare a careful measurer nothing).
@@ -39,13 +45,14 @@ NAMES = {"P14": "P₁₄", "P12": "P₁₂", "P23": "P₂₃", "P34": "P₃₄"}
 def _measurable(ps: ProblemSet, q: Question, wf: Work) -> list[float]:
     """What a drawing of the pose ``wf`` lets one measure that could stand in for the answer
     to ``q``: the same question asked of the drawn pose (when the set's answers depend on the
-    pose), its input and output angles for an angle, its velocity ratios for a ratio."""
+    pose), the drawn links' angles for an angle, and for a ratio theta4'/theta1' of the drawn
+    pose (which the instant centre P13 of the drawing gives, Eq. 21)."""
     st = wf.state
     vals = [q.answer(wf)] if "theta1" in ps.given else []
     if q.angle:
         vals += [wf.theta1, st.theta[4], (wf.theta1 + st.theta[2]) % 360.0]
     elif not q.unit:
-        vals += [st.ratios[i, 1] for i in (2, 3, 4)]
+        vals.append(st.ratios[4, 1])
     return vals
 
 
@@ -62,27 +69,65 @@ def leak_margin(ps: ProblemSet, w: Work, wf: Work, answers: dict[str, float]) ->
                for v in _measurable(ps, q, wf))
 
 
-def _candidates(w: Work) -> Iterator[float]:
-    """Whole-degree input angles in a fixed order (starting far from the student's own)."""
+def _candidates(w: Work) -> np.ndarray:
+    """Whole-degree input angles in a fixed order (starting far from the student's own),
+    at least 20 degrees from it and 1 degree inside the range of motion."""
     start = int(round(w.theta1)) + 137
-    for k in range(360):
-        yield float((start + 7 * k) % 360)
+    t = (start + 7 * np.arange(360)) % 360
+    t = t[np.abs(np.remainder(t - w.theta1 + 180.0, 360.0) - 180.0) >= 20.0].astype(float)
+    rom = w.linkage.range_of_motion(1)
+    if rom is not None:
+        inside = np.zeros(t.shape, bool)
+        for lo, hi in rom:
+            inside |= (np.remainder(t - lo, 360.0) >= 1.0) & (
+                np.remainder(t - lo, 360.0) <= (hi - lo) - 1.0)
+        t = t[inside]
+    return t
 
 
-def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> Work | None:
+class _Drawn:
+    """One pose of a sweep, with as much of a :class:`Work` as a question's answer reads
+    (``theta1``, ``params``, ``linkage``, ``state.theta/ratios/omega/alpha/icv``, ``points``)."""
+
+    def __init__(self, w: Work, sw, icv: dict[str, np.ndarray], i: int):
+        self.params = dict(w.params, theta1=float(sw.theta[i, 0]))
+        self.linkage, self.mode = w.linkage, w.mode
+        self.theta1 = float(sw.theta[i, 0])
+        m = sw.m[i]
+        s = w.linkage.scale
+        self.state = SimpleNamespace(
+            theta={j: float(sw.theta[i, j - 1]) for j in (1, 2, 3, 4)},
+            omega={j: float(sw.omega[i, j - 1]) for j in (1, 2, 3, 4)},
+            alpha={j: float(sw.alpha[i, j - 1]) for j in (1, 2, 3, 4)},
+            ratios={(j, 1): float(m[j - 1] / m[0]) for j in (1, 2, 3, 4)},
+            icv={k: (float(v[0]) * s, float(v[1]) * s) for k, v in icv.items()},
+        )
+        self.points = {k: self.state.icv[k] for k in ("P14", "P12", "P23", "P34")}
+
+
+def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> _Drawn | None:
     """The pose to draw for variant ``w``: the same links and mode at the first input angle of
-    :func:`_candidates` that is regular and farther than :data:`MARGIN` tolerances from every
-    answer (:func:`leak_margin`); ``None`` if there is none (then a schematic is drawn)."""
-    for t in _candidates(w):
-        # far from the student's pose, and regular (the cheap test of the variants' sampler)
-        if abs(math.remainder(t - w.theta1, 360.0)) < 20.0 or not pose_prefilter(
-                w.linkage, t, w.mode):
-            continue
-        wf = Work(dict(w.params, theta1=t))
-        if wf.state.flags:
-            continue
-        if leak_margin(ps, w, wf, answers) > MARGIN:
-            return wf
+    :func:`_candidates` that is regular (:func:`~fourbar.assign.variants.regular_poses`) and
+    farther than :data:`MARGIN` tolerances from every answer (:func:`leak_margin`); ``None``
+    if there is none (then a schematic is drawn). One vectorized :func:`fourbar.sweep` over
+    the candidates, not an analysis per candidate."""
+    t = _candidates(w)
+    if not len(t):
+        return None
+    try:
+        sw = sweep(w.linkage, t, 1, w.mode, w.omega1, w.alpha1)
+    except FourbarError:
+        return None
+    ok = regular_poses(np.radians(sw.theta), sw.m)
+    idx = np.flatnonzero(ok)
+    if not len(idx):
+        return None
+    icv = centres_icv(w.linkage.unit, np.radians(sw.theta[idx]))
+    for n, i in enumerate(idx):
+        d = _Drawn(w, sw, {k: v[n] for k, v in icv.items()}, int(i))
+        if all(math.isfinite(x) for p in d.points.values() for x in p) and leak_margin(
+                ps, w, d, answers) > MARGIN:  # type: ignore[arg-type]
+            return d
     return None
 
 

@@ -15,6 +15,7 @@ the same problem already (a mirror image counts as the same problem).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import hmac
 import math
@@ -77,19 +78,30 @@ def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
     return Linkage(*a).grashof, abs((s + l) - (sum(a) - s - l))
 
 
+@functools.lru_cache(maxsize=1)
+def link_tables() -> dict[str, tuple[tuple[float, float, float, float], ...]]:
+    """Every nice length tuple (steps of LENGTH_STEP in [LENGTH_MIN, LENGTH_MAX], longest at
+    most MAX_RATIO_LONGEST_SHORTEST times the shortest and 1 shorter than the other three
+    together, at least 1 from a change point), by Grashof class (:attr:`Linkage.grashof`), in
+    a fixed order. Built once per process."""
+    vals = LENGTH_MIN + LENGTH_STEP * np.arange(_N_LENGTHS)
+    grid = np.stack(np.meshgrid(vals, vals, vals, vals, indexing="ij"), -1).reshape(-1, 4)
+    lo, hi, total = grid.min(1), grid.max(1), grid.sum(1)
+    keep = (hi <= MAX_RATIO_LONGEST_SHORTEST * lo) & (hi <= total - hi - 1.0) & (
+        np.abs(2.0 * (lo + hi) - total) >= 2.0)  # |s + l - p - q| >= 1
+    tables: dict[str, list] = {}
+    for row in grid[keep].tolist():
+        a = tuple(row)
+        tables.setdefault(Linkage(*a).grashof, []).append(a)
+    return {k: tuple(v) for k, v in tables.items()}
+
+
 def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, float]:
-    """Four nice lengths of Grashof class ``kind`` (rejection sampling)."""
-    for _ in range(100000):
-        a = tuple(LENGTH_MIN + LENGTH_STEP * stream.below(_N_LENGTHS) for _ in range(4))
-        longest = max(a)
-        if longest > MAX_RATIO_LONGEST_SHORTEST * min(a) or longest > sum(a) - longest - 1.0:
-            continue
-        s, l = min(a), max(a)
-        if abs(2 * (s + l) - sum(a)) < 2.0:  # |s + l - p - q| < 1: too near a change point
-            continue
-        if grashof_of(a)[0] == kind:
-            return a  # type: ignore[return-value]
-    raise FourbarError(f"--kind {kind}: no linkage of that class found")  # pragma: no cover
+    """Four nice lengths of Grashof class ``kind``, uniformly from :func:`link_tables`."""
+    table = link_tables().get(kind)
+    if not table:
+        raise FourbarError(f"--kind {kind}: no linkage of that class found")
+    return table[stream.below(len(table))]
 
 
 def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
@@ -105,22 +117,24 @@ def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
     return float(choices[stream.below(len(choices))] % 360)
 
 
+def regular_poses(th: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """Which poses are away from every singular pose (see the module docstring): joint angles
+    ``th`` (radians, shape (n, 4)) and their velocity basis ``m`` (shape (n, 4))."""
+    t1, t2, t3, t4 = th.T
+    ok = np.abs(np.sin(t3)) >= _SIN20  # transmission angle away from 0 and 180
+    ok &= (np.abs(np.sin(t2)) >= _SIN10) & (np.abs(np.sin(t4 - t1)) >= _SIN10)
+    ok &= np.abs(np.sin(t1 + t2)) >= _SIN10 * 0.5  # coupler not parallel to the ground
+    return ok & np.all(np.abs(m[:, 1:]) <= MAX_RATIO * np.abs(m[:, :1]), axis=1)
+
+
 def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
     """Away from every singular pose (see the module docstring), from the position and
     velocity kernels alone: the cheap test run on every draw, before :func:`fourbar.analyze`."""
     try:
-        th = angles(lk.unit, np.radians([theta1]), 1, mode_sign(mode))[0]
+        th = angles(lk.unit, np.radians([theta1]), 1, mode_sign(mode))
     except FourbarError:
         return False
-    t1, t2, t3, t4 = (float(x) for x in th)
-    if abs(math.sin(t3)) < _SIN20:  # transmission angle near 0 or 180
-        return False
-    if abs(math.sin(t2)) < _SIN10 or abs(math.sin(t4 - t1)) < _SIN10:
-        return False
-    if abs(math.sin(t1 + t2)) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
-        return False
-    m = basis(lk.unit, th)
-    return all(abs(float(m[i])) <= MAX_RATIO * abs(float(m[0])) for i in (1, 2, 3))
+    return bool(regular_poses(th, basis(lk.unit, th))[0])
 
 
 def pose_ok(w: Work) -> bool:

@@ -631,7 +631,9 @@ def bench_assignment() -> dict:
         return {"status": "not available (no `fourbar assignment` command)"}
     with tempfile.TemporaryDirectory(prefix="fourbar-bench-assign-") as tmp:
         t0 = time.perf_counter()
-        p = subprocess.run([exe, "assignment", "--count", "1000", "--seed", "1", "--out",
+        seed = ("fourbar-secret-v1-1b32c28cb38c05480eccc1bd60ff9702"
+                "9b57a05c96718b96dad7e9d84894f549")  # a fixed, strong seed
+        p = subprocess.run([exe, "assignment", "--count", "1000", "--seed", seed, "--out",
                             str(Path(tmp) / "out")], capture_output=True, text=True, cwd=ROOT,
                            timeout=1800)
         dt = time.perf_counter() - t0

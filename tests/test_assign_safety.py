@@ -256,6 +256,12 @@ def test_find_key_files(tmp_path, capsys):
     (tmp_path / "docs").mkdir()
     (tmp_path / "docs" / "notes.txt").write_bytes((out / "key/moodle.xml").read_bytes())
     assert find_key_files(tmp_path / "docs") == [tmp_path / "docs" / "notes.txt"]
+    # what the site's on_files hook calls on the files it would publish
+    from fourbar.assign.safety import key_files_among
+
+    everything = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert key_files_among(everything) == sorted(find_key_files(tmp_path))
+    assert key_files_among(p for p in everything if "students" in p.parts) == []
 
 
 def test_the_books_own_sources_hold_no_key():

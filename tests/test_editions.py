@@ -36,7 +36,8 @@ from site_fixtures import (
 from fourbar.assign.sets import SETS, exercise
 from fourbar.assign.work import fmt
 
-SEED = "editions-test-7f3a"
+# a fixed seed of the strong, generated format
+SEED = "fourbar-secret-v1-4ec5d59a585b99d542c05e08e61fdada3245978de910743d5333253142ee8908"
 MD_SPECIAL = re.compile(r"[\\`*_\[\]#|!<>]")
 TAG = re.compile(r"<[^>]+>")
 SOLUTION_TAG = re.compile(r'<div\b[^>]*\bclass="[^"]*\bfb-solution\b')

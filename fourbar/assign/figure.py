@@ -112,14 +112,21 @@ def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> _Drawn | 
     if there is none (then a schematic is drawn). One vectorized :func:`fourbar.sweep` over
     the candidates, not an analysis per candidate."""
     t = _candidates(w)
-    if not len(t):
-        return None
+    for part in (t[:24], t[24:]):  # the first few almost always hold one: sweep them first
+        if len(part):
+            d = _first_safe(ps, w, answers, part)
+            if d is not None:
+                return d
+    return None
+
+
+def _first_safe(ps: ProblemSet, w: Work, answers: dict[str, float], t: np.ndarray
+                ) -> _Drawn | None:
     try:
         sw = sweep(w.linkage, t, 1, w.mode, w.omega1, w.alpha1)
     except FourbarError:
         return None
-    ok = regular_poses(np.radians(sw.theta), sw.m)
-    idx = np.flatnonzero(ok)
+    idx = np.flatnonzero(regular_poses(np.radians(sw.theta), sw.m))
     if not len(idx):
         return None
     icv = centres_icv(w.linkage.unit, np.radians(sw.theta[idx]))

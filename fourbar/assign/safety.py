@@ -16,6 +16,7 @@ import re
 import secrets
 import stat
 import unicodedata
+from collections.abc import Iterable
 from pathlib import Path
 
 from fourbar.errors import FourbarError
@@ -54,7 +55,9 @@ def seed_bits(seed: str) -> float:
     """
     if seed.startswith(SEED_PREFIX):
         body = seed[len(SEED_PREFIX):]
-        return 4.0 * len(body) if re.fullmatch(r"[0-9a-f]+", body) else 0.0
+        # random hex has nearly all 16 digits; "0000..." or "abab..." is not random
+        ok = re.fullmatch(r"[0-9a-f]+", body) and len(set(body)) >= min(10, len(body))
+        return 4.0 * len(body) if ok else 0.0
     pool = (26 * any(c.islower() for c in seed) + 26 * any(c.isupper() for c in seed)
             + 10 * any(c.isdigit() for c in seed)
             + 33 * any(not c.isalnum() for c in seed))
@@ -353,6 +356,16 @@ def is_key_file(path: Path) -> bool:
         b"_tolerance")
 
 
+def key_files_among(paths: Iterable[str | Path]) -> list[Path]:
+    """The private files of ``fourbar assignment`` among ``paths`` (sorted): what a site
+    build's ``on_files`` hook checks on every file it would publish.
+
+    >>> key_files_among([])
+    []
+    """
+    return sorted(Path(p) for p in paths if is_key_file(Path(p)))
+
+
 def find_key_files(root: str | Path) -> list[Path]:
     """Every private file of ``fourbar assignment`` under ``root`` (sorted): a site build
     calls this on its sources and fails if the list is not empty.
@@ -372,5 +385,6 @@ def find_key_files(root: str | Path) -> list[Path]:
 
 
 __all__ = ["HOW_TO_SEED", "KEY_MARKER", "SEED_PREFIX", "check_id", "check_not_published",
-           "check_seed", "csv_cell", "find_key_files", "is_key_file", "load_json", "new_secret",
-           "printable", "read_bounded", "read_seed_file", "seed_bits"]
+           "check_seed", "csv_cell", "find_key_files", "is_key_file", "key_files_among",
+           "load_json", "new_secret", "printable", "read_bounded", "read_seed_file",
+           "seed_bits"]

@@ -137,11 +137,11 @@ def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
     return bool(regular_poses(th, basis(lk.unit, th))[0])
 
 
-def pose_ok(w: Work) -> bool:
+def pose_ok(w: Work, prefiltered: bool = False) -> bool:
     """The full test on the analysed pose: no flag of :func:`fourbar.analyze` and the
-    pre-filter's conditions."""
+    pre-filter's conditions (not run again if ``prefiltered``)."""
     st = w.state
-    if st.flags or not pose_prefilter(w.linkage, w.theta1, w.mode):
+    if st.flags or not (prefiltered or pose_prefilter(w.linkage, w.theta1, w.mode)):
         return False
     return all(math.isfinite(st.ratios[i, 1]) for i in (2, 3, 4))
 
@@ -182,7 +182,7 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
         if key in taken or not pose_prefilter(lk, theta1, mode):
             continue
         w = Work(params)
-        if not pose_ok(w) or not ps.accept(w):
+        if not pose_ok(w, prefiltered=True) or not ps.accept(w):
             continue
         taken.add(key)
         return params, w

@@ -599,3 +599,26 @@ def test_mirror_images_are_the_same_problem():
 def test_check_seed_rejects_spaces_around():
     with pytest.raises(FourbarError):
         check_seed(" " + sk("x"))
+
+
+# -- issue 10: the assignments go through the public API ----------------------------------------
+
+
+def test_assign_imports_only_the_public_api():
+    """Every module of fourbar.assign imports from fourbar only the public package, its errors,
+    and fourbar.assign itself; the few kernel functions it needs come through
+    fourbar.assign.kernel, the one documented door."""
+    import ast
+
+    allowed = {"fourbar", "fourbar.errors"}
+    for path in sorted((ROOT / "fourbar" / "assign").glob("*.py")):
+        if path.name == "kernel.py":
+            continue
+        tree_ = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree_):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                     else [node.module] if isinstance(node, ast.ImportFrom) and node.module
+                     else [])
+            for n in names:
+                if n.split(".")[0] == "fourbar":
+                    assert n in allowed or n.startswith("fourbar.assign"), (path.name, n)

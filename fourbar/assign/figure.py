@@ -21,11 +21,11 @@ from types import SimpleNamespace
 import numpy as np
 
 from fourbar import sweep
+from fourbar.assign.kernel import icv as centres_icv
 from fourbar.assign.sets import ProblemSet, Question
 from fourbar.assign.variants import regular_poses
 from fourbar.assign.work import Work, fmt_len
 from fourbar.errors import FourbarError
-from fourbar.kinematics.centres import icv as centres_icv
 
 #: A figure's pose is accepted when every measurable value is this many tolerances away from
 #: every answer (twice the tenfold the sheets promise, to spare a careful measurer nothing).

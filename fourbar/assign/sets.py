@@ -349,7 +349,9 @@ def get_set(name: str) -> ProblemSet:
 
 def answers_of(ps: ProblemSet, w: Work) -> tuple[dict[str, float], dict[str, float]]:
     """A solved variant's answers ``{name: value}`` and absolute tolerances ``{name: tol}``."""
-    answers = {q.name: float(q.answer(w)) for q in ps.questions}
+    # a rounding residue of an exact zero (7.3e-17) is written as the zero it is
+    answers = {q.name: (lambda v: 0.0 if abs(v) < 1e-12 else v)(float(q.answer(w)))
+               for q in ps.questions}
     tols = {q.name: q.tolerance(answers[q.name]) for q in ps.questions}
     return answers, tols
 

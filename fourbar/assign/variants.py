@@ -23,11 +23,10 @@ import math
 import numpy as np
 
 from fourbar import Linkage
+from fourbar.assign.kernel import angles, basis, mode_sign
 from fourbar.assign.sets import DRAWABLE, ProblemSet
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
-from fourbar.kinematics.position import angles, mode_sign
-from fourbar.kinematics.rates import basis
 
 LENGTH_STEP = 0.5
 LENGTH_MIN = 1.0

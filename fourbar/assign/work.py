@@ -14,8 +14,7 @@ from functools import cached_property
 import numpy as np
 
 from fourbar import Linkage, analyze
-from fourbar.extrema import ratio_extrema
-from fourbar.kinematics.rates import basis
+from fourbar.assign.kernel import basis, ratio_extrema
 
 
 def fmt(x: float, digits: int = 4) -> str:

@@ -154,7 +154,6 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
          ) -> str:
     xs = [p[0] for p in pts.values()]
     ys = [p[1] for p in pts.values()]
-    span = max(max(xs) - min(xs), max(ys) - min(ys), 1e-9)
     s = (WIDTH - 2 * PAD) / max(max(xs) - min(xs), 1e-9)
     height = min(max((max(ys) - min(ys)) * s + 2 * PAD, 100.0), 300.0)
     s = min(s, (height - 2 * PAD) / max(max(ys) - min(ys), 1e-9))
@@ -183,13 +182,13 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
         x, y = P[k]
         out.append(f'<circle cx="{x}" cy="{y}" r="4" fill="white" stroke="{INK}"/>')
     if theta1 is not None:
-        r = 0.28 * math.dist(P["P14"], P["P12"])
+        r = max(0.28 * math.dist(P["P14"], P["P12"]), 12.0)
         t = math.radians(theta1)
         ex, ey = P["P14"][0] + r * math.cos(t), P["P14"][1] - r * math.sin(t)
         big = 1 if theta1 % 360.0 > 180.0 else 0
         out.append(f'<path d="M{P["P14"][0] + r:.0f} {P["P14"][1]}A{r:.0f} {r:.0f} 0 {big} 0 '
                    f'{ex:.0f} {ey:.0f}" fill="none" stroke="{INK}" stroke-width="0.8"/>')
-        lx, ly = P["P14"][0] + 1.3 * r * math.cos(t / 2), P["P14"][1] - 1.3 * r * math.sin(t / 2)
+        lx, ly = P["P14"][0] + (r + 9) * math.cos(t / 2), P["P14"][1] - (r + 9) * math.sin(t / 2)
         out.append(_text(lx, ly, "θ₁", INK))
     for k, (a, b) in ENDS.items():
         (ax, ay), (bx, by) = P[a], P[b]
@@ -209,7 +208,6 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
             x - cx, y - cy)
         d = math.hypot(dx, dy) or 1.0
         out.append(_text(x + 16 * dx / d, y + 16 * dy / d, label, INK))
-    del span
     return "\n".join(out) + "\n</svg>\n"
 
 

@@ -44,7 +44,7 @@ def given_lines(ps: ProblemSet, w: Work) -> list[str]:
            f"a {w.linkage.grashof} linkage."]
     if "theta1" in ps.given:
         out.append(f"Input angle θ₁ = {g['theta1']}°, assembly mode {g['mode']} ({turn}, as "
-                   "drawn).")
+                   "in the figure).")
     else:
         out.append(f"Assembly mode {g['mode']} ({turn}); the figure shows one pose, "
                    f"θ₁ = {g['theta1']}°.")

@@ -37,7 +37,6 @@ HOW_TO_SEED = ("make one with: fourbar assignment --new-secret FILE, then pass "
 MAX_SEED_BYTES = 4096
 MAX_CSV_BYTES = 64 * 1024 * 1024
 MAX_KEY_BYTES = 512 * 1024 * 1024
-MAX_JSON_DEPTH = 8
 MAX_INT_DIGITS = 18
 
 
@@ -186,60 +185,39 @@ def _constant(text: str) -> float:
     raise ValueError(f"{text} is not a number JSON allows")
 
 
-def _depth(obj: object, limit: int) -> int:
-    """Nesting depth of a parsed JSON value (iterative: no recursion on hostile input)."""
-    deepest, stack = 0, [(obj, 1)]
-    while stack:
-        o, d = stack.pop()
-        if isinstance(o, (list, dict)):
-            deepest = max(deepest, d)
-            if deepest > limit:
-                return deepest
-            stack.extend((v, d + 1) for v in (o.values() if isinstance(o, dict) else o))
-    return deepest
-
-
-def load_json(raw: bytes, what: str, name: str, max_depth: int = MAX_JSON_DEPTH) -> object:
+def load_json(raw: bytes, what: str, name: str) -> object:
     """Parse JSON text: UTF-8, no integer over :data:`MAX_INT_DIGITS` digits, no NaN or
-    infinity, no overflowing float, nesting at most ``max_depth``; FourbarError otherwise."""
+    infinity, no overflowing float, no nesting deeper than the parser's recursion limit (a
+    RecursionError is caught); FourbarError otherwise. The caller checks the shape."""
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
         raise FourbarError(f"{what} {name}: not UTF-8 text") from None
-    # a cheap bound on nesting before the parser recurses
-    if text.count("[") + text.count("{") > 0 and _bracket_depth(text) > max_depth:
-        raise FourbarError(f"{what} {name}: nested deeper than {max_depth} levels")
     try:
-        data = json.loads(text, parse_int=_int, parse_float=_float, parse_constant=_constant)
+        return json.loads(text, parse_int=_int, parse_float=_float, parse_constant=_constant)
     except json.JSONDecodeError as exc:
         raise FourbarError(f"{what} {name} line {exc.lineno}: not JSON ({exc.msg})") from None
-    except (ValueError, RecursionError) as exc:
-        raise FourbarError(f"{what} {name}: not a valid key file ({exc})") from None
-    if _depth(data, max_depth) > max_depth:
-        raise FourbarError(f"{what} {name}: nested deeper than {max_depth} levels")
-    return data
+    except RecursionError:
+        raise FourbarError(f"{what} {name}: nested too deeply to be a key file") from None
+    except ValueError as exc:
+        raise FourbarError(f"{what} {name}: not a valid file ({exc})") from None
 
 
-def _bracket_depth(text: str) -> int:
-    """The deepest bracket nesting outside strings (a scan, before parsing)."""
-    depth = deepest = 0
-    in_str = esc = False
-    for ch in text:
-        if in_str:
-            if esc:
-                esc = False
-            elif ch == "\\":
-                esc = True
-            elif ch == '"':
-                in_str = False
-        elif ch == '"':
-            in_str = True
-        elif ch in "[{":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif ch in "]}":
-            depth -= 1
-    return deepest
+def read_head(path: str | Path, n: int = 4096) -> bytes | None:
+    """The first ``n`` bytes of a regular file (None for anything else or on error), read
+    without blocking on a pipe."""
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except OSError:
+        return None
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return None
+        return os.read(fd, n)
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
 
 
 # -- cells, ids and terminal text ---------------------------------------------------------------
@@ -336,18 +314,9 @@ def check_not_published(out: str | Path, what: str = "--out") -> None:
 def is_key_file(path: Path) -> bool:
     """True for a private file of ``fourbar assignment`` (a key, a manifest, a seed file): it
     carries :data:`KEY_MARKER` or :data:`SEED_PREFIX` in its first 4 KiB."""
-    try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-    except OSError:
+    head = read_head(path)
+    if head is None:
         return False
-    try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
-            return False
-        head = os.read(fd, 4096)
-    except OSError:
-        return False
-    finally:
-        os.close(fd)
     if KEY_MARKER.encode() in head or head.startswith(SEED_PREFIX.encode()):
         return True
     # the gradebook (a CSV a spreadsheet must read, so no marker line): its header

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from fourbar.assign.grading import grade, load_key, scores_csv, table_text
 from fourbar.assign.roster import read_table
-from fourbar.assign.safety import MANIFEST, is_key_file, printable, read_bounded
+from fourbar.assign.safety import MANIFEST, is_key_file, printable, read_head
 from fourbar.commands._common import dump
 from fourbar.errors import FourbarError
 
@@ -50,11 +50,9 @@ def _same_file(a: Path, b: Path) -> bool:
 
 def _is_marks_file(p: Path) -> bool:
     """An earlier output of ``grade --csv``: its header line ends with ``,score,max``."""
-    try:
-        head = read_bounded(p, "--csv", 1 << 30)[:65536].split(b"\n", 1)[0]
-    except FourbarError:
-        return False
-    return head.rstrip(b"\r").endswith(MARKS_HEADER_END.encode())
+    head = read_head(p, 65536)
+    return head is not None and head.split(b"\n", 1)[0].rstrip(b"\r").endswith(
+        MARKS_HEADER_END.encode())
 
 
 def check_csv_target(out: Path, name: str, inputs: list[Path]) -> None:

@@ -137,3 +137,18 @@ def test_sheet_says_what_its_figure_shows(sheets):
             # the arc is labelled θ₁ but never with the student's own value
             svg = page[page.index("<svg"):page.index("</svg>")]
             assert f"θ₁ = {entry['params']['theta1']:g}°" not in svg
+
+
+def test_schematic_when_no_pose_is_safe(monkeypatch):
+    """If no other pose is far enough from every answer, the sheet gets a fixed schematic that
+    does not depend on the student's linkage at all, and says so."""
+    from fourbar.assign import figure
+
+    ps = SETS["velocity"]
+    w, answers, _ = solve_variant(ps, ps.default)
+    monkeypatch.setattr(figure, "figure_pose", lambda *a: None)
+    svg, caption = figure.sheet_figure(ps, w, answers)
+    other, _ = figure.sheet_figure(ps, solve_variant(ps, dict(ps.default, theta1=80.0))[0],
+                                   answers)
+    assert "schematic" in caption and "θ₁ =" not in svg
+    assert svg == other  # the same drawing whatever the pose

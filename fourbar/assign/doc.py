@@ -4,6 +4,7 @@ solution key say the same thing in both formats. Text given to it is plain (esca
 from __future__ import annotations
 
 import html
+import re
 
 _MD_SPECIAL = str.maketrans({c: "\\" + c for c in "\\`*_[]#|!"} | {"<": "&lt;", ">": "&gt;"})
 
@@ -18,9 +19,12 @@ pre{background:#f6f6f6;padding:.6rem;overflow-x:auto}.figure svg{max-width:100%;
 """
 
 
+_MD_NEEDS = re.compile(r"[\\`*_\[\]#|!<>]")
+
+
 def md_text(s: str) -> str:
     """Escape text for Markdown (names may hold any character)."""
-    return s.translate(_MD_SPECIAL)
+    return s.translate(_MD_SPECIAL) if _MD_NEEDS.search(s) else s
 
 
 class Doc:

@@ -44,7 +44,7 @@ def exercise_markdown(set_name: str, solutions: bool = False, figure: bool = Tru
     for line in given_lines(ps, w):
         d.p(line)
     if figure:
-        svg, caption = sheet_figure(ps, w, answers)  # nothing to measure the answers from
+        svg, caption = sheet_figure(ps, w, answers, "the")  # nothing to measure answers from
         d.raw(f'<div class="figure">\n{svg}</div>')
         d.p(caption)
     d.ol([f"{q['prompt']}" + (f" [{q['unit']}]" if q["unit"] else "") for q in ex["questions"]])

@@ -222,22 +222,26 @@ def _lengths(w: Work) -> dict[str, str]:
                                           strict=True)}
 
 
-def sheet_figure(ps: ProblemSet, w: Work, answers: dict[str, float]) -> tuple[str, str]:
-    """The figure of a sheet and its caption: ``(svg, caption)``."""
+def sheet_figure(ps: ProblemSet, w: Work, answers: dict[str, float],
+                 whose: str = "your") -> tuple[str, str]:
+    """The figure of a sheet and its caption: ``(svg, caption)``; ``whose`` names the
+    linkage in the caption (``"your"`` on a student's sheet, ``"the"`` in the book)."""
     wf = figure_pose(ps, w, answers)
     if wf is None:
-        return _svg(_schematic_points(), _lengths(w), None), caption(None)
-    return _svg(_points(wf), _lengths(w), wf.theta1), caption(wf.theta1)
+        return _svg(_schematic_points(), _lengths(w), None), caption(None, whose)
+    return _svg(_points(wf), _lengths(w), wf.theta1), caption(wf.theta1, whose)
 
 
-def caption(theta1: float | None) -> str:
+def caption(theta1: float | None, whose: str = "your") -> str:
     """What the sheet says about its figure."""
     if theta1 is None:
-        return ("Figure: a schematic of a four-bar linkage, not your linkage's shape or pose; "
-                "it only names the links and joints.")
-    return (f"Figure: your linkage in your assembly mode, but drawn at another input angle "
+        return (f"Figure: a schematic of a four-bar linkage, not {whose} linkage's shape or "
+                "pose; it only names the links and joints.")
+    mode = "your assembly mode" if whose == "your" else "its assembly mode"
+    return (f"Figure: {whose} linkage in {mode}, but drawn at another input angle "
             f"(θ₁ = {fmt_len(theta1)}°) and rounded to whole pixels, so nothing can be "
-            "measured from it: compute your answers from the givens.")
+            f"measured from it: compute {'your' if whose == 'your' else 'the'} answers from "
+            "the givens.")
 
 
 def sheet_figures(ps: ProblemSet, works: Iterable[tuple[Work, dict[str, float]]]

@@ -622,3 +622,25 @@ def test_assign_imports_only_the_public_api():
             for n in names:
                 if n.split(".")[0] == "fourbar":
                     assert n in allowed or n.startswith("fourbar.assign"), (path.name, n)
+
+
+# -- item 8: many students, drawn in parallel, the same bytes ---------------------------------
+
+
+def test_parallel_drawing_gives_the_same_bytes(tmp_path, monkeypatch):
+    """Workers draw each student's first acceptable variants ignoring the others; the parent
+    settles collisions in roster order. With a coarse problem key (the input link's length
+    only: many collisions, some students needing a variant beyond the first three) the output
+    must be byte-identical to the sequential loop's."""
+    from fourbar.assign import variants
+    from fourbar.assign.roster import count_roster
+    from fourbar.assign.sets import SETS as S
+
+    monkeypatch.setattr(variants, "problem_key", lambda ps, p: (p["links"][0], p["mode"]))
+    ps, table = S["velocity"], count_roster(30)
+    build.generate(ps, table, sk("par"), "crank-rocker", tmp_path / "one", workers=1)
+    build.generate(ps, table, sk("par"), "crank-rocker", tmp_path / "two", workers=2)
+    assert tree(tmp_path / "one") == tree(tmp_path / "two")
+    keys = [(e["params"]["links"][0], e["params"]["mode"])
+            for e in json.loads((tmp_path / "one/key/answers.json").read_text())]
+    assert len(set(keys)) == len(keys) == 30  # collisions were settled

@@ -20,11 +20,12 @@ from __future__ import annotations
 import ctypes
 import errno
 import json
+import multiprocessing
 import os
 import shutil
 import sys
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from fourbar.assign import render
@@ -38,9 +39,13 @@ from fourbar.assign.safety import (
     load_json,
     read_bounded,
 )
-from fourbar.assign.sets import ProblemSet, answers_of
-from fourbar.assign.variants import draw_variant
+from fourbar.assign.sets import SETS, ProblemSet, answers_of
+from fourbar.assign.variants import draw_variant, variant_candidates
+from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
+
+#: From this class size on, variants are drawn and rendered by several processes.
+PARALLEL_FROM = 2000
 
 KEY_FILES = ("answers.json", "solutions.md", "solutions.html", "moodle.xml", "gradebook.csv",
              "submissions-template.csv")
@@ -133,7 +138,7 @@ class Progress:
 
 def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path,
              force: bool = False, progress: bool | None = None,
-             figures: Callable | None = None) -> dict:
+             figures: Callable | None = None, workers: int | None = None) -> dict:
     """Draw every student's variant, solve it and write the assignment into ``out``.
 
     Layout::
@@ -148,8 +153,9 @@ def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path
         out/.fourbar-manifest.json           the files above (``--force`` replaces only these)
 
     ``figures(ps, w, answers) -> (svg, caption)`` draws a sheet's figure (default
-    :func:`~fourbar.assign.figure.sheet_figure`). Returns ``{"students", "set", "kind",
-    "out"}``.
+    :func:`~fourbar.assign.figure.sheet_figure`). ``workers`` processes draw and render
+    (default :func:`default_workers`; the output is the same bytes for any number).
+    Returns ``{"students", "set", "kind", "out"}``.
     """
     check_seed(seed)
     target = plan_output(out, force)
@@ -163,7 +169,9 @@ def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path
     except OSError as exc:
         raise FourbarError(f"--out {out}: cannot write there ({exc.strerror})") from None
     try:
-        files = _write_all(ps, table, seed, kind, stems, tmp, figure, bar)
+        n = default_workers(len(ids)) if workers is None else workers
+        files = _write_all(ps, table, seed, kind, stems, tmp, figure, bar,
+                           n if figure is sheet_figure else 1)
         _carry_over(target, tmp, files)
         _seal(tmp, files)
         _swap_into_place(tmp, target)
@@ -193,8 +201,75 @@ def _write(path: Path, text: str) -> None:
         f.write(text)
 
 
+def _render(ps: ProblemSet, columns: list[str], row: dict, stem: str, w, figure: Callable
+            ) -> dict[str, str]:
+    """Everything written for one student: the sheet and their part of each key file."""
+    answers, tols = answers_of(ps, w)
+    svg, caption = figure(ps, w, answers)
+    doc = render.sheet(ps, row, w, svg, caption)
+    record = {"id": row["id"], "set": ps.name, "sheet": f"students/{stem}", "params": w.params,
+              "answers": answers, "tolerances": tols,
+              "roster": {k: v for k, v in row.items() if k != "id"}, "private": KEY_MARKER}
+    part = render.key_student(ps, row, w, answers, tols)
+    return {"md": doc.markdown(), "html": doc.html(),
+            "answers.json": json.dumps(record, ensure_ascii=False, allow_nan=False),
+            "solutions.md": "\n" + part.markdown(), "solutions.html": part.html_body(),
+            "moodle.xml": render.moodle_student(ps, row, w, answers, tols),
+            "gradebook.csv": render.gradebook_row(ps, columns, row, answers, tols),
+            "submissions-template.csv": render.template_row(ps, row["id"])}
+
+
+def _speculate(job: tuple) -> tuple[list, dict | None]:
+    """In a worker: a student's first few acceptable variants (whatever other students took)
+    and the rendering of the first; the parent settles collisions in roster order."""
+    set_name, kind, seed, row, stem, columns = job
+    ps = SETS[set_name]
+    cands = variant_candidates(ps, kind, seed, row["id"])
+    rendered = _render(ps, columns, row, stem, cands[0][2], sheet_figure) if cands else None
+    return [(params, key) for params, key, _w in cands], rendered
+
+
+def _students(ps: ProblemSet, table: Table, seed: str, kind: str, stems: dict[str, str],
+              figure: Callable, workers: int) -> Iterator[dict[str, str]]:
+    """Each student's rendering in roster order; the same bytes whatever ``workers`` is (a
+    student gets the first acceptable variant not taken by an earlier student)."""
+    taken: set = set()
+    if workers <= 1:
+        for row in table.rows:
+            _params, w = draw_variant(ps, kind, seed, row["id"], taken)
+            yield _render(ps, table.columns, row, stems[row["id"]], w, figure)
+        return
+    jobs = ((ps.name, kind, seed, row, stems[row["id"]], table.columns) for row in table.rows)
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        for row, (cands, rendered) in zip(table.rows, pool.imap(_speculate, jobs, chunksize=16),
+                                          strict=True):
+            j = next((j for j, (_p, key) in enumerate(cands) if key not in taken), None)
+            if j == 0:
+                taken.add(cands[0][1])
+                yield rendered  # type: ignore[misc]
+                continue
+            if j is not None:
+                taken.add(cands[j][1])
+                w = Work(cands[j][0])
+            else:  # all taken: draw on, as the sequential loop would
+                _params, w = draw_variant(ps, kind, seed, row["id"], taken)
+            yield _render(ps, table.columns, row, stems[row["id"]], w, figure)
+
+
+def default_workers(n_students: int) -> int:
+    """Processes for a class of ``n_students``: one for a small class; for a large one, one
+    per available core (at most 4)."""
+    if n_students < PARALLEL_FROM:
+        return 1
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, 4))
+
+
 def _write_all(ps: ProblemSet, table: Table, seed: str, kind: str, stems: dict[str, str],
-               tmp: Path, figure: Callable, bar: Progress) -> list[str]:
+               tmp: Path, figure: Callable, bar: Progress, workers: int = 1) -> list[str]:
     students = tmp / "students"
     key = tmp / "key"
     students.mkdir()
@@ -211,29 +286,15 @@ def _write_all(ps: ProblemSet, table: Table, seed: str, kind: str, stems: dict[s
         f["moodle.xml"].write(render.MOODLE_HEAD)
         f["gradebook.csv"].write(render.gradebook_head(ps, table.columns))
         f["submissions-template.csv"].write(render.template_head(ps))
-        taken: set = set()
-        for i, row in enumerate(table.rows):
-            _params, w = draw_variant(ps, kind, seed, row["id"], taken)
-            answers, tols = answers_of(ps, w)
+        parts = _students(ps, table, seed, kind, stems, figure, workers)
+        for i, (row, r) in enumerate(zip(table.rows, parts, strict=True)):
             stem = stems[row["id"]]
-            svg, caption = figure(ps, w, answers)
-            doc = render.sheet(ps, row, w, svg, caption)
-            _write(students / f"{stem}.md", doc.markdown())
-            _write(students / f"{stem}.html", doc.html())
+            _write(students / f"{stem}.md", r["md"])
+            _write(students / f"{stem}.html", r["html"])
             files += [f"students/{stem}.md", f"students/{stem}.html"]
-            record = {"id": row["id"], "set": ps.name, "sheet": f"students/{stem}",
-                      "params": w.params, "answers": answers, "tolerances": tols,
-                      "roster": {k: v for k, v in row.items() if k != "id"},
-                      "private": KEY_MARKER}
-            f["answers.json"].write(("" if i == 0 else ",\n") + json.dumps(
-                record, ensure_ascii=False, allow_nan=False))
-            part = render.key_student(ps, row, w, answers, tols)
-            f["solutions.md"].write("\n" + part.markdown())
-            f["solutions.html"].write(part.html_body())
-            f["moodle.xml"].write(render.moodle_student(ps, row, w, answers, tols))
-            f["gradebook.csv"].write(render.gradebook_row(ps, table.columns, row, answers,
-                                                          tols))
-            f["submissions-template.csv"].write(render.template_row(ps, row["id"]))
+            f["answers.json"].write(("" if i == 0 else ",\n") + r["answers.json"])
+            for n in KEY_FILES[1:]:
+                f[n].write(r[n])
             bar.update(i + 1, "written")
         f["answers.json"].write("\n]\n")
         f["solutions.html"].write(render.Doc.HTML_TAIL)

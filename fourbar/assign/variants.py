@@ -18,7 +18,9 @@ from __future__ import annotations
 import functools
 import hashlib
 import hmac
+import itertools
 import math
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -155,15 +157,18 @@ def problem_key(ps: ProblemSet, params: dict) -> tuple:
     return (links, t)
 
 
-def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
-    """The variant of student ``sid``: parameters and their solved :class:`Work`.
-
-    ``taken`` holds the problem keys already handed out; the new key is added to it.
-    """
+def _check_kind(ps: ProblemSet, kind: str) -> None:
     if kind not in DRAWABLE:
         raise FourbarError(f"--kind: unknown class {kind!r} (choose from {', '.join(ps.kinds)})")
     if kind not in ps.kinds:
         raise FourbarError(f"--kind {kind}: set {ps.name!r} needs one of {', '.join(ps.kinds)}")
+
+
+def _attempts(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set | frozenset
+              ) -> Iterator[tuple[dict, tuple, Work]]:
+    """The acceptable variants of student ``sid`` in the order of their draws (at most
+    MAX_ATTEMPTS draws), skipping the problem keys in ``taken``: ``(params, key, work)``."""
+    _check_kind(ps, kind)
     stream = KeyedStream(seed, f"{ps.name}\0{kind}\0{sid}")
     needs_alpha = "alpha1" in ps.given
     for _ in range(MAX_ATTEMPTS):
@@ -183,8 +188,25 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
         w = Work(params)
         if not pose_ok(w, prefiltered=True) or not ps.accept(w):
             continue
+        yield params, key, w
+
+
+def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
+    """The variant of student ``sid``: parameters and their solved :class:`Work`.
+
+    ``taken`` holds the problem keys already handed out; the new key is added to it.
+    """
+    for params, key, w in _attempts(ps, kind, seed, sid, taken):
         taken.add(key)
         return params, w
     raise FourbarError(
         f"student {sid!r}: no acceptable variant of set {ps.name!r} ({kind}) in "
         f"{MAX_ATTEMPTS} draws; the roster may be larger than the set's supply of variants")
+
+
+def variant_candidates(ps: ProblemSet, kind: str, seed: str, sid: str, k: int = 3
+                       ) -> list[tuple[dict, tuple, Work]]:
+    """The first ``k`` acceptable variants of ``sid`` whatever is taken: the first of them not
+    yet taken is exactly what :func:`draw_variant` returns (so they can be drawn in parallel
+    and the collisions settled in order); if all are taken, call :func:`draw_variant`."""
+    return list(itertools.islice(_attempts(ps, kind, seed, sid, frozenset()), k))

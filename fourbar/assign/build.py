@@ -224,7 +224,8 @@ def _speculate(job: tuple) -> tuple[list, dict | None]:
     and the rendering of the first; the parent settles collisions in roster order."""
     set_name, kind, seed, row, stem, columns = job
     ps = SETS[set_name]
-    cands = variant_candidates(ps, kind, seed, row["id"])
+    # one: a collision (a few per cent of a large class) is drawn on by the parent
+    cands = variant_candidates(ps, kind, seed, row["id"], 1)
     rendered = _render(ps, columns, row, stem, cands[0][2], sheet_figure) if cands else None
     return [(params, key) for params, key, _w in cands], rendered
 

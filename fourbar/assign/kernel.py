@@ -14,9 +14,24 @@ except :func:`ratio_extrema`, which takes a :class:`fourbar.Linkage`.
 
 from __future__ import annotations
 
+import numpy as np
+from numpy.typing import NDArray
+
 from fourbar.extrema import ratio_extrema
-from fourbar.kinematics.centres import icv
+from fourbar.kinematics.centres import icv_homogeneous
 from fourbar.kinematics.position import angles, mode_sign
 from fourbar.kinematics.rates import basis
+
+
+def icv(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
+    """The six instant centres as points ``(..., 2)`` from the homogeneous ones of the kernel;
+    ``nan`` where a centre is at infinity."""
+    out = {}
+    for k, p in icv_homogeneous(a, th).items():
+        w = p[..., 2:3]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out[k] = np.where(w == 0.0, np.nan, p[..., :2] / w)
+    return out
+
 
 __all__ = ["angles", "basis", "icv", "mode_sign", "ratio_extrema"]

@@ -4,6 +4,7 @@ solution key say the same thing in both formats. Text given to it is plain (esca
 from __future__ import annotations
 
 import html
+import re
 
 _MD_SPECIAL = str.maketrans({c: "\\" + c for c in "\\`*_[]#|!"} | {"<": "&lt;", ">": "&gt;"})
 
@@ -18,9 +19,12 @@ pre{background:#f6f6f6;padding:.6rem;overflow-x:auto}.figure svg{max-width:100%;
 """
 
 
+_MD_NEEDS = re.compile(r"[\\`*_\[\]#|!<>]")
+
+
 def md_text(s: str) -> str:
     """Escape text for Markdown (names may hold any character)."""
-    return s.translate(_MD_SPECIAL)
+    return s.translate(_MD_SPECIAL) if _MD_NEEDS.search(s) else s
 
 
 class Doc:
@@ -102,10 +106,16 @@ class Doc:
                 out.append(b[1].strip())
         return "\n".join(out) + "\n"
 
-    def html(self) -> str:
+    def html_head(self) -> str:
+        """The standalone page up to and including ``<body>`` (for writing a page in parts)."""
         return (
             "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
             f"<title>{html.escape(self.title)}</title>\n<style>\n{CSS}</style>\n</head>\n"
-            f"<body>\n{self.html_body()}</body>\n</html>\n"
+            "<body>\n"
         )
+
+    HTML_TAIL = "</body>\n</html>\n"
+
+    def html(self) -> str:
+        return self.html_head() + self.html_body() + self.HTML_TAIL

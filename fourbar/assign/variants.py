@@ -15,18 +15,20 @@ the same problem already (a mirror image counts as the same problem).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import hmac
+import itertools
 import math
+from collections.abc import Iterator
 
 import numpy as np
 
-from fourbar.assign.sets import ProblemSet
+from fourbar import Linkage
+from fourbar.assign.kernel import angles, basis, mode_sign
+from fourbar.assign.sets import DRAWABLE, ProblemSet
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
-from fourbar.kinematics.position import angles, mode_sign
-from fourbar.kinematics.rates import basis
-from fourbar.linkage import GRASHOF_CLASSES, Linkage
 
 LENGTH_STEP = 0.5
 LENGTH_MIN = 1.0
@@ -71,27 +73,36 @@ class KeyedStream:
 
 
 def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
-    """Grashof class of lengths ``a`` (as :attr:`Linkage.grashof`) and the margin |s+l-p-q|."""
+    """Grashof class of lengths ``a`` (:attr:`fourbar.Linkage.grashof`) and the sampler's
+    margin |s + l - p - q| (how far the lengths are from a change point)."""
     s, l = min(a), max(a)
-    excess = (s + l) - (sum(a) - s - l)
-    if excess == 0:
-        return "change-point", 0.0
-    if excess > 0:
-        return "triple-rocker", excess
-    return ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)], -excess
+    return Linkage(*a).grashof, abs((s + l) - (sum(a) - s - l))
+
+
+@functools.lru_cache(maxsize=1)
+def link_tables() -> dict[str, tuple[tuple[float, float, float, float], ...]]:
+    """Every nice length tuple (steps of LENGTH_STEP in [LENGTH_MIN, LENGTH_MAX], longest at
+    most MAX_RATIO_LONGEST_SHORTEST times the shortest and 1 shorter than the other three
+    together, at least 1 from a change point), by Grashof class (:attr:`Linkage.grashof`), in
+    a fixed order. Built once per process."""
+    vals = LENGTH_MIN + LENGTH_STEP * np.arange(_N_LENGTHS)
+    grid = np.stack(np.meshgrid(vals, vals, vals, vals, indexing="ij"), -1).reshape(-1, 4)
+    lo, hi, total = grid.min(1), grid.max(1), grid.sum(1)
+    keep = (hi <= MAX_RATIO_LONGEST_SHORTEST * lo) & (hi <= total - hi - 1.0) & (
+        np.abs(2.0 * (lo + hi) - total) >= 2.0)  # |s + l - p - q| >= 1
+    tables: dict[str, list] = {}
+    for row in grid[keep].tolist():
+        a = tuple(row)
+        tables.setdefault(Linkage(*a).grashof, []).append(a)
+    return {k: tuple(v) for k, v in tables.items()}
 
 
 def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, float]:
-    """Four nice lengths of Grashof class ``kind`` (rejection sampling)."""
-    for _ in range(100000):
-        a = tuple(LENGTH_MIN + LENGTH_STEP * stream.below(_N_LENGTHS) for _ in range(4))
-        longest = max(a)
-        if longest > MAX_RATIO_LONGEST_SHORTEST * min(a) or longest > sum(a) - longest - 1.0:
-            continue
-        k, margin = grashof_of(a)
-        if k == kind and margin >= 1.0:
-            return a  # type: ignore[return-value]
-    raise FourbarError(f"--kind {kind}: no linkage of that class found")  # pragma: no cover
+    """Four nice lengths of Grashof class ``kind``, uniformly from :func:`link_tables`."""
+    table = link_tables().get(kind)
+    if not table:
+        raise FourbarError(f"--kind {kind}: no linkage of that class found")
+    return table[stream.below(len(table))]
 
 
 def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
@@ -107,29 +118,31 @@ def draw_theta1(stream: KeyedStream, lk: Linkage) -> float:
     return float(choices[stream.below(len(choices))] % 360)
 
 
+def regular_poses(th: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """Which poses are away from every singular pose (see the module docstring): joint angles
+    ``th`` (radians, shape (n, 4)) and their velocity basis ``m`` (shape (n, 4))."""
+    t1, t2, t3, t4 = th.T
+    ok = np.abs(np.sin(t3)) >= _SIN20  # transmission angle away from 0 and 180
+    ok &= (np.abs(np.sin(t2)) >= _SIN10) & (np.abs(np.sin(t4 - t1)) >= _SIN10)
+    ok &= np.abs(np.sin(t1 + t2)) >= _SIN10 * 0.5  # coupler not parallel to the ground
+    return ok & np.all(np.abs(m[:, 1:]) <= MAX_RATIO * np.abs(m[:, :1]), axis=1)
+
+
 def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
     """Away from every singular pose (see the module docstring), from the position and
     velocity kernels alone: the cheap test run on every draw, before :func:`fourbar.analyze`."""
     try:
-        th = angles(lk.a, np.radians([theta1]), 1, mode_sign(mode))[0]
+        th = angles(lk.unit, np.radians([theta1]), 1, mode_sign(mode))
     except FourbarError:
         return False
-    t1, t2, t3, t4 = (float(x) for x in th)
-    if abs(math.sin(t3)) < _SIN20:  # transmission angle near 0 or 180
-        return False
-    if abs(math.sin(t2)) < _SIN10 or abs(math.sin(t4 - t1)) < _SIN10:
-        return False
-    if abs(math.sin(t1 + t2)) < _SIN10 * 0.5:  # coupler nearly parallel to the ground
-        return False
-    m = basis(lk.a, th)
-    return all(abs(float(m[i])) <= MAX_RATIO * abs(float(m[0])) for i in (1, 2, 3))
+    return bool(regular_poses(th, basis(lk.unit, th))[0])
 
 
-def pose_ok(w: Work) -> bool:
+def pose_ok(w: Work, prefiltered: bool = False) -> bool:
     """The full test on the analysed pose: no flag of :func:`fourbar.analyze` and the
-    pre-filter's conditions."""
+    pre-filter's conditions (not run again if ``prefiltered``)."""
     st = w.state
-    if st.flags or not pose_prefilter(w.linkage, w.theta1, w.mode):
+    if st.flags or not (prefiltered or pose_prefilter(w.linkage, w.theta1, w.mode)):
         return False
     return all(math.isfinite(st.ratios[i, 1]) for i in (2, 3, 4))
 
@@ -144,15 +157,18 @@ def problem_key(ps: ProblemSet, params: dict) -> tuple:
     return (links, t)
 
 
-def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
-    """The variant of student ``sid``: parameters and their solved :class:`Work`.
-
-    ``taken`` holds the problem keys already handed out; the new key is added to it.
-    """
-    if kind not in GRASHOF_CLASSES:
+def _check_kind(ps: ProblemSet, kind: str) -> None:
+    if kind not in DRAWABLE:
         raise FourbarError(f"--kind: unknown class {kind!r} (choose from {', '.join(ps.kinds)})")
     if kind not in ps.kinds:
         raise FourbarError(f"--kind {kind}: set {ps.name!r} needs one of {', '.join(ps.kinds)}")
+
+
+def _attempts(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set | frozenset
+              ) -> Iterator[tuple[dict, tuple, Work]]:
+    """The acceptable variants of student ``sid`` in the order of their draws (at most
+    MAX_ATTEMPTS draws), skipping the problem keys in ``taken``: ``(params, key, work)``."""
+    _check_kind(ps, kind)
     stream = KeyedStream(seed, f"{ps.name}\0{kind}\0{sid}")
     needs_alpha = "alpha1" in ps.given
     for _ in range(MAX_ATTEMPTS):
@@ -170,10 +186,27 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
         if key in taken or not pose_prefilter(lk, theta1, mode):
             continue
         w = Work(params)
-        if not pose_ok(w) or not ps.accept(w):
+        if not pose_ok(w, prefiltered=True) or not ps.accept(w):
             continue
+        yield params, key, w
+
+
+def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
+    """The variant of student ``sid``: parameters and their solved :class:`Work`.
+
+    ``taken`` holds the problem keys already handed out; the new key is added to it.
+    """
+    for params, key, w in _attempts(ps, kind, seed, sid, taken):
         taken.add(key)
         return params, w
     raise FourbarError(
         f"student {sid!r}: no acceptable variant of set {ps.name!r} ({kind}) in "
         f"{MAX_ATTEMPTS} draws; the roster may be larger than the set's supply of variants")
+
+
+def variant_candidates(ps: ProblemSet, kind: str, seed: str, sid: str, k: int = 3
+                       ) -> list[tuple[dict, tuple, Work]]:
+    """The first ``k`` acceptable variants of ``sid`` whatever is taken: the first of them not
+    yet taken is exactly what :func:`draw_variant` returns (so they can be drawn in parallel
+    and the collisions settled in order); if all are taken, call :func:`draw_variant`."""
+    return list(itertools.islice(_attempts(ps, kind, seed, sid, frozenset()), k))

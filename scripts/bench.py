@@ -74,6 +74,30 @@ TWO_PI = 2.0 * math.pi
 #: its dict lands under ``res["name"]`` in the JSON (the text report prints it as key=value).
 EXTRA_PARTS: dict[str, Callable[[bool, int], dict]] = {}
 
+
+def _extrema_latency(quick: bool, reps: int) -> dict:
+    """Issue 13.4: extrema median and worst time over random linkages of every class."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_extrema import bench_extrema_latency
+
+    return bench_extrema_latency(count=200 if quick else 1000)
+
+
+def _assignment_scale(quick: bool, reps: int) -> dict:
+    """Issue 12.8: wall time, CPU time and peak memory of a large class (a child process)."""
+    import tempfile
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_assign import run_once
+
+    with tempfile.TemporaryDirectory() as tmp:
+        return run_once(2000 if quick else 100000, "velocity", "crank-rocker",
+                        Path(tmp) / "out")
+
+
+EXTRA_PARTS["extrema_latency"] = _extrema_latency
+EXTRA_PARTS["assignment_scale"] = _assignment_scale
+
 # ----------------------------------------------------------------------------------------------
 # The hand-written closed form (independent of fourbar's code)
 # ----------------------------------------------------------------------------------------------

@@ -276,7 +276,7 @@ class _Freudenstein:
         return self.p13_parts(t1, t4)[1]
 
     def g_jerk(self, t1, t4):
-        """theta4''' times -F4^4 (zero at the extremes of theta4''), degree (5, 5)."""
+        """theta4''' times -F4^5 (zero at the extremes of theta4''), degree (5, 5)."""
         f = self.partials(t1, t4)
         f1, f4 = f["1"], f["4"]
         # theta4''' F4^4 with d1 = -F1/F4 and d2 = -N/F4^3, N = F11 F4^2 - 2 F14 F1 F4 + F44 F1^2

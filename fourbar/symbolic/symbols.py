@@ -55,7 +55,7 @@ def _latex_names() -> dict[sp.Symbol, str]:
         names[TH[i]] = rf"\theta_{{{n}}}"
         names[THD[i]] = rf"\dot{{\theta}}_{{{n}}}"
         names[THDD[i]] = rf"\ddot{{\theta}}_{{{n}}}"
-    names[th2abs] = r"\theta'_{2}"
+    names[th2abs] = r"\varphi_{2}"
     for i, s in enumerate(K):
         names[s] = f"k_{{{i + 1}}}"
     for s in FACTOR_SYMBOLS:

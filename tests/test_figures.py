@@ -1,8 +1,8 @@
 """The book's figures: deterministic SVG, alt text, and the paper's numbers in their captions.
 
 Printed numbers are the paper's (Hayes et al. 2021): Table I (a = 5, 6, 8, 2 at theta1 = 45
-deg), Table III (extreme ratios and unit-ratio poses) and Table IV (extremes of theta4'' at
-theta1' = 10 rad/s), compared to the digits printed.
+deg), Table III (extreme ratios and unit-ratio poses) and Table IV (extremes of θ̈₄ at
+θ̇₁ = 10 rad/s), compared to the digits printed.
 """
 
 from __future__ import annotations
@@ -83,7 +83,7 @@ def test_svg_is_clean_and_self_contained(figs):
         urls = set(re.findall(r"https?://[^\s\"')]+", s))
         assert urls <= {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}, f.name
         assert "<image" not in s, f.name  # vector only, nothing rasterised
-        assert "var(--fourbar-ink, #7c8089)" in s, f.name
+        assert "var(--fourbar-ink" not in s, f.name  # plain colours on an opaque panel
         assert len(s) < 250_000, (f.name, len(s))
 
 
@@ -130,21 +130,21 @@ def test_fig1_and_fig2_show_table_i(figs):
     assert "θ₁ + θ₂ + θ₃ − θ₄ = 180°.".replace("−", "-") in cap1
     cap2 = _text(_by_number(figs, 2).caption)
     assert "P₁₃ = (32.4571, 0)" in cap2  # Table I: d_P13P14 = -32.4571, P14 at the origin
-    for printed in ("θ₄′/θ₁′ = 1.0657", "θ₁′/θ₂′ = -3.9492", "θ₄′/θ₃′ = 3.3419"):  # Eq. (29)
+    for printed in ("θ̇₄/θ̇₁ = 1.0657", "θ̇₁/θ̇₂ = -3.9492", "θ̇₄/θ̇₃ = 3.3419"):  # Eq. (29)
         assert printed in cap2
-    # Eq. (29) prints theta3'/theta2' = -1.2595; a central difference of the positions gives
+    # Eq. (29) prints θ̇₃/θ̇₂ = -1.2595; a central difference of the positions gives
     # -1.2593 (as does the caption), so the paper's last digit is off.
     h = 1e-4
     th = solve(Linkage(5, 6, 8, 2), [45.0 - h, 45.0 + h]).theta
     fd = (th[1, 2] - th[0, 2]) / (th[1, 1] - th[0, 1])
     assert round(fd, 4) == -1.2593
-    assert f"θ₃′/θ₂′ = {fd:.4f}" in cap2
+    assert f"θ̇₃/θ̇₂ = {fd:.4f}" in cap2
 
 
 def test_figs_4_and_6_are_table_iii_extremes(figs):
     cap4, cap6 = _text(_by_number(figs, 4).caption), _text(_by_number(figs, 6).caption)
-    assert "θ₁ = -154.3136°" in cap4 and "θ₄′/θ₁′ = 0.7014" in cap4 and "minimum" in cap4
-    assert "θ₁ = -11.7026°" in cap6 and "θ₄′/θ₁′ = 1.7411" in cap6 and "maximum" in cap6
+    assert "θ₁ = -154.3136°" in cap4 and "θ̇₄/θ̇₁ = 0.7014" in cap4 and "minimum" in cap4
+    assert "θ₁ = -11.7026°" in cap6 and "θ̇₄/θ̇₁ = 1.7411" in cap6 and "maximum" in cap6
     assert "P₁₃ = 4.6987" in cap6
     # Table III prints P13_1 = -4.6987; the centre of the pose itself, found by intersecting
     # the coupler line with the ground line (analyze), is -4.6977: the caption follows it.
@@ -157,10 +157,10 @@ def test_figs_4_and_6_are_table_iii_extremes(figs):
 
 def test_figs_5_and_7_are_the_unit_ratio_poses(figs):
     cap5, cap7 = _text(_by_number(figs, 5).caption), _text(_by_number(figs, 7).caption)
-    assert "θ₁ = 54.9004°" in cap5 and "θ₄′/θ₁′ = 1 (" in cap5
+    assert "θ₁ = 54.9004°" in cap5 and "θ̇₄/θ̇₁ = 1 (" in cap5
     assert "convex quadrangle at θ₁ = 54.9004°" in cap7
     assert "crossed quadrangle (a₁ and a₃ cross) at θ₁ = -71.79°" in cap7
-    assert cap7.endswith("θ₄′/θ₁′ = 1.")
+    assert cap7.endswith("θ̇₄/θ̇₁ = 1.")
     lk = Linkage(5, 6, 8, 2)
     up, down = config(lk, 54.9004), config(lk, -71.79)
     assert up.point("P12")[1] > 0 and down.point("P12")[1] < 0  # "upper convex, lower crossed"
@@ -169,8 +169,8 @@ def test_figs_5_and_7_are_the_unit_ratio_poses(figs):
 
 def test_fig8_marks_table_iv(figs):
     cap = _text(_by_number(figs, 8).caption)
-    for printed in ("12.3685°", "-39.4289°", "96.1559", "92.5833", "θ₄′ = 14.7804",
-                    "θ₄′ = 14.3701"):
+    for printed in ("12.3685°", "-39.4289°", "96.1559", "92.5833", "θ̇₄ = 14.7804",
+                    "θ̇₄ = 14.3701"):
         assert printed in cap
 
 
@@ -250,3 +250,31 @@ def test_svg_coordinates_rounded_text_kept():
 def test_plot_files_stay_small(figs):
     assert len(figs["velocity-ratios"].svg) < 95_000
     assert len(figs["io-curves"].svg) < 95_000
+
+
+# -- notation: a dot for a time derivative, never a prime -----------------------------------
+
+#: A rate written with a prime: a symbol (theta, omega, alpha, phi, a Latin letter, with or
+#: without a subscript) followed by a prime mark (ASCII ' or '', Unicode ′ ″ ‴).
+_PRIMED = re.compile(r"(?:θ|φ|ω|α|theta|phi|omega|alpha|[a-z])(?:_?\{?[0-9₀-₉ᵢⱼ]+\}?)?"
+                     r"(?:′|″|‴|'(?![a-z]))", re.IGNORECASE)
+
+
+def _svg_strings(svg: str) -> list[str]:
+    """What a reader meets in an SVG: its title, aria-label and every text's string."""
+    return (re.findall(r'aria-label="([^"]*)"', svg) + re.findall(r"<title>(.*?)</title>", svg)
+            + re.findall(r'<g id="text_\d+">\s*<!-- (.*?) -->', svg, re.DOTALL))
+
+
+def test_the_prime_detector():
+    for bad in ("θ₄′/θ₁′", "theta4''", "θ₄″", "omega_2'", "a1' = 3", "φ₂′"):
+        assert _PRIMED.search(bad), bad
+    for ok in ("θ̇₄/θ̇₁", "θ̈₄", "Freudenstein's theorem", "the paper's", "φ₂", "P₁₃"):
+        assert not _PRIMED.search(ok), ok
+
+
+def test_no_rate_is_written_with_a_prime(figs):
+    for f in figs.values():
+        for text in (f.caption, f.alt, f.title, *_svg_strings(f.svg)):
+            m = _PRIMED.search(text)
+            assert m is None, (f.name, m and m.group(0), text)

@@ -187,10 +187,11 @@ def centres(
 
 def _candidates(radius: float) -> list[tuple[float, float, str, str, float]]:
     """Label offsets (points) around an anchor, with their alignment and a small preference
-    cost: the eight compass directions at one, two and three radii, upper right first."""
+    cost: the eight compass directions and four shallow ones (20 degrees off the horizontal,
+    for a label between a horizontal line and a steep one) at one to four radii."""
     out = []
-    for k, ring in enumerate((radius, 2.0 * radius, 3.0 * radius)):
-        for j, deg in enumerate((45, 135, 315, 225, 0, 180, 90, 270)):
+    for k, ring in enumerate((radius, 2.0 * radius, 3.0 * radius, 4.0 * radius)):
+        for j, deg in enumerate((45, 135, 315, 225, 0, 180, 90, 270, 20, 160, 340, 200)):
             ca, sa = math.cos(math.radians(deg)), math.sin(math.radians(deg))
             ha = "left" if ca > 0.3 else "right" if ca < -0.3 else "center"
             va = "bottom" if sa > 0.3 else "top" if sa < -0.3 else "center"
@@ -229,7 +230,7 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
                  pad: float = 2.0) -> None:
     """Move each label to the place around its anchor that least covers the lines and
     markers drawn in ``ax``, its other text, the legend and the labels already placed (a greedy
-    search over 24 candidate offsets, repeated twice so early labels also see the later ones).
+    search over 48 candidate offsets, repeated twice so early labels also see the later ones).
 
     Call it when everything else is drawn; the layout is fixed first (labels are taken out
     of the layout so that moving them cannot change it). Deterministic: no randomness, ties
@@ -283,7 +284,9 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
                 e = lab.get_window_extent(renderer)
                 box = (e.x0 - pad, e.y0 - pad, e.x1 + pad, e.y1 + pad)
                 cost = pref
-                cost += sum(_seg_in_box(p, q, box) for p, q in segments)
+                # any line through the label costs more than moving one ring further out
+                crossed = [_seg_in_box(p, q, box) for p, q in segments]
+                cost += sum(15.0 + ln for ln in crossed if ln > 0.0)
                 hits = [_overlap(box, b) for b in blocks]
                 cost += sum(3.0 * math.sqrt(h) + 20.0 for h in hits if h > 0.0)
                 hits = [_overlap(box, b) for b in placed.values()]

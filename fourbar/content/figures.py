@@ -34,9 +34,9 @@ PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
 #: Table I's input angle (degrees) and assembly mode.
 TABLE_I_THETA1 = 45.0
 TABLE_I_MODE = "minus"
-#: Table IV's constant input rate theta1' (rad/s).
+#: Table IV's constant input rate θ̇₁ (rad/s).
 OMEGA1 = 10.0
-#: The six signed ratios the paper lists in Eq. (30), as (i, j) = theta_i'/theta_j'.
+#: The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ.
 SIX_RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
 
 
@@ -183,8 +183,8 @@ def fig1_chain() -> Figure:
                                                        "lw": 0.8})
     ax.annotate("", (0, 5.3), (0, -1.2), arrowprops={"arrowstyle": "-|>", "color": style.MUTED,
                                                       "lw": 0.8})
-    ax.text(11.9, -0.45, "x₀", ha="right", va="top", color=style.MUTED)
-    ax.text(0.25, 5.3, "y₀", ha="left", va="top", color=style.MUTED)
+    ax.text(11.9, -0.45, "x₀", ha="right", va="top", color=style.INK)
+    ax.text(0.25, 5.3, "y₀", ha="left", va="top", color=style.INK)
     for base, ang in ((p12, t[1]), (p23, t[1] + t[2])):
         e = base + 1.6 * np.array([math.cos(math.radians(ang)), math.sin(math.radians(ang))])
         ax.plot(*zip(base, e, strict=True), color=style.MUTED, lw=0.8, ls=(0, (3, 2)))
@@ -225,7 +225,7 @@ def _kennedy(ax, c: draw.Config, lw: float = 1.0) -> None:
                           label=label, lw=lw)
 
 
-def _broken_view(c: draw.Config, name: str, width: float = 7.2):
+def _broken_view(c: draw.Config, name: str, width: float = 6.8):
     """A figure with a broken x axis for a pose whose P13 lies far out on the ground line: a
     wide panel around the linkage and the other centres, a narrow one around P13, both at
     one scale (inches per unit) and one y range. Returns (fig, left axes, right axes)."""
@@ -312,7 +312,7 @@ def fig2_instant_centres() -> Figure:
 
 
 def _ratio_label(i: int, j: int) -> str:
-    return f"θ{draw._sub(i)}′/θ{draw._sub(j)}′"
+    return f"θ\u0307{draw._sub(i)}/θ\u0307{draw._sub(j)}"
 
 
 def _collineation(ax, c: draw.Config, colour: str = style.COLLINEATION_COLOUR,
@@ -360,7 +360,7 @@ def fig3_collineation_axis() -> Figure:
     cap = (
         f"The collineation axis: the line through the secondary centres P₁₃ and P₂₄, here at "
         f"Table I's configuration (θ₁ = {_deg(c.theta[1])}), where it makes "
-        f"{_f(ang, 2)}° with the coupler. Freudenstein's theorem 2: θ₄′/θ₁′ is extreme where "
+        f"{_f(ang, 2)}° with the coupler. Freudenstein's theorem 2: θ̇₄/θ̇₁ is extreme where "
         "the two are perpendicular."
     )
     return _finish(fig, name, 3, "The collineation axis", alt, cap)
@@ -407,13 +407,13 @@ def _perpendicular(which: int, number: int, name: str) -> Figure:
     dot = abs(float(_unit(c.hom["P12"], c.hom["P23"]) @ _unit(c.hom["P13"], c.hom["P24"])))
     kind = "minimum" if e["kind"] == "min" else "maximum"
     alt = (
-        f"The linkage at the {kind} of the velocity ratio theta4'/theta1'. The coupler line "
+        f"The linkage at the {kind} of the velocity ratio θ̇₄/θ̇₁. The coupler line "
         "and the dashed collineation axis through P13 (on the ground line) and P24 cross at a "
         "right angle, marked with a small square."
     )
     cap = (
         f"The collineation axis is perpendicular to the coupler (Freudenstein's theorem 2) at "
-        f"θ₁ = {_deg(e['theta1'])} (Table III, mode {m['mode']}): θ₄′/θ₁′ = "
+        f"θ₁ = {_deg(e['theta1'])} (Table III, mode {m['mode']}): θ̇₄/θ̇₁ = "
         f"{_f(e['ratio'])} is the {kind}, P₁₃ = {_f(e['P13'])}; "
         f"|cos| of the angle between the lines = {dot:.1e}."
     )
@@ -495,7 +495,7 @@ def fig5_parallel_convex() -> Figure:
     cap = (
         f"The collineation axis and the coupler are parallel to the x₀ axis; the linkage is a "
         f"convex quadrangle. θ₁ = {_t1(c)}, θ₄ = {_deg(c.theta[4])} (Table III, "
-        f"mode {c.mode}); P₁₃ is at infinity and θ₄′/θ₁′ = {_f(r)} (the corollary to "
+        f"mode {c.mode}); P₁₃ is at infinity and θ̇₄/θ̇₁ = {_f(r)} (the corollary to "
         "theorem 2)."
     )
     return _finish(fig, name, 5, "Coupler parallel to x0, convex quadrangle", alt, cap)
@@ -523,7 +523,9 @@ def fig7_drag_link_parallel() -> Figure:
         _collineation(ax, c, colour=col, label=f"collineation axis ({key})", lw=1.1)
         draw.chain(ax, c, colours={1: col, 2: col, 3: col}, lw=2.2,
                    ground_size=0.3 if key == "convex" else None)
-        labels += draw.centres(ax, c, names=("P24", "P12", "P23"))
+        # the fixed pivots are shared by both poses: label them once, with the convex one
+        names = ("P24", "P12", "P23") + (("P14", "P34") if key == "convex" else ())
+        labels += draw.centres(ax, c, names=names)
         _infinity_note(ax, c, col)
     ax.legend(loc="best", fontsize=10)
     draw.place_labels(ax, labels)
@@ -537,7 +539,7 @@ def fig7_drag_link_parallel() -> Figure:
         f"The drag-link a = ({', '.join(f'{x:g}' for x in lk.a)}) with the coupler and the "
         "collineation axis parallel to the x₀ axis, in one assembly mode "
         f"({cv.mode}): the convex quadrangle at θ₁ = {_t1(cv)} and the crossed "
-        f"quadrangle (a₁ and a₃ cross) at θ₁ = {_t1(cr)}. In both θ₄′/θ₁′ = "
+        f"quadrangle (a₁ and a₃ cross) at θ₁ = {_t1(cr)}. In both θ̇₄/θ̇₁ = "
         f"{_f(cv.ratios[(4, 1)])}."
     )
     return _finish(fig, name, 7, "Drag-link: convex and crossed quadrangles", alt, cap)
@@ -545,7 +547,7 @@ def fig7_drag_link_parallel() -> Figure:
 
 @_styled
 def fig8_output_acceleration() -> Figure:
-    """Fig. 8: theta4'' against theta1 at constant theta1' = 10 rad/s, both modes, with the
+    """Fig. 8: θ̈₄ against theta1 at constant θ̇₁ = 10 rad/s, both modes, with the
     extremes from :func:`fourbar.extrema.extrema` (Table IV) marked."""
     name = "fig8-output-acceleration"
     lk = _paper()
@@ -555,36 +557,35 @@ def fig8_output_acceleration() -> Figure:
     ax = fig.add_subplot()
     ax.axhline(0.0, color=style.MUTED, lw=0.6)
     notes = []
+    marks = []
     for m in ex["modes"]:
         col = style.MODE_COLOURS[m["mode"]]
         sw = sweep(lk, t, mode=m["mode"], omega=OMEGA1)
         ax.plot(t, sw.alpha[:, 3], color=col, label=f"mode {m['mode']}")
         for e in m["alpha4_extrema"]:
             ax.plot(e["theta1"], e["alpha4"], "o", color=col, mfc="none", ms=7, mew=1.4)
-            left = m["mode"] == "minus"
-            ax.annotate(f"{_f(e['alpha4'])}\nat {_f(e['theta1'])}°", (e["theta1"], e["alpha4"]),
-                        xytext=(-7 if left else 7, 8 if e["kind"] == "max" else -8),
-                        textcoords="offset points", ha="right" if left else "left",
-                        va="bottom" if e["kind"] == "max" else "top", fontsize=7.5, color=col)
+            marks.append(ax.annotate(f"{_f(e['alpha4'])}\nat {_f(e['theta1'])}°",
+                                     (e["theta1"], e["alpha4"]), xytext=(7, 8),
+                                     textcoords="offset points", fontsize=9.5, color=col))
             notes.append(f"{e['kind']} {_f(e['alpha4'])} rad/s² at θ₁ = {_deg(e['theta1'])} "
-                         f"(mode {m['mode']}, θ₄′ = {_f(e['omega4'])} rad/s)")
+                         f"(mode {m['mode']}, θ̇₄ = {_f(e['omega4'])} rad/s)")
     ax.set_xlim(-180, 180)
     ax.set_xticks(np.arange(-180, 181, 45))
     lo = min(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
     hi = max(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
-    ax.set_ylim(lo * 1.3, hi * 1.3)
+    ax.set_ylim(lo * 1.5, hi * 1.5)  # room for the labels of the extremes
     ax.set_xlabel("θ₁ (deg)")
-    ax.set_ylabel("θ₄″ (rad/s²)")
-    ax.grid(True)
+    ax.set_ylabel("θ̈₄ (rad/s²)")
     ax.legend(loc="lower left")
+    draw.place_labels(ax, marks, radius=7.0)  # no grid: the labels need clear ground
     alt = (
-        "Two smooth curves of the output angular acceleration theta4'' against the input angle "
+        "Two smooth curves of the output angular acceleration θ̈₄ against the input angle "
         "theta1 from -180 to 180 degrees, one per assembly mode, each mirror image of the "
         "other; the maximum and minimum of each curve are circled and labelled."
     )
     cap = (
-        f"Output angular acceleration θ₄″ against θ₁ for θ₁′ = {OMEGA1:g} rad/s, both assembly "
-        f"modes of a = ({', '.join(f'{x:g}' for x in lk.a)}). Extremes (roots of θ₄‴ = 0): "
+        f"Output angular acceleration θ̈₄ against θ₁ for θ̇₁ = {OMEGA1:g} rad/s, both assembly "
+        f"modes of a = ({', '.join(f'{x:g}' for x in lk.a)}). Extremes (roots of θ⃛₄ = 0): "
         + "; ".join(notes) + "."
     )
     return _finish(fig, name, 8, "Output angular acceleration", alt, cap)
@@ -598,14 +599,14 @@ def fig8_output_acceleration() -> Figure:
 @_styled
 def velocity_ratios() -> Figure:
     """The six signed velocity ratios against theta1 for both modes, with the extremes and
-    unit-ratio poses of Table III marked on theta4'/theta1'."""
+    unit-ratio poses of Table III marked on θ̇₄/θ̇₁."""
     name = "velocity-ratios"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 721)
     sws = {m: sweep(lk, t, mode=m) for m in MODES}
     ex = extrema(lk, omega1=OMEGA1)
-    fig = _new(9.0, 5.2, name)
-    axs = fig.subplots(2, 3, sharex=True)
+    fig = _new(6.8, 6.6, name)
+    axs = fig.subplots(3, 2, sharex=True)
     limit = 6.0
     for ax, (i, j) in zip(axs.flat, SIX_RATIOS, strict=True):
         ax.axhline(0.0, color=style.MUTED, lw=0.6)
@@ -625,23 +626,23 @@ def velocity_ratios() -> Figure:
             ax41.plot(e["theta1"], e["ratio"], "o", color=col, mfc="none", ms=6, mew=1.3)
         for u in m["unit_ratio"]:
             ax41.plot(u["theta1"], 1.0, "s", color=col, mfc="none", ms=5, mew=1.1)
-    for ax in axs[1]:
+    for ax in axs[-1]:
         ax.set_xlabel("θ₁ (deg)")
-    axs.flat[0].legend(loc="upper left", fontsize=8)
+    axs.flat[0].legend(loc="upper left")
     mm = next(m for m in ex["modes"] if m["mode"] == "minus")
     rx = "; ".join(f"{e['kind']} {_f(e['ratio'])} at θ₁ = {_deg(e['theta1'])}"
                    for e in mm["ratio_extrema"])
     ux = " and ".join(_deg(u["theta1"]) for u in mm["unit_ratio"])
     alt = (
-        "Six small plots of the signed velocity ratios theta4'/theta1', theta3'/theta2', "
-        "theta1'/theta2', theta4'/theta2', theta3'/theta1' and theta4'/theta3' against theta1, "
-        "one curve per assembly mode. theta4'/theta1' stays between about 0.7 and 1.74 with "
+        "Six small plots of the signed velocity ratios θ̇₄/θ̇₁, θ̇₃/θ̇₂, "
+        "θ̇₁/θ̇₂, θ̇₄/θ̇₂, θ̇₃/θ̇₁ and θ̇₄/θ̇₃ against theta1, "
+        "one curve per assembly mode. θ̇₄/θ̇₁ stays between about 0.7 and 1.74 with "
         "its extremes circled and the unit-ratio poses marked by squares; the ratios with "
-        "theta2' or theta3' in the denominator run off to infinity where that rate vanishes."
+        "θ̇₂ or θ̇₃ in the denominator run off to infinity where that rate vanishes."
     )
     cap = (
         f"The six signed velocity ratios against θ₁ for a = "
-        f"({', '.join(f'{x:g}' for x in lk.a)}), both assembly modes. On θ₄′/θ₁′ circles mark "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), both assembly modes. On θ̇₄/θ̇₁ circles mark "
         f"the extremes and squares the unit-ratio poses (Table III); mode minus: {rx}; ratio 1 "
         f"at θ₁ = {ux}. Plots are clipped at ±{limit:g}: a ratio is infinite where its "
         "denominator rate vanishes."
@@ -660,7 +661,7 @@ def io_curves() -> Figure:
     vi, vj = np.meshgrid(g, g, indexing="xy")
     t = np.linspace(-180.0, 180.0, 721)
     sws = {m: sweep(lk, t, mode=m) for m in MODES}
-    fig = _new(9.0, 6.0, name)
+    fig = _new(6.8, 4.9, name)
     axs = fig.subplots(2, 3)
     for ax, ((i, j), (eq, _names)) in zip(axs.flat, sorted(IO_EQUATIONS.items(),
                                                            key=lambda kv: kv[1][0]), strict=True):
@@ -681,7 +682,7 @@ def io_curves() -> Figure:
         ax.set_xlabel(f"v{draw._sub(i)}", labelpad=1)
         ax.set_ylabel(f"v{draw._sub(j)}", labelpad=1)
         ax.grid(True)
-    axs.flat[0].legend(loc="lower right", fontsize=7.5)
+    axs.flat[0].legend(loc="lower right")
     alt = (
         "Six square plots, one per input-output equation (5) to (10), each showing the plane "
         "curve of pairs (v_i, v_j) on which the linkage moves, for v between -5 and 5. A wide "
@@ -758,7 +759,7 @@ def centrodes() -> Figure:
     name = "centrodes"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 1441)
-    fig = _new(9.0, 4.4, name)
+    fig = _new(6.8, 3.9, name)
     ax0, ax1 = fig.subplots(1, 2)
     box = 14.0
     escapes = False
@@ -807,8 +808,8 @@ def centrodes() -> Figure:
     ax1.set_title("moving centrode of P₂₄ (coupler frame)")
     ax1.plot([0, lk.a2], [0, 0], color=style.GREEN, lw=2.6)
     ax1.plot([0, lk.a2], [0, 0], "o", mfc="none", mec=style.INK, ms=4)
-    ax0.legend(loc="lower left", fontsize=7.5)
-    ax1.legend(loc="lower left", fontsize=7.5)
+    ax0.legend(loc="lower left")
+    ax1.legend(loc="lower left")
     alt = (
         "Left: in the ground frame, the curves traced by the coupler's instant centre P24 in "
         "each assembly mode, and the two rays of the x0 axis, outside a central gap, that P13 "

@@ -1,12 +1,17 @@
-"""One look for every figure: mid-tone colours on a transparent background, readable on the
-light and the dark palette of the site, and deterministic SVG output.
+"""One look for every figure: dark ink and deep series colours on an opaque white panel,
+readable at the book's column width in both palettes, and deterministic SVG output.
 
-Colours. Every mark uses a mid-tone colour whose contrast is at least 3.4:1 against both a
-white page and Material's dark "slate" page (about 4:1 for the neutral ink). Neutral ink
-(text, axes, links) and muted ink (grids, construction lines) are written into the SVG as
-``var(--fourbar-ink, #7c8089)`` and ``var(--fourbar-muted, #8d929a)``: a page that inlines
-the SVG can set these custom properties (for example to its text colour) and a page that
-shows the file with ``<img>`` gets the mid-tone fallback.
+Panel and colours. Every figure carries its own white background (the SVG's figure patch),
+so the contrast of its text never depends on the page behind it: the book shows the file
+with ``<img>`` on a grey card in the light palette, and in the dark palette either as it is
+(a white panel) or through the problem sets' filter ``invert(0.88) hue-rotate(180deg)`` (see
+``docs/assets/stylesheets/fourbar.css``). Every colour that text is drawn in has a contrast
+of at least 4.5:1 against the panel in both cases (tests/test_svg_readability.py computes it
+from the SVG). Muted ink (grids, construction lines) carries no text.
+
+Size. The book's column is about :data:`COLUMN_PX` CSS pixels wide at a 1280 px window; a
+figure no wider than :data:`MAX_WIDTH_IN` is shown at its natural size (1 pt = 4/3 px), so
+every font of at least :data:`MIN_FONT_PT` renders at 11 px or more.
 
 Determinism. SVG text is drawn as paths (``svg.fonttype = "path"``: no dependence on the
 reader's fonts, so it renders the same offline everywhere), ``svg.hashsalt`` is fixed per
@@ -29,20 +34,33 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.figure import Figure as MplFigure  # noqa: E402
 
-#: Sentinel colours replaced in the SVG text by CSS custom properties with fallbacks.
-INK = "#123401"
-MUTED = "#123402"
-INK_FALLBACK = "#7c8089"
-MUTED_FALLBACK = "#8d929a"
+#: The panel every figure is drawn on (opaque, so text contrast is the figure's own).
+PANEL = "#ffffff"
+#: Neutral ink (text, axes, links): 12.7:1 on the panel, 8.5:1 inverted.
+INK = "#2f3338"
+#: Muted ink for grids and construction lines only (never text).
+MUTED = "#8d929a"
+#: Kept for callers of the old names (the SVG no longer uses CSS custom properties).
+INK_FALLBACK = INK
+MUTED_FALLBACK = MUTED
 
-#: Mid-tone series colours (contrast >= 3.4:1 on white and on #1e2029).
-BLUE = "#3a7fc7"
-ORANGE = "#cc6a1f"
-GREEN = "#3a9350"
-RED = "#d3455b"
-PURPLE = "#9466c9"
-TEAL = "#1f8f8f"
-GOLD = "#a8861c"
+#: Series colours, deep enough for text: >= 4.79:1 on the panel and >= 5.18:1 inverted.
+BLUE = "#2b6cb0"
+ORANGE = "#b35a12"
+GREEN = "#2e7d42"
+RED = "#c0334a"
+PURPLE = "#7b4fb5"
+TEAL = "#177a7a"
+GOLD = "#8a6d10"
+
+#: Width (CSS px) of the book's content column at a 1280 px window, less the figure card's
+#: padding (Material: 61rem grid - two 12.1rem sidebars - 2 x 1.2rem margins, 1rem = 20 px,
+#: minus the card's 0.6rem padding and border); measured in Chromium as the <img> width.
+COLUMN_PX = 662.0
+#: The widest figure (inches) shown unscaled in that column (1 in = 96 px).
+MAX_WIDTH_IN = COLUMN_PX / 96.0
+#: The smallest font (points) of any figure text: 8.25 pt = 11 px at natural size.
+MIN_FONT_PT = 9.0
 
 #: One colour per assembly mode, used by every figure.
 MODE_COLOURS = {"minus": BLUE, "plus": ORANGE}
@@ -60,18 +78,24 @@ COLLINEATION_COLOUR = RED
 RC = {
     "svg.fonttype": "path",
     "svg.image_inline": True,
-    "figure.facecolor": "none",
+    "figure.facecolor": PANEL,
     "axes.facecolor": "none",
-    "savefig.facecolor": "none",
+    "savefig.facecolor": PANEL,
     "savefig.edgecolor": "none",
-    "savefig.transparent": True,
+    "savefig.transparent": False,
     "figure.dpi": 100,
     "font.family": "DejaVu Sans",
     "font.size": 10.0,
     "axes.titlesize": 10.5,
     "axes.labelsize": 10.0,
-    "legend.fontsize": 9.0,
-    "legend.frameon": False,
+    "xtick.labelsize": 9.5,
+    "ytick.labelsize": 9.5,
+    "legend.fontsize": 9.5,
+    "legend.frameon": True,
+    "legend.framealpha": 1.0,
+    "legend.facecolor": PANEL,
+    "legend.edgecolor": MUTED,
+    "legend.fancybox": False,
     "text.color": INK,
     "axes.edgecolor": INK,
     "axes.labelcolor": INK,
@@ -125,8 +149,6 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
     s = re.sub(r"<!DOCTYPE[^>]*>\s*", "", s, count=1)
     s = _round_coordinates(s)
     s = re.sub(r"\n +", "\n", s)  # no indentation: the file is for browsers, not people
-    s = s.replace(INK, f"var(--fourbar-ink, {INK_FALLBACK})")
-    s = s.replace(MUTED, f"var(--fourbar-muted, {MUTED_FALLBACK})")
     label = html.escape(alt, quote=True)
     s = s.replace(
         f'id="fig-{name}"',
@@ -137,22 +159,28 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
     return s
 
 
-_COORD_ATTR = re.compile(r'(\s(?:d|x|y|width|height|transform)=")([^"]*)(")')
+_COORD_ATTR = re.compile(r'(\s(?:d|x|y|width|height)=")([^"]*)(")')
+_TRANSLATE = re.compile(r"(translate\()([^)]*)(\))")
 _DECIMAL = re.compile(r"-?\d+\.\d{3,}")
 
 
 def _round_coordinates(svg: str) -> str:
-    """Coordinates in the drawing attributes (``d``, ``x``, ``y``, ``width``, ``height``,
-    ``transform``) rounded to 2 decimals: 0.01 pt is far below a pixel, and matplotlib's 6
-    decimals make up about a third of a plot's bytes. Text (the alt text, comments) is left
-    alone."""
+    """Coordinates in the drawing attributes (``d``, ``x``, ``y``, ``width``, ``height`` and
+    the ``translate(...)`` of a ``transform``) rounded to 2 decimals: 0.01 pt is far below a
+    pixel, and matplotlib's 6 decimals make up about a third of a plot's bytes. Scale factors
+    are kept (a text's ``scale(0.095 -0.095)`` is its font size; rounding it to 0.1 would
+    redraw 9.5 pt text at 10 pt). Text (the alt text, comments) is left alone."""
 
     def fix(num: re.Match[str]) -> str:
         v = f"{float(num.group(0)):.2f}".rstrip("0").rstrip(".")
         return "0" if v == "-0" else v
 
-    return _COORD_ATTR.sub(lambda m: m.group(1) + _DECIMAL.sub(fix, m.group(2)) + m.group(3),
-                           svg)
+    def nums(m: re.Match[str]) -> str:
+        return m.group(1) + _DECIMAL.sub(fix, m.group(2)) + m.group(3)
+
+    svg = _COORD_ATTR.sub(nums, svg)
+    return re.sub(r'(\stransform=")([^"]*)(")',
+                  lambda m: m.group(1) + _TRANSLATE.sub(nums, m.group(2)) + m.group(3), svg)
 
 
 def inline_svg(svg: str, name: str) -> str:

@@ -192,12 +192,20 @@ def parse(svg: str) -> Drawing:
     markers: list[tuple[float, float, float, float]] = []
     background = None
 
-    def walk(el: ET.Element, m: np.ndarray, text: dict | None, legend: bool) -> None:
+    def walk(el: ET.Element, m: np.ndarray, text: dict | None, legend: bool,
+             font: float = 12.0, colour: str = "#000000") -> None:
         nonlocal background
         m = m @ _matrix(el.get("transform"))
         tag = el.tag.replace(SVG, "")
         gid = el.get("id", "")
         if tag == "defs" or tag == "clipPath":
+            return
+        size = _style(el, "font-size")
+        font = float(re.match(r"[\d.]+", size).group(0)) if size else font
+        fill = _style(el, "fill")
+        colour = fill if fill and fill.startswith("#") else colour
+        if tag == "text":
+            texts.append(_text_element(el, m, font, colour, legend))
             return
         if tag == "g" and re.fullmatch(r"text_\d+", gid):
             t = {"pts": [], "size": [], "colour": None}
@@ -246,14 +254,43 @@ def parse(svg: str) -> Drawing:
                         if seg is not None:
                             segments.append(seg)
         for child in el:
-            walk(child, m, text, legend)
+            walk(child, m, text, legend, font, colour)
 
     walk(root, np.eye(3), None, False)
     labels = _labels(svg)  # matplotlib's comment before each text's glyphs
-    if len(labels) == len(texts):
-        for t, lab in zip(texts, labels, strict=True):
+    glyph_texts = [t for t in texts if t.label == "?"]
+    if len(labels) == len(glyph_texts):
+        for t, lab in zip(glyph_texts, labels, strict=True):
             t.label = lab
     return Drawing(width, background, texts, segments, markers)
+
+
+#: DejaVu Sans: half the em box's height (ascender 0.928, descender 0.236 em) above the
+#: baseline is where ``dominant-baseline="central"`` puts the anchor.
+_CENTRAL = (0.928 - 0.236) / 2
+
+
+def _text_element(el: ET.Element, m: np.ndarray, font: float, colour: str,
+                  legend: bool) -> Text:
+    """A ``<text>`` element's box from DejaVu Sans's own outlines (matplotlib ships the
+    font), placed by its x, y, ``text-anchor`` and ``dominant-baseline``."""
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import TextPath
+
+    label = "".join(el.itertext())
+    ext = TextPath((0, 0), label, size=font, prop=FontProperties(family="DejaVu Sans"))
+    e = ext.get_extents()
+    advance = e.x1  # ends at the last glyph's right side
+    anchor = _style(el, "text-anchor") or "start"
+    dx = {"start": 0.0, "middle": -advance / 2, "end": -advance}.get(anchor, 0.0)
+    base = _style(el, "dominant-baseline") or "auto"
+    dy = _CENTRAL * font if base in ("central", "middle") else 0.0
+    x, y = float(el.get("x", 0)), float(el.get("y", 0))
+    # glyph box in text space (y up) -> SVG (y down)
+    corners = np.array([[x + dx + e.x0, y + dy - e.y0], [x + dx + e.x1, y + dy - e.y1]])
+    xy = (m @ np.c_[corners, np.ones(2)].T)[:2].T
+    size = font * math.sqrt(abs(np.linalg.det(m[:2, :2])))
+    return Text(label, size, colour, (*xy.min(axis=0), *xy.max(axis=0)), legend)
 
 
 def _labels(svg: str) -> list[str]:
@@ -349,22 +386,26 @@ def test_every_book_figure_fits_the_column(book_figures):
 
 
 def _sheet_svgs(tmp: Path) -> list[tuple[str, str]]:
-    """The SVGs of one student sheet written by ``fourbar assignment``."""
-    proc = subprocess.run([sys.executable, "-m", "fourbar", "assignment", "--help"],
-                          capture_output=True, text=True, check=False)
-    if proc.returncode != 0:
-        pytest.skip("no `fourbar assignment` command")
-    return []
+    """The inline SVGs of student sheets written by ``fourbar assignment`` (one per set)."""
+    out = []
+    for pset in ("velocity", "instant-centres", "extreme-ratios", "acceleration"):
+        d = tmp / pset
+        proc = subprocess.run(
+            [sys.executable, "-m", "fourbar", "assignment", "--count", "2", "--seed",
+             "readability-probe", "--out", str(d), "--set", pset, "--no-progress"],
+            capture_output=True, text=True, check=False)
+        assert proc.returncode == 0, proc.stderr
+        for page in sorted((d / "students").glob("*.html")):
+            for k, svg in enumerate(re.findall(r"<svg\b.*?</svg>", page.read_text("utf-8"),
+                                               re.DOTALL)):
+                out.append((f"{pset}/{page.stem}#{k}", svg))
+    return out
 
 
-@pytest.mark.xfail(reason="student sheets: assign/figure.py is the assign helper's; "
-                          "see the report", strict=False)
-def test_student_sheet_reads_well(tmp_path):
-    from fourbar.assign import figure as sheet_figure
-
-    svg = sheet_figure.linkage_svg(5.0, 6.0, 8.0, 2.0) if hasattr(
-        sheet_figure, "linkage_svg") else None
-    if svg is None:
-        pytest.skip("no linkage_svg in fourbar.assign.figure")
-    found = problems(svg, "sheet")
+@pytest.mark.xfail(reason="student sheets: fourbar/assign/figure.py is the assign helper's; "
+                          "the failures are listed for them in the figures report", strict=False)
+def test_student_sheets_read_well(tmp_path):
+    sheets = _sheet_svgs(tmp_path)
+    assert sheets
+    found = [p for name, svg in sheets for p in problems(svg, name)]
     assert not found, "\n".join(found)

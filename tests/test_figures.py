@@ -278,3 +278,35 @@ def test_no_rate_is_written_with_a_prime(figs):
         for text in (f.caption, f.alt, f.title, *_svg_strings(f.svg)):
             m = _PRIMED.search(text)
             assert m is None, (f.name, m and m.group(0), text)
+
+
+# -- the drawings added for the learner -------------------------------------------------------
+
+
+def test_kennedy_number_lines_show_eq_29(figs):
+    """Each line's quotient of signed distances is the paper's Eq. (29) value (theta3'/theta2'
+    to the finite difference's -1.2593, see above), and agrees with loop closure."""
+    cap = _text(figs["kennedy-number-lines"].caption)
+    for printed in ("θ̇₄/θ̇₁ = 1.0657", "θ̇₁/θ̇₂ = -3.9492", "θ̇₃/θ̇₂ = -1.2593",
+                    "θ̇₄/θ̇₃ = 3.3419"):
+        assert f"{printed} (loop closure: {printed.split(' = ')[1]})" in cap, printed
+    alt = _text(figs["kennedy-number-lines"].alt)
+    # Table I prints d_P13P14 = -32.4571 (P13 at x = 32.4571, P14 at the origin)
+    assert "P14 is at -32.4571" in alt
+
+
+def test_rate_and_acceleration_marks_tables_iii_and_iv(figs):
+    cap = _text(figs["rate-and-acceleration"].caption)
+    # Table III's ratio extremes times theta1-dot = 10 rad/s; Table IV's alpha4 extremes
+    for printed in ("min θ̇₄ = 7.0139 rad/s at θ₁ = -154.3136°",
+                    "max θ̇₄ = 17.4109 rad/s at θ₁ = -11.7026°",
+                    "max θ̈₄ = 92.5833 rad/s² at θ₁ = -39.4289°",
+                    "min θ̈₄ = -96.1559 rad/s² at θ₁ = 12.3685°"):
+        assert printed in cap, printed
+    # the dashed lines: where theta4-dot is extreme, theta4-ddot vanishes (finite difference
+    # of the output angle twice, at theta1-dot = 10 rad/s, independent of the sweep's rates)
+    h = 1e-3
+    for t1 in (-154.3136, -11.7026):
+        th4 = solve(Linkage(5, 6, 8, 2), [t1 - h, t1, t1 + h]).theta[:, 3]
+        acc = (th4[2] - 2 * th4[1] + th4[0]) / np.radians(h) ** 2 * np.radians(1.0) * 100.0
+        assert abs(acc) < 0.05, (t1, acc)

@@ -227,13 +227,15 @@ def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float,
 
 
 def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
-                 pad: float = 2.0) -> None:
+                 pad: float = 2.0, inside_axes: bool = False) -> None:
     """Move each label to the place around its anchor that least covers the lines and
     markers drawn in ``ax``, its other text, the legend and the labels already placed (a greedy
     search over 48 candidate offsets, repeated twice so early labels also see the later ones).
 
-    Call it when everything else is drawn; the layout is fixed first (labels are taken out
-    of the layout so that moving them cannot change it). Deterministic: no randomness, ties
+    With ``inside_axes`` a label stays inside the axes (a plot's labels must not cover its
+    tick labels); otherwise inside the figure. Call it when everything else is drawn; the
+    layout is fixed first (labels are taken out of the layout so that moving them cannot
+    change it). Deterministic: no randomness, ties
     go to the earlier candidate.
     """
     if not labels:
@@ -249,7 +251,8 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
     for line in ax.get_lines():
         if not line.get_visible():
             continue
-        xy = ax.transData.transform(np.column_stack(line.get_data()).astype(float))
+        # the line's own transform: axhline/axvline mix data and axes coordinates
+        xy = line.get_transform().transform(np.column_stack(line.get_data()).astype(float))
         ok = np.all(np.isfinite(xy), axis=1)
         if line.get_linestyle() not in ("None", "none", "", " "):
             for i in range(len(xy) - 1):
@@ -270,7 +273,7 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
     if leg is not None:
         e = leg.get_window_extent(renderer)
         blocks.append((e.x0, e.y0, e.x1, e.y1))
-    fb = fig.bbox
+    fb = ax.bbox if inside_axes else fig.bbox  # a plot keeps its labels off the axes
     placed: dict[int, tuple[float, float, float, float]] = {}
     cands = _candidates(radius)
     for _round in range(2):

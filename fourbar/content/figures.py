@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fourbar import Linkage, sweep
+from fourbar import Linkage, analyze, sweep
 from fourbar.algebraic import IO_EQUATIONS, io_residual
 from fourbar.content import draw, style
 from fourbar.extrema import extrema
@@ -829,6 +829,147 @@ def centrodes() -> Figure:
     return _finish(fig, name, None, "Centrodes of P13 and P24", alt, cap)
 
 
+# --------------------------------------------------------------------------------------------
+# Drawings for the learner (issue 15): ratios as signed distances, a cycle of acceleration
+# --------------------------------------------------------------------------------------------
+
+#: The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
+#: ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
+#: (Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres).
+_KENNEDY_READING = (
+    ("P13-P14-P34", (4, 1), 1.0),
+    ("P24-P12-P14", (1, 2), -1.0),
+    ("P13-P12-P23", (3, 2), -1.0),
+    ("P24-P23-P34", (4, 3), 1.0),
+)
+
+
+def _d(p: str, q: str) -> str:
+    """'P13', 'P14' -> 'd(P₁₃P₁₄)'."""
+    return f"d({draw.centre_label(p)}{draw.centre_label(q)})"
+
+
+@_styled
+def kennedy_number_lines() -> Figure:
+    """Theorem 1 generalised, read off as signed distances: each Aronhold-Kennedy line at
+    Table I's pose drawn as a number line with its three centres, the secondary one at 0,
+    and the two directed distances whose quotient is the line's velocity ratio."""
+    name = "kennedy-number-lines"
+    lk = _paper()
+    st = analyze(lk, TABLE_I_THETA1, driver=1, mode=TABLE_I_MODE)
+    fig = _new(6.6, 6.4, name)
+    axs = fig.subplots(4, 1)
+    notes, alts = [], []
+    for ax, (key, (i, j), sign) in zip(axs, _KENNEDY_READING, strict=True):
+        (p, q, r), _ratio = KENNEDY_LINES[key]
+        d = st.kennedy[key]
+        t = {p: 0.0, q: d[p + q], r: d[p + r]}
+        col = style.KENNEDY_COLOURS[key]
+        lo, hi = min(t.values()), max(t.values())
+        span = hi - lo
+        ax.set_xlim(lo - 0.12 * span, hi + 0.12 * span)
+        ax.set_ylim(-1.6, 1.25)
+        ax.set_axis_off()
+        ax.plot([lo - 0.08 * span, hi + 0.08 * span], [0, 0], color=col, lw=1.3)
+        names = []
+        for n, x in t.items():
+            secondary = n == p
+            ax.plot(x, 0, "o", ms=6, mec=style.INK, mfc=style.INK if secondary else "none",
+                    mew=1.2, zorder=5)
+            names.append(ax.annotate(draw.centre_label(n), (x, 0), xytext=(0, 7),
+                                     textcoords="offset points", fontsize=10.5))
+        for n, y in ((q, -0.55), (r, -1.2)):
+            ax.annotate("", (t[n], y), (0.0, y),
+                        arrowprops={"arrowstyle": "-|>", "color": style.INK, "lw": 1.0,
+                                    "shrinkA": 0, "shrinkB": 0})
+            ax.text(t[n], y, f"  {_d(p, n)} = {_f(t[n])}  ", ha="left" if t[n] > 0 else "right",
+                    va="center", fontsize=9.5, color=style.INK)
+        draw.place_labels(ax, names, radius=6.0)
+        ratio = sign * t[q] / t[r]
+        label = _ratio_label(i, j)
+        head = (f"{label} = {'−' if sign < 0 else ''}{_d(p, q)}/{_d(p, r)} = {_f(ratio)}")
+        ax.set_title(head, fontsize=10.5, color=col, loc="left", pad=2)
+        notes.append(f"{label} = {_f(ratio)} (loop closure: {_f(st.ratios[(i, j)])})")
+        alts.append(f"on the line through {p}, {q} and {r}, {q} is at {_f(t[q])} and {r} at "
+                    f"{_f(t[r])} from {p}, so {label} = {_f(ratio)}")
+    alt = (
+        "Four number lines, one per Aronhold-Kennedy line of the linkage of Table I, each with "
+        "its three instant centres marked, the secondary centre filled at zero, and arrows for "
+        "the two directed distances measured from it: " + "; ".join(alts) + "."
+    )
+    cap = (
+        f"The generalised theorem 1 as arithmetic on signed distances, at Table I's pose "
+        f"(a = ({', '.join(f'{x:g}' for x in lk.a)}), θ₁ = {_deg(st.theta[1])}, mode "
+        f"{st.mode}). Each Aronhold-Kennedy line is drawn as a number line, directed towards "
+        "positive x (positive y if vertical), with its secondary centre at 0; the quotient of "
+        "the two distances measured from it, with the sign of Eqs. (24) and (25), is the "
+        "line's velocity ratio: " + "; ".join(notes) + "."
+    )
+    return _finish(fig, name, None, "Velocity ratios as signed distances", alt, cap)
+
+
+@_styled
+def rate_and_acceleration() -> Figure:
+    """A cycle of the output at constant input speed: theta4-dot and theta4-ddot against
+    theta1 (mode minus), with the extremes of each from :func:`fourbar.extrema.extrema`
+    (Table III's ratio extremes times theta1-dot, Table IV's acceleration extremes)."""
+    name = "rate-and-acceleration"
+    lk = _paper()
+    m = _table_iii(lk, TABLE_I_MODE)
+    t = np.linspace(-180.0, 180.0, 721)
+    sw = sweep(lk, t, mode=m["mode"], omega=OMEGA1)
+    fig = _new(6.6, 5.4, name)
+    top, bot = fig.subplots(2, 1, sharex=True)
+    col = style.MODE_COLOURS[m["mode"]]
+    top.plot(t, sw.omega[:, 3], color=col)
+    bot.plot(t, sw.alpha[:, 3], color=col)
+    bot.axhline(0.0, color=style.MUTED, lw=0.6)
+    marks = {top: [], bot: []}
+    for e in m["ratio_extrema"]:
+        w4 = e["ratio"] * OMEGA1
+        top.plot(e["theta1"], w4, "o", color=col, mfc="none", ms=7, mew=1.4)
+        marks[top].append(top.annotate(f"{e['kind']} {_f(w4)}\nat {_f(e['theta1'])}°",
+                                       (e["theta1"], w4), xytext=(7, 7),
+                                       textcoords="offset points", fontsize=9.5))
+        for ax in (top, bot):
+            ax.axvline(e["theta1"], color=style.MUTED, lw=0.8, ls=(0, (3, 3)))
+    for e in m["alpha4_extrema"]:
+        bot.plot(e["theta1"], e["alpha4"], "s", color=col, mfc="none", ms=6, mew=1.4)
+        marks[bot].append(bot.annotate(f"{e['kind']} {_f(e['alpha4'])}\nat {_f(e['theta1'])}°",
+                                       (e["theta1"], e["alpha4"]), xytext=(7, 7),
+                                       textcoords="offset points", fontsize=9.5))
+    w = [e["ratio"] * OMEGA1 for e in m["ratio_extrema"]]
+    top.set_ylim(0.0, max(w) * 1.35)
+    a = [e["alpha4"] for e in m["alpha4_extrema"]]
+    bot.set_ylim(min(a) * 1.6, max(a) * 1.6)
+    bot.set_xlim(-180, 180)
+    bot.set_xticks(np.arange(-180, 181, 45))
+    bot.set_xlabel("θ₁ (deg)")
+    top.set_ylabel("θ̇₄ (rad/s)")
+    bot.set_ylabel("θ̈₄ (rad/s²)")
+    for ax, labs in marks.items():
+        draw.place_labels(ax, labs, radius=7.0, inside_axes=True)
+    rx = "; ".join(f"{e['kind']} θ̇₄ = {_f(e['ratio'] * OMEGA1)} rad/s at θ₁ = "
+                   f"{_deg(e['theta1'])}" for e in m["ratio_extrema"])
+    ax_ = "; ".join(f"{e['kind']} θ̈₄ = {_f(e['alpha4'])} rad/s² at θ₁ = {_deg(e['theta1'])}"
+                    for e in m["alpha4_extrema"])
+    alt = (
+        f"Two plots over one turn of the input, theta1 from -180 to 180 degrees, mode "
+        f"{m['mode']}. Top: the output rate θ̇₄, always positive, with its extremes circled: "
+        f"{rx}. Bottom: the output acceleration θ̈₄ with its extremes marked by squares: "
+        f"{ax_}. Dashed vertical lines through the rate's extremes cross the acceleration "
+        "curve where it is zero."
+    )
+    cap = (
+        f"One cycle of the output at constant θ̇₁ = {OMEGA1:g} rad/s (a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), mode {m['mode']}). Top: θ̇₄ = "
+        f"(θ̇₄/θ̇₁) θ̇₁, extremes from Table III: {rx}. Bottom: θ̈₄, extremes from Table IV "
+        f"(roots of θ⃛₄ = 0): {ax_}. At the dashed lines θ̇₄ is extreme, so θ̈₄ = 0 there: "
+        "the output speeds up between the slowest and the fastest pose and slows down after."
+    )
+    return _finish(fig, name, None, "Output rate and acceleration over a cycle", alt, cap)
+
+
 #: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
@@ -843,6 +984,14 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
     io_curves,
     p13_path,
     centrodes,
+)
+
+
+#: The drawings added for the learner (kept apart from the tuple above so that additions to
+#: either merge cleanly).
+FIGURES = FIGURES + (
+    kennedy_number_lines,
+    rate_and_acceleration,
 )
 
 

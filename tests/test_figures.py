@@ -310,3 +310,39 @@ def test_rate_and_acceleration_marks_tables_iii_and_iv(figs):
         th4 = solve(Linkage(5, 6, 8, 2), [t1 - h, t1, t1 + h]).theta[:, 3]
         acc = (th4[2] - 2 * th4[1] + th4[0]) / np.radians(h) ** 2 * np.radians(1.0) * 100.0
         assert abs(acc) < 0.05, (t1, acc)
+
+
+def test_assembly_modes_are_mirror_images(figs):
+    """Mode plus is mode minus with P23 reflected in the diagonal P12-P34 (checked here by
+    reflecting, not by solving again), and mode minus is Table I's pose."""
+    cap = _text(figs["assembly-modes"].caption)
+    assert "θ₄ = 20.5445°" in cap  # Table I
+    lk = Linkage(5, 6, 8, 2)
+    c = config(lk, 45.0, "minus")
+    p12, p23, p34 = (np.array(c.point(n)) for n in ("P12", "P23", "P34"))
+    u = (p34 - p12) / np.hypot(*(p34 - p12))
+    r = p12 + 2 * ((p23 - p12) @ u) * u - (p23 - p12)  # reflection of P23
+    theta4_plus = np.degrees(np.arctan2(*(r - p34)[::-1])) % 360.0
+    assert "mode plus: θ₁ = 45°" in cap
+    assert f"θ₄ = {theta4_plus:.4f}°" in cap
+    assert np.hypot(*(r - p12)) == pytest.approx(6.0) and np.hypot(*(r - p34)) == pytest.approx(8)
+
+
+def test_grashof_classes_and_their_ranges(figs):
+    """Each example's class by s + l against p + q, and the crank-rocker's rocking range from
+    its two toggle poses (a1 and a2 in line: |P14P23| = a2 -+ a1), by the law of cosines."""
+    cap = _text(figs["grashof-classes"].caption)
+    names = {(2, 5, 4, 6): "crank-rocker", (5, 6, 8, 2): "drag-link",
+             (4, 5, 2, 6): "rocker-crank", (5, 2, 4, 6): "double-rocker",
+             (7, 13, 8, 16): "triple-rocker", (2, 4, 3, 5): "change-point"}
+    for a, cls in names.items():
+        s, l = min(a), max(a)
+        pq = sum(a) - s - l
+        expect = ("triple-rocker" if s + l > pq else "change-point" if s + l == pq else
+                  ("crank-rocker", "double-rocker", "rocker-crank", "drag-link")[a.index(s)])
+        assert expect == cls
+        assert f"{cls} a = ({', '.join(str(x) for x in a)})" in cap
+    a1, a2, a3, a4 = 2, 5, 4, 6
+    ends = sorted(180 - np.degrees(np.arccos((a4**2 + a3**2 - d**2) / (2 * a4 * a3)))
+                  for d in (a2 - a1, a2 + a1))
+    assert f"or {ends[0]:.1f}° to {ends[1]:.1f}°" in cap

@@ -970,6 +970,151 @@ def rate_and_acceleration() -> Figure:
     return _finish(fig, name, None, "Output rate and acceleration over a cycle", alt, cap)
 
 
+# --------------------------------------------------------------------------------------------
+# Drawings for Lecture 1 (issue 15): assembly modes, the Grashof classes
+# --------------------------------------------------------------------------------------------
+
+
+@_styled
+def assembly_modes() -> Figure:
+    """The two assembly modes of one linkage at one input angle: the coupler and output
+    mirrored in the diagonal P12-P34 (Table I's linkage at theta1 = 45 deg)."""
+    name = "assembly-modes"
+    lk = _paper()
+    cs = {m: draw.config(lk, TABLE_I_THETA1, m) for m in MODES}
+    fig = _new(6.2, 4.4, name)
+    ax = fig.add_subplot()
+    pts = [c.point(n) for c in cs.values() for n in ("P14", "P12", "P23", "P34")]
+    xlim, ylim = _auto_view(pts, 1.2)
+    draw.equal_view(ax, xlim, ylim)
+    p12, p34 = cs["minus"].point("P12"), cs["minus"].point("P34")
+    ax.plot(*zip(p12, p34, strict=True), color=style.MUTED, lw=1.0, ls=(0, (2, 2)),
+            label="diagonal P₁₂P₃₄ (mirror line)")
+    labels = []
+    for m, c in cs.items():
+        col = style.MODE_COLOURS[m]
+        draw.chain(ax, c, colours={1: style.INK, 2: col, 3: col}, lw=2.4,
+                   ground_size=0.3 if m == "minus" else None)
+        ax.plot([], [], color=col, lw=2.4, label=f"mode {m}: θ₄ = {_deg(c.theta[4])}")
+        labels.append(ax.annotate(draw.centre_label("P23") + f" ({m})", c.point("P23"),
+                                  xytext=(6, 6), textcoords="offset points", fontsize=10.5,
+                                  color=col))
+    for n in ("P14", "P12", "P34"):
+        labels.append(ax.annotate(draw.centre_label(n), cs["minus"].point(n), xytext=(6, 6),
+                                  textcoords="offset points", fontsize=10.5))
+    ax.legend(loc="lower right")
+    draw.place_labels(ax, labels, radius=7.0)
+    mi, pl = cs["minus"], cs["plus"]
+    alt = (
+        f"The linkage a = ({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = {_deg(mi.theta[1])} "
+        "drawn in both assembly modes: the ground and the input link a1 are shared; the "
+        "coupler and the output link form two triangles on the diagonal from P12 to P34, "
+        f"mirror images of each other, with the output at θ₄ = {_deg(mi.theta[4])} in mode "
+        f"minus and θ₄ = {_deg(pl.theta[4])} in mode plus."
+    )
+    cap = (
+        f"The two assembly modes of a = ({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = "
+        f"{_deg(mi.theta[1])}: for one input angle the chain closes twice, with the coupler "
+        "and output triangle P₁₂P₂₃P₃₄ mirrored in the diagonal P₁₂P₃₄. Mode minus: "
+        f"{_describe_pose(mi)}; mode plus: {_describe_pose(pl)}."
+    )
+    return _finish(fig, name, None, "The two assembly modes", alt, cap)
+
+
+#: One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
+#: class printed is the package's (Linkage.grashof), the examples are only inputs.
+GRASHOF_EXAMPLES = (
+    (2.0, 5.0, 4.0, 6.0),
+    (5.0, 6.0, 8.0, 2.0),
+    (4.0, 5.0, 2.0, 6.0),
+    (5.0, 2.0, 4.0, 6.0),
+    (7.0, 13.0, 8.0, 16.0),
+    (2.0, 4.0, 3.0, 5.0),
+)
+
+
+def _interval_text(iv: tuple[float, float]) -> str:
+    return f"{_f(iv[0], 1)}° to {_f(iv[1], 1)}°"
+
+
+def _range_text(rom: list[tuple[float, float]] | None) -> str:
+    if rom is None or rom == [(-180.0, 180.0)]:
+        return "full turn"
+    return " or ".join(_interval_text(iv) for iv in rom)
+
+
+def _pose_angle(rom: list[tuple[float, float]] | None) -> float:
+    """An input angle well inside the input's range (60 deg if it turns fully)."""
+    if rom is None or rom == [(-180.0, 180.0)]:
+        return 60.0
+    lo, hi = rom[-1]
+    return lo + 0.6 * (hi - lo)
+
+
+def _containing(rom: list[tuple[float, float]] | None, angle: float):
+    """The interval of ``rom`` holding ``angle`` (degrees, any turn), None for a full turn."""
+    if rom is None:
+        return None
+    for lo, hi in rom:
+        for k in (-360.0, 0.0, 360.0):
+            if lo - 1e-9 <= angle + k <= hi + 1e-9:
+                return (lo, hi)
+    return rom[0]
+
+
+@_styled
+def grashof_classes() -> Figure:
+    """The six Grashof classes, one example each, drawn at a pose with the ranges of motion
+    of the input (theta1 at P14) and the output (theta4 at P34) shaded, from
+    :meth:`fourbar.Linkage.range_of_motion`."""
+    from matplotlib.patches import Wedge
+
+    name = "grashof-classes"
+    fig = _new(6.6, 7.6, name)
+    axs = fig.subplots(3, 2)
+    notes, alts = [], []
+    for ax, a in zip(axs.flat, GRASHOF_EXAMPLES, strict=True):
+        lk = Linkage(*a)
+        r1, r4 = lk.range_of_motion(1), lk.range_of_motion(4)
+        c = draw.config(lk, _pose_angle(r1), "minus")
+        size = max(a)
+        pts = [c.point(n) for n in ("P14", "P12", "P23", "P34")]
+        pts += [(-0.45 * size, -0.45 * size), (lk.a4 + 0.45 * size, 0.45 * size)]
+        xlim, ylim = _auto_view(pts, 0.12 * size)
+        draw.equal_view(ax, xlim, ylim)
+        drawn = []
+        for centre, rom, ang, col, rad in (((0.0, 0.0), r1, c.theta[1], style.BLUE, lk.a1),
+                                           ((lk.a4, 0.0), r4, c.theta[4], style.ORANGE,
+                                            lk.a3)):
+            iv = _containing(rom, ang)
+            drawn.append(_range_text(None if iv is None else [iv]))
+            lo, hi = (0.0, 360.0) if iv is None else iv
+            ax.add_patch(Wedge(centre, 0.35 * rad + 0.1 * size, lo, hi, width=0.1 * size,
+                               facecolor=col, alpha=0.22, edgecolor="none", zorder=1))
+        draw.chain(ax, c, ground_size=0.05 * size, lw=2.2, joint_size=4.0)
+        ax.set_title(f"{lk.grashof}, a = ({', '.join(f'{x:g}' for x in a)})\n"
+                     f"θ₁: {drawn[0]}; θ₄: {drawn[1]}",
+                     fontsize=9.5, pad=2)
+        notes.append(f"{lk.grashof} a = ({', '.join(f'{x:g}' for x in a)}): θ₁ "
+                     f"{_range_text(r1)}, θ₄ {_range_text(r4)}")
+        alts.append(f"{lk.grashof} with lengths {', '.join(f'{x:g}' for x in a)}: input "
+                    f"{_range_text(r1)}, output {_range_text(r4)}")
+    alt = (
+        "Six small drawings of four-bar linkages, one per Grashof class, each at one pose "
+        "with a shaded ring sector at the input pivot P14 (blue) and at the output pivot P34 "
+        "(orange) showing the range the input and output angles can sweep in the drawn "
+        "assembly mode: " + "; ".join(alts) + "."
+    )
+    cap = (
+        "The six Grashof classes (s + l < p + q: the shortest link names the class; s + l > "
+        "p + q: triple-rocker; s + l = p + q: change-point), each drawn at one pose in mode "
+        "minus with the range of θ₁ shaded at P₁₄ and of θ₄ at P₃₄ (the arc holding the "
+        "drawn pose; where there are two, the other belongs to the mirror circuit): "
+        + "; ".join(notes) + "."
+    )
+    return _finish(fig, name, None, "The six Grashof classes", alt, cap)
+
+
 #: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
@@ -992,6 +1137,8 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
 FIGURES = FIGURES + (
     kennedy_number_lines,
     rate_and_acceleration,
+    assembly_modes,
+    grashof_classes,
 )
 
 

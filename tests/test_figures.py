@@ -346,3 +346,17 @@ def test_grashof_classes_and_their_ranges(figs):
     ends = sorted(180 - np.degrees(np.arccos((a4**2 + a3**2 - d**2) / (2 * a4 * a3)))
                   for d in (a2 - a1, a2 + a1))
     assert f"or {ends[0]:.1f}° to {ends[1]:.1f}°" in cap
+
+
+def test_toggle_poses(figs):
+    """The crank-rocker's toggles put the rocker at the ends of its swing: theta4 from the
+    triangle P14-P34-P23 with |P14P23| = a2 -+ a1 (law of cosines); the triple-rocker's
+    input limit is where cos(theta1) reaches its bound (a2 + a3 = |P12P34|)."""
+    cap = _text(figs["toggle-poses"].caption)
+    a1, a2, a3, a4 = 2, 5, 4, 6
+    for d in (a2 - a1, a2 + a1):
+        t4 = 180 - np.degrees(np.arccos((a4**2 + a3**2 - d**2) / (2 * a4 * a3)))
+        assert f"θ₄ = {t4:.4f}°" in cap
+    b1, b2, b3, b4 = 7, 13, 8, 16  # |P12P34|^2 = b1^2 + b4^2 - 2 b1 b4 cos(theta1) = (b2+b3)^2
+    lim = np.degrees(np.arccos((b1**2 + b4**2 - (b2 + b3) ** 2) / (2 * b1 * b4)))
+    assert f"input limit θ₁ = {lim:.4f}°" in cap and "dead-centre" in cap

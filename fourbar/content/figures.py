@@ -1115,6 +1115,80 @@ def grashof_classes() -> Figure:
     return _finish(fig, name, None, "The six Grashof classes", alt, cap)
 
 
+def _roots_of_ratio(lk: Linkage, i: int, j: int, mode: str) -> list[float]:
+    """Input angles (degrees) where theta_i-dot/theta_j-dot = 0 in one mode: sign changes
+    of the sweep's ratio, refined by bisection on :func:`fourbar.analyze`."""
+    t = np.linspace(-180.0, 180.0, 721)
+    r = sweep(lk, t, mode=mode).ratio(i, j)
+    out = []
+    for k in np.flatnonzero(np.sign(r[:-1]) * np.sign(r[1:]) < 0):
+        lo, hi = float(t[k]), float(t[k + 1])
+        if abs(r[k]) > 10 or abs(r[k + 1]) > 10:
+            continue  # a pole, not a root
+        f_lo = analyze(lk, lo, mode=mode).ratios[(i, j)]
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            f_mid = analyze(lk, mid, mode=mode).ratios[(i, j)]
+            if np.sign(f_mid) == np.sign(f_lo):
+                lo, f_lo = mid, f_mid
+            else:
+                hi = mid
+        out.append(0.5 * (lo + hi))
+    return out
+
+
+@_styled
+def toggle_poses() -> Figure:
+    """Toggle and dead-centre poses: a crank-rocker's two toggles (crank and coupler in line,
+    the rocker at rest, theta4-dot = 0) and a triple-rocker's input limit (coupler and
+    output in line: the package flags a dead centre, the input cannot be driven through)."""
+    name = "toggle-poses"
+    crank, rocker = Linkage(2.0, 5.0, 4.0, 6.0), Linkage(7.0, 13.0, 8.0, 16.0)
+    fig = _new(6.6, 3.6, name)
+    ax0, ax1 = fig.subplots(1, 2)
+    toggles = [draw.config(crank, t, "minus") for t in _roots_of_ratio(crank, 4, 1, "minus")]
+    pts = [c.point(n) for c in toggles for n in ("P14", "P12", "P23", "P34")]
+    draw.equal_view(ax0, *_auto_view(pts, 1.0))
+    cols = (style.BLUE, style.ORANGE)
+    for c, col in zip(toggles, cols, strict=True):
+        draw.chain(ax0, c, colours={1: col, 2: col, 3: col}, lw=2.2, ground_size=0.3,
+                   joint_size=4.0)
+        folded = abs(c.theta[2] % 360.0 - 180.0) < 90.0
+        ax0.plot([], [], color=col, lw=2.2,
+                 label=f"{'folded' if folded else 'stretched'}, θ₄ = {_f(c.theta[4], 1)}°")
+    ax0.legend(loc="lower right", fontsize=9.0)
+    ax0.set_title(f"crank-rocker a = ({', '.join(f'{x:g}' for x in crank.a)}):\n"
+                  "toggles, θ̇₄ = 0", fontsize=9.5)
+    lim = rocker.range_of_motion(1)[0][1]
+    dead = analyze(rocker, lim, mode="minus")
+    c1 = draw.config(rocker, lim, "minus")
+    pts = [c1.point(n) for n in ("P14", "P12", "P23", "P34")]
+    draw.equal_view(ax1, *_auto_view(pts, 2.0))
+    draw.chain(ax1, c1, ground_size=0.8, lw=2.2, joint_size=4.0)
+    ax1.set_title(f"triple-rocker a = ({', '.join(f'{x:g}' for x in rocker.a)}):\n"
+                  f"input limit θ₁ = {_f(lim, 2)}°, a₂ and a₃ in line", fontsize=9.5)
+    tog = "; ".join(f"θ₁ = {_t1(c)}, θ₂ = {_deg(c.theta[2])}, θ₄ = "
+                    f"{_deg(c.theta[4])}" for c in toggles)
+    alt = (
+        "Left: a crank-rocker drawn twice, at the two input angles where the crank and the "
+        f"coupler lie in one line, once stretched out and once folded ({tog}); there the "
+        "rocker stops and turns back. Right: a triple-rocker at the limit of its input, "
+        f"θ₁ = {_deg(lim)}, with the coupler and the output link in one line "
+        f"(θ₃ = {_deg(dead.theta[3])})."
+    )
+    cap = (
+        "Toggle and dead-centre poses. Left: the two toggles of the crank-rocker a = "
+        f"({', '.join(f'{x:g}' for x in crank.a)}) (mode minus), where a₁ and a₂ are in line "
+        f"(θ₂ = 0° or 180°) and θ̇₄/θ̇₁ = 0: {tog}. The rocker swings between these two θ₄. "
+        f"Right: the triple-rocker a = ({', '.join(f'{x:g}' for x in rocker.a)}) at its "
+        f"input limit θ₁ = {_deg(lim)} (Linkage.range_of_motion), where a₂ and a₃ are in "
+        f"line (θ₃ = {_deg(dead.theta[3])}): the package flags a "
+        f"{', '.join(dead.flags) or 'regular pose'}; θ̇₁ must vanish there, so the input "
+        "cannot drive the chain through it."
+    )
+    return _finish(fig, name, None, "Toggle and dead-centre poses", alt, cap)
+
+
 #: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
@@ -1139,6 +1213,7 @@ FIGURES = FIGURES + (
     rate_and_acceleration,
     assembly_modes,
     grashof_classes,
+    toggle_poses,
 )
 
 

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fourbar import Linkage, sweep
+from fourbar import Linkage, analyze, sweep
 from fourbar.algebraic import IO_EQUATIONS, io_residual
 from fourbar.content import draw, style
 from fourbar.extrema import extrema
@@ -35,9 +35,9 @@ PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
 #: Table I's input angle (degrees) and assembly mode.
 TABLE_I_THETA1 = 45.0
 TABLE_I_MODE = "minus"
-#: Table IV's constant input rate theta1' (rad/s).
+#: Table IV's constant input rate θ̇₁ (rad/s).
 OMEGA1 = 10.0
-#: The six signed ratios the paper lists in Eq. (30), as (i, j) = theta_i'/theta_j'.
+#: The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ.
 SIX_RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
 
 
@@ -184,8 +184,8 @@ def fig1_chain() -> Figure:
                                                        "lw": 0.8})
     ax.annotate("", (0, 5.3), (0, -1.2), arrowprops={"arrowstyle": "-|>", "color": style.MUTED,
                                                       "lw": 0.8})
-    ax.text(11.9, -0.45, "x₀", ha="right", va="top", color=style.MUTED)
-    ax.text(0.25, 5.3, "y₀", ha="left", va="top", color=style.MUTED)
+    ax.text(11.9, -0.45, "x₀", ha="right", va="top", color=style.INK)
+    ax.text(0.25, 5.3, "y₀", ha="left", va="top", color=style.INK)
     for base, ang in ((p12, t[1]), (p23, t[1] + t[2])):
         e = base + 1.6 * np.array([math.cos(math.radians(ang)), math.sin(math.radians(ang))])
         ax.plot(*zip(base, e, strict=True), color=style.MUTED, lw=0.8, ls=(0, (3, 2)))
@@ -226,7 +226,7 @@ def _kennedy(ax, c: draw.Config, lw: float = 1.0) -> None:
                           label=label, lw=lw)
 
 
-def _broken_view(c: draw.Config, name: str, width: float = 7.2):
+def _broken_view(c: draw.Config, name: str, width: float = 6.8):
     """A figure with a broken x axis for a pose whose P13 lies far out on the ground line: a
     wide panel around the linkage and the other centres, a narrow one around P13, both at
     one scale (inches per unit) and one y range. Returns (fig, left axes, right axes)."""
@@ -313,7 +313,7 @@ def fig2_instant_centres() -> Figure:
 
 
 def _ratio_label(i: int, j: int) -> str:
-    return f"θ{draw._sub(i)}′/θ{draw._sub(j)}′"
+    return f"θ\u0307{draw._sub(i)}/θ\u0307{draw._sub(j)}"
 
 
 def _collineation(ax, c: draw.Config, colour: str = style.COLLINEATION_COLOUR,
@@ -361,7 +361,7 @@ def fig3_collineation_axis() -> Figure:
     cap = (
         f"The collineation axis: the line through the secondary centres P₁₃ and P₂₄, here at "
         f"Table I's configuration (θ₁ = {_deg(c.theta[1])}), where it makes "
-        f"{_f(ang, 2)}° with the coupler. Freudenstein's theorem 2: θ₄′/θ₁′ is extreme where "
+        f"{_f(ang, 2)}° with the coupler. Freudenstein's theorem 2: θ̇₄/θ̇₁ is extreme where "
         "the two are perpendicular."
     )
     return _finish(fig, name, 3, "The collineation axis", alt, cap)
@@ -408,13 +408,13 @@ def _perpendicular(which: int, number: int, name: str) -> Figure:
     dot = abs(float(_unit(c.hom["P12"], c.hom["P23"]) @ _unit(c.hom["P13"], c.hom["P24"])))
     kind = "minimum" if e["kind"] == "min" else "maximum"
     alt = (
-        f"The linkage at the {kind} of the velocity ratio theta4'/theta1'. The coupler line "
+        f"The linkage at the {kind} of the velocity ratio θ̇₄/θ̇₁. The coupler line "
         "and the dashed collineation axis through P13 (on the ground line) and P24 cross at a "
         "right angle, marked with a small square."
     )
     cap = (
         f"The collineation axis is perpendicular to the coupler (Freudenstein's theorem 2) at "
-        f"θ₁ = {_deg(e['theta1'])} (Table III, mode {m['mode']}): θ₄′/θ₁′ = "
+        f"θ₁ = {_deg(e['theta1'])} (Table III, mode {m['mode']}): θ̇₄/θ̇₁ = "
         f"{_f(e['ratio'])} is the {kind}, P₁₃ = {_f(e['P13'])}; "
         f"|cos| of the angle between the lines = {dot:.1e}."
     )
@@ -496,7 +496,7 @@ def fig5_parallel_convex() -> Figure:
     cap = (
         f"The collineation axis and the coupler are parallel to the x₀ axis; the linkage is a "
         f"convex quadrangle. θ₁ = {_t1(c)}, θ₄ = {_deg(c.theta[4])} (Table III, "
-        f"mode {c.mode}); P₁₃ is at infinity and θ₄′/θ₁′ = {_f(r)} (the corollary to "
+        f"mode {c.mode}); P₁₃ is at infinity and θ̇₄/θ̇₁ = {_f(r)} (the corollary to "
         "theorem 2)."
     )
     return _finish(fig, name, 5, "Coupler parallel to x0, convex quadrangle", alt, cap)
@@ -524,7 +524,9 @@ def fig7_drag_link_parallel() -> Figure:
         _collineation(ax, c, colour=col, label=f"collineation axis ({key})", lw=1.1)
         draw.chain(ax, c, colours={1: col, 2: col, 3: col}, lw=2.2,
                    ground_size=0.3 if key == "convex" else None)
-        labels += draw.centres(ax, c, names=("P24", "P12", "P23"))
+        # the fixed pivots are shared by both poses: label them once, with the convex one
+        names = ("P24", "P12", "P23") + (("P14", "P34") if key == "convex" else ())
+        labels += draw.centres(ax, c, names=names)
         _infinity_note(ax, c, col)
     ax.legend(loc="best", fontsize=10)
     draw.place_labels(ax, labels)
@@ -538,7 +540,7 @@ def fig7_drag_link_parallel() -> Figure:
         f"The drag-link a = ({', '.join(f'{x:g}' for x in lk.a)}) with the coupler and the "
         "collineation axis parallel to the x₀ axis, in one assembly mode "
         f"({cv.mode}): the convex quadrangle at θ₁ = {_t1(cv)} and the crossed "
-        f"quadrangle (a₁ and a₃ cross) at θ₁ = {_t1(cr)}. In both θ₄′/θ₁′ = "
+        f"quadrangle (a₁ and a₃ cross) at θ₁ = {_t1(cr)}. In both θ̇₄/θ̇₁ = "
         f"{_f(cv.ratios[(4, 1)])}."
     )
     return _finish(fig, name, 7, "Drag-link: convex and crossed quadrangles", alt, cap)
@@ -546,7 +548,7 @@ def fig7_drag_link_parallel() -> Figure:
 
 @_styled
 def fig8_output_acceleration() -> Figure:
-    """Fig. 8: theta4'' against theta1 at constant theta1' = 10 rad/s, both modes, with the
+    """Fig. 8: θ̈₄ against theta1 at constant θ̇₁ = 10 rad/s, both modes, with the
     extremes from :func:`fourbar.extrema.extrema` (Table IV) marked."""
     name = "fig8-output-acceleration"
     lk = _paper()
@@ -556,36 +558,35 @@ def fig8_output_acceleration() -> Figure:
     ax = fig.add_subplot()
     ax.axhline(0.0, color=style.MUTED, lw=0.6)
     notes = []
+    marks = []
     for m in ex["modes"]:
         col = style.MODE_COLOURS[m["mode"]]
         sw = sweep(lk, t, mode=m["mode"], omega=OMEGA1)
         ax.plot(t, sw.alpha[:, 3], color=col, label=f"mode {m['mode']}")
         for e in m["alpha4_extrema"]:
             ax.plot(e["theta1"], e["alpha4"], "o", color=col, mfc="none", ms=7, mew=1.4)
-            left = m["mode"] == "minus"
-            ax.annotate(f"{_f(e['alpha4'])}\nat {_f(e['theta1'])}°", (e["theta1"], e["alpha4"]),
-                        xytext=(-7 if left else 7, 8 if e["kind"] == "max" else -8),
-                        textcoords="offset points", ha="right" if left else "left",
-                        va="bottom" if e["kind"] == "max" else "top", fontsize=7.5, color=col)
+            marks.append(ax.annotate(f"{_f(e['alpha4'])}\nat {_f(e['theta1'])}°",
+                                     (e["theta1"], e["alpha4"]), xytext=(7, 8),
+                                     textcoords="offset points", fontsize=9.5, color=col))
             notes.append(f"{e['kind']} {_f(e['alpha4'])} rad/s² at θ₁ = {_deg(e['theta1'])} "
-                         f"(mode {m['mode']}, θ₄′ = {_f(e['omega4'])} rad/s)")
+                         f"(mode {m['mode']}, θ̇₄ = {_f(e['omega4'])} rad/s)")
     ax.set_xlim(-180, 180)
     ax.set_xticks(np.arange(-180, 181, 45))
     lo = min(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
     hi = max(e["alpha4"] for m in ex["modes"] for e in m["alpha4_extrema"])
-    ax.set_ylim(lo * 1.3, hi * 1.3)
+    ax.set_ylim(lo * 1.5, hi * 1.5)  # room for the labels of the extremes
     ax.set_xlabel("θ₁ (deg)")
-    ax.set_ylabel("θ₄″ (rad/s²)")
-    ax.grid(True)
+    ax.set_ylabel("θ̈₄ (rad/s²)")
     ax.legend(loc="lower left")
+    draw.place_labels(ax, marks, radius=7.0)  # no grid: the labels need clear ground
     alt = (
-        "Two smooth curves of the output angular acceleration theta4'' against the input angle "
+        "Two smooth curves of the output angular acceleration θ̈₄ against the input angle "
         "theta1 from -180 to 180 degrees, one per assembly mode, each mirror image of the "
         "other; the maximum and minimum of each curve are circled and labelled."
     )
     cap = (
-        f"Output angular acceleration θ₄″ against θ₁ for θ₁′ = {OMEGA1:g} rad/s, both assembly "
-        f"modes of a = ({', '.join(f'{x:g}' for x in lk.a)}). Extremes (roots of θ₄‴ = 0): "
+        f"Output angular acceleration θ̈₄ against θ₁ for θ̇₁ = {OMEGA1:g} rad/s, both assembly "
+        f"modes of a = ({', '.join(f'{x:g}' for x in lk.a)}). Extremes (roots of θ⃛₄ = 0): "
         + "; ".join(notes) + "."
     )
     return _finish(fig, name, 8, "Output angular acceleration", alt, cap)
@@ -599,14 +600,14 @@ def fig8_output_acceleration() -> Figure:
 @_styled
 def velocity_ratios() -> Figure:
     """The six signed velocity ratios against theta1 for both modes, with the extremes and
-    unit-ratio poses of Table III marked on theta4'/theta1'."""
+    unit-ratio poses of Table III marked on θ̇₄/θ̇₁."""
     name = "velocity-ratios"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 721)
     sws = {m: sweep(lk, t, mode=m) for m in MODES}
     ex = extrema(lk, omega1=OMEGA1)
-    fig = _new(9.0, 5.2, name)
-    axs = fig.subplots(2, 3, sharex=True)
+    fig = _new(6.8, 6.6, name)
+    axs = fig.subplots(3, 2, sharex=True)
     limit = 6.0
     for ax, (i, j) in zip(axs.flat, SIX_RATIOS, strict=True):
         ax.axhline(0.0, color=style.MUTED, lw=0.6)
@@ -626,23 +627,23 @@ def velocity_ratios() -> Figure:
             ax41.plot(e["theta1"], e["ratio"], "o", color=col, mfc="none", ms=6, mew=1.3)
         for u in m["unit_ratio"]:
             ax41.plot(u["theta1"], 1.0, "s", color=col, mfc="none", ms=5, mew=1.1)
-    for ax in axs[1]:
+    for ax in axs[-1]:
         ax.set_xlabel("θ₁ (deg)")
-    axs.flat[0].legend(loc="upper left", fontsize=8)
+    axs.flat[0].legend(loc="upper left")
     mm = next(m for m in ex["modes"] if m["mode"] == "minus")
     rx = "; ".join(f"{e['kind']} {_f(e['ratio'])} at θ₁ = {_deg(e['theta1'])}"
                    for e in mm["ratio_extrema"])
     ux = " and ".join(_deg(u["theta1"]) for u in mm["unit_ratio"])
     alt = (
-        "Six small plots of the signed velocity ratios theta4'/theta1', theta3'/theta2', "
-        "theta1'/theta2', theta4'/theta2', theta3'/theta1' and theta4'/theta3' against theta1, "
-        "one curve per assembly mode. theta4'/theta1' stays between about 0.7 and 1.74 with "
+        "Six small plots of the signed velocity ratios θ̇₄/θ̇₁, θ̇₃/θ̇₂, "
+        "θ̇₁/θ̇₂, θ̇₄/θ̇₂, θ̇₃/θ̇₁ and θ̇₄/θ̇₃ against theta1, "
+        "one curve per assembly mode. θ̇₄/θ̇₁ stays between about 0.7 and 1.74 with "
         "its extremes circled and the unit-ratio poses marked by squares; the ratios with "
-        "theta2' or theta3' in the denominator run off to infinity where that rate vanishes."
+        "θ̇₂ or θ̇₃ in the denominator run off to infinity where that rate vanishes."
     )
     cap = (
         f"The six signed velocity ratios against θ₁ for a = "
-        f"({', '.join(f'{x:g}' for x in lk.a)}), both assembly modes. On θ₄′/θ₁′ circles mark "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), both assembly modes. On θ̇₄/θ̇₁ circles mark "
         f"the extremes and squares the unit-ratio poses (Table III); mode minus: {rx}; ratio 1 "
         f"at θ₁ = {ux}. Plots are clipped at ±{limit:g}: a ratio is infinite where its "
         "denominator rate vanishes."
@@ -661,7 +662,7 @@ def io_curves() -> Figure:
     vi, vj = np.meshgrid(g, g, indexing="xy")
     t = np.linspace(-180.0, 180.0, 721)
     sws = {m: sweep(lk, t, mode=m) for m in MODES}
-    fig = _new(9.0, 6.0, name)
+    fig = _new(6.8, 4.9, name)
     axs = fig.subplots(2, 3)
     for ax, ((i, j), (eq, _names)) in zip(axs.flat, sorted(IO_EQUATIONS.items(),
                                                            key=lambda kv: kv[1][0]), strict=True):
@@ -682,7 +683,7 @@ def io_curves() -> Figure:
         ax.set_xlabel(f"v{draw._sub(i)}", labelpad=1)
         ax.set_ylabel(f"v{draw._sub(j)}", labelpad=1)
         ax.grid(True)
-    axs.flat[0].legend(loc="lower right", fontsize=7.5)
+    axs.flat[0].legend(loc="lower right")
     alt = (
         "Six square plots, one per input-output equation (5) to (10), each showing the plane "
         "curve of pairs (v_i, v_j) on which the linkage moves, for v between -5 and 5. A wide "
@@ -759,7 +760,7 @@ def centrodes() -> Figure:
     name = "centrodes"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 1441)
-    fig = _new(9.0, 4.4, name)
+    fig = _new(6.8, 3.9, name)
     ax0, ax1 = fig.subplots(1, 2)
     box = 14.0
     escapes = False
@@ -808,8 +809,8 @@ def centrodes() -> Figure:
     ax1.set_title("moving centrode of P₂₄ (coupler frame)")
     ax1.plot([0, lk.a2], [0, 0], color=style.GREEN, lw=2.6)
     ax1.plot([0, lk.a2], [0, 0], "o", mfc="none", mec=style.INK, ms=4)
-    ax0.legend(loc="lower left", fontsize=7.5)
-    ax1.legend(loc="lower left", fontsize=7.5)
+    ax0.legend(loc="lower left")
+    ax1.legend(loc="lower left")
     alt = (
         "Left: in the ground frame, the curves traced by the coupler's instant centre P24 in "
         "each assembly mode, and the two rays of the x0 axis, outside a central gap, that P13 "
@@ -891,6 +892,366 @@ def circuit() -> Figure:
     return _finish(fig, name, None, "A circuit through the input's dead centre", alt, cap)
 
 
+# --------------------------------------------------------------------------------------------
+# Drawings for the learner (issue 15): ratios as signed distances, a cycle of acceleration
+# --------------------------------------------------------------------------------------------
+
+#: The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
+#: ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
+#: (Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres).
+_KENNEDY_READING = (
+    ("P13-P14-P34", (4, 1), 1.0),
+    ("P24-P12-P14", (1, 2), -1.0),
+    ("P13-P12-P23", (3, 2), -1.0),
+    ("P24-P23-P34", (4, 3), 1.0),
+)
+
+
+def _d(p: str, q: str) -> str:
+    """'P13', 'P14' -> 'd(P₁₃P₁₄)'."""
+    return f"d({draw.centre_label(p)}{draw.centre_label(q)})"
+
+
+@_styled
+def kennedy_number_lines() -> Figure:
+    """Theorem 1 generalised, read off as signed distances: each Aronhold-Kennedy line at
+    Table I's pose drawn as a number line with its three centres, the secondary one at 0,
+    and the two directed distances whose quotient is the line's velocity ratio."""
+    name = "kennedy-number-lines"
+    lk = _paper()
+    st = analyze(lk, TABLE_I_THETA1, driver=1, mode=TABLE_I_MODE)
+    fig = _new(6.6, 6.4, name)
+    axs = fig.subplots(4, 1)
+    notes, alts = [], []
+    for ax, (key, (i, j), sign) in zip(axs, _KENNEDY_READING, strict=True):
+        (p, q, r), _ratio = KENNEDY_LINES[key]
+        d = st.kennedy[key]
+        t = {p: 0.0, q: d[p + q], r: d[p + r]}
+        col = style.KENNEDY_COLOURS[key]
+        lo, hi = min(t.values()), max(t.values())
+        span = hi - lo
+        ax.set_xlim(lo - 0.12 * span, hi + 0.12 * span)
+        ax.set_ylim(-1.6, 1.25)
+        ax.set_axis_off()
+        ax.plot([lo - 0.08 * span, hi + 0.08 * span], [0, 0], color=col, lw=1.3)
+        names = []
+        for n, x in t.items():
+            secondary = n == p
+            ax.plot(x, 0, "o", ms=6, mec=style.INK, mfc=style.INK if secondary else "none",
+                    mew=1.2, zorder=5)
+            names.append(ax.annotate(draw.centre_label(n), (x, 0), xytext=(0, 7),
+                                     textcoords="offset points", fontsize=10.5))
+        for n, y in ((q, -0.55), (r, -1.2)):
+            ax.annotate("", (t[n], y), (0.0, y),
+                        arrowprops={"arrowstyle": "-|>", "color": style.INK, "lw": 1.0,
+                                    "shrinkA": 0, "shrinkB": 0})
+            ax.text(t[n], y, f"  {_d(p, n)} = {_f(t[n])}  ", ha="left" if t[n] > 0 else "right",
+                    va="center", fontsize=9.5, color=style.INK)
+        draw.place_labels(ax, names, radius=6.0)
+        ratio = sign * t[q] / t[r]
+        label = _ratio_label(i, j)
+        head = (f"{label} = {'−' if sign < 0 else ''}{_d(p, q)}/{_d(p, r)} = {_f(ratio)}")
+        ax.set_title(head, fontsize=10.5, color=col, loc="left", pad=2)
+        notes.append(f"{label} = {_f(ratio)} (loop closure: {_f(st.ratios[(i, j)])})")
+        alts.append(f"on the line through {p}, {q} and {r}, {q} is at {_f(t[q])} and {r} at "
+                    f"{_f(t[r])} from {p}, so {label} = {_f(ratio)}")
+    alt = (
+        "Four number lines, one per Aronhold-Kennedy line of the linkage of Table I, each with "
+        "its three instant centres marked, the secondary centre filled at zero, and arrows for "
+        "the two directed distances measured from it: " + "; ".join(alts) + "."
+    )
+    cap = (
+        f"The generalised theorem 1 as arithmetic on signed distances, at Table I's pose "
+        f"(a = ({', '.join(f'{x:g}' for x in lk.a)}), θ₁ = {_deg(st.theta[1])}, mode "
+        f"{st.mode}). Each Aronhold-Kennedy line is drawn as a number line, directed towards "
+        "positive x (positive y if vertical), with its secondary centre at 0; the quotient of "
+        "the two distances measured from it, with the sign of Eqs. (24) and (25), is the "
+        "line's velocity ratio: " + "; ".join(notes) + "."
+    )
+    return _finish(fig, name, None, "Velocity ratios as signed distances", alt, cap)
+
+
+@_styled
+def rate_and_acceleration() -> Figure:
+    """A cycle of the output at constant input speed: theta4-dot and theta4-ddot against
+    theta1 (mode minus), with the extremes of each from :func:`fourbar.extrema.extrema`
+    (Table III's ratio extremes times theta1-dot, Table IV's acceleration extremes)."""
+    name = "rate-and-acceleration"
+    lk = _paper()
+    m = _table_iii(lk, TABLE_I_MODE)
+    t = np.linspace(-180.0, 180.0, 721)
+    sw = sweep(lk, t, mode=m["mode"], omega=OMEGA1)
+    fig = _new(6.6, 5.4, name)
+    top, bot = fig.subplots(2, 1, sharex=True)
+    col = style.MODE_COLOURS[m["mode"]]
+    top.plot(t, sw.omega[:, 3], color=col)
+    bot.plot(t, sw.alpha[:, 3], color=col)
+    bot.axhline(0.0, color=style.MUTED, lw=0.6)
+    marks = {top: [], bot: []}
+    for e in m["ratio_extrema"]:
+        w4 = e["ratio"] * OMEGA1
+        top.plot(e["theta1"], w4, "o", color=col, mfc="none", ms=7, mew=1.4)
+        marks[top].append(top.annotate(f"{e['kind']} {_f(w4)}\nat {_f(e['theta1'])}°",
+                                       (e["theta1"], w4), xytext=(7, 7),
+                                       textcoords="offset points", fontsize=9.5))
+        for ax in (top, bot):
+            ax.axvline(e["theta1"], color=style.MUTED, lw=0.8, ls=(0, (3, 3)))
+    for e in m["alpha4_extrema"]:
+        bot.plot(e["theta1"], e["alpha4"], "s", color=col, mfc="none", ms=6, mew=1.4)
+        marks[bot].append(bot.annotate(f"{e['kind']} {_f(e['alpha4'])}\nat {_f(e['theta1'])}°",
+                                       (e["theta1"], e["alpha4"]), xytext=(7, 7),
+                                       textcoords="offset points", fontsize=9.5))
+    w = [e["ratio"] * OMEGA1 for e in m["ratio_extrema"]]
+    top.set_ylim(0.0, max(w) * 1.35)
+    a = [e["alpha4"] for e in m["alpha4_extrema"]]
+    bot.set_ylim(min(a) * 1.6, max(a) * 1.6)
+    bot.set_xlim(-180, 180)
+    bot.set_xticks(np.arange(-180, 181, 45))
+    bot.set_xlabel("θ₁ (deg)")
+    top.set_ylabel("θ̇₄ (rad/s)")
+    bot.set_ylabel("θ̈₄ (rad/s²)")
+    for ax, labs in marks.items():
+        draw.place_labels(ax, labs, radius=7.0, inside_axes=True)
+    rx = "; ".join(f"{e['kind']} θ̇₄ = {_f(e['ratio'] * OMEGA1)} rad/s at θ₁ = "
+                   f"{_deg(e['theta1'])}" for e in m["ratio_extrema"])
+    ax_ = "; ".join(f"{e['kind']} θ̈₄ = {_f(e['alpha4'])} rad/s² at θ₁ = {_deg(e['theta1'])}"
+                    for e in m["alpha4_extrema"])
+    alt = (
+        f"Two plots over one turn of the input, theta1 from -180 to 180 degrees, mode "
+        f"{m['mode']}. Top: the output rate θ̇₄, always positive, with its extremes circled: "
+        f"{rx}. Bottom: the output acceleration θ̈₄ with its extremes marked by squares: "
+        f"{ax_}. Dashed vertical lines through the rate's extremes cross the acceleration "
+        "curve where it is zero."
+    )
+    cap = (
+        f"One cycle of the output at constant θ̇₁ = {OMEGA1:g} rad/s (a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), mode {m['mode']}). Top: θ̇₄ = "
+        f"(θ̇₄/θ̇₁) θ̇₁, extremes from Table III: {rx}. Bottom: θ̈₄, extremes from Table IV "
+        f"(roots of θ⃛₄ = 0): {ax_}. At the dashed lines θ̇₄ is extreme, so θ̈₄ = 0 there: "
+        "the output speeds up between the slowest and the fastest pose and slows down after."
+    )
+    return _finish(fig, name, None, "Output rate and acceleration over a cycle", alt, cap)
+
+
+# --------------------------------------------------------------------------------------------
+# Drawings for Lecture 1 (issue 15): assembly modes, the Grashof classes
+# --------------------------------------------------------------------------------------------
+
+
+@_styled
+def assembly_modes() -> Figure:
+    """The two assembly modes of one linkage at one input angle: the coupler and output
+    mirrored in the diagonal P12-P34 (Table I's linkage at theta1 = 45 deg)."""
+    name = "assembly-modes"
+    lk = _paper()
+    cs = {m: draw.config(lk, TABLE_I_THETA1, m) for m in MODES}
+    fig = _new(6.2, 4.4, name)
+    ax = fig.add_subplot()
+    pts = [c.point(n) for c in cs.values() for n in ("P14", "P12", "P23", "P34")]
+    xlim, ylim = _auto_view(pts, 1.2)
+    draw.equal_view(ax, xlim, ylim)
+    p12, p34 = cs["minus"].point("P12"), cs["minus"].point("P34")
+    ax.plot(*zip(p12, p34, strict=True), color=style.MUTED, lw=1.0, ls=(0, (2, 2)),
+            label="diagonal P₁₂P₃₄ (mirror line)")
+    labels = []
+    for m, c in cs.items():
+        col = style.MODE_COLOURS[m]
+        draw.chain(ax, c, colours={1: style.INK, 2: col, 3: col}, lw=2.4,
+                   ground_size=0.3 if m == "minus" else None)
+        ax.plot([], [], color=col, lw=2.4, label=f"mode {m}: θ₄ = {_deg(c.theta[4])}")
+        labels.append(ax.annotate(draw.centre_label("P23") + f" ({m})", c.point("P23"),
+                                  xytext=(6, 6), textcoords="offset points", fontsize=10.5,
+                                  color=col))
+    for n in ("P14", "P12", "P34"):
+        labels.append(ax.annotate(draw.centre_label(n), cs["minus"].point(n), xytext=(6, 6),
+                                  textcoords="offset points", fontsize=10.5))
+    ax.legend(loc="lower right")
+    draw.place_labels(ax, labels, radius=7.0)
+    mi, pl = cs["minus"], cs["plus"]
+    alt = (
+        f"The linkage a = ({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = {_deg(mi.theta[1])} "
+        "drawn in both assembly modes: the ground and the input link a1 are shared; the "
+        "coupler and the output link form two triangles on the diagonal from P12 to P34, "
+        f"mirror images of each other, with the output at θ₄ = {_deg(mi.theta[4])} in mode "
+        f"minus and θ₄ = {_deg(pl.theta[4])} in mode plus."
+    )
+    cap = (
+        f"The two assembly modes of a = ({', '.join(f'{x:g}' for x in lk.a)}) at θ₁ = "
+        f"{_deg(mi.theta[1])}: for one input angle the chain closes twice, with the coupler "
+        "and output triangle P₁₂P₂₃P₃₄ mirrored in the diagonal P₁₂P₃₄. Mode minus: "
+        f"{_describe_pose(mi)}; mode plus: {_describe_pose(pl)}."
+    )
+    return _finish(fig, name, None, "The two assembly modes", alt, cap)
+
+
+#: One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
+#: class printed is the package's (Linkage.grashof), the examples are only inputs.
+GRASHOF_EXAMPLES = (
+    (2.0, 5.0, 4.0, 6.0),
+    (5.0, 6.0, 8.0, 2.0),
+    (4.0, 5.0, 2.0, 6.0),
+    (5.0, 2.0, 4.0, 6.0),
+    (7.0, 13.0, 8.0, 16.0),
+    (2.0, 4.0, 3.0, 5.0),
+)
+
+
+def _interval_text(iv: tuple[float, float]) -> str:
+    return f"{_f(iv[0], 1)}° to {_f(iv[1], 1)}°"
+
+
+def _range_text(rom: list[tuple[float, float]] | None) -> str:
+    if rom is None or rom == [(-180.0, 180.0)]:
+        return "full turn"
+    return " or ".join(_interval_text(iv) for iv in rom)
+
+
+def _pose_angle(rom: list[tuple[float, float]] | None) -> float:
+    """An input angle well inside the input's range (60 deg if it turns fully)."""
+    if rom is None or rom == [(-180.0, 180.0)]:
+        return 60.0
+    lo, hi = rom[-1]
+    return lo + 0.6 * (hi - lo)
+
+
+def _containing(rom: list[tuple[float, float]] | None, angle: float):
+    """The interval of ``rom`` holding ``angle`` (degrees, any turn), None for a full turn."""
+    if rom is None:
+        return None
+    for lo, hi in rom:
+        for k in (-360.0, 0.0, 360.0):
+            if lo - 1e-9 <= angle + k <= hi + 1e-9:
+                return (lo, hi)
+    return rom[0]
+
+
+@_styled
+def grashof_classes() -> Figure:
+    """The six Grashof classes, one example each, drawn at a pose with the ranges of motion
+    of the input (theta1 at P14) and the output (theta4 at P34) shaded, from
+    :meth:`fourbar.Linkage.range_of_motion`."""
+    from matplotlib.patches import Wedge
+
+    name = "grashof-classes"
+    fig = _new(6.6, 7.6, name)
+    axs = fig.subplots(3, 2)
+    notes, alts = [], []
+    for ax, a in zip(axs.flat, GRASHOF_EXAMPLES, strict=True):
+        lk = Linkage(*a)
+        r1, r4 = lk.range_of_motion(1), lk.range_of_motion(4)
+        c = draw.config(lk, _pose_angle(r1), "minus")
+        size = max(a)
+        pts = [c.point(n) for n in ("P14", "P12", "P23", "P34")]
+        pts += [(-0.45 * size, -0.45 * size), (lk.a4 + 0.45 * size, 0.45 * size)]
+        xlim, ylim = _auto_view(pts, 0.12 * size)
+        draw.equal_view(ax, xlim, ylim)
+        drawn = []
+        for centre, rom, ang, col, rad in (((0.0, 0.0), r1, c.theta[1], style.BLUE, lk.a1),
+                                           ((lk.a4, 0.0), r4, c.theta[4], style.ORANGE,
+                                            lk.a3)):
+            iv = _containing(rom, ang)
+            drawn.append(_range_text(None if iv is None else [iv]))
+            lo, hi = (0.0, 360.0) if iv is None else iv
+            ax.add_patch(Wedge(centre, 0.35 * rad + 0.1 * size, lo, hi, width=0.1 * size,
+                               facecolor=col, alpha=0.22, edgecolor="none", zorder=1))
+        draw.chain(ax, c, ground_size=0.05 * size, lw=2.2, joint_size=4.0)
+        ax.set_title(f"{lk.grashof}, a = ({', '.join(f'{x:g}' for x in a)})\n"
+                     f"θ₁: {drawn[0]}; θ₄: {drawn[1]}",
+                     fontsize=9.5, pad=2)
+        notes.append(f"{lk.grashof} a = ({', '.join(f'{x:g}' for x in a)}): θ₁ "
+                     f"{_range_text(r1)}, θ₄ {_range_text(r4)}")
+        alts.append(f"{lk.grashof} with lengths {', '.join(f'{x:g}' for x in a)}: input "
+                    f"{_range_text(r1)}, output {_range_text(r4)}")
+    alt = (
+        "Six small drawings of four-bar linkages, one per Grashof class, each at one pose "
+        "with a shaded ring sector at the input pivot P14 (blue) and at the output pivot P34 "
+        "(orange) showing the range the input and output angles can sweep in the drawn "
+        "assembly mode: " + "; ".join(alts) + "."
+    )
+    cap = (
+        "The six Grashof classes (s + l < p + q: the shortest link names the class; s + l > "
+        "p + q: triple-rocker; s + l = p + q: change-point), each drawn at one pose in mode "
+        "minus with the range of θ₁ shaded at P₁₄ and of θ₄ at P₃₄ (the arc holding the "
+        "drawn pose; where there are two, the other belongs to the mirror circuit): "
+        + "; ".join(notes) + "."
+    )
+    return _finish(fig, name, None, "The six Grashof classes", alt, cap)
+
+
+def _roots_of_ratio(lk: Linkage, i: int, j: int, mode: str) -> list[float]:
+    """Input angles (degrees) where theta_i-dot/theta_j-dot = 0 in one mode: sign changes
+    of the sweep's ratio, refined by bisection on :func:`fourbar.analyze`."""
+    t = np.linspace(-180.0, 180.0, 721)
+    r = sweep(lk, t, mode=mode).ratio(i, j)
+    out = []
+    for k in np.flatnonzero(np.sign(r[:-1]) * np.sign(r[1:]) < 0):
+        lo, hi = float(t[k]), float(t[k + 1])
+        if abs(r[k]) > 10 or abs(r[k + 1]) > 10:
+            continue  # a pole, not a root
+        f_lo = analyze(lk, lo, mode=mode).ratios[(i, j)]
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            f_mid = analyze(lk, mid, mode=mode).ratios[(i, j)]
+            if np.sign(f_mid) == np.sign(f_lo):
+                lo, f_lo = mid, f_mid
+            else:
+                hi = mid
+        out.append(0.5 * (lo + hi))
+    return out
+
+
+@_styled
+def toggle_poses() -> Figure:
+    """Toggle and dead-centre poses: a crank-rocker's two toggles (crank and coupler in line,
+    the rocker at rest, theta4-dot = 0) and a triple-rocker's input limit (coupler and
+    output in line: the package flags a dead centre, the input cannot be driven through)."""
+    name = "toggle-poses"
+    crank, rocker = Linkage(2.0, 5.0, 4.0, 6.0), Linkage(7.0, 13.0, 8.0, 16.0)
+    fig = _new(6.6, 3.6, name)
+    ax0, ax1 = fig.subplots(1, 2)
+    toggles = [draw.config(crank, t, "minus") for t in _roots_of_ratio(crank, 4, 1, "minus")]
+    pts = [c.point(n) for c in toggles for n in ("P14", "P12", "P23", "P34")]
+    draw.equal_view(ax0, *_auto_view(pts, 1.0))
+    cols = (style.BLUE, style.ORANGE)
+    for c, col in zip(toggles, cols, strict=True):
+        draw.chain(ax0, c, colours={1: col, 2: col, 3: col}, lw=2.2, ground_size=0.3,
+                   joint_size=4.0)
+        folded = abs(c.theta[2] % 360.0 - 180.0) < 90.0
+        ax0.plot([], [], color=col, lw=2.2,
+                 label=f"{'folded' if folded else 'stretched'}, θ₄ = {_f(c.theta[4], 1)}°")
+    ax0.legend(loc="lower right", fontsize=9.0)
+    ax0.set_title(f"crank-rocker a = ({', '.join(f'{x:g}' for x in crank.a)}):\n"
+                  "toggles, θ̇₄ = 0", fontsize=9.5)
+    lim = rocker.range_of_motion(1)[0][1]
+    dead = analyze(rocker, lim, mode="minus")
+    c1 = draw.config(rocker, lim, "minus")
+    pts = [c1.point(n) for n in ("P14", "P12", "P23", "P34")]
+    draw.equal_view(ax1, *_auto_view(pts, 2.0))
+    draw.chain(ax1, c1, ground_size=0.8, lw=2.2, joint_size=4.0)
+    ax1.set_title(f"triple-rocker a = ({', '.join(f'{x:g}' for x in rocker.a)}):\n"
+                  f"input limit θ₁ = {_f(lim, 2)}°, a₂ and a₃ in line", fontsize=9.5)
+    tog = "; ".join(f"θ₁ = {_t1(c)}, θ₂ = {_deg(c.theta[2])}, θ₄ = "
+                    f"{_deg(c.theta[4])}" for c in toggles)
+    alt = (
+        "Left: a crank-rocker drawn twice, at the two input angles where the crank and the "
+        f"coupler lie in one line, once stretched out and once folded ({tog}); there the "
+        "rocker stops and turns back. Right: a triple-rocker at the limit of its input, "
+        f"θ₁ = {_deg(lim)}, with the coupler and the output link in one line "
+        f"(θ₃ = {_deg(dead.theta[3])})."
+    )
+    cap = (
+        "Toggle and dead-centre poses. Left: the two toggles of the crank-rocker a = "
+        f"({', '.join(f'{x:g}' for x in crank.a)}) (mode minus), where a₁ and a₂ are in line "
+        f"(θ₂ = 0° or 180°) and θ̇₄/θ̇₁ = 0: {tog}. The rocker swings between these two θ₄. "
+        f"Right: the triple-rocker a = ({', '.join(f'{x:g}' for x in rocker.a)}) at its "
+        f"input limit θ₁ = {_deg(lim)} (Linkage.range_of_motion), where a₂ and a₃ are in "
+        f"line (θ₃ = {_deg(dead.theta[3])}): the package flags a "
+        f"{', '.join(dead.flags) or 'regular pose'}; θ̇₁ must vanish there, so the input "
+        "cannot drive the chain through it."
+    )
+    return _finish(fig, name, None, "Toggle and dead-centre poses", alt, cap)
+
+
 #: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
@@ -906,6 +1267,17 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
     p13_path,
     centrodes,
     circuit,
+)
+
+
+#: The drawings added for the learner (kept apart from the tuple above so that additions to
+#: either merge cleanly).
+FIGURES = FIGURES + (
+    kennedy_number_lines,
+    rate_and_acceleration,
+    assembly_modes,
+    grashof_classes,
+    toggle_poses,
 )
 
 

@@ -85,6 +85,7 @@ def values() -> dict[str, Any]:
     out.update(_worked_example())
     out.update(_exercises())
     out.update(_circuit())
+    out.update(_special())
     return out
 
 
@@ -219,3 +220,28 @@ def _checked_bound(x: float, exponent: int) -> int:
     if not 0.0 <= x < 10.0**exponent:
         raise ValueError(f"{x!r} is not below 10^{exponent}")
     return exponent
+
+
+def _special() -> dict[str, Any]:
+    """Section 1.4's special change-point linkages: what ``extrema`` says of them.
+
+    ``special_<tag>``: the name ``extrema`` gives the lengths (parallelogram, kite, rhombus);
+    ``para_branch_ratio``: the constant ratio on the parallelogram's own branch;
+    ``para_ratio_extrema``: how many ratio extremes it reports there (none: the ratio is flat);
+    ``rhombus_folded_ratio``: the ratio on the rhombus's folded branch (P23 on P14).
+    """
+    from fourbar.extrema import extrema
+
+    out: dict[str, Any] = {}
+    for tag, a in (("2121", (2, 1, 2, 1)), ("1221", (1, 2, 2, 1)), ("1111", (1, 1, 1, 1))):
+        out[f"special_{tag}"] = extrema(Linkage(*a)).special
+    para = extrema(Linkage(2, 1, 2, 1)).mode("minus")
+    (branch,) = [c for c in para.constant_ratio if c.branch == "parallelogram"]
+    out["para_branch_ratio"] = branch.ratio
+    out["para_branch_from"] = branch.theta1_from
+    out["para_branch_to"] = branch.theta1_to
+    out["para_ratio_extrema"] = len(para.ratio_extrema)
+    rh = extrema(Linkage(1, 1, 1, 1)).mode("minus")
+    (folded,) = [c for c in rh.constant_ratio if c.branch == "folded"]
+    out["rhombus_folded_ratio"] = folded.ratio
+    return out

@@ -10,6 +10,7 @@ decimals it shows, and it shows four decimals unless the value is an integer or 
 
 from __future__ import annotations
 
+import functools
 import html as _html
 import math
 import re
@@ -51,15 +52,16 @@ CELL = re.compile(r'<th scope="row">\\\((?P<label>.*?)\\\)</th>(?:<td class="fb-
                   r'<td class="fb-value[^"]*">(?P<text>[^<]*)')
 
 
+def table_cells(page: str, number: int) -> list[dict[str, str]]:
+    """{label: cell text} of every occurrence of Table ``number`` in the HTML ``page``."""
+    return [{c["label"]: _html.unescape(c["text"]).strip() for c in CELL.finditer(m["body"])}
+            for m in TABLE.finditer(page) if int(m["n"]) == number]
+
+
 def tables(site: Path, number: int) -> list[tuple[str, dict[str, str]]]:
     """(page, {label: cell text}) of every occurrence of Table ``number`` in the site."""
-    found = []
-    for page in sorted(site.rglob("*.html")):
-        for m in TABLE.finditer(page.read_text(encoding="utf-8")):
-            if int(m["n"]) == number:
-                cells = {c["label"]: _html.unescape(c["text"]).strip()
-                         for c in CELL.finditer(m["body"])}
-                found.append((str(page.relative_to(site)), cells))
+    found = [(str(page.relative_to(site)), cells) for page in sorted(site.rglob("*.html"))
+             for cells in table_cells(page.read_text(encoding="utf-8"), number)]
     assert found, f"Table {number} is on no page"
     return found
 
@@ -97,17 +99,22 @@ def deg(rad: float) -> float:
 # --- Tables I, III and IV ----------------------------------------------------------------
 
 
-@pytest.mark.slow
-def test_table_1_cells_are_the_true_values(built_site, pose):
+def check_table_1(found: list[tuple[str, dict[str, str]]], pose: geometry.Pose) -> None:
+    """Every (where, cells) of Table I against the oracle's pose."""
     truth = {f"a_{i}": float(a) for i, a in enumerate(A, 1)}
     truth |= {f"\\theta_{i}": deg(pose.theta[i - 1]) for i in (1, 2, 3, 4)}
     for x, y in (("13", "14"), ("13", "12"), ("24", "12"), ("24", "23")):
         truth[f"d_{{P_{{{x}}}P_{{{y}}}}}"] = float(pose.dist[f"d_P{x}P{y}"])
-    for page, cells in tables(built_site.path, 1):
+    for page, cells in found:
         assert set(cells) == set(truth), page
         for label, text in cells.items():
             assert_rounds_to(text, truth[label], angle=label.startswith("\\theta"),
                              what=f"{page} Table I {label}")
+
+
+@pytest.mark.slow
+def test_table_1_cells_are_the_true_values(built_site, pose):
+    check_table_1(tables(built_site.path, 1), pose)
 
 
 def _match_rows(rows: list[dict[str, float]], theta1s: list[float]) -> list[dict[str, float]]:
@@ -120,12 +127,35 @@ def _match_rows(rows: list[dict[str, float]], theta1s: list[float]) -> list[dict
     return out
 
 
-@pytest.mark.slow
-def test_table_3_cells_are_the_true_values(built_site):
+@functools.cache  # computed once per process (mutation testing forks after the first run)
+def table3_oracle() -> list[dict[str, float]]:
     oracle = numbers.table3("minus")
     rows = oracle["critical"] + oracle["infinite"]
     assert len(rows) == 4
-    for page, cells in tables(built_site.path, 3):
+    return rows
+
+
+@functools.cache
+def table4_oracle() -> list[dict[str, float]]:
+    rows = [{"theta1": r["theta1"], "omega4": r["thetadot4"], "alpha4": r["thetaddot4"]}
+            for r in numbers.table4("minus", omega1=10.0)]
+    assert len(rows) == 2
+    return rows
+
+
+@pytest.mark.slow
+def test_table_3_cells_are_the_true_values(built_site):
+    check_table_3(tables(built_site.path, 3), table3_oracle())
+
+
+@pytest.mark.slow
+def test_table_4_cells_are_the_true_values(built_site):
+    check_table_4(tables(built_site.path, 4), table4_oracle())
+
+
+def check_table_3(found: list[tuple[str, dict[str, str]]], rows: list[dict[str, float]]) -> None:
+    """Every (where, cells) of Table III against the oracle's rows."""
+    for page, cells in found:
         assert len(cells) == 12, page
         t1 = [shown(cells[f"\\theta_{{1_{{\\mathrm{{crit}}_{j}}}}}"])[0] for j in (1, 2, 3, 4)]
         for j, row in enumerate(_match_rows(rows, t1), 1):
@@ -137,12 +167,9 @@ def test_table_3_cells_are_the_true_values(built_site):
             assert_rounds_to(ratio, 1.0 if math.isinf(row["P13"]) else row["ratio"], what=where)
 
 
-@pytest.mark.slow
-def test_table_4_cells_are_the_true_values(built_site):
-    rows = [{"theta1": r["theta1"], "omega4": r["thetadot4"], "alpha4": r["thetaddot4"]}
-            for r in numbers.table4("minus", omega1=10.0)]
-    assert len(rows) == 2
-    for page, cells in tables(built_site.path, 4):
+def check_table_4(found: list[tuple[str, dict[str, str]]], rows: list[dict[str, float]]) -> None:
+    """Every (where, cells) of Table IV against the oracle's columns."""
+    for page, cells in found:
         assert len(cells) == 6, page
         t1 = [shown(cells[f"\\theta_{{1_{{\\mathrm{{crit}}_{j}}}}}"])[0] for j in (1, 2)]
         for j, row in enumerate(_match_rows(rows, t1), 1):

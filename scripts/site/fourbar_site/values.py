@@ -60,7 +60,8 @@ def check(expr: str, names: Mapping[str, Any]) -> ast.Expression:
     try:
         tree = ast.parse(expr, mode="eval")
     except SyntaxError as exc:
-        raise SiteError(f"fourbar:value: not an expression: {expr!r} ({exc.msg})") from exc
+        msg = exc.msg if len(exc.msg) <= 80 else exc.msg[:79] + "…"
+        raise SiteError(f"fourbar:value: not an expression: {expr!r:.80} ({msg})") from exc
     except ValueError as exc:  # an integer literal of more digits than Python converts
         raise SiteError(f"fourbar:value: {exc} in {expr!r:.80}") from exc
     for node in ast.walk(tree):

@@ -31,12 +31,21 @@ if importlib.util.find_spec("fourbar_site") is None:
 
 # The site layer and the checker live in scripts/ (not a package): re-exported for the tests.
 from check_site import check_site  # noqa: E402
-from fourbar_site import cache, directives, providers, registry, render, text, values  # noqa: E402
+from fourbar_site import (  # noqa: E402
+    cache,
+    directives,
+    pack,
+    providers,
+    registry,
+    render,
+    text,
+    values,
+)
 from fourbar_site.errors import SiteError  # noqa: E402
 from fourbar_site.tables import Cell, Table, directed_distance  # noqa: E402
 
 __all__ = ["Cell", "SiteError", "Table", "cache", "check_site", "directed_distance",
-           "directives", "providers", "registry", "render", "text", "values"]
+           "directives", "pack", "providers", "registry", "render", "text", "values"]
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import logging
 
 import pytest
-from site_fixtures import SiteError, cache, text, values
+from site_fixtures import SiteError, cache, directives, pack, registry, text, values
 
 BlockCache = cache.BlockCache
 
@@ -148,3 +148,111 @@ def test_the_time_limit_message_names_the_expression():
 
     with pytest.raises(SiteError, match=r"^fourbar:value: 'slow\(\)' ran over 0\.1 s"):
         values.evaluate("slow()", {"slow": slow}, time_limit=0.1)
+
+
+# --- directives ----------------------------------------------------------------------------
+
+
+def _echo(d) -> str:
+    return f"[{d.kind}|{d.args}]"
+
+
+def test_errors_from_a_renderer_get_the_location_once():
+    def located(d):
+        raise SiteError("p.md:9: already located")
+
+    def plain(d):
+        raise SiteError("boom")
+
+    with pytest.raises(SiteError) as err:
+        directives.expand("<!-- fourbar:eq 1 -->", "p.md", located)
+    assert str(err.value) == "p.md:9: already located"
+    with pytest.raises(SiteError) as err:
+        directives.expand("x\n<!-- fourbar:eq 1 -->", "p.md", plain)
+    assert str(err.value) == "p.md:2: boom"
+
+
+def test_a_fence_line_and_its_info_string_are_code():
+    text = "```text <!-- fourbar:eq 1 -->\n~~~\n<!-- fourbar:eq 2 -->\n```\n<!-- fourbar:eq 3 -->"
+    assert [d.args for _, _, d in directives.iter_directives(text, "p.md")] == ["3"]
+
+
+def test_code_spans_end_where_they_end():
+    text = "`x`<!-- fourbar:value 1 --> and `<!-- fourbar:value 2 -->` <!-- fourbar:value 3 -->"
+    assert directives.expand(text, "p.md", _echo) == (
+        "`x`[value|1] and `<!-- fourbar:value 2 -->` [value|3]")
+    with pytest.raises(SiteError, match="p.md:1: malformed"):
+        directives.expand("`x`<!-- fourbar eq 1 -->", "p.md", _echo)
+
+
+def test_public_edition_drops_exactly_the_region():
+    text = ("<!-- fourbar:eq 1 -->\n<!-- fourbar:instructor -->\n<!-- fourbar:eq 2 -->\n"
+            "<!-- fourbar:end -->\n<!-- fourbar:eq 3 -->")
+    kept = [d.args for d in directives.edition_directives(text, "p.md", instructor=False)]
+    assert kept == ["1", "3"]
+    assert [d.args for d in directives.edition_directives(text, "p.md", True)] == ["1", "2", "3"]
+    out = directives.expand(text, "p.md", _echo, instructor=True)
+    assert "[eq|3]" in out and "[eq|2]" in out  # everything after a region marker is expanded
+    with pytest.raises(SiteError, match=r"^p\.md:2: fourbar:instructor is never closed"):
+        directives.edition_directives(text.replace("<!-- fourbar:end -->", ""), "p.md", False)
+
+
+def test_a_block_keeps_its_blank_lines_empty():
+    out = directives.expand("  <!-- fourbar:eq 1 -->", "p.md", lambda d: "a\n\nb")
+    assert out == "\n  a\n\n  b\n"
+
+
+def test_value_keys_name_the_page_without_its_suffix():
+    d = directives.Directive("value", "x", "lectures/03-velocity.md", 1)
+    assert d.key() == "value page=lectures/03-velocity x"
+
+
+# --- registry ------------------------------------------------------------------------------
+
+
+def test_registry_parsers():
+    assert registry.parse("table", "3", "w") == "3" and registry.parse("table", "IV", "w") == "4"
+    with pytest.raises(SiteError) as err:
+        registry.parse("nope", "", "p.md:1")
+    assert str(err.value) == ("p.md:1: unknown fourbar directive 'nope' (known: "
+                              + ", ".join(sorted(registry.KINDS)) + ")")
+    with pytest.raises(SiteError, match=r"^bad arguments for fourbar:exercise: 'Bad'"):
+        registry.exercise_args("Bad")
+
+
+def test_cache_keys_name_the_edition_only_where_it_matters(tmp_path):
+    ctx = registry.Context(page="p.md", cache=cache.BlockCache(tmp_path, "s"),
+                           edition="instructor")
+    ex = directives.Directive("exercise", "velocity", "p.md", 1)
+    eq = directives.Directive("eq", "1", "p.md", 1)
+    assert registry.cache_key(ex, ctx) == "exercise velocity edition=instructor"
+    assert registry.cache_key(eq, ctx) == "eq 1"
+
+
+# --- the course pack -------------------------------------------------------------------------
+
+
+def test_pack_stems_and_paths():
+    assert pack.stem_of("lectures/03-velocity.md") == "03-velocity"
+    assert pack.stem_of("lectures/part/03-x.md") == "part-03-x"
+    assert pack.stem_of("lectures/index.md") == "lectures" and pack.stem_of("x.md") == "x"
+    assert pack._site_path("lectures/03-velocity/", "../../figures/a.svg") == "figures/a.svg"
+    assert pack._site_path("lectures/03.html", "b/c.svg") == "lectures/b/c.svg"
+    assert pack._site_path("a/", "b/") == "a/b/"
+    assert pack._relative("figures/a.svg", "print/") == "../figures/a.svg"
+    assert pack._relative("figures/a.svg", "print/index.html") == "../figures/a.svg"
+    assert pack._relative("", "print/") == "../"
+
+
+def test_pack_rewrites_each_kind_of_reference():
+    lec = pack.Lecture("lectures/03/", "03", "T", (
+        '<a id="x" href="#x"></a><a href="#">top</a><input name="__tabbed_1" id="t">'
+        '<input name="plain"><a href="../04/#eq-1">4</a><a href="../05/?q=1#f">5</a>'
+        '<a href="https://e.org/">e</a><a href="">self</a><a href="../04/">4</a>'
+        '<svg><path fill="url(#x)"/><path fill="url(#other)"/></svg>'))
+    out = pack.rebase(lec, "print/", {"lectures/04/": "04"})
+    assert 'id="03--x" href="#03--x"' in out and 'href="#"' in out
+    assert 'name="03--__tabbed_1"' in out and 'name="plain"' in out
+    assert 'href="#04--eq-1"' in out and 'href="../lectures/05/?q=1#f"' in out
+    assert 'href="https://e.org/"' in out and 'href=""' in out and 'href="#04"' in out
+    assert "url(#03--x)" in out and "url(#other)" in out

@@ -256,3 +256,96 @@ def test_pack_rewrites_each_kind_of_reference():
     assert 'href="#04--eq-1"' in out and 'href="../lectures/05/?q=1#f"' in out
     assert 'href="https://e.org/"' in out and 'href=""' in out and 'href="#04"' in out
     assert "url(#03--x)" in out and "url(#other)" in out
+
+
+# --- render ----------------------------------------------------------------------------------
+
+from site_fixtures import Cell, Table, render  # noqa: E402
+
+
+def test_cells_with_units_and_signs():
+    deg = Cell("t", r"\theta_1", 45.0, "45°", unit="°", kind="angle")
+    rad = Cell("w", r"\omega", -0.25, "-0.2500", unit="rad/s")
+    tex = Cell("c", "C", "x < y", None, kind="tex")
+    html = render.table_html(Table(9 - 8, "Cap & cap.", [[deg, rad, tex]], separator="="))
+    assert '<td class="fb-value">45°</td>' in html
+    assert '<td class="fb-value">-0.2500 rad/s</td>' in html
+    assert '<td class="fb-value">\\(x &lt; y\\)</td>' in html
+    assert html.count('<th scope="col"></th>') == 3 and html.count('class="fb-sep">=<') == 3
+    assert "Table I.</span> Cap &amp; cap." in html
+    assert '<p class="fb-table-notes">Every value agrees with the paper.</p>' in html
+    plain = render.table_html(Table(4, "c", [[deg]]))
+    assert '<th scope="col"></th>' not in plain and "fb-sep" not in plain and "Table IV." in plain
+    assert "Table II." in render.table_html(Table(2, "c", [[deg]]))
+    assert "Table III." in render.table_html(Table(3, "c", [[deg]]))
+
+
+def test_tex_cells_differ_only_when_the_symbolic_side_says_so():
+    agree = Cell("c", "C", "a", "b", kind="tex", agrees=True)
+    unknown = Cell("c", "C", "a", "b", kind="tex", agrees=None)
+    differ = Cell("c", "C", "a", "b", kind="tex", agrees=False)
+    no_print = Cell("x", "x", 1.0, None)
+    assert [render._differs(c) for c in (agree, unknown, differ, no_print)] == [
+        False, False, True, False]
+    html = render.table_html(Table(2, "c", [[differ]]))
+    assert "the paper prints \\(b\\)</li>" in html
+    assert render._printed_note(Cell("c", "C", "a", None, kind="tex")) == "\\(\\)"
+
+
+def test_angle_cells_follow_the_printed_sign_at_zero_and_below():
+    angle = {"unit": "°", "kind": "angle"}
+    assert render.cell_text(Cell("t", "t", 350.0, "0°", **angle))[0] == "350"
+    assert render.cell_text(Cell("t", "t", 350.0, "0.5000°", **angle))[0] == "350.0000"
+    assert render.cell_text(Cell("t", "t", 350.0, "-0.5000°", **angle))[0] == "-10.0000"
+    for bad, message in ((Cell("c", "C", "a", None, kind="tex"), "c: TeX cells"),
+                         (Cell("x", "x", None, None), "x: nothing computed"),
+                         (Cell("x", "x", float("nan"), None), "x: computed NaN")):
+        with pytest.raises(SiteError, match=rf"^cell {message}"):
+            render.cell_text(bad)
+
+
+def test_equation_titles_and_errors():
+    assert 'title="Link to equation (18)"' in render.equation_html("18", "x")
+    assert 'title="Link to coef"' in render.equation_html("coef", "x")
+    with pytest.raises(SiteError, match=r"^equation 3: its TeX carries \\tag\{4\}"):
+        render.equation_html("3", r"x \tag{4}")
+    with pytest.raises(SiteError, match=r"^equation 3: TeX must not carry another"):
+        render.equation_html("3", r"x \label{y}")
+
+
+def test_verification_titles_and_values():
+    assert render._verify_title("eq30.thd3_thd2") == "Eq. (30), item thd3_thd2"
+    assert render._verify_title("eq30") == "Eq. (30)"
+    assert render._verify_title("table1.d_P13P12") == "Table I, d_P13P12"
+    assert render._verify_value({"v": -1.25}, "v") == "<p>-1.2500</p>"
+    assert render._verify_value({"v": float("inf")}, "v") == "<p>∞</p>"
+    assert render._verify_value({"v": "x = 1", "kind": "equation"}, "v") == (
+        '<div class="arithmatex">\\[x = 1\\]</div>')
+    assert render._verify_value({"v": "a < b"}, "v") == "<p>a &lt; b</p>"
+    report = [{"id": "eq1", "status": "erratum", "printed": "a", "correct": "b",
+               "evidence": "E & e"}, {"id": "eq2", "status": "verified", "evidence": "F"},
+              {"id": "eq3", "status": "verified"}]
+    md = render.verify_markdown(report)
+    assert '<p class="fb-evidence">E &amp; e</p>' in md and "<td>F</td>" in md
+    assert '<tr id="eq-3"><td>Eq. (3)</td><td></td></tr>' in md
+    with pytest.raises(SiteError, match=r"^verification items with an unknown status: eq9$"):
+        render.verify_markdown([{"id": "eq9", "status": "odd"}])
+
+
+def test_svg_ids_are_scoped_longest_first():
+    svg = '<svg><g id="a"/><g id="ab"/><use href="#ab"/><path fill="url(#a)"/></svg>'
+    out = render.scope_svg(svg, "p")
+    assert 'id="p-a"' in out and 'id="p-ab"' in out and 'href="#p-ab"' in out
+    assert "url(#p-a)" in out and "p-p-" not in out
+
+
+def test_exercise_solution_svgs_are_scoped_apart():
+    out = render.exercise_markdown("v", "S", [("q", "1")], 'W <svg><g id="k"/></svg>')
+    assert out.startswith('<div class="fb-exercise" markdown="1" id="exercise-v">\n\nS\n')
+    assert 'id="ex-v-s-k"' in out and out.count('class="fb-solution"') == 1
+
+
+def test_explorer_mount_names_its_linkage():
+    out = render.explorer_html("d.json", (5.0, 6.5, 8.0, 2.0), None, "minus")
+    assert 'aria-label="Linkage explorer for a = 5, 6.5, 8, 2"' in out
+    assert "linkage a = (5, 6.5, 8, 2)" in out and "data-theta1" not in out

@@ -7,7 +7,18 @@ from __future__ import annotations
 import logging
 
 import pytest
-from site_fixtures import SiteError, cache, directives, pack, registry, text, values
+from site_fixtures import (
+    Cell,
+    SiteError,
+    Table,
+    cache,
+    directives,
+    pack,
+    registry,
+    render,
+    text,
+    values,
+)
 
 BlockCache = cache.BlockCache
 
@@ -259,9 +270,6 @@ def test_pack_rewrites_each_kind_of_reference():
 
 
 # --- render ----------------------------------------------------------------------------------
-
-from site_fixtures import Cell, Table, render  # noqa: E402
-
 
 def test_cells_with_units_and_signs():
     deg = Cell("t", r"\theta_1", 45.0, "45°", unit="°", kind="angle")

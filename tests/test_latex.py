@@ -14,7 +14,8 @@ from fourbar.symbolic import render as L
 from fourbar.symbolic.symbols import expand_factors, pm
 
 #: Control words a display may use (all in KaTeX); anything else fails the test.
-KATEX_WORDS = {"frac", "dot", "ddot", "theta", "left", "right", "tag", "begin", "end", "quad",
+KATEX_WORDS = {"frac", "dot", "ddot", "theta", "varphi", "left", "right", "tag", "begin", "end",
+               "quad",
                "cos", "sin", "sqrt", "pm", "pi", "partial", "iff", "text"}
 #: The widest display line allowed, in the rendered characters of render.width.
 LIMIT = 70

@@ -628,14 +628,39 @@ def test_verification_report_puts_printed_beside_correct():
          "evidence": "equal"},
     ]
     out = render.verify_markdown(report)
-    assert "3 items checked: 1 verified, 2 errata." in out
-    assert "### Eq. (18) {#eq-18}" in out and "### Table I, d_P13P12 {#table1-d_P13P12}" in out
+    assert ("3 items checked: 2 errata, 0 damaged in the source text, 0 quoted claims, "
+            "1 verified.") in out
+    assert "### Eq. (18) {#eq-18}" in out and "### Table I, d\\_P13P12 {#table1-d_P13P12}" in out
     assert r"\[x = 2\]" in out and "-29.1205" in out and "-29.1369" in out
     assert '<tr id="eq-1">' in out
     erratum = out[out.index("<div class=\"fb-erratum\">"):]
     assert erratum.index("fb-printed") < erratum.index("fb-correct")  # printed first
     with pytest.raises(SiteError):
         render.verify_markdown([{"id": "eq2", "status": "maybe"}])
+
+
+def test_verification_report_has_a_section_per_verdict_and_whole_equation_anchors():
+    report = [
+        {"id": "eq15", "verdict": "transcription", "status": "verified", "kind": "equation",
+         "label": "Eq. (15): the ratio", "printed": "a", "correct": "b", "evidence": "dot"},
+        {"id": "eq39", "verdict": "quoted", "status": "verified", "kind": "claim",
+         "printed": "x", "correct": "y", "evidence": "z"},
+        {"id": "eq29.1", "verdict": "transcription", "status": "verified", "printed": "p",
+         "correct": "q", "evidence": "e"},
+        {"id": "eq29.2", "verdict": "erratum", "status": "erratum", "printed": "p",
+         "correct": "q", "evidence": "e"},
+        {"id": "eq30.thd4_thd1", "verdict": "verified", "status": "verified", "evidence": "f"},
+    ]
+    out = render.verify_markdown(report)
+    heads = [line for line in out.splitlines() if line.startswith("## ")]
+    assert heads == ["## Errata", "## Damaged in the source text", "## Quoted claims",
+                     "## Verified"]
+    assert "### Eq. (15): the ratio {#eq-15}" in out  # the item's label, the equation's anchor
+    assert out.count('<span id="eq-29"></span>') == 1 and out.count('id="eq-30"') == 1
+    # the first part of Eq. (29) in page order carries the whole equation's anchor
+    assert out.index('<span id="eq-29">') < out.index("{#eq29-1}") or (
+        out.index('<span id="eq-29">') < out.index("{#eq29-2}"))
+    assert out.index("## Damaged") < out.index("{#eq-15}") < out.index("## Quoted")
 
 
 def test_a_printed_formula_is_math_even_when_the_correction_is_prose():

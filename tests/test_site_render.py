@@ -68,14 +68,18 @@ def test_equation_blocks(ctx):
 
 def test_verification_block_counts_its_items(ctx):
     report = providers.verify_report()
-    errata = [it for it in report if it["status"] == "erratum"]
-    verified = [it for it in report if it["status"] == "verified"]
+    def verdict(it):
+        return it.get("verdict", it["status"])
+
+    shown = [it for it in report if verdict(it) != "verified"]
+    verified = [it for it in report if verdict(it) == "verified"]
+    errata = [it for it in report if verdict(it) == "erratum"]
     md = _render(ctx, "verify", "")
-    assert md.startswith(f"{len(report)} items checked: {len(verified)} verified, "
-                         f"{len(errata)} errata.\n")
-    assert md.count('<div class="fb-erratum">') == len(errata)
+    assert md.startswith(f"{len(report)} items checked: {len(errata)} errata, ")
+    assert md.splitlines()[0].endswith(f", {len(verified)} verified.")
+    assert md.count('<div class="fb-erratum">') == len(shown)
     assert md.count("<tr id=") == len(verified)
-    for it in errata:
+    for it in shown:
         assert f"{{#{render._verify_anchor(it['id'])}}}" in md
 
 

@@ -336,7 +336,7 @@ def test_verification_titles_and_values():
     md = render.verify_markdown(report)
     assert '<p class="fb-evidence">E &amp; e</p>' in md and "<td>F</td>" in md
     assert '<tr id="eq-3"><td>Eq. (3)</td><td></td></tr>' in md
-    with pytest.raises(SiteError, match=r"^verification items with an unknown status: eq9$"):
+    with pytest.raises(SiteError, match=r"^verification items with an unknown verdict: eq9$"):
         render.verify_markdown([{"id": "eq9", "status": "odd"}])
 
 

@@ -843,7 +843,7 @@ def circuit() -> Figure:
     modes = path.input_mode
     changes = path.mode_changes()
     dc = lk.range_of_motion(1)[0][1]
-    fig = _new(8.4, 3.9, name)
+    fig = _new(6.8, 3.6, name)
     ax, ax2 = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.1, 1.0]})
     for m in MODES:
         x = np.where(np.array(modes) == m, th1, np.nan)
@@ -858,7 +858,7 @@ def circuit() -> Figure:
     ax.set_xlim(-180, 180)
     ax.set_title("one circuit in (θ₁, θ₄)")
     ax.grid(True)
-    ax.legend(loc="upper right", fontsize=7.5)
+    ax.legend(loc="upper right")
     # the pose at the first dead centre, and the poses a little before and after it
     first = changes[0]
     k = first.index
@@ -867,10 +867,15 @@ def circuit() -> Figure:
         draw.chain(ax2, cfg, colours={i: style.MODE_COLOURS[modes[idx]] for i in (1, 2, 3)},
                    alpha=alpha, lw=1.8)
     cfg = draw.config(lk, float((first.theta[0] + 180.0) % 360.0 - 180.0), first.before)
-    draw.chain(ax2, cfg, labels=True)
+    draw.chain(ax2, cfg)
     pts = np.array([cfg.point(n) for n in ("P14", "P12", "P23", "P34")])
     (x0, x1), (y0, y1) = _auto_view(pts, 3.0)
     draw.equal_view(ax2, (x0, x1), (y0, y1))
+    ends = {1: ("P14", "P12"), 2: ("P12", "P23"), 3: ("P34", "P23")}
+    labels = [ax2.annotate(f"a{'₁₂₃'[k - 1]}", (np.array(cfg.point(u)) + cfg.point(v)) / 2,
+                           xytext=(6, 6), textcoords="offset points", fontsize=10.5,
+                           color=style.LINK_COLOURS[k]) for k, (u, v) in ends.items()]
+    draw.place_labels(ax2, labels, radius=7.0)
     ax2.set_title("the input's dead centre (θ₃ = 0)")
     ax2.set_axis_off()
     t1c, t4c = _deg((first.theta[0] + 180.0) % 360.0 - 180.0), _deg(first.theta[3])
@@ -887,7 +892,7 @@ def circuit() -> Figure:
         f"θ₁ = ±{_deg(dc)} (dashed), its dead centres; there the output keeps turning and the "
         f"pose passes from one input assembly mode to the other (dots: θ₁ = {t1c}, "
         f"θ₄ = {t4c}). Right: the linkage at that dead centre, with the poses shortly before "
-        "and after it in the two modes' colours."
+        "and after it in the colours of their modes."
     )
     return _finish(fig, name, None, "A circuit through the input's dead centre", alt, cap)
 

@@ -196,35 +196,71 @@ def _verify_value(item: dict, key: str) -> str:
     return f"<p>{text.html(str(value))}</p>"
 
 
+#: The report's verdicts in the order the page shows them: (verdict, heading, what it means).
+VERDICTS = (
+    ("erratum", "Errata",
+     "The paper's printed formula or number is wrong: printed beside the correct form."),
+    ("transcription", "Damaged in the source text",
+     "The source text we have (a text conversion of the paper) is damaged here; the formula "
+     "repaired as the damage pattern says is right. Check the published PDF."),
+    ("quoted", "Quoted claims",
+     "The paper quotes another author's claim and says itself that it does not hold in "
+     "general; we derive what it does equal."),
+    ("verified", "Verified", "Printed as derived and as computed."),
+)
+
+
+def _verdict(item: dict) -> str:
+    return str(item.get("verdict") or item.get("status"))
+
+
+def _verify_heading(item: dict) -> str:
+    return str(item.get("label") or _verify_title(item["id"]))
+
+
 def verify_markdown(report: list[dict]) -> str:
-    """The verification report: a section per erratum (printed beside correct), then a table
-    of everything verified. Anchors: ``eq-N`` for equation N, else the item id."""
-    errata = [it for it in report if it.get("status") == "erratum"]
-    verified = [it for it in report if it.get("status") == "verified"]
-    other = [it for it in report if it.get("status") not in ("erratum", "verified")]
+    """The verification report: a section per verdict (errata, source-text damage, quoted
+    claims: printed beside correct), then a table of everything verified. Anchors: ``eq-N``
+    for equation N (also before the first part of an equation reported in parts, such as
+    Eq. (29)'s lines), else the item id."""
+    known = {v for v, _, _ in VERDICTS}
+    other = [it for it in report if _verdict(it) not in known]
     if other:
-        raise SiteError(f"verification items with an unknown status: {other[0].get('id')}")
-    out = [f"{len(report)} items checked: {len(verified)} verified, {len(errata)} errata.", ""]
-    out.append("## Errata")
-    out.append("")
-    for it in errata:
-        anchor = _verify_anchor(it["id"])
-        out.append(f"### {_verify_title(it['id'])} {{#{anchor}}}")
-        out.append("")
-        out.append(
-            '<div class="fb-erratum"><div class="fb-printed"><p><strong>Printed</strong></p>'
-            f"{_verify_value(it, 'printed')}</div>"
-            '<div class="fb-correct"><p><strong>Correct</strong></p>'
-            f"{_verify_value(it, 'correct')}</div>"
-            f'<p class="fb-evidence">{text.html(str(it.get("evidence", "")))}</p></div>'
-        )
-        out.append("")
-    out.append("## Verified")
-    out.append("")
+        raise SiteError(f"verification items with an unknown verdict: {other[0].get('id')}")
+    groups = {v: [it for it in report if _verdict(it) == v] for v, _, _ in VERDICTS}
+    whole = {it["id"] for it in report}
+    emitted: set[str] = set()
+
+    def whole_anchor(item_id: str) -> str:
+        m = re.fullmatch(r"eq(\d+)\..+", item_id)
+        if not m or f"eq{m[1]}" in whole or m[1] in emitted:
+            return ""
+        emitted.add(m[1])
+        return f'<span id="eq-{m[1]}"></span>'
+
+    counts = ", ".join(f"{len(groups[v])} {head.lower()}" for v, head, _ in VERDICTS)
+    out = [f"{len(report)} items checked: {counts}.", ""]
+    for verdict, heading, meaning in VERDICTS[:-1]:
+        out += [f"## {heading}", "", meaning, ""]
+        for it in groups[verdict]:
+            anchor = _verify_anchor(it["id"])
+            out.append(f"### {text.markdown(_verify_heading(it))} {{#{anchor}}}")
+            out.append("")
+            out.append(
+                f'{whole_anchor(it["id"])}<div class="fb-erratum"><div class="fb-printed">'
+                f"<p><strong>Printed</strong></p>{_verify_value(it, 'printed')}</div>"
+                '<div class="fb-correct"><p><strong>Correct</strong></p>'
+                f"{_verify_value(it, 'correct')}</div>"
+                f'<p class="fb-evidence">{text.html(str(it.get("evidence", "")))}</p></div>'
+            )
+            out.append("")
+    verdict, heading, meaning = VERDICTS[-1]
+    out += [f"## {heading}", "", meaning, ""]
     rows = "".join(
-        f'<tr id="{_verify_anchor(it["id"])}"><td>{text.html(_verify_title(it["id"]))}</td>'
+        f'<tr id="{_verify_anchor(it["id"])}"><td>{whole_anchor(it["id"])}'
+        f"{text.html(_verify_heading(it))}</td>"
         f'<td>{text.html(str(it.get("evidence", "")))}</td></tr>'
-        for it in verified
+        for it in groups[verdict]
     )
     out.append(f'<div class="fb-verified"><table><thead><tr><th>Item</th><th>Evidence</th></tr>'
                f"</thead><tbody>{rows}</tbody></table></div>")

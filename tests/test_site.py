@@ -310,7 +310,6 @@ def test_long_value_expressions_are_listed_with_page_line_and_module():
     assert values.too_long(short, "w", "lectures/index.md") is None
 
 
-@pytest.mark.xfail(strict=False, reason="issue 10: lectures still to be converted to names")
 def test_no_lecture_value_expression_is_over_80_characters():
     found = [str(err) for md in sorted((ROOT / "lectures").rglob("*.md"))
              for err in values.long_expressions(md.read_text(encoding="utf-8"),

@@ -50,7 +50,7 @@ def test_table_3_and_4_blocks_are_the_true_extrema(ctx):
     t4 = _render(ctx, "table", "IV")
     check_table_4([("table 4 block", c) for c in table_cells(t4, 4)], table4_oracle())
     assert t4.count("fb-differs") == 2  # the two signs the paper prints the other way round
-    assert 'class="fb-sep">=</td>' in t4
+    assert 'class="fb-sep"' not in t4 and '<th scope="col"></th>' not in t4  # no empty column
 
 
 def test_table_2_block_shows_both_conditions(ctx):

@@ -174,8 +174,8 @@ def table_4() -> Table:
         [_cell(p, f"alpha4_max{j}", f"\\ddot\\theta_{{4_{{\\max_{j}}}}}", c["alpha4"],
                unit="rad/s²") for j, c in zip((1, 2), cols, strict=True)],
     ]
-    caption = f"Maximum output angular acceleration for θ1' = {EXAMPLE_OMEGA1:g} rad/s."
-    return Table(4, caption, rows, separator="=")
+    caption = f"Maximum output angular acceleration for θ̇₁ = {EXAMPLE_OMEGA1:g} rad/s."
+    return Table(4, caption, rows)
 
 
 BUILDERS: dict[int, Callable[[], Table]] = {1: table_1, 2: table_2, 3: table_3, 4: table_4}

@@ -551,7 +551,8 @@ def test_computed_blocks_are_in_the_pages(built_site):
                 assert f'id="table-{d.args}"' in html
             elif d.kind == "figure":
                 m = re.search(
-                    rf'<figure class="fb-figure" id="{d.args}"><img src="([^"]+)" alt="([^"]+)"',
+                    rf'<figure class="fb-figure" id="{d.args}">(?:<a [^>]*>)?<img src="([^"]+)" '
+                    r'alt="([^"]+)"',
                     html,
                 )
                 assert m, f"{page}: figure {d.args}"
@@ -677,7 +678,8 @@ def test_a_printed_formula_is_math_even_when_the_correction_is_prose():
 
 PAPER_FIGURES = [f"fig{n}" for n in range(1, 9)]
 FIGURE_TAG = re.compile(
-    r'<figure class="fb-figure" id="(?P<id>[^"]+)"><img src="(?P<src>[^"]+)" alt="(?P<alt>[^"]*)"')
+    r'<figure class="fb-figure" id="(?P<id>[^"]+)">(?:<a class="fb-figure-open" href="(?P<href>'
+    r'[^"]+)"[^>]*>)?<img src="(?P<src>[^"]+)" alt="(?P<alt>[^"]*)"')
 
 
 @pytest.mark.slow

@@ -102,8 +102,10 @@ def test_figure_and_explorer_blocks_use_the_prepared_files(ctx):
                     "explorer": {"linkage-5-6-8-2": File("../explorer/linkage-5-6-8-2.json")}}
     ctx.url = lambda f: f.url
     fig = _render(ctx, "figure", "fig1")
-    assert fig == ('<figure class="fb-figure" id="fig1"><img src="../figures/fig1.svg" '
-                   'alt="Alt &lt;a&gt;"><figcaption>Cap</figcaption></figure>')
+    assert fig == ('<figure class="fb-figure" id="fig1"><a class="fb-figure-open" '
+                   'href="../figures/fig1.svg" title="Open the figure full size">'
+                   '<img src="../figures/fig1.svg" alt="Alt &lt;a&gt;"></a>'
+                   '<figcaption>Cap</figcaption></figure>')
     ex = _render(ctx, "explorer", "5 6 8 2 mode=plus theta1=45")
     assert 'data-src="../explorer/linkage-5-6-8-2.json" data-theta1="45"' in ex
     assert 'data-mode="plus"' in ex and "a = (5, 6, 8, 2)" in ex

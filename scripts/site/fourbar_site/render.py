@@ -150,7 +150,9 @@ def figure_html(name: str, src: str, alt: str, caption: str) -> str:
     """A figure with alt text and caption; ``src`` is relative to the page."""
     return (
         f'<figure class="fb-figure" id="{text.html(name)}">'
-        f'<img src="{text.html(src)}" alt="{text.html(alt)}">'
+        # a tap or click opens the drawing at its full size (a phone shows it at half size)
+        f'<a class="fb-figure-open" href="{text.html(src)}" title="Open the figure full size">'
+        f'<img src="{text.html(src)}" alt="{text.html(alt)}"></a>'
         f"<figcaption>{text.html(caption)}</figcaption></figure>"
     )
 

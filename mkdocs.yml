@@ -23,6 +23,7 @@ watch:
 exclude_docs: |
   overrides/
   assets/katex/README.md
+  assets/katex/*.js
 
 validation:
   omitted_files: warn
@@ -94,9 +95,8 @@ extra_css:
   - assets/stylesheets/fourbar.css
 
 extra_javascript:
-  - assets/katex/katex.min.js
-  - assets/katex/auto-render.min.js
-  - assets/javascripts/katex-init.js
+  - assets/javascripts/scroll-cue.js
+
 
 plugins:
   - search

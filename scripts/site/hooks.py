@@ -19,6 +19,8 @@ What they do, in build order:
 ``on_page_content``   keep each lecture's HTML for the course pack.
 ``on_page_context``   fill the course-pack page (``docs/print.md``) with every lecture's HTML, in
                       navigation order (``fourbar_site.pack``).
+``on_post_page``      typeset every formula of the page with the vendored KaTeX run by Node
+                      (``katex_render``: HTML plus MathML; no script in the reader's browser).
 
 Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it;
 ``FOURBAR_SITE_PLAIN=1`` renders every directive as an empty placeholder without computing
@@ -52,6 +54,7 @@ if str(HERE) not in sys.path:
 from fourbar_site import directives, pack, providers, render, tables, values  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
+from katex_render import Katex, KatexError, typeset  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
@@ -107,6 +110,11 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     _state["explorers"] = {}
     _state["contents"] = {}
     _state["pack"] = None
+    if _state.get("katex") is not None:
+        _state["katex"].close()
+    katex_cache = None if os.environ.get("FOURBAR_SITE_CACHE") == "0" else cache_dir
+    _state["katex"] = Katex(root / "docs" / "assets" / "katex" / "katex.min.js", katex_cache)
+    _state["formulas"] = 0
     ed = edition()
     _state["edition"] = ed
     config.extra["fourbar_edition"] = ed
@@ -300,6 +308,25 @@ def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -
     return context
 
 
+def on_post_page(output: str, page: Page, config: MkDocsConfig) -> str:
+    """Typeset the math of the whole page (article, navigation and table of contents)."""
+    try:
+        output, n = typeset(output, _state["katex"])
+    except KatexError as exc:
+        raise PluginError(f"fourbar site: {page.file.src_uri}: {exc}") from exc
+    _state["formulas"] += n
+    return output
+
+
 def on_post_build(config: MkDocsConfig) -> None:
     cache: BlockCache = _state["cache"]
     log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)
+    katex: Katex = _state["katex"]
+    katex.close()
+    log.info("fourbar site: %d formulas typeset at build time (%d new to the KaTeX cache)",
+             _state["formulas"], katex.rendered)
+
+
+def on_build_error(error: Exception) -> None:
+    if _state.get("katex") is not None:
+        _state["katex"].close()

@@ -6,13 +6,17 @@ export NO_MKDOCS_2_WARNING := 1
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup serve build test lint bench clean
+.PHONY: setup system-deps serve build test lint bench clean
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
 
 setup: $(BIN)/python
 	$(BIN)/pip install -q --disable-pip-version-check -e '.[docs,test]'
+
+# Chromium, its driver, Java, Node and the pinned npm checkers (axe-core, vnu-jar): see the script.
+system-deps:
+	bash scripts/system-deps.sh
 
 serve: setup
 	$(BIN)/mkdocs serve --dev-addr 127.0.0.1:8000
@@ -23,7 +27,7 @@ build: setup
 lint: setup
 	$(BIN)/ruff check fourbar tests scripts
 
-test: setup
+test: setup system-deps
 	$(BIN)/ruff check fourbar tests scripts
 	$(BIN)/python -m pytest -n 2 -q
 
@@ -32,4 +36,4 @@ bench: $(BIN)/python
 	$(BIN)/python scripts/bench.py
 
 clean:
-	rm -rf site site-instructor .cache build
+	rm -rf site site-instructor .cache build .tools

@@ -89,7 +89,9 @@ for (const d of root.querySelectorAll('.katex-display')) {
   }
   boxes.add(box);
 }
-for (const t of root.querySelectorAll('table')) { res.tables++; const s = scroller(t); if (s) boxes.add(s); }
+for (const t of root.querySelectorAll('table')) {
+  res.tables++; const s = scroller(t); if (s) boxes.add(s);
+}
 for (const c of root.querySelectorAll('pre > code')) boxes.add(c);
 for (const box of boxes) {
   if (box.scrollWidth <= box.clientWidth + 1) continue;
@@ -156,10 +158,10 @@ def set_width(driver, width: int) -> None:
         "width": width, "height": 900, "deviceScaleFactor": 1, "mobile": width < 600})
 
 
-def pages(site: Path) -> list[Path]:
+def pages(site: Path, skip: tuple[str, ...] = ()) -> list[Path]:
     """Every HTML page of the book (not the theme's assets, not the 404 page)."""
     return sorted(p for p in site.rglob("index.html")
-                  if not p.relative_to(site).as_posix().startswith(("assets/", "search/")))
+                  if not p.relative_to(site).as_posix().startswith(("assets/", "search/", *skip)))
 
 
 def url_of(base: str, site: Path, page: Path) -> str:

@@ -20,7 +20,8 @@ What they do, in build order:
 ``on_page_context``   fill the course-pack page (``docs/print.md``) with every lecture's HTML, in
                       navigation order (``fourbar_site.pack``).
 ``on_post_page``      typeset every formula of the page with the vendored KaTeX run by Node
-                      (``katex_render``: HTML plus MathML; no script in the reader's browser).
+                      (``katex_render``: HTML plus MathML; no script in the reader's browser),
+                      then make the theme's markup valid and accessible (``html_fixes``).
 
 Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it;
 ``FOURBAR_SITE_PLAIN=1`` renders every directive as an empty placeholder without computing
@@ -54,6 +55,7 @@ if str(HERE) not in sys.path:
 from fourbar_site import directives, pack, providers, render, tables, values  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
+from html_fixes import fix as fix_html  # noqa: E402
 from katex_render import Katex, KatexError, typeset  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
@@ -315,7 +317,12 @@ def on_post_page(output: str, page: Page, config: MkDocsConfig) -> str:
     except KatexError as exc:
         raise PluginError(f"fourbar site: {page.file.src_uri}: {exc}") from exc
     _state["formulas"] += n
-    return output
+    return fix_html(output)
+
+
+def on_post_template(output_content: str, template_name: str, config: MkDocsConfig) -> str:
+    """The theme's static pages (``404.html``): the same fixes as every page."""
+    return fix_html(output_content)
 
 
 def on_post_build(config: MkDocsConfig) -> None:

@@ -1,0 +1,45 @@
+"""Small, exact rewrites of the built HTML that make it valid (Nu Html Checker) and accessible
+(axe-core) where the theme's templates or KaTeX's output are the cause.
+
+Each rewrite leaves what a browser renders unchanged:
+
+* Material's checkbox toggles carry ``autocomplete="off"``, allowed only on text-like inputs:
+  dropped from checkboxes.
+* Material's navigation labels carry ``tabindex=""`` (not an integer): dropped.
+* KaTeX's MathML gives a tagged equation's cells ``width="50%"`` (not an attribute of ``mtd``
+  in HTML's MathML): dropped. Its HTML writes ``height:-0.2486em`` on some boxes: a negative
+  height is invalid CSS that every browser ignores; dropped.
+* KaTeX writes ``\overset`` under a subscript (``\dddot\theta_4``) as
+  ``<mi><mover><mo><mi>θ</mi></mo>...</mover></mi>`` (an ``mi`` may hold only text): written
+  ``<mover><mi>θ</mi>...</mover>``, the same formula.
+* The explorer's ``<div aria-label>`` gets ``role="group"`` (an ``aria-label`` needs a role).
+* Material's table-of-contents title is a ``<label for="__toc">`` even on a page without the
+  ``__toc`` toggle: the dangling ``for`` is dropped there.
+* A table header cell with no content becomes a data cell (an empty ``th`` names nothing).
+"""
+
+from __future__ import annotations
+
+import re
+
+_CHECKBOX_AUTOCOMPLETE = re.compile(r'(<input\b[^>]*type="checkbox"[^>]*?)\s+autocomplete="off"')
+_EMPTY_TABINDEX = re.compile(r'(<label\b[^>]*?)\s+tabindex=""')
+_MTD_WIDTH = re.compile(r'<mtd width="[^"]*">')
+_NEG_HEIGHT = re.compile(r'(style="[^"]*?)height:-[0-9.]+em;?')
+_MOVER_IN_MI = re.compile(r"<mi><mover><mo><mi>([^<]*)</mi></mo>(.*?)</mover></mi>", re.S)
+_EXPLORER = re.compile(r'<div class="fourbar-explorer"(?![^>]*\srole=)')
+_EMPTY_TH = re.compile(r"<th(\s[^>]*)?>(\s*)</th>")
+
+
+def fix(html: str) -> str:
+    """The page with the rewrites above applied (idempotent)."""
+    html = _CHECKBOX_AUTOCOMPLETE.sub(r"\1", html)
+    html = _EMPTY_TABINDEX.sub(r"\1", html)
+    html = _MTD_WIDTH.sub("<mtd>", html)
+    html = _NEG_HEIGHT.sub(r"\1", html)
+    html = _MOVER_IN_MI.sub(r"<mover><mi>\1</mi>\2</mover>", html)
+    if 'id="__toc"' not in html:
+        html = html.replace('<label class="md-nav__title" for="__toc">',
+                            '<label class="md-nav__title">')
+    html = _EXPLORER.sub('<div class="fourbar-explorer" role="group"', html)
+    return _EMPTY_TH.sub(lambda m: f"<td{m.group(1) or ''}>{m.group(2)}</td>", html)

@@ -2,7 +2,8 @@
 
 * axe-core (pinned in ``scripts/tools/package.json``, installed by ``scripts/system-deps.sh``)
   injected into Chromium through Selenium, over every page of both editions, light palette (every
-  rule) and dark palette (the colour rules): 0 critical and 0 serious violations.
+  rule) and dark palette (the colour rules): 0 critical and 0 serious violations. The course
+  pack is left out (its content is the lectures', checked page by page).
 * The Nu Html Checker (``vnu.jar`` from the pinned ``vnu-jar``, on Debian's Java) over every
   HTML and SVG file of both editions: 0 errors.
 """
@@ -40,7 +41,9 @@ def test_axe_finds_nothing_serious(edition, request):
     _tools()
     site: BuiltSite = request.getfixturevalue(
         "built_site" if edition == "public" else "instructor_site")
-    results = a11y.axe_site(site.path)
+    # the course pack (print/) is every lecture again, each checked here on its own page; axe
+    # over its 100,000 nodes takes minutes per palette, too long for every CI run
+    results = a11y.axe_site(site.path, skip=("print/",))
     assert len(results) >= 2 * 15
     bad = [f"{page} [{palette}] {v['id']} ({v['impact']}): {v['nodes'][:3]}"
            for (page, palette), violations in sorted(results.items())

@@ -341,3 +341,49 @@ def test_explorer_in_a_lecture_shows_fourbar_analyze(built_site, server, driver)
     assert driver.save_screenshot(str(ARTIFACTS / "lecture-explorer.png"))
     errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
     assert errors == []
+
+
+def test_explorer_by_keyboard_alone(built_site, server, driver):
+    """Tab reaches the explorer's mode radios, its slider and its Kennedy-line rows; each shows a
+    visible focus ring (the screenshot of the control's box changes when it takes focus), the
+    arrow keys move the slider and a focused row highlights its line."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    site = built_site.path
+    driver.get(_url(server, site, _explorer_page(site)))
+    WebDriverWait(driver, 20).until(lambda d: d.execute_script(
+        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
+    root = driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
+    targets = {"radio": root.find_element(By.CSS_SELECTOR, "input[type=radio]:checked"),
+               "slider": root.find_element(By.CSS_SELECTOR, ".fbx-slider"),
+               "row": root.find_element(By.CSS_SELECTOR, "tr.fbx-has-line")}
+    driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", root)
+    # a focus ring is drawn around (outside) the control: photograph the box that holds it
+    boxes = {k: el.find_element(By.XPATH, "..") for k, el in targets.items()}
+    shots_before = {k: box.screenshot_as_png for k, box in boxes.items()}
+    # walk with Tab from the page's top; record which controls get focus, in order
+    driver.execute_script("document.activeElement && document.activeElement.blur();"
+                          "window.scrollTo(0, 0);")
+    reached: list[str] = []
+    shots_focused = {}
+    for _ in range(400):
+        ActionChains(driver).send_keys(Keys.TAB).perform()
+        for k, el in targets.items():
+            if k not in reached and driver.execute_script(
+                    "return document.activeElement === arguments[0]", el):
+                reached.append(k)
+                driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", root)
+                shots_focused[k] = boxes[k].screenshot_as_png
+                if k == "row":
+                    assert root.find_elements(By.CSS_SELECTOR, ".fbx-kennedy.fbx-hl")
+        if len(reached) == len(targets):
+            break
+    assert reached == ["radio", "slider", "row"]
+    for k in targets:  # the focus ring changes what the control looks like
+        assert shots_focused[k] != shots_before[k], f"no visible focus on the {k}"
+    k0 = int(root.get_attribute("data-state-index"))
+    targets["slider"].send_keys(Keys.ARROW_RIGHT)
+    assert int(root.get_attribute("data-state-index")) == k0 + 1

@@ -186,6 +186,10 @@
         var off = function () { self.lines[key].classList.remove("fbx-hl"); };
         tr.addEventListener("mouseenter", on);
         tr.addEventListener("mouseleave", off);
+        // the keyboard too: the row takes focus and highlights its line while focused
+        tr.setAttribute("tabindex", "0");
+        tr.addEventListener("focus", on);
+        tr.addEventListener("blur", off);
       }
     });
     this.table = table;

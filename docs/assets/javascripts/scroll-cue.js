@@ -32,6 +32,10 @@
       }
     }
   };
+  let queued = false;
+  const later = () => {
+    if (!queued) { queued = true; requestAnimationFrame(() => { queued = false; mark(); }); }
+  };
   // Material's code blocks drop their tabindex where the device has no hover (phones): put
   // it back on the boxes that scroll.
   new MutationObserver((records) => {

@@ -3,7 +3,9 @@
 # "GitHub Actions". A failing test or a build warning stops the deployment.
 #
 # The job runs in a Debian container because the browser tests use Debian's chromium and
-# chromium-driver (/usr/bin/chromium, /usr/bin/chromedriver), which .ci/run installs.
+# chromium-driver (/usr/bin/chromium, /usr/bin/chromedriver), Java (Nu Html Checker), nodejs
+# (build-time KaTeX) and the pinned npm checkers, which scripts/system-deps.sh (called by .ci/run
+# and by make test) installs.
 name: Book
 
 on:
@@ -30,7 +32,7 @@ jobs:
       - name: Tools the checkout and the venv need
         run: |
           apt-get update -qq
-          apt-get install -y -qq --no-install-recommends git ca-certificates python3 python3-venv
+          apt-get install -y -qq --no-install-recommends git ca-certificates python3 python3-venv make
       - uses: actions/checkout@v4
       - name: "Test: the one CI entry point (installs chromium, strict build, every test)"
         run: bash .ci/run

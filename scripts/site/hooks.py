@@ -115,7 +115,10 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     if _state.get("katex") is not None:
         _state["katex"].close()
     katex_cache = None if os.environ.get("FOURBAR_SITE_CACHE") == "0" else cache_dir
-    _state["katex"] = Katex(root / "docs" / "assets" / "katex" / "katex.min.js", katex_cache)
+    bundle = root / "docs" / "assets" / "katex" / "katex.min.js"
+    if not bundle.is_file():  # a book without its own copy uses the one next to these hooks
+        bundle = HERE.parents[1] / "docs" / "assets" / "katex" / "katex.min.js"
+    _state["katex"] = Katex(bundle, katex_cache)
     _state["formulas"] = 0
     ed = edition()
     _state["edition"] = ed

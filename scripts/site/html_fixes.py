@@ -15,6 +15,9 @@ Each rewrite leaves what a browser renders unchanged:
 * The explorer's ``<div aria-label>`` gets ``role="group"`` (an ``aria-label`` needs a role).
 * Material's table-of-contents title is a ``<label for="__toc">`` even on a page without the
   ``__toc`` toggle: the dangling ``for`` is dropped there.
+* Inside an inline ``<svg>`` an id must be an XML name, which cannot start with a digit (the
+  course pack prefixes ids with a lecture's slug, ``03-velocity--``): such ids, and the
+  ``url(#..)`` and ``href="#.."`` references to them within the same drawing, get ``fb-``.
 * A table header cell with no content becomes a data cell (an empty ``th`` names nothing).
 """
 
@@ -31,6 +34,14 @@ _EXPLORER = re.compile(r'<div class="fourbar-explorer"(?![^>]*\srole=)')
 _EMPTY_TH = re.compile(r"<th(\s[^>]*)?>(\s*)</th>")
 
 
+_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+_SVG_ID = re.compile(r'(\sid="|url\(#|href="#)(?=\d)')
+
+
+def _svg_ids(m: re.Match[str]) -> str:
+    return _SVG_ID.sub(r"\1fb-", m.group(0))
+
+
 def fix(html: str) -> str:
     """The page with the rewrites above applied (idempotent)."""
     html = _CHECKBOX_AUTOCOMPLETE.sub(r"\1", html)
@@ -41,5 +52,6 @@ def fix(html: str) -> str:
     if 'id="__toc"' not in html:
         html = html.replace('<label class="md-nav__title" for="__toc">',
                             '<label class="md-nav__title">')
+    html = _SVG.sub(_svg_ids, html)
     html = _EXPLORER.sub('<div class="fourbar-explorer" role="group"', html)
     return _EMPTY_TH.sub(lambda m: f"<td{m.group(1) or ''}>{m.group(2)}</td>", html)

@@ -19,6 +19,9 @@ What they do, in build order:
 ``on_page_content``   keep each lecture's HTML for the course pack.
 ``on_page_context``   fill the course-pack page (``docs/print.md``) with every lecture's HTML, in
                       navigation order (``fourbar_site.pack``).
+``on_post_page``      typeset every formula of the page with the vendored KaTeX run by Node
+                      (``katex_render``: HTML plus MathML; no script in the reader's browser),
+                      then make the theme's markup valid and accessible (``html_fixes``).
 
 Environment: ``FOURBAR_SITE_CACHE=0`` bypasses the cache, ``FOURBAR_SITE_CACHE_DIR`` moves it;
 ``FOURBAR_SITE_PLAIN=1`` renders every directive as an empty placeholder without computing
@@ -51,6 +54,8 @@ if str(HERE) not in sys.path:
 from fourbar_site import directives, pack, registry  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
+from html_fixes import fix as fix_html  # noqa: E402
+from katex_render import Katex, KatexError, typeset  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
@@ -106,6 +111,14 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     _state["explorers"] = {}
     _state["contents"] = {}
     _state["pack"] = None
+    if _state.get("katex") is not None:
+        _state["katex"].close()
+    katex_cache = None if os.environ.get("FOURBAR_SITE_CACHE") == "0" else cache_dir
+    bundle = root / "docs" / "assets" / "katex" / "katex.min.js"
+    if not bundle.is_file():  # a book without its own copy uses the one next to these hooks
+        bundle = HERE.parents[1] / "docs" / "assets" / "katex" / "katex.min.js"
+    _state["katex"] = Katex(bundle, katex_cache)
+    _state["formulas"] = 0
     ed = edition()
     _state["edition"] = ed
     config.extra["fourbar_edition"] = ed
@@ -246,6 +259,30 @@ def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -
     return context
 
 
+def on_post_page(output: str, page: Page, config: MkDocsConfig) -> str:
+    """Typeset the math of the whole page (article, navigation and table of contents)."""
+    try:
+        output, n = typeset(output, _state["katex"])
+    except KatexError as exc:
+        raise PluginError(f"fourbar site: {page.file.src_uri}: {exc}") from exc
+    _state["formulas"] += n
+    return fix_html(output)
+
+
+def on_post_template(output_content: str, template_name: str, config: MkDocsConfig) -> str:
+    """The theme's static pages (``404.html``): the same fixes as every page."""
+    return fix_html(output_content)
+
+
 def on_post_build(config: MkDocsConfig) -> None:
     cache: BlockCache = _state["cache"]
     log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)
+    katex: Katex = _state["katex"]
+    katex.close()
+    log.info("fourbar site: %d formulas typeset at build time (%d new to the KaTeX cache)",
+             _state["formulas"], katex.rendered)
+
+
+def on_build_error(error: Exception) -> None:
+    if _state.get("katex") is not None:
+        _state["katex"].close()

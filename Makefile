@@ -19,9 +19,11 @@ system-deps:
 	bash scripts/system-deps.sh
 
 serve: setup
+	@command -v node >/dev/null 2>&1 || bash scripts/system-deps.sh
 	$(BIN)/mkdocs serve --dev-addr 127.0.0.1:8000
 
 build: setup
+	@command -v node >/dev/null 2>&1 || bash scripts/system-deps.sh
 	$(BIN)/mkdocs build --strict
 
 lint: setup

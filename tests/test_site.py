@@ -514,6 +514,38 @@ def test_a_lecture_writes_its_named_values(tmp_path):
     assert proc.returncode != 0 and "index.md:1: fourbar:value: unknown name" in proc.stderr
 
 
+def test_a_key_file_among_the_sources_stops_the_build(tmp_path):
+    """Issue 12.5: an assignment's answer key copied into docs/ is never published."""
+    from assign_helpers import strong
+
+    seed = tmp_path / "course.seed"
+    seed.write_text(strong("site-key") + "\n", encoding="ascii")
+    seed.chmod(0o600)
+    out = tmp_path / "hw"
+    gen = subprocess.run([sys.executable, "-m", "fourbar", "assignment", "--count", "1",
+                          "--seed-file", str(seed), "--out", str(out), "--no-progress"],
+                         capture_output=True, text=True, timeout=300, check=False)
+    assert gen.returncode == 0, gen.stderr
+    book = tmp_path / "book"
+    (book / "docs" / "hw1").mkdir(parents=True)
+    (book / "lectures").mkdir()
+    (book / "docs" / "index.md").write_text("# Home\n")
+    (book / "docs" / "hw1" / "answers.json").write_bytes(
+        (out / "key" / "answers.json").read_bytes())
+    hooks = ROOT / "scripts" / "site" / "hooks.py"
+    (book / "mkdocs.yml").write_text(textwrap.dedent(f"""\
+        site_name: t
+        hooks: [{hooks}]
+        nav: [index.md]
+        """))
+    proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict"], cwd=book,
+                          capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode != 0
+    assert "private assignment files among the book's sources" in proc.stderr
+    assert "answers.json" in proc.stderr
+    assert not (book / "site" / "hw1" / "answers.json").exists()
+
+
 # --- the built site (slow: one build per run) --------------------------------------------
 
 

@@ -168,9 +168,20 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
             _add_figure(files, config, name, names[name])
         for links in sorted(linkages):
             _add_explorer(files, config, links, linkages[links])
+        _refuse_keys(files)
     except SiteError as exc:
         raise _fail(exc) from exc
     return files
+
+
+def _refuse_keys(files: Files) -> None:
+    """Issue 12.5: an assignment's key among the sources would be published; stop instead."""
+    from fourbar.assign.safety import key_files_among
+
+    leaked = key_files_among(f.abs_src_path for f in files if f.abs_src_path)
+    if leaked:
+        raise SiteError("private assignment files among the book's sources, not publishing: "
+                        + ", ".join(map(str, leaked)))
 
 
 def _add_figure(files: Files, config: MkDocsConfig, name: str, where: str) -> None:

@@ -41,6 +41,7 @@ nav:
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
       - Course pack (all lectures, printable): print.md
+      - Run this book: run.md
   - Instructors:
       - instructors/index.md
       - Writing lectures: instructors/writing.md

@@ -16,13 +16,16 @@ reverse, fails here as it fails there.
 from __future__ import annotations
 
 import doctest
+import functools
 import hashlib
 import importlib
 import json
 import subprocess
 import sys
+import threading
 import venv
 import zipfile
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 import nbformat
@@ -233,3 +236,85 @@ def test_the_shipped_wheel_runs_every_lecture(wheel: Path, generated: Path,
     cli = subprocess.run([str(env / "bin" / "fourbar"), "verify"], cwd=tmp_path,
                          capture_output=True, text=True, timeout=600, check=False)
     assert cli.returncode == 0, cli.stderr
+
+
+# --- copy buttons (slow, browser): the copied text is the code only --------------------------
+
+COPY_JS = ROOT / "docs" / "assets" / "javascripts" / "copy-code.js"
+
+
+def copied_text(block: downloads.Block) -> str:
+    """What the copy button of a block must copy: the examples' code, with an empty line after
+    a compound statement that another statement follows (the interactive prompt needs it)."""
+    parts = []
+    for k, example in enumerate(block.examples):
+        parts.append(example.source)
+        if example.source.count("\n") > 1 and k + 1 < len(block.examples):
+            parts.append("\n")
+    return "".join(parts)
+
+
+@pytest.fixture(scope="module")
+def built_site(tmp_path_factory: pytest.TempPathFactory):
+    from site_fixtures import cold_site
+
+    return cold_site(tmp_path_factory)
+
+
+@pytest.mark.slow
+@pytest.mark.browser
+def test_copy_buttons_copy_only_the_code(built_site, tmp_path: Path) -> None:
+    """Every pycon block of every lecture page copies its examples' code, no prompt, no
+    output (the script is injected when the page does not load it yet), and a click on
+    Material's copy button puts exactly that on the clipboard."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.common.by import By
+
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = "/usr/bin/chromium"
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                 "--disable-background-networking", "--window-size=1280,1000",
+                 f"--user-data-dir={tmp_path / 'profile'}"):
+        opts.add_argument(flag)
+    handler = functools.partial(SimpleHTTPRequestHandler, directory=str(built_site.path))
+    httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    drv = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
+    try:
+        base = f"http://127.0.0.1:{httpd.server_address[1]}/"
+        drv.execute_cdp_cmd("Browser.grantPermissions", {
+            "origin": base.rstrip("/"),
+            "permissions": ["clipboardReadWrite", "clipboardSanitizedWrite"]})
+        clicked = 0
+        for md in LECTURES:
+            rel = "" if md.stem == "index" else f"{md.stem}/"
+            drv.get(f"{base}lectures/{rel}")
+            if not drv.execute_script("return [...document.scripts].some("
+                                      "s => s.src.endsWith('copy-code.js'))"):
+                drv.execute_script(COPY_JS.read_text(encoding="utf-8"))
+            got = drv.execute_script(
+                "return [...document.querySelectorAll('.language-pycon pre > code')]"
+                ".filter(c => c.querySelector('.gp')).map(c => c.getAttribute('data-copy'))")
+            want = [copied_text(b) for b in downloads_of(md)]
+            assert got == want, md.name
+            # the first visible button: Material copies the attribute (trailing newline cut)
+            buttons = [b for b in drv.find_elements(
+                By.CSS_SELECTOR, ".language-pycon button[data-clipboard-target]")
+                if b.is_displayed()]
+            if buttons:
+                drv.execute_script("arguments[0].scrollIntoView({block: 'center'})", buttons[0])
+                buttons[0].click()
+                text = drv.execute_async_script(
+                    "const done = arguments[0]; navigator.clipboard.readText().then(done, "
+                    "e => done('ERROR ' + e))")
+                target = drv.execute_script(
+                    "return arguments[0].closest('.language-pycon').querySelector('code')"
+                    ".getAttribute('data-copy')", buttons[0])
+                assert text == target.rstrip(), md.name
+                clicked += 1
+        assert clicked >= 3
+    finally:
+        drv.quit()
+        httpd.shutdown()
+        httpd.server_close()

@@ -201,9 +201,12 @@ def _site_packages_of_dependencies() -> list[str]:
 
 
 @pytest.mark.slow
-def test_the_shipped_wheel_runs_every_lecture(wheel: Path, generated: Path,
+def test_the_shipped_wheel_runs_every_lecture(wheel: Path, generated: Path, built_site,
                                               tmp_path: Path) -> None:
     """Install the wheel into a fresh virtual environment and run every lecture's downloads.
+
+    The wheel and the downloads are the built site's (``downloads/``) when the build ships
+    them (they must then be the generator's, byte for byte), else the generator's.
 
     The environment is a plain ``venv`` (not ``--system-site-packages``); the wheel goes in
     with ``pip install --no-index --no-deps``, so nothing is fetched; its three dependencies,
@@ -211,6 +214,12 @@ def test_the_shipped_wheel_runs_every_lecture(wheel: Path, generated: Path,
     directory this test suite imports them from (a path line, so that directory's own ``.pth``
     files, among them the checkout's editable install, are not processed). The test checks that
     ``fourbar`` is imported from the fresh environment, not from the checkout."""
+    shipped = built_site.path / "downloads"
+    if shipped.is_dir():
+        wheel = shipped / wheel.name
+        for path in generated.iterdir():
+            assert (shipped / path.name).read_bytes() == path.read_bytes(), path.name
+        generated = shipped
     env = tmp_path / "venv"
     venv.EnvBuilder(with_pip=True).create(env)
     python = env / "bin" / "python"

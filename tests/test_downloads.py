@@ -123,7 +123,8 @@ def test_notebook_prints_the_book(md: Path, generated: Path, tmp_path: Path) -> 
     ids = [cell.id for cell in nb.cells]
     assert len(set(ids)) == len(ids)
     code = [cell.source for cell in nb.cells if cell.cell_type == "code"]
-    assert code == [b.code.rstrip("\n") for b in downloads_of(md)]
+    assert code == [cell for b in downloads_of(md) for cell in b.cells()]
+    assert "\n".join(code) + "\n" == "".join(b.code for b in downloads_of(md))
     assert all(not cell.get("outputs") for cell in nb.cells if cell.cell_type == "code")
     assert_book_output(run(sys.executable, path, cwd=tmp_path), md)
 
@@ -327,3 +328,11 @@ def test_copy_buttons_copy_only_the_code(built_site, tmp_path: Path) -> None:
         drv.quit()
         httpd.shutdown()
         httpd.server_close()
+
+
+def test_notebook_cells_end_where_the_book_shows_output() -> None:
+    md = "```pycon\n>>> x = 1\n>>> x\n1\n>>> y = 2\n>>> print(y)\n2\n>>> z = 3\n```\n"
+    (block,) = downloads.blocks(md)
+    assert block.cells() == ["x = 1\nx", "y = 2\nprint(y)", "z = 3"]
+    nb = nbformat.reads(downloads.lecture_notebook(md), as_version=4)
+    assert [c.source for c in nb.cells if c.cell_type == "code"] == block.cells()

@@ -58,6 +58,20 @@ class Block:
         """The block's code: every example's source, without prompts or output."""
         return "".join(example.source for example in self.examples)
 
+    def cells(self) -> list[str]:
+        """The block's code cut after every example that shows output, so that in a notebook
+        (which displays the value of a cell's last expression only) each value the book
+        prints is shown under its cell."""
+        cells, current = [], ""
+        for example in self.examples:
+            current += example.source
+            if example.want:
+                cells.append(current.rstrip("\n"))
+                current = ""
+        if current:
+            cells.append(current.rstrip("\n"))
+        return cells
+
 
 def title(markdown: str) -> str:
     """The page's first heading (the lecture title), or ``""``."""
@@ -127,7 +141,8 @@ def _cell_id(index: int, kind: str, source: str) -> str:
 
 def lecture_notebook(markdown: str, path: str = "<lecture>") -> str:
     """The page's examples as a Jupyter notebook (nbformat v4 JSON, no outputs): a Markdown
-    cell per section, a code cell per example block."""
+    cell per section, then each example block's code, cut after every example the book shows
+    output for (``Block.cells``)."""
     nb = nbformat.v4.new_notebook()
     nb.metadata = {"kernelspec": {"display_name": "Python 3", "language": "python",
                                   "name": "python3"},
@@ -140,7 +155,7 @@ def lecture_notebook(markdown: str, path: str = "<lecture>") -> str:
         if block.section and block.section != section:
             cells.append(("markdown", f"## {block.section}"))
         section = block.section
-        cells.append(("code", block.code.rstrip("\n")))
+        cells.extend(("code", source) for source in block.cells())
     for index, (kind, source) in enumerate(cells):
         new = nbformat.v4.new_code_cell if kind == "code" else nbformat.v4.new_markdown_cell
         cell = new(source)

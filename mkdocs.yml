@@ -99,6 +99,7 @@ extra_css:
 
 extra_javascript:
   - assets/javascripts/scroll-cue.js
+  - assets/javascripts/copy-code.js
 
 
 plugins:

@@ -800,6 +800,8 @@ def output_derivatives(linkage: Linkage, theta1: float, mode: object = "minus",
     Implicit differentiation of Freudenstein's equation (Eq. 1) carried to any order by
     truncated Taylor series: d^k theta4/dt^k = (d^k theta4/d theta1^k) omega1^k.
 
+    Examples
+    --------
     >>> lk = Linkage(5, 6, 8, 2)
     >>> [round(x, 4) for x in output_derivatives(lk, 12.368510, "minus", 10.0, 2)]
     [14.7804, -96.1559]

@@ -66,7 +66,8 @@ def build_site(dest: Path, root: Path = ROOT, **env: str) -> subprocess.Complete
 
 
 #: What a build reads: the configuration, the pages, the site layer and the package.
-BOOK_SOURCES = ("mkdocs.yml", "docs", "lectures", "scripts/site", "fourbar")
+BOOK_SOURCES = ("mkdocs.yml", "docs", "lectures", "scripts/site", "fourbar",
+                "pyproject.toml", "README.md")
 
 
 def snapshot_book(dest: Path) -> Path:

@@ -51,7 +51,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from fourbar_site import directives, pack, registry  # noqa: E402
+from fourbar_site import directives, downloads, pack, registry  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 from html_fixes import fix as fix_html  # noqa: E402
@@ -61,6 +61,7 @@ log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
 LECTURES = "lectures"
 FIGURES = "figures"
+DOWNLOADS = "downloads"
 EXPLORERS = "assets/explorer"
 EDITIONS = ("public", "instructor")
 INSTRUCTOR_SITE_DIR = "site-instructor"
@@ -169,9 +170,48 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
         for links in sorted(linkages):
             _add_explorer(files, config, links, linkages[links])
         _refuse_keys(files)
+        _add_downloads(files, config, root)
     except SiteError as exc:
         raise _fail(exc) from exc
     return files
+
+
+def _wheel(root: Path, tmp: Path) -> Path:
+    """The package's wheel, built once per package digest (a build takes 10-20 s) and kept
+    beside the block cache; the bytes are the same either way (SOURCE_DATE_EPOCH)."""
+    digest = tree_digest([root / "fourbar", root / "pyproject.toml", root / "README.md"])
+    kept = _state["cache"].directory / "wheels" / digest
+    found = sorted(kept.glob("*.whl")) if kept.is_dir() else []
+    if found and (kept / f"{found[0].name}.sha256").is_file():
+        for f in (found[0], kept / f"{found[0].name}.sha256"):
+            (tmp / f.name).write_bytes(f.read_bytes())
+        return tmp / found[0].name
+    try:
+        wheel = downloads.build_wheel(root, tmp)
+    except RuntimeError as exc:
+        raise SiteError(str(exc)) from exc
+    if _state["cache"].enabled:
+        kept.mkdir(parents=True, exist_ok=True)
+        for f in (wheel, wheel.with_name(f"{wheel.name}.sha256")):
+            (kept / f.name).write_bytes(f.read_bytes())
+    return wheel
+
+
+def _add_downloads(files: Files, config: MkDocsConfig, root: Path) -> None:
+    """Issue 18: the wheel the book was built with (and its hash) and each lecture's code as a
+    script and a notebook, under ``downloads/``; only for a book with its own package."""
+    _state["wheel"] = None
+    if "run.md" not in files.src_uris or not (root / "pyproject.toml").is_file():
+        return
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="fourbar-downloads-") as tmp:
+        wheel = _wheel(root, Path(tmp))
+        _state["wheel"] = downloads.Wheel(Path(wheel.name), downloads.sha256(wheel))
+        for path in [wheel, wheel.with_name(f"{wheel.name}.sha256"),
+                     *downloads.write_lecture_downloads(root / LECTURES, Path(tmp))]:
+            files.append(File.generated(config, f"{DOWNLOADS}/{path.name}",
+                                        content=path.read_bytes()))
 
 
 def _refuse_keys(files: Files) -> None:
@@ -233,6 +273,11 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
 
 def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
     seen: set[str] = set()
+    if page.file.src_uri == "run.md" and _state.get("wheel") is not None:
+        import fourbar
+
+        markdown = downloads.fill_run_page(markdown, _state["wheel"], fourbar.__version__,
+                                           downloads.lecture_list(_state["root"] / LECTURES))
     try:
         out = directives.expand(markdown, page.file.src_uri, lambda d: _render(d, page, seen),
                                 instructor=_instructor())

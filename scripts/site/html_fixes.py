@@ -1,4 +1,4 @@
-"""Small, exact rewrites of the built HTML that make it valid (Nu Html Checker) and accessible
+r"""Small, exact rewrites of the built HTML that make it valid (Nu Html Checker) and accessible
 (axe-core) where the theme's templates or KaTeX's output are the cause.
 
 Each rewrite leaves what a browser renders unchanged:

@@ -52,8 +52,34 @@ CELL = re.compile(r'<th scope="row">\\\((?P<label>.*?)\\\)</th>(?:<td class="fb-
                   r'<td class="fb-value[^"]*">(?P<text>[^<]*)')
 
 
+_KATEX_START = re.compile(r'<span class="katex(?P<display>-display)?"[^>]*>')
+_SPAN = re.compile(r"<span\b|</span>")
+_TEX = re.compile(r'<annotation encoding="application/x-tex">(?P<tex>.*?)</annotation>', re.S)
+
+
+def untypeset(html: str) -> str:
+    """The page as its author wrote it: every formula KaTeX typeset at build time (HTML and
+    MathML, the TeX kept in the MathML's annotation) put back as ``\\(TeX\\)`` or
+    ``\\[TeX\\]``, so the tests read the numbers a formula shows from its source text."""
+    out, pos = [], 0
+    while (m := _KATEX_START.search(html, pos)) is not None:
+        depth, end = 1, m.end()
+        while depth:
+            t = _SPAN.search(html, end)
+            assert t is not None, "unbalanced span in typeset math"
+            depth += 1 if t[0] == "<span" else -1
+            end = t.end()
+        tex = _TEX.search(html, m.end(), end)
+        assert tex is not None, "typeset math without its TeX annotation"
+        left, right = (r"\[", r"\]") if m["display"] else (r"\(", r"\)")
+        out += [html[pos:m.start()], left, tex["tex"], right]
+        pos = end
+    return "".join(out) + html[pos:]
+
+
 def table_cells(page: str, number: int) -> list[dict[str, str]]:
     """{label: cell text} of every occurrence of Table ``number`` in the HTML ``page``."""
+    page = untypeset(page)
     return [{c["label"]: _html.unescape(c["text"]).strip() for c in CELL.finditer(m["body"])}
             for m in TABLE.finditer(page) if int(m["n"]) == number]
 
@@ -191,7 +217,7 @@ CODE = re.compile(r"<(pre|code)\b.*?</\1>", re.S)
 def _page_text(site: Path, lecture: str) -> str:
     """The page's HTML without its code blocks and spans (a snippet's printed output would
     show a number the prose got wrong), entities decoded."""
-    page = (site / "lectures" / lecture / "index.html").read_text("utf-8")
+    page = untypeset((site / "lectures" / lecture / "index.html").read_text("utf-8"))
     return _html.unescape(CODE.sub(" ", page))
 
 

@@ -40,12 +40,26 @@ axe.run({exclude: [['.katex-html']]}, arguments[0]).then(r => done(r.violations.
 COLOUR_RULES = ["color-contrast", "link-in-text-block"]
 
 
+SETTLE = """
+const done = arguments[arguments.length - 1];
+requestAnimationFrame(() => requestAnimationFrame(() => {
+  const running = document.getAnimations().filter(
+    a => a.effect && a.effect.getTiming().iterations !== Infinity);
+  Promise.all(running.map(a => a.finished.catch(() => null))).then(() => done(true));
+}));
+"""
+
+
 def axe_page(driver, url: str, palette: str) -> list[dict]:
     """axe-core's violations of the page at ``url`` in the given Material palette (every rule
     in the light one, the colour rules in the dark one)."""
     rv.load(driver, url)
     driver.execute_script(
         "document.body.setAttribute('data-md-color-scheme', arguments[0]);", palette)
+    # the theme's colour transitions (125-250 ms) must end first: a reader sees the settled
+    # colours, and axe measuring half-way through a fade reports contrasts nobody sees
+    driver.set_script_timeout(30)
+    driver.execute_async_script(SETTLE)
     driver.execute_script(AXE.read_text(encoding="utf-8"))
     driver.set_script_timeout(900)
     options: dict = {"resultTypes": ["violations"]}

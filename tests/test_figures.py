@@ -315,7 +315,7 @@ def test_rate_and_acceleration_marks_tables_iii_and_iv(figs):
 def test_assembly_modes_are_mirror_images(figs):
     """Mode plus is mode minus with P23 reflected in the diagonal P12-P34 (checked here by
     reflecting, not by solving again), and mode minus is Table I's pose."""
-    cap = _text(figs["assembly-modes"].caption)
+    cap = _text(figs["two-assembly-modes"].caption)
     assert "θ₄ = 20.5445°" in cap  # Table I
     lk = Linkage(5, 6, 8, 2)
     c = config(lk, 45.0, "minus")
@@ -331,7 +331,7 @@ def test_assembly_modes_are_mirror_images(figs):
 def test_grashof_classes_and_their_ranges(figs):
     """Each example's class by s + l against p + q, and the crank-rocker's rocking range from
     its two toggle poses (a1 and a2 in line: |P14P23| = a2 -+ a1), by the law of cosines."""
-    cap = _text(figs["grashof-classes"].caption)
+    cap = _text(figs["six-grashof-classes"].caption)
     names = {(2, 5, 4, 6): "crank-rocker", (5, 6, 8, 2): "drag-link",
              (4, 5, 2, 6): "rocker-crank", (5, 2, 4, 6): "double-rocker",
              (7, 13, 8, 16): "triple-rocker", (2, 4, 3, 5): "change-point"}

@@ -1044,10 +1044,10 @@ def rate_and_acceleration() -> Figure:
 
 
 @_styled
-def assembly_modes() -> Figure:
+def two_assembly_modes() -> Figure:
     """The two assembly modes of one linkage at one input angle: the coupler and output
     mirrored in the diagonal P12-P34 (Table I's linkage at theta1 = 45 deg)."""
-    name = "assembly-modes"
+    name = "two-assembly-modes"
     lk = _paper()
     cs = {m: draw.config(lk, TABLE_I_THETA1, m) for m in MODES}
     fig = _new(6.2, 4.4, name)
@@ -1131,13 +1131,13 @@ def _containing(rom: list[tuple[float, float]] | None, angle: float):
 
 
 @_styled
-def grashof_classes() -> Figure:
+def six_grashof_classes() -> Figure:
     """The six Grashof classes, one example each, drawn at a pose with the ranges of motion
     of the input (theta1 at P14) and the output (theta4 at P34) shaded, from
     :meth:`fourbar.Linkage.range_of_motion`."""
     from matplotlib.patches import Wedge
 
-    name = "grashof-classes"
+    name = "six-grashof-classes"
     fig = _new(6.6, 7.6, name)
     axs = fig.subplots(3, 2)
     notes, alts = [], []
@@ -1280,8 +1280,8 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
 FIGURES = FIGURES + (
     kennedy_number_lines,
     rate_and_acceleration,
-    assembly_modes,
-    grashof_classes,
+    two_assembly_modes,
+    six_grashof_classes,
     toggle_poses,
 )
 

@@ -249,7 +249,7 @@ def verify_markdown(report: list[dict]) -> str:
             out.append(f"### {text.markdown(_verify_heading(it))} {{#{anchor}}}")
             out.append("")
             out.append(
-                f'{whole_anchor(it["id"])}<div class="fb-erratum"><div class="fb-printed">'
+                f'<div class="fb-erratum">{whole_anchor(it["id"])}<div class="fb-printed">'
                 f"<p><strong>Printed</strong></p>{_verify_value(it, 'printed')}</div>"
                 '<div class="fb-correct"><p><strong>Correct</strong></p>'
                 f"{_verify_value(it, 'correct')}</div>"

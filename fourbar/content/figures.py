@@ -858,7 +858,7 @@ def circuit() -> Figure:
     ax.set_xlim(-180, 180)
     ax.set_title("one circuit in (θ₁, θ₄)")
     ax.grid(True)
-    ax.legend(loc="upper right")
+    ax.legend(loc="lower left")  # the curve leaves that corner free
     # the pose at the first dead centre, and the poses a little before and after it
     first = changes[0]
     k = first.index

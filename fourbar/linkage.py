@@ -148,7 +148,7 @@ class Linkage:
         if min(vals) < MIN_RELATIVE_LENGTH * total:
             raise FourbarError(
                 f"a link shorter than {MIN_RELATIVE_LENGTH:g} of the linkage's size "
-                f"({min(vals):g} of {total:g}) cannot be computed with in double precision"
+                f"({min(vals):g} of {total:g}) cannot be computed in double precision"
             )
         longest = max(vals)
         rest = total - longest

@@ -606,11 +606,11 @@ def test_check_seed_rejects_spaces_around():
 
 def test_assign_imports_only_the_public_api():
     """Every module of fourbar.assign imports from fourbar only the public package, its errors,
-    and fourbar.assign itself; the few kernel functions it needs come through
-    fourbar.assign.kernel, the one documented door."""
+    the book's palette (plain data) and fourbar.assign itself; the few kernel functions it
+    needs come through fourbar.assign.kernel, the one documented door."""
     import ast
 
-    allowed = {"fourbar", "fourbar.errors"}
+    allowed = {"fourbar", "fourbar.errors", "fourbar.content.palette"}  # palette: plain data
     for path in sorted((ROOT / "fourbar" / "assign").glob("*.py")):
         if path.name == "kernel.py":
             continue

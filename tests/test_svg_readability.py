@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import svgelements
 
 from fourbar.content import figures, style
 
@@ -99,29 +100,32 @@ def _matrix(transform: str | None) -> np.ndarray:
     return m
 
 
-def _points(d: str) -> np.ndarray:
-    """The points (end and control points) of a path's data; the outline lies in their
-    hull, so their box bounds the outline's."""
-    nums = [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", d)]
-    return np.array(nums, dtype=float).reshape(-1, 2)
-
-
 def _polylines(d: str) -> list[np.ndarray]:
-    """Sub-paths of a path's data as point lists (curves by their control polygon)."""
+    """Sub-paths of a path's data as point lists, absolute coordinates, curves by their
+    control polygon (svgelements parses every command, relative ones included)."""
     out, cur = [], []
-    for cmd, args in re.findall(r"([MLQCZz])([^MLQCZz]*)", d):
-        pts = [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e-?\d+)?", args)]
-        if cmd == "M":
+    for seg in svgelements.Path(d):
+        if isinstance(seg, svgelements.Move):
             if len(cur) > 1:
                 out.append(np.array(cur))
-            cur = [pts[0:2]]
-        elif cmd in "LQC":
-            cur.extend(pts[i:i + 2] for i in range(0, len(pts), 2))
-        elif cur:
-            cur.append(cur[0])
+            cur = [(seg.end.x, seg.end.y)]
+            continue
+        ctrl = [getattr(seg, k, None) for k in ("control", "control1", "control2")]
+        cur.extend((q.x, q.y) for q in ctrl if q is not None)
+        if seg.end is not None:
+            cur.append((seg.end.x, seg.end.y))
     if len(cur) > 1:
         out.append(np.array(cur))
     return out
+
+
+def _points(d: str) -> np.ndarray:
+    """The points (end and control points) of a path's data; the outline lies in their
+    hull, so their box bounds the outline's."""
+    lines = _polylines(d)
+    if not lines:
+        return np.zeros((0, 2))
+    return np.concatenate(lines)
 
 
 @dataclass
@@ -386,13 +390,15 @@ def test_every_book_figure_fits_the_column(book_figures):
 
 
 def _sheet_svgs(tmp: Path) -> list[tuple[str, str]]:
+    from assign_helpers import strong
+
     """The inline SVGs of student sheets written by ``fourbar assignment`` (one per set)."""
     out = []
     for pset in ("velocity", "instant-centres", "extreme-ratios", "acceleration"):
         d = tmp / pset
         proc = subprocess.run(
             [sys.executable, "-m", "fourbar", "assignment", "--count", "2", "--seed",
-             "readability-probe", "--out", str(d), "--set", pset, "--no-progress"],
+             strong("readability-probe"), "--out", str(d), "--set", pset, "--no-progress"],
             capture_output=True, text=True, check=False)
         assert proc.returncode == 0, proc.stderr
         for page in sorted((d / "students").glob("*.html")):
@@ -402,8 +408,6 @@ def _sheet_svgs(tmp: Path) -> list[tuple[str, str]]:
     return out
 
 
-@pytest.mark.xfail(reason="student sheets: fourbar/assign/figure.py is the assign helper's; "
-                          "the failures are listed for them in the figures report", strict=False)
 def test_student_sheets_read_well(tmp_path):
     sheets = _sheet_svgs(tmp_path)
     assert sheets

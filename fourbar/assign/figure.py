@@ -20,6 +20,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
+import fourbar.content.palette as palette
 from fourbar import sweep
 from fourbar.assign.kernel import icv as centres_icv
 from fourbar.assign.sets import ProblemSet, Question
@@ -33,8 +34,9 @@ MARGIN = 20.0
 
 WIDTH = 331.0  # px (4.6 in at 72 dpi)
 PAD = 36.0
-LINK_COLOURS = {"a1": "#3a7fc7", "a2": "#3a9350", "a3": "#cc6a1f", "a4": "#7c8089"}
-INK = "#222222"
+# the book's one palette (fourbar.content.palette): text colours >= 4.5:1 on the white panel
+LINK_COLOURS = {"a1": palette.BLUE, "a2": palette.GREEN, "a3": palette.ORANGE, "a4": palette.INK}
+INK = palette.INK
 ENDS = {"a1": ("P14", "P12"), "a2": ("P12", "P23"), "a3": ("P34", "P23"), "a4": ("P14", "P34")}
 NAMES = {"P14": "P₁₄", "P12": "P₁₂", "P23": "P₂₃", "P34": "P₃₄"}
 
@@ -190,6 +192,13 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
                    f'{ex:.0f} {ey:.0f}" fill="none" stroke="{INK}" stroke-width="0.8"/>')
         lx, ly = P["P14"][0] + (r + 9) * math.cos(t / 2), P["P14"][1] - (r + 9) * math.sin(t / 2)
         out.append(_text(lx, ly, "θ₁", INK))
+    # what a label must keep clear of: the links, the ground markers, the labels placed
+    segs = [(P[a], P[b]) for a, b in ENDS.values()]
+    for k in ("P14", "P34"):
+        x, y = P[k]
+        segs += [((x, y), (x - 7, y + 12)), ((x - 7, y + 12), (x + 7, y + 12)),
+                 ((x + 7, y + 12), (x, y))]
+    boxes: list[tuple[float, float, float, float]] = []
     for k, (a, b) in ENDS.items():
         (ax, ay), (bx, by) = P[a], P[b]
         mx, my = (ax + bx) / 2, (ay + by) / 2
@@ -200,15 +209,45 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
             nx, ny = -nx, -ny
         off = 14.0 * (1.4 if k == "a4" else 1.0)
         sub = "₁₂₃₄"[int(k[1]) - 1]
-        out.append(_text(mx + off * nx, my + off * ny, f"a{sub} = {lengths[k]}",
-                         LINK_COLOURS[k]))
+        text = f"a{sub} = {lengths[k]}"
+        lx, ly = _clear_spot(mx, my, text, (off * nx, off * ny), segs, boxes)
+        boxes.append(_box(lx, ly, text))
+        out.append(_text(lx, ly, text, LINK_COLOURS[k]))
     for k, label in NAMES.items():
         x, y = P[k]
-        dx, dy = ((-1.0 if k == "P14" else 1.0) * 0.8, 0.9) if k in ("P14", "P34") else (
-            x - cx, y - cy)
-        d = math.hypot(dx, dy) or 1.0
-        out.append(_text(x + 16 * dx / d, y + 16 * dy / d, label, INK))
+        lx, ly = _clear_spot(x, y, label, (x - cx, y - cy), segs, boxes)
+        boxes.append(_box(lx, ly, label))
+        out.append(_text(lx, ly, label, INK))
     return "\n".join(out) + "\n</svg>\n"
+
+
+def _box(x: float, y: float, s: str) -> tuple[float, float, float, float]:
+    """The box (x0, y0, x1, y1) of a 9 px label centred at (x, y), a margin of 2 px included."""
+    half = 2.9 * len(s) + 2.0
+    return (x - half, y - 7.0, x + half, y + 7.0)
+
+
+def _crosses(box: tuple[float, float, float, float], seg) -> bool:
+    """Whether a segment passes through a box (sampled finely enough for 1 px)."""
+    (ax, ay), (bx, by) = seg
+    n = max(int(math.dist((ax, ay), (bx, by))), 1)
+    return any(box[0] <= ax + (bx - ax) * i / n <= box[2]
+               and box[1] <= ay + (by - ay) * i / n <= box[3] for i in range(n + 1))
+
+
+def _clear_spot(x, y, s, away, segs, boxes) -> tuple[float, float]:
+    """Where to put the label of a joint at (x, y): the first of a ring of spots (starting
+    in the direction ``away`` from the drawing) that no line crosses and no label covers."""
+    start = math.atan2(away[1], away[0]) if any(away) else math.pi / 2
+    for r in (16.0, 22.0, 30.0):
+        for i in range(16):
+            t = start + (i + 1) // 2 * (1 if i % 2 else -1) * math.pi / 8
+            lx, ly = x + r * math.cos(t), y + r * math.sin(t)
+            b = _box(lx, ly, s)
+            if not any(_crosses(b, g) for g in segs) and not any(
+                    b[0] < o[2] and o[0] < b[2] and b[1] < o[3] and o[1] < b[3] for o in boxes):
+                return lx, ly
+    return x + 16.0 * math.cos(start), y + 16.0 * math.sin(start)
 
 
 def _text(x: float, y: float, s: str, colour: str) -> str:

@@ -36,22 +36,22 @@ from matplotlib.figure import Figure as MplFigure  # noqa: E402
 
 #: The panel every figure is drawn on (opaque, so text contrast is the figure's own).
 PANEL = "#ffffff"
-#: Neutral ink (text, axes, links): 12.7:1 on the panel, 8.5:1 inverted.
-INK = "#2f3338"
-#: Muted ink for grids and construction lines only (never text).
-MUTED = "#8d929a"
+# ink 12.7:1 on the panel (8.5:1 inverted); series colours >= 4.79:1 (5.18:1 inverted)
+from fourbar.content.palette import (  # noqa: E402 - the one palette, shared with the sheets
+    BLUE,
+    GOLD,
+    GREEN,
+    INK,
+    MUTED,
+    ORANGE,
+    PURPLE,
+    RED,
+    TEAL,
+)
+
 #: Kept for callers of the old names (the SVG no longer uses CSS custom properties).
 INK_FALLBACK = INK
 MUTED_FALLBACK = MUTED
-
-#: Series colours, deep enough for text: >= 4.79:1 on the panel and >= 5.18:1 inverted.
-BLUE = "#2b6cb0"
-ORANGE = "#b35a12"
-GREEN = "#2e7d42"
-RED = "#c0334a"
-PURPLE = "#7b4fb5"
-TEAL = "#177a7a"
-GOLD = "#8a6d10"
 
 #: Width (CSS px) of the book's content column at a 1280 px window, less the figure card's
 #: padding (Material: 61rem grid - two 12.1rem sidebars - 2 x 1.2rem margins, 1rem = 20 px,

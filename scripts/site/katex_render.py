@@ -146,7 +146,19 @@ def typeset(page: str, katex: Katex) -> tuple[str, int]:
     done = katex.render_many((t, d) for _, _, t, d in found)
     parts, pos = [], 0
     for start, end, tex, display in found:
-        parts += [page[pos:start], done[Katex.key(tex, display)]]
+        html = done[Katex.key(tex, display)]
+        punct = None if display else _TRAILING.match(page, end)
+        if punct:
+            # a typeset formula is an inline block: the browser may break the line between it
+            # and the punctuation after it, even across a word joiner; keep them together
+            html = f'<span class="fb-nobr">{html}{punct[0]}</span>'
+            end = punct.end()
+        parts += [page[pos:start], html]
         pos = end
     parts.append(page[pos:])
     return "".join(parts), len(found)
+
+
+#: Punctuation that must stay on the line of the formula before it (after an optional word
+#: joiner, U+2060, which the lectures put there for the same reason).
+_TRAILING = re.compile("\u2060?[.,;:!?)\u2019]+")

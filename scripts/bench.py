@@ -799,8 +799,9 @@ def bench_profile(quick: bool, reps: int) -> dict:
     """Each stage of ``fourbar.sweep`` (blocks of ``SWEEP_BLOCK`` angles) over the whole
     revolution, against the blocked closed form of the same work."""
     from fourbar import Linkage, sweep
-    from fourbar.kinematics import position as P
-    from fourbar.kinematics import rates as R
+    # by module path: the package exports a function named ``rates`` too
+    P = importlib.import_module("fourbar.kinematics.position")
+    R = importlib.import_module("fourbar.kinematics.rates")
     from fourbar.kinematics.position import check_angles
     from fourbar.kinematics.state import SWEEP_BLOCK
 

@@ -1,5 +1,10 @@
 """On-disk cache of computed blocks, each entry verified by its content hash before it is used.
 
+A thin layer over the project's one store, :mod:`fourbar.store` (its :class:`~fourbar.store.
+HeaderText` entries): what stays here is what is particular to the site, namely the location
+``.cache/fourbar-site/`` next to ``mkdocs.yml``, the ``FOURBAR_SITE_CACHE=0`` switch and the
+INFO line that reports a repaired entry.
+
 A block's key is the SHA-256 of (its directive text, the digest of every source file that can
 change its output: the ``fourbar`` package and this site layer). So an edit to the package or
 to a renderer invalidates exactly what it should, a warm rebuild never imports ``fourbar``, and
@@ -10,48 +15,53 @@ covers the salt, the key and the text. An entry whose header or hash does not ma
 truncated, written by another version, unreadable) is never served: the block is recomputed,
 the entry rewritten, and one INFO line says so (issue 13, item 5).
 
-The cache lives in ``.cache/fourbar-site/`` next to ``mkdocs.yml`` (git-ignored). Set
-``FOURBAR_SITE_CACHE=0`` to bypass it (reads and writes).
+Set ``FOURBAR_SITE_CACHE=0`` to bypass it (reads and writes).
 """
 
 from __future__ import annotations
 
-import hashlib
+import importlib.util
 import logging
 import os
-import tempfile
-from collections.abc import Callable, Iterable
+import sys
+from collections.abc import Callable
 from pathlib import Path
+
+
+def _load_store():
+    """:mod:`fourbar.store`, loaded from its file beside this site layer without importing the
+    ``fourbar`` package: the hooks decide which checkout's package a build shows (it must be
+    the book's, first on ``sys.path`` once ``on_config`` ran), and a warm build imports none."""
+    name = "_fourbar_store"
+    if name in sys.modules:
+        return sys.modules[name]
+    path = Path(__file__).resolve().parents[3] / "fourbar" / "store.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:  # pragma: no cover - a broken checkout
+        raise ImportError(f"fourbar.store not found at {path}")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+_store = _load_store()
+HeaderText, Store, sha256_hex, tree_digest = (
+    _store.HeaderText, _store.Store, _store.sha256_hex, _store.tree_digest)
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
 #: The first word of an entry's header: the entry format's version.
 MAGIC = "fourbar-block/2"
 
-
-def tree_digest(roots: Iterable[Path], suffixes: tuple[str, ...] = (".py", ".json")) -> str:
-    """Digest of the relative paths and bytes of every source file under ``roots``."""
-    h = hashlib.sha256()
-    for root in roots:
-        if root.is_file():
-            files = [root]
-            base = root.parent
-        else:
-            files = sorted(
-                p for p in root.rglob("*") if p.suffix in suffixes and "__pycache__" not in p.parts
-            )
-            base = root
-        for p in files:
-            h.update(str(p.relative_to(base)).encode() + b"\0")
-            h.update(p.read_bytes() + b"\0")
-    return h.hexdigest()
+__all__ = ["MAGIC", "BlockCache", "tree_digest"]
 
 
 def _short(key: str, limit: int = 60) -> str:
     return key if len(key) <= limit else key[: limit - 1] + "…"
 
 
-class BlockCache:
+class BlockCache(Store):
     """A directory of text blocks addressed by key; writes are atomic, reads are verified.
 
     The site's one cache: every computed block (equations, tables, values, figures, explorer
@@ -59,55 +69,31 @@ class BlockCache:
     what a build did (a repaired entry is a miss too)."""
 
     def __init__(self, directory: Path, salt: str, enabled: bool = True) -> None:
-        self.directory = directory
         self.salt = salt
-        self.enabled = enabled and os.environ.get("FOURBAR_SITE_CACHE", "1") != "0"
-        self.hits = 0
-        self.misses = 0
-        self.repaired = 0
+        super().__init__(
+            directory, HeaderText(MAGIC, salt), self._layout, pattern="??/*.txt",
+            enabled=enabled and os.environ.get("FOURBAR_SITE_CACHE", "1") != "0",
+            on_damaged=self._report)
+
+    def _layout(self, key: str) -> str:
+        digest = sha256_hex(f"{self.salt}\0{key}")
+        return f"{digest[:2]}/{digest}.txt"
+
+    @staticmethod
+    def _report(path: Path, key: str, why: str) -> None:
+        log.info("fourbar site: cache entry %s for %r was damaged (%s): recomputed",
+                 path.name[:12], _short(key), why)
 
     def _path(self, key: str) -> Path:
-        digest = hashlib.sha256(f"{self.salt}\0{key}".encode()).hexdigest()
-        return self.directory / digest[:2] / f"{digest}.txt"
+        return self.path(key)
 
     def _hash(self, key: str, text: str) -> str:
-        return hashlib.sha256(f"{self.salt}\0{key}\0{text}".encode()).hexdigest()
+        return self.codec.hash(key, text)
 
     def _entry(self, key: str, text: str) -> bytes:
-        return f"{MAGIC} sha256={self._hash(key, text)}\n{text}".encode()
-
-    def _read(self, path: Path, key: str) -> tuple[str | None, str]:
-        """(text, "") for a sound entry, else (None, why it is not)."""
-        try:
-            raw = path.read_bytes().decode("utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            return None, f"unreadable: {type(exc).__name__}"
-        header, sep, text = raw.partition("\n")
-        words = header.split(" ")
-        if not sep or len(words) != 2 or words[0] != MAGIC or not words[1].startswith("sha256="):
-            return None, "no valid header"
-        if words[1].removeprefix("sha256=") != self._hash(key, text):
-            return None, "content hash differs"
-        return text, ""
+        return self.codec.encode(key, text)
 
     def get_or_compute(self, key: str, compute: Callable[[], str]) -> str:
         """Return the cached text for ``key``, computing and storing it on a miss or when the
         stored entry fails its check."""
-        path = self._path(key)
-        if self.enabled and path.exists():
-            text, why = self._read(path, key)
-            if text is not None:
-                self.hits += 1
-                return text
-            self.repaired += 1
-            log.info("fourbar site: cache entry %s for %r was damaged (%s): recomputed",
-                     path.name[:12], _short(key), why)
-        self.misses += 1
-        text = compute()
-        if self.enabled:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-            with os.fdopen(fd, "wb") as f:
-                f.write(self._entry(key, text))
-            os.replace(tmp, path)
-        return text
+        return super().get_or_compute(key, compute)

@@ -87,7 +87,7 @@ def _p_plus_qc(p: float, q: float, c, s):
         return np.where(c > 0, (p + q) - q * (s * s) / (1.0 + c), (p - q) + q * (s * s) / (1.0 - c))
 
 
-def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
+def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None):
     """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
     (+1: left of P->Q). Returns its x, y and whether the triangle is flat (a toggle).
 
@@ -98,7 +98,7 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
     """
     dx = qx - px if dx is None else dx  # the caller's accurate base, if it has one
     dy = qy - py
-    d2 = dx * dx + dy * dy
+    d2 = dx * dx + dy * dy if d2 is None else d2  # (or its squared length, if it has it)
     if np.min(d2) <= (REL_TOL * scale) ** 2:  # a reduction, no boolean temporary
         bad = np.flatnonzero(np.ravel(d2) <= (REL_TOL * scale) ** 2)
         err = SingularPoseError(
@@ -130,9 +130,23 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
     if flat is not False:
         h2 = np.where(flat, 0.0, h2)
     inv = 0.5 / d2
-    g = np.sqrt(h2) * (side * inv)
     k = (r1 * r1 - r2 * r2 + d2) * inv
-    return px + k * dx - g * dy, py + k * dy + g * dx, flat
+    if np.ndim(d2) == 0:  # one angle (numpy scalars): nothing to write in place
+        g = np.sqrt(h2) * (side * inv)
+        return px + k * dx - g * dy, py + k * dy + g * dx, flat
+    g = np.sqrt(h2)
+    g *= inv  # g of the docstring is side * this: the side picks the signs below (exactly)
+    kx = k * dx
+    kx += px
+    ky = np.multiply(k, dy, out=k)
+    ky += py
+    if side > 0:
+        kx -= g * dy
+        ky += np.multiply(g, dx, out=g)
+    else:
+        kx += g * dy
+        ky -= np.multiply(g, dx, out=g)
+    return kx, ky, flat
 
 
 def _points(a, th, driver: int, sigma: int):
@@ -148,10 +162,12 @@ def _points(a, th, driver: int, sigma: int):
     if driver == 1:
         bx, by = a1 * c, a1 * s
         dx = a4 - bx
-        if np.min(dx * dx + by * by) < SHORT_BASE * scale * scale:
+        d2 = dx * dx + by * by
+        if np.min(d2) < SHORT_BASE * scale * scale:
             dx = _p_plus_qc(a4, -a1, c, s)
-        cx, cy, toggle = _apex(bx, by, a2, a4, zero, a3, -sigma, scale, dx)
-        d2, sides = None if toggle is False else dx * dx + by * by, (a1, a4)
+            d2 = dx * dx + by * by
+        cx, cy, toggle = _apex(bx, by, a2, a4, zero, a3, -sigma, scale, dx, d2)
+        sides = (a1, a4)
     elif driver == 4:
         cx, cy = a4 + a3 * c, a3 * s
         if np.min(cx * cx + cy * cy) < SHORT_BASE * scale * scale:
@@ -318,14 +334,38 @@ def angles_from_points(
         phi = np.arctan2(cy - by, cx - bx)
     if out is None:
         out = np.empty(np.shape(th) + (4,))
-    out[..., 0] = t1
-    np.subtract(phi, t1, out=out[..., 1])
-    np.subtract(t4, phi, out=out[..., 2])
-    out[..., 2] += np.pi
-    out[..., 3] = t4
-    out[..., driver - 1] = th  # the driver's angle is given exactly, not recomputed
-    out -= TWO_PI * np.floor(out * (1.0 / TWO_PI))  # into [0, 2 pi): np.mod's values, faster
+    # each angle reduced to [0, 2 pi) (x - 2 pi floor(x / 2 pi): np.mod's values, faster) in
+    # contiguous scratch and written to its column once (strided passes are the slow ones); the
+    # driver's column is the given angle exactly, not recomputed
+    shape = np.shape(th)
+    buf, tmp = np.empty(shape), np.empty(shape)
+    for col in range(4):
+        if col == driver - 1:
+            _wrap_into(th, out[..., col], tmp, check=True)
+            continue
+        if col == 0:
+            src = t1
+        elif col == 3:
+            src = t4
+        elif col == 1:
+            src = np.subtract(phi, t1, out=buf)
+        else:
+            src = np.subtract(t4, phi, out=buf)
+            src += np.pi
+        _wrap_into(src, out[..., col], tmp)
     return out
+
+
+def _wrap_into(x, out: NDArray, tmp: NDArray, check: bool = False) -> None:
+    """out = x - 2 pi floor(x / 2 pi), in [0, 2 pi), with ``tmp`` as scratch (same shape as
+    ``x``). With ``check``, an ``x`` already in range (a given angle) is copied as it is."""
+    if check and np.ndim(x) and 0.0 <= np.min(x) and np.max(x) < TWO_PI:
+        out[...] = x
+        return
+    np.multiply(x, 1.0 / TWO_PI, out=tmp)
+    np.floor(tmp, out=tmp)
+    tmp *= TWO_PI
+    np.subtract(x, tmp, out=out)
 
 
 def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int) -> NDArray:

@@ -91,8 +91,16 @@ def _assignment_scale(quick: bool, reps: int) -> dict:
     from bench_assign import run_once
 
     with tempfile.TemporaryDirectory() as tmp:
-        return run_once(2000 if quick else 100000, "velocity", "crank-rocker",
-                        Path(tmp) / "out")
+        res = run_once(2000 if quick else ASSIGN_STUDENTS, "velocity", "crank-rocker",
+                       Path(tmp) / "out")
+    res["wall_ms_per_student"] = 1e3 * res["wall_s"] / res["count"]
+    res["cpu_ms_per_student"] = 1e3 * res["cpu_s"] / res["count"]
+    return res
+
+
+#: Class size of the assignment part in a full run (``--students``; the README's 10^5 figure
+#: is ``python scripts/bench_assign.py --count 100000``).
+ASSIGN_STUDENTS = 10_000
 
 
 EXTRA_PARTS["extrema_latency"] = _extrema_latency
@@ -638,8 +646,11 @@ def bench_symbolic() -> dict:
 
 
 def _copy_book(dst: Path) -> None:
-    ignore = shutil.ignore_patterns("__pycache__", ".cache", "*.pyc")
-    shutil.copy2(ROOT / "mkdocs.yml", dst / "mkdocs.yml")
+    """The book's sources (and the wheel's: pyproject.toml, README.md), without any cache."""
+    ignore = shutil.ignore_patterns("__pycache__", ".cache", "*.pyc", "*.egg-info")
+    for f in ("mkdocs.yml", "pyproject.toml", "README.md"):
+        if (ROOT / f).exists():
+            shutil.copy2(ROOT / f, dst / f)
     for d in ("docs", "lectures", "fourbar", "scripts"):
         if (ROOT / d).exists():
             shutil.copytree(ROOT / d, dst / d, ignore=ignore)
@@ -650,40 +661,82 @@ def _tree_bytes(root: Path) -> dict[str, bytes]:
             if p.is_file()}
 
 
-def bench_site() -> dict:
+def load_average() -> float | None:
+    """The 1-minute load average (the machine is shared: every measurement carries it)."""
+    try:
+        return os.getloadavg()[0]
+    except OSError:
+        return None
+
+
+#: Environment variables that would let a "cold" build find a cache: dropped for every build.
+_CACHE_ENV = ("FOURBAR_SITE_CACHE", "FOURBAR_SITE_CACHE_DIR", "FOURBAR_SITE_PLAIN")
+
+
+def _site_round(mkdocs: str, tmp: Path) -> dict:
+    """One cold build (a fresh copy of the book: no symbolic cache, no site cache, no KaTeX
+    cache, no kept wheel), then a warm and a plain build of the same copy, back to back."""
+    book = tmp / "book"
+    book.mkdir()
+    _copy_book(book)
+    (tmp / "fourbar-cache").mkdir()
+    base_env = {k: v for k, v in os.environ.items() if k not in _CACHE_ENV}
+    base_env["FOURBAR_CACHE"] = str(tmp / "fourbar-cache")
+    runs = (("cold", "site-cold", {}, ["--strict"]),
+            ("warm", "site-warm", {}, ["--strict"]),
+            ("plain", "site-plain", {"FOURBAR_SITE_PLAIN": "1"}, []))
+    res: dict = {"status": "ok"}
+    for label, out, extra_env, flags in runs:
+        env = {**base_env, **extra_env}
+        res[f"{label}_load"] = load_average()
+        t0, c0 = time.perf_counter(), _children_cpu()
+        p = subprocess.run([mkdocs, "build", "-q", *flags, "-d", str(tmp / out)],
+                           cwd=book, env=env, capture_output=True, text=True, timeout=1800)
+        dt = time.perf_counter() - t0
+        if p.returncode != 0:
+            tail = (p.stderr.strip().splitlines() or ["?"])[-1]
+            return {**res, f"{label}_s": None, "status": f"{label} build failed: {tail}"}
+        res[f"{label}_s"] = dt
+        res[f"{label}_cpu_s"] = _children_cpu() - c0
+    cold, warm = _tree_bytes(tmp / "site-cold"), _tree_bytes(tmp / "site-warm")
+    res["cold_warm_identical"] = cold == warm
+    res["pages"] = sum(1 for k in cold if k.endswith(".html"))
+    res["cold_over_warm"] = res["cold_s"] / res["warm_s"]
+    res["cold_over_warm_cpu"] = res["cold_cpu_s"] / res["warm_cpu_s"]
+    res["warm_over_plain"] = res["warm_s"] / res["plain_s"]
+    res["cold_over_plain"] = res["cold_s"] / res["plain_s"]
+    return res
+
+
+def _children_cpu() -> float:
+    """CPU seconds used by finished child processes (and theirs) so far."""
+    import resource
+
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def bench_site(rounds: int = 2) -> dict:
+    """Cold, warm and plain strict builds, ``rounds`` times (each round in a fresh copy), as
+    wall and CPU seconds with the load average at the start of each build; the summary is the
+    median over rounds of each ratio (cold / warm is the issue's target, at most 6)."""
     if not (ROOT / "mkdocs.yml").exists():
         return {"status": "not available (no mkdocs.yml)"}
     mkdocs = _tool("mkdocs")
     if mkdocs is None:
         return {"status": "not available (mkdocs not installed)"}
-    res: dict = {"status": "ok"}
-    with tempfile.TemporaryDirectory(prefix="fourbar-bench-site-") as tmp:
-        book = Path(tmp) / "book"
-        book.mkdir()
-        _copy_book(book)
-        # a fresh symbolic cache too, so that "cold" derives everything
-        (Path(tmp) / "fourbar-cache").mkdir()
-        base_env = {**os.environ, "FOURBAR_CACHE": str(Path(tmp) / "fourbar-cache")}
-        runs = (("cold", "site-cold", {}, ["--strict"]),
-                ("warm", "site-warm", {}, ["--strict"]),
-                ("plain", "site-plain", {"FOURBAR_SITE_PLAIN": "1"}, []))
-        for label, out, extra_env, flags in runs:
-            env = {**base_env, **extra_env}
-            t0 = time.perf_counter()
-            p = subprocess.run([mkdocs, "build", "-q", *flags, "-d", str(Path(tmp) / out)],
-                               cwd=book, env=env, capture_output=True, text=True, timeout=1800)
-            dt = time.perf_counter() - t0
-            if p.returncode != 0:
-                tail = (p.stderr.strip().splitlines() or ["?"])[-1]
-                res[f"{label}_s"] = None
-                res["status"] = f"{label} build failed: {tail}"
-                return res
-            res[f"{label}_s"] = dt
-        cold, warm = _tree_bytes(Path(tmp) / "site-cold"), _tree_bytes(Path(tmp) / "site-warm")
-        res["cold_warm_identical"] = cold == warm
-        res["pages"] = sum(1 for k in cold if k.endswith(".html"))
-    res["warm_over_plain"] = res["warm_s"] / res["plain_s"]
-    res["cold_over_plain"] = res["cold_s"] / res["plain_s"]
+    per = []
+    for _ in range(rounds):
+        with tempfile.TemporaryDirectory(prefix="fourbar-bench-site-") as tmp:
+            r = _site_round(mkdocs, Path(tmp))
+        if r["status"] != "ok":
+            return r
+        per.append(r)
+    res: dict = {"status": "ok", "rounds": per, "pages": per[0]["pages"],
+                 "cold_warm_identical": all(r["cold_warm_identical"] for r in per)}
+    for k in ("cold_s", "warm_s", "plain_s", "cold_over_warm", "cold_over_warm_cpu",
+              "warm_over_plain", "cold_over_plain"):
+        res[k] = statistics.median(r[k] for r in per)
     return res
 
 
@@ -926,7 +979,27 @@ def report_text(res: dict) -> str:
         for a, e in res["extrema"].items():
             lines.append(f"{a:20s} {1e3 * e['fourbar_extrema_s']:11.2f} "
                          f"{1e3 * e['dense_grid_s']:9.1f} {e['speedup']:8.1f} {e['agree']!s:>6s}")
-    for part in ("symbolic", "site", "assignment"):
+    if "site" in res and res["site"].get("rounds"):
+        lines.append("")
+        lines.append("site builds (wall s, CPU s, load at start): cold / warm / plain")
+        for k, r in enumerate(res["site"]["rounds"], start=1):
+            lines.append(f"  round {k}: " + " / ".join(
+                f"{r[f'{x}_s']:.2f} s, {r[f'{x}_cpu_s']:.2f} s cpu, load {r[f'{x}_load']:.2f}"
+                for x in ("cold", "warm", "plain"))
+                + f"; cold/warm {r['cold_over_warm']:.2f}, identical {r['cold_warm_identical']}")
+        st = res["site"]
+        lines.append(f"  median: cold/warm {st['cold_over_warm']:.2f} (CPU "
+                     f"{st['cold_over_warm_cpu']:.2f}), warm/plain {st['warm_over_plain']:.2f}, "
+                     f"cold/plain {st['cold_over_plain']:.2f}; {st['pages']} pages")
+    elif "site" in res:
+        lines.append(f"site: {res['site'].get('status')}")
+    for name in EXTRA_PARTS:
+        if name in res and isinstance(res[name], dict):
+            lines.append("")
+            lines.append(f"{name}: " + ", ".join(
+                f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}"
+                for k, v in res[name].items() if not isinstance(v, (dict, list))))
+    for part in ("symbolic", "assignment"):
         if part in res:
             lines.append("")
             items = res[part].items()
@@ -941,6 +1014,17 @@ def report_text(res: dict) -> str:
             lines.append(f"  {name:40s} {s:8.4f}  {p['over_closed_form'][name]:6.2f}x")
     for part, why in res.get("skipped_parts", {}).items():
         lines.append(f"{part}: skipped: {why}")
+    if res.get("load"):
+        lines.append("")
+        lines.append("load average (1 min) before/after each part: " + ", ".join(
+            f"{k} {v['before']:.2f}/{v['after']:.2f}" for k, v in res["load"].items()
+            if v["before"] is not None and v["after"] is not None))
+    if res.get("targets"):
+        lines.append("")
+        lines.append("targets (issue 21):")
+        for t in res["targets"]:
+            lines.append(f"  {t['target']:66s} {t['value']:7.3f} {t['bound']:>7s}  "
+                         f"{'met' if t['met'] else 'NOT met'}")
     return "\n".join(lines)
 
 
@@ -953,7 +1037,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--parts", default=",".join(PARTS),
                     help=f"comma-separated subset of {','.join(PARTS)}")
     ap.add_argument("--reps", type=int, default=None, help="repetitions (median is reported)")
+    ap.add_argument("--site-rounds", type=int, default=2,
+                    help="cold/warm/plain build rounds, each in a fresh copy (default 2)")
+    ap.add_argument("--students", type=int, default=None,
+                    help=f"class size of the assignment_scale part (default {ASSIGN_STUDENTS})")
     args = ap.parse_args(argv)
+    if args.students:
+        globals()["ASSIGN_STUDENTS"] = args.students
     parts = [p.strip() for p in args.parts.split(",") if p.strip()]
     bad = [p for p in parts if p not in PARTS and p not in EXTRA_PARTS]
     if bad or args.reps is not None and args.reps < 1:
@@ -961,7 +1051,52 @@ def main(argv: list[str] | None = None) -> int:
               else "bench: --reps must be at least 1", file=sys.stderr)
         return 2
     reps = args.reps or (3 if args.quick else 7)
-    res: dict = {"machine": machine(), "quick": args.quick, "skipped_parts": {}}
+    res: dict = {"machine": machine(), "quick": args.quick, "skipped_parts": {}, "load": {}}
+    _run_parts(args, parts, reps, res)
+    res["targets"] = targets(res)
+    if args.json:
+        print(json.dumps(res, indent=1, sort_keys=True, default=float))
+    else:
+        print(report_text(res))
+    return 0
+
+
+#: The issue's targets (issue 21), as (name, where in the results, comparison, bound).
+TARGETS = (
+    ("analyze per call / plain-Python baseline", ("latency", "analyze_over_baseline"), "<=", 3.0),
+    ("one-angle sweep / plain-Python baseline", ("latency", "sweep1_over_baseline"), "<=", 10.0),
+    ("10^6 kernel: numpy closed form / fourbar (CPU)",
+     ("latency", "sweep", "1000000", "numpy_over_fourbar"), ">=", 0.8),
+    ("10^6 kernel: fourbar / numpy closed form rate (wall, round-robin)",
+     ("kernel_details", "fourbar_over", "numpy_closed_form"), ">=", 0.8),
+    ("cold strict build / warm strict build (wall)", ("site", "cold_over_warm"), "<=", 6.0),
+)
+
+
+def targets(res: dict) -> list[dict]:
+    """Each target of :data:`TARGETS` that this run measured: the value and whether it is met."""
+    out = []
+    for name, path, op, bound in TARGETS:
+        v = res
+        for k in path:
+            v = v.get(k) if isinstance(v, dict) else None
+        if isinstance(v, (int, float)):
+            met = v <= bound if op == "<=" else v >= bound
+            out.append({"target": name, "value": v, "bound": f"{op} {bound:g}", "met": met})
+    return out
+
+
+def _run_parts(args, parts: list[str], reps: int, res: dict) -> None:
+    """Run the chosen parts in order, each with the load average before and after it."""
+    for part in [*PARTS, *EXTRA_PARTS]:
+        if part in parts:
+            before = load_average()
+            _run_part(part, args, reps, res)
+            res["load"][part] = {"before": before, "after": load_average()}
+
+
+def _run_part(part: str, args, reps: int, res: dict) -> None:
+    parts = [part]
     if "kernel" in parts:
         details = bench_kernel(args.quick, not args.no_peers, reps)
         res["kernel"] = details["rates"]  # {"fourbar": rate, ...}, configurations per second
@@ -976,7 +1111,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.quick:
             res["skipped_parts"]["site"] = "--quick (three mkdocs builds)"
         else:
-            res["site"] = bench_site()
+            res["site"] = bench_site(max(1, args.site_rounds))
     if "assignment" in parts:
         if args.quick:
             res["skipped_parts"]["assignment"] = "--quick (1000 students take ~10 s)"
@@ -987,11 +1122,6 @@ def main(argv: list[str] | None = None) -> int:
     for name, fn in EXTRA_PARTS.items():  # parts registered by other modules (hook point)
         if name in parts:
             res[name] = fn(args.quick, reps)
-    if args.json:
-        print(json.dumps(res, indent=1, sort_keys=True, default=float))
-    else:
-        print(report_text(res))
-    return 0
 
 
 if __name__ == "__main__":

@@ -87,3 +87,29 @@ def test_peer_agrees_when_installed(peer, with_peers):
     d = details["agreement_vs_closed_form"][peer]
     assert d["theta4_rad"] < 1e-6 and d["omega4_rel"] < 1e-6 and d["alpha4_rel"] < 1e-6
     assert res["kernel"][peer] > 0
+
+
+def test_every_part_carries_the_load_and_the_targets_are_judged(core):
+    """Issue 21: each measurement comes with the load average, and the targets are reported
+    (met or not) from the run's own ratios: no timing is asserted here."""
+    assert set(core["load"]) == {"kernel", "extrema"}
+    for v in core["load"].values():
+        assert set(v) == {"before", "after"}
+    names = [t["target"] for t in core["targets"]]
+    assert any("10^6 kernel" in n for n in names)
+    for t in core["targets"]:
+        assert isinstance(t["met"], bool) and t["bound"][:2] in ("<=", ">=")
+
+
+def test_targets_are_read_from_the_results():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bench_mod", BENCH)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    res = {"latency": {"analyze_over_baseline": 2.5, "sweep1_over_baseline": 12.0},
+           "site": {"cold_over_warm": 5.0}}
+    got = {t["target"]: t["met"] for t in bench.targets(res)}
+    assert got == {"analyze per call / plain-Python baseline": True,
+                   "one-angle sweep / plain-Python baseline": False,
+                   "cold strict build / warm strict build (wall)": True}

@@ -140,3 +140,56 @@ def test_both_caches_are_the_one_store():
     assert sitecache.Store.__qualname__ == S.Store.__qualname__
     assert isinstance(symcache.store_for("symbolic"), S.Store)
     assert os.path.samefile(sitecache._store.__file__, S.__file__)
+
+
+# --- the cold build's prefetch child ---------------------------------------------------------
+
+
+def _prefetch():
+    import site_fixtures
+
+    assert site_fixtures.ROOT.is_dir()  # importing it puts scripts/site on the path
+    from fourbar_site import prefetch
+
+    return prefetch
+
+
+def test_prefetch_waits_for_each_stage_and_then_for_the_end():
+    import subprocess
+    import sys
+
+    pf = _prefetch()
+    child = subprocess.Popen([sys.executable, "-c", "print('symbolic', flush=True); "
+                              "print('report', flush=True)"], stdout=subprocess.PIPE, text=True)
+    p = pf.Prefetch(child)
+    p.wait("symbolic")
+    assert "symbolic" in p.done
+    p.wait("report")
+    assert p.done == {"symbolic", "report"}
+    p.close()
+    assert p.proc is None and child.returncode == 0
+    p.wait("report")  # after the end: returns at once
+
+
+def test_a_failed_prefetch_child_leaves_the_work_to_the_build():
+    import subprocess
+    import sys
+
+    pf = _prefetch()
+    child = subprocess.Popen([sys.executable, "-c", "raise SystemExit(3)"],
+                             stdout=subprocess.PIPE, text=True)
+    p = pf.Prefetch(child)
+    p.wait("symbolic")  # the child ended without the stage: wait returns, nothing done
+    assert p.done == set() and p.proc is None and child.returncode == 3
+
+
+def test_no_prefetch_when_switched_off_or_when_the_report_is_cached(tmp_path, monkeypatch):
+    pf = _prefetch()
+    monkeypatch.setenv("FOURBAR_SITE_PREFETCH", "0")
+    assert pf.start(tmp_path).proc is None
+    monkeypatch.setenv("FOURBAR_SITE_PREFETCH", "1")
+    monkeypatch.setenv("FOURBAR_CACHE", str(tmp_path / "c"))
+    from fourbar.paper.verify import report_key
+
+    symcache.store("report", report_key(), [{"id": "x"}])
+    assert pf.start(tmp_path).proc is None

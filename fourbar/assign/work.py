@@ -4,6 +4,8 @@ A :class:`Work` holds a variant's parameters (``links``, ``theta1``, ``mode``, `
 ``alpha1``), the :class:`~fourbar.Linkage`, the analysed :class:`~fourbar.State` at the given
 pose and, computed only when a question asks for it, the extreme velocity ratios of the variant's
 assembly mode. Question answers and worked steps read from it, so a variant is solved once.
+The pose itself is the package's one record, :attr:`Work.state` (a :class:`fourbar.State`);
+``Work`` adds only the givens and the variant's own derived quantities.
 """
 
 from __future__ import annotations

@@ -8,50 +8,24 @@ Geometry comes from the package (:func:`fourbar.analyze` and
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Arc, FancyArrowPatch
 from matplotlib.text import Annotation
 
-from fourbar import Linkage, analyze
+from fourbar import Linkage, State, analyze
 from fourbar.content import style
-from fourbar.kinematics.centres import ICV_NAMES, icv_homogeneous
+from fourbar.kinematics.centres import ICV_NAMES
 
-
-@dataclass(frozen=True)
-class Config:
-    """One configuration, in the numbers the figures need.
-
-    Attributes
-    ----------
-    theta : dict[int, float]
-        theta1..theta4 in degrees (from :func:`fourbar.analyze`).
-    ratios : dict[tuple[int, int], float]
-        The twelve velocity ratios.
-    hom : dict[str, ndarray]
-        The six instant centres as homogeneous points (W = 0 at infinity).
-    """
-
-    linkage: Linkage
-    mode: str
-    theta: dict[int, float]
-    ratios: dict[tuple[int, int], float]
-    hom: dict[str, np.ndarray]
-
-    def point(self, name: str) -> tuple[float, float] | None:
-        """Cartesian position of a centre, ``None`` at infinity."""
-        x, y, w = self.hom[name]
-        return None if w == 0.0 else (float(x / w), float(y / w))
+#: One configuration, in the numbers the figures need: the package's one record of a pose,
+#: :class:`fourbar.State` (``theta``, ``ratios``, the homogeneous centres ``hom``, ``point``).
+Config = State
 
 
 def config(linkage: Linkage, theta1: float, mode: str = "minus") -> Config:
     """The configuration at input angle theta1 (degrees) in the given assembly mode."""
-    st = analyze(linkage, theta1, driver=1, mode=mode)
-    th = np.radians([st.theta[i] for i in range(1, 5)])
-    hom = {k: np.asarray(v, dtype=float) for k, v in icv_homogeneous(linkage.a, th).items()}
-    return Config(linkage, st.mode, st.theta, st.ratios, hom)
+    return analyze(linkage, theta1, driver=1, mode=mode)
 
 
 def equal_view(ax: Axes, xlim: tuple[float, float], ylim: tuple[float, float]) -> None:

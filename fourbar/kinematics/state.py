@@ -69,6 +69,12 @@ def _number(name: str, value: object, limit: float = math.inf) -> float:
 class State:
     """Everything about one configuration. Angles in degrees, rates in rad/s and rad/s^2.
 
+    The one record of "a linkage in a pose with its rates" (issue 10): :func:`analyze` makes
+    it; the CLI, the content layer (``fourbar.content.draw.Config`` is this class), the
+    assignments (``fourbar.assign.work.Work.state``) and the book's named numbers read it;
+    :meth:`Sweep.state` gives one pose of a sweep as one. :class:`~fourbar.kinematics.position.
+    Pose` (from :func:`~fourbar.kinematics.position.solve`) is its angles-only view.
+
     Attributes
     ----------
     theta, v, omega, alpha : dict[int, float]
@@ -119,6 +125,21 @@ class State:
     def collineation(self) -> dict | None:
         """The collineation axis through P13 and P24 (computed on first use)."""
         return _scaled_axis(centres.collineation_axis(None, None, self._hom), self._size)
+
+    @cached_property
+    def hom(self) -> dict[str, NDArray]:
+        """The six instant centres as homogeneous points (X, Y, W) in the linkage's units,
+        W = 0 for a centre at infinity (Eqs. 21, 24-26, by
+        :func:`~fourbar.kinematics.centres.icv_homogeneous` on the given lengths; computed
+        on first use). What the figures draw lines through."""
+        th = np.radians([self.theta[i] for i in range(1, 5)])
+        return {k: np.asarray(v, dtype=float)
+                for k, v in centres.icv_homogeneous(self.linkage.a, th).items()}
+
+    def point(self, name: str) -> tuple[float, float] | None:
+        """Cartesian position of the centre ``name`` from :attr:`hom`, ``None`` at infinity."""
+        x, y, w = self.hom[name]
+        return None if w == 0.0 else (float(x / w), float(y / w))
 
     @property
     def grashof(self) -> str:
@@ -378,6 +399,15 @@ class Sweep:
         """theta_i'/theta_j' along the sweep."""
         with np.errstate(divide="ignore", invalid="ignore"):
             return self.m[..., i - 1] / self.m[..., j - 1]
+
+    def state(self, k: int | tuple[int, ...]) -> State:
+        """Pose ``k`` of the sweep as the one record, :class:`State` (by :func:`analyze` at
+        that driver angle, rate and acceleration: the same numbers to rounding, plus the
+        instant centres, ratios and flags a sweep does not keep)."""
+        d = self.driver - 1
+        t = float(self.theta[k][d])
+        return analyze(self.linkage, t if self.degrees else math.degrees(t), self.driver,
+                       self.mode, float(self.omega[k][d]), float(self.alpha[k][d]))
 
 
 def sweep(

@@ -51,7 +51,7 @@ HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from fourbar_site import directives, downloads, pack, registry  # noqa: E402
+from fourbar_site import directives, downloads, pack, prefetch, registry  # noqa: E402
 from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 from html_fixes import fix as fix_html  # noqa: E402
@@ -120,6 +120,10 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
         bundle = HERE.parents[1] / "docs" / "assets" / "katex" / "katex.min.js"
     _state["katex"] = Katex(bundle, katex_cache)
     _state["formulas"] = 0
+    if _state.get("prefetch") is not None:
+        _state["prefetch"].close()
+    # a cold build: derivations and the verification report computed beside it, once
+    _state["prefetch"] = prefetch.Prefetch(None) if _plain() else prefetch.start(root)
     ed = edition()
     _state["edition"] = ed
     config.extra["fourbar_edition"] = ed
@@ -273,6 +277,9 @@ def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:
 
 def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Files) -> str:
     seen: set[str] = set()
+    _state["prefetch"].wait("symbolic")  # not computed a second time here
+    if "fourbar:verify" in markdown:
+        _state["prefetch"].wait("report")
     if page.file.src_uri == "run.md" and _state.get("wheel") is not None:
         import fourbar
 
@@ -331,6 +338,7 @@ def on_post_template(output_content: str, template_name: str, config: MkDocsConf
 
 
 def on_post_build(config: MkDocsConfig) -> None:
+    _state["prefetch"].close()
     cache: BlockCache = _state["cache"]
     log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)
     katex: Katex = _state["katex"]
@@ -340,5 +348,7 @@ def on_post_build(config: MkDocsConfig) -> None:
 
 
 def on_build_error(error: Exception) -> None:
+    if _state.get("prefetch") is not None:
+        _state["prefetch"].close()
     if _state.get("katex") is not None:
         _state["katex"].close()

@@ -1028,11 +1028,80 @@ def report_text(res: dict) -> str:
     return "\n".join(lines)
 
 
+def _ratio(x, digits: int = 2) -> str:
+    return "-" if x is None else f"{x:.{digits}f}"
+
+
+def report_markdown(res: dict) -> str:
+    """The README's benchmark table from one run (``--markdown``): every figure with the load
+    average of its part, so the table is printed, not typed."""
+    load = res.get("load", {})
+
+    def at(part: str) -> str:
+        v = load.get(part) or {}
+        b, a = v.get("before"), v.get("after")
+        return "" if b is None or a is None else f" (load {b:.1f}-{a:.1f})"
+
+    rows = ["| figure | measured | target |", "|---|---:|---|"]
+    k = res.get("kernel_details")
+    if k:
+        cf = k["fourbar_over"].get("numpy_closed_form")
+        rows.append(f"| 10^6 kernel, wall, interleaved{at('kernel')}: fourbar / numpy closed form "
+                    f"| {_ratio(cf)} ({_fmt_rate(k['rates']['fourbar'])} configurations/s) "
+                    "| >= 0.8 |")
+        for peer in ("pylinkage", "mechanism"):
+            r = k["fourbar_over"].get(peer)
+            if r is not None:
+                rows.append(f"| fourbar / {peer} (same run) | {r:.3g} | reported |")
+    lat = res.get("latency")
+    if lat:
+        rows.append(f"| `analyze` one pose{at('latency')}, CPU / plain-Python baseline | "
+                    f"{_ratio(lat['analyze_over_baseline'])} ({1e6 * lat['analyze_s']:.1f} us vs "
+                    f"{1e6 * lat['plain_python_baseline_s']:.1f} us) | <= 3 |")
+        rows.append(f"| `sweep` of one angle / plain-Python baseline | "
+                    f"{_ratio(lat['sweep1_over_baseline'])} ({1e6 * lat['sweep1_s']:.1f} us) "
+                    "| <= 10 |")
+        for n, d in lat["sweep"].items():
+            target = ">= 0.8" if n == "1000000" else "reported"
+            rows.append(f"| `sweep` N = {int(n):,}: numpy closed form / fourbar, CPU | "
+                        f"{_ratio(d['numpy_over_fourbar'])} ({d['fourbar_s']:.3g} s) | {target} |")
+    site = res.get("site")
+    if site and site.get("rounds"):
+        for i, r in enumerate(site["rounds"], start=1):
+            rows.append(
+                f"| strict build round {i}, cold (no caches at all) / warm / plain mkdocs, wall "
+                f"(load {r['cold_load']:.1f} / {r['warm_load']:.1f} / {r['plain_load']:.1f}) | "
+                f"{r['cold_s']:.1f} s / {r['warm_s']:.2f} s / {r['plain_s']:.2f} s; cold/warm "
+                f"{r['cold_over_warm']:.1f} (CPU {r['cold_over_warm_cpu']:.1f}) "
+                "| cold <= 6x warm |")
+        rows.append(f"| warm / plain (median) | {_ratio(site['warm_over_plain'])}; cold and warm "
+                    f"byte-identical: {site['cold_warm_identical']} | < 1.5 |")
+    ex = res.get("extrema_latency")
+    if ex:
+        rows.append(f"| extrema over {ex['linkages']} random linkages{at('extrema_latency')} | "
+                    f"median {ex['median_ms']:.1f} ms, worst {ex['worst_ms']:.0f} ms (CPU median "
+                    f"{ex['cpu_median_ms']:.1f} ms, worst {ex['cpu_worst_ms']:.0f} ms) | "
+                    "median < 50 ms, worst < 0.5 s |")
+    sym = res.get("symbolic")
+    if sym and sym.get("status") == "ok":
+        rows.append(f"| all derivations, cold / warm process{at('symbolic')} | "
+                    f"{sym['cold_s']:.1f} s / {sym['warm_s']:.2f} s | < 10 s / < 0.5 s |")
+    asg = res.get("assignment_scale")
+    if asg:
+        rows.append(f"| {asg['count']:,}-student assignment{at('assignment_scale')} | "
+                    f"{asg['wall_ms_per_student']:.2f} ms wall, {asg['cpu_ms_per_student']:.2f} ms"
+                    f" CPU per student ({asg['wall_s']:.1f} s, peak {asg['peak_rss_mb']:.0f} MB) "
+                    "| 10^5 in < 2 min |")
+    return "\n".join(rows)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true",
                     help="smaller sizes, no site build or assignments (< 30 s)")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
+    ap.add_argument("--markdown", metavar="JSON", help="print the README's table from the JSON "
+                    "of an earlier run (no measuring)")
     ap.add_argument("--no-peers", action="store_true", help="skip mechanism and pylinkage")
     ap.add_argument("--parts", default=",".join(PARTS),
                     help=f"comma-separated subset of {','.join(PARTS)}")
@@ -1042,6 +1111,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--students", type=int, default=None,
                     help=f"class size of the assignment_scale part (default {ASSIGN_STUDENTS})")
     args = ap.parse_args(argv)
+    if args.markdown:
+        try:
+            print(report_markdown(json.loads(Path(args.markdown).read_text(encoding="utf-8"))))
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            print(f"bench: cannot read {args.markdown}: {exc}", file=sys.stderr)
+            return 2
+        return 0
     if args.students:
         globals()["ASSIGN_STUDENTS"] = args.students
     parts = [p.strip() for p in args.parts.split(",") if p.strip()]

@@ -113,3 +113,19 @@ def test_targets_are_read_from_the_results():
     assert got == {"analyze per call / plain-Python baseline": True,
                    "one-angle sweep / plain-Python baseline": False,
                    "cold strict build / warm strict build (wall)": True}
+
+
+def test_the_readme_table_is_printed_from_a_run(core, tmp_path):
+    """``--markdown`` turns a run's JSON into the README's table (nothing typed by hand)."""
+    import json
+
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(core), encoding="utf-8")
+    p = subprocess.run([sys.executable, str(BENCH), "--markdown", str(path)],
+                       capture_output=True, text=True, check=True)
+    lines = p.stdout.strip().splitlines()
+    assert lines[0] == "| figure | measured | target |"
+    assert any("10^6 kernel" in line and "(load " in line for line in lines)
+    bad = subprocess.run([sys.executable, str(BENCH), "--markdown", str(tmp_path / "no.json")],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1

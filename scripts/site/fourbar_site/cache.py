@@ -93,6 +93,16 @@ class BlockCache(Store):
     def _entry(self, key: str, text: str) -> bytes:
         return self.codec.encode(key, text)
 
+    def _read(self, path: Path, key: str) -> tuple[str | None, str]:
+        """(text, "") for a sound entry at ``path``, else (None, why it is not)."""
+        try:
+            raw = _store.read_bounded(path, self.max_bytes)
+            if raw is None:
+                return None, "absent"
+            return self.codec.decode(key, raw), ""
+        except _store.Damaged as exc:
+            return None, str(exc)
+
     def get_or_compute(self, key: str, compute: Callable[[], str]) -> str:
         """Return the cached text for ``key``, computing and storing it on a miss or when the
         stored entry fails its check."""

@@ -72,8 +72,8 @@ class State:
     The one record of "a linkage in a pose with its rates" (issue 10): :func:`analyze` makes
     it; the CLI, the content layer (``fourbar.content.draw.Config`` is this class), the
     assignments (``fourbar.assign.work.Work.state``) and the book's named numbers read it;
-    :meth:`Sweep.state` gives one pose of a sweep as one. :class:`~fourbar.kinematics.position.
-    Pose` (from :func:`~fourbar.kinematics.position.solve`) is its angles-only view.
+    :meth:`Sweep.state` gives one pose of a sweep as one. ``Pose`` (from
+    :func:`~fourbar.kinematics.position.solve`) is its angles-only view.
 
     Attributes
     ----------

@@ -1,7 +1,7 @@
 """On-disk cache of computed blocks, each entry verified by its content hash before it is used.
 
-A thin layer over the project's one store, :mod:`fourbar.store` (its :class:`~fourbar.store.
-HeaderText` entries): what stays here is what is particular to the site, namely the location
+A thin layer over the project's one store, :mod:`fourbar.store` (its ``HeaderText``
+entries): what stays here is what is particular to the site, namely the location
 ``.cache/fourbar-site/`` next to ``mkdocs.yml``, the ``FOURBAR_SITE_CACHE=0`` switch and the
 INFO line that reports a repaired entry.
 

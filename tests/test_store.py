@@ -191,5 +191,11 @@ def test_no_prefetch_when_switched_off_or_when_the_report_is_cached(tmp_path, mo
     monkeypatch.setenv("FOURBAR_CACHE", str(tmp_path / "c"))
     from fourbar.paper.verify import report_key
 
+    book = tmp_path / "book"
+    (book / "docs").mkdir(parents=True)
+    (book / "docs" / "index.md").write_text("# A book without the report\n")
+    assert not pf.wanted([book / "docs"]) and pf.start(book).proc is None
+    (book / "docs" / "v.md").write_text("<!-- fourbar:verify -->\n")
+    assert pf.wanted([book / "docs"])
     symcache.store("report", report_key(), [{"id": "x"}])
-    assert pf.start(tmp_path).proc is None
+    assert pf.start(book).proc is None  # the report is cached: nothing to do

@@ -123,7 +123,8 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     if _state.get("prefetch") is not None:
         _state["prefetch"].close()
     # a cold build: derivations and the verification report computed beside it, once
-    _state["prefetch"] = prefetch.Prefetch(None) if _plain() else prefetch.start(root)
+    _state["prefetch"] = prefetch.Prefetch(None) if _plain() else prefetch.start(
+        root, [Path(config.docs_dir), root / LECTURES])
     ed = edition()
     _state["edition"] = ed
     config.extra["fourbar_edition"] = ed

@@ -20,6 +20,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 
 #: The stages the child reports, in order.
@@ -73,10 +74,23 @@ class Prefetch:
             proc.stdout.close()
 
 
-def start(root: Path) -> Prefetch:
-    """Start the child for the book at ``root`` when the verification report is not in the
-    package cache yet (a warm build starts nothing)."""
+def wanted(page_dirs: Iterable[Path]) -> bool:
+    """True if a page under ``page_dirs`` shows the verification report (a small book that
+    does not, such as a test's, is built without a child)."""
+    for d in page_dirs:
+        for p in sorted(d.rglob("*.md")) if d.is_dir() else []:
+            if "<!-- fourbar:verify" in p.read_text(encoding="utf-8", errors="replace"):
+                return True
+    return False
+
+
+def start(root: Path, page_dirs: Iterable[Path] | None = None) -> Prefetch:
+    """Start the child for the book at ``root`` when one of its pages (under ``page_dirs``,
+    default ``docs/`` and ``lectures/``) shows the verification report and the report is not
+    in the package cache yet (a warm build starts nothing)."""
     if os.environ.get("FOURBAR_SITE_PREFETCH", "1") == "0":
+        return Prefetch(None)
+    if not wanted(page_dirs if page_dirs is not None else [root / "docs", root / "lectures"]):
         return Prefetch(None)
     try:
         from fourbar.paper.verify import report_key

@@ -1,43 +1,86 @@
 """Mutation testing of the package and the site layer with mutmut (issue 22), in one command.
 
     .venv/bin/pip install -e '.[docs,test,mutation]'
-    .venv/bin/python scripts/mutation.py                          # fourbar/ and the site layer
-    .venv/bin/python scripts/mutation.py scripts/site/fourbar_site \
-        --tests tests/test_site.py tests/test_site_cache.py tests/test_book.py  # the site layer
-    .venv/bin/python scripts/mutation.py fourbar/kinematics --max-children 2
+    nice -n 19 .venv/bin/python scripts/mutation.py all            # every target, in turn
+    nice -n 19 .venv/bin/python scripts/mutation.py grading        # one target (see TARGETS)
+    .venv/bin/python scripts/mutation.py kinematics --sample 300 --seed 22   # a random sample
+    .venv/bin/python scripts/mutation.py --report-only             # rewrite MUTATION.md only
 
+A target is a set of files to mutate and the fast tests that cover them (``TARGETS``); a path
+under ``fourbar/`` or ``scripts/site/fourbar_site/`` with ``--tests`` makes an ad-hoc one.
 mutmut names a mutant by the module path of its file, and the site layer is imported as
-``fourbar_site`` (from ``scripts/site``), not as ``scripts.site.fourbar_site``. So the run
-happens in a staging copy, ``build/mutation/``, where every package to mutate sits at the top
-(``fourbar/``, ``fourbar_site/``) next to a copy of everything the tests read; mutmut's own
+``fourbar_site`` (from ``scripts/site``), not as ``scripts.site.fourbar_site``. So each target
+runs in its own staging copy, ``build/mutation/<target>/``, where every package sits at the top
+(``fourbar/``, ``fourbar_site/``) next to a copy of everything the tests read; mutmut's
 configuration (``setup.cfg`` ``[mutmut]``) is written there, so the checkout is not touched.
-The tests are the fast suite (``-m "not slow and not browser"``).
+A staging copy is kept between runs (``--fresh`` starts over): mutmut re-tests only what a
+changed source or test file can affect. mutmut runs each mutant with the tests that call the
+mutated function (its own per-test selection), one worker by default (``--max-children``).
 
-The report, ``build/mutation/report.md``, gives the score (killed / (mutants - skipped)), the
-count per status and per file, and every surviving mutant with its diff; ``mutmut`` commands
-(``show``, ``results``, ``browse``) work inside ``build/mutation/`` afterwards. Exit status 0
-when the run completed (whatever the score), 2 on bad arguments.
+``--sample N --seed S`` tests a random sample of N of a target's mutants (Python's
+``random.Random(S).sample`` over the sorted mutant names) and the score comes with a 95%
+Wilson interval; without it every mutant is tested.
+
+The report, ``MUTATION.md`` at the top of the checkout, gives per target the score and every
+mutant not killed with its diff, and lists every mutant that survived a measured run with what
+happened to it: "killed by <test>" or "equivalent: <why>", read from
+``scripts/mutation_notes.toml`` (a mutant listed there as killed but found alive is flagged).
+Score = killed / (tested - equivalent); the raw killed / tested is given too. ``mutmut``
+commands (``show``, ``results``, ``browse``) work inside a staging copy afterwards.
+Exit status 0 when the runs completed (whatever the score), 2 on bad arguments.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
+import random
 import shutil
 import subprocess
 import sys
+import tomllib
 from collections import Counter
+from datetime import UTC, datetime
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-STAGE = ROOT / "build" / "mutation"
+BUILD = ROOT / "build" / "mutation"
+REPORT = ROOT / "MUTATION.md"
+NOTES = ROOT / "scripts" / "mutation_notes.toml"
 #: Where each mutable tree of the checkout goes in the staging copy (its import name).
 PACKAGES = {"fourbar": "fourbar", "scripts/site/fourbar_site": "fourbar_site"}
 #: What the tests read besides the packages (copied as they are).
 ALSO_COPY = ("scripts", "docs", "lectures", "mkdocs.yml")
 TESTS = "not slow and not browser"
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".cache", "mutants")
+
+#: The targets of issue 22: files to mutate (checkout paths) and the fast tests that cover
+#: them (mutmut picks, per mutant, the tests among these that call the mutated function).
+TARGETS: dict[str, tuple[list[str], list[str]]] = {
+    "grading": (["fourbar/assign/grading.py"],
+                ["tests/test_grade.py", "tests/test_assign.py", "tests/test_mutants_grading.py"]),
+    "algebraic": (["fourbar/algebraic.py"],
+                  ["tests/test_algebraic_terms.py", "tests/test_core.py",
+                   "tests/test_mutants_algebraic.py"]),
+    "verify": (["fourbar/paper/verify.py"],
+               ["tests/test_verify.py", "tests/test_mutants_verify.py"]),
+    "kinematics": (["fourbar/kinematics"],
+                   ["tests/test_core.py", "tests/test_kernel_mutants.py", "tests/test_circuits.py",
+                    "tests/test_special_linkages.py", "tests/test_many_linkages.py",
+                    "tests/test_mutants_kinematics.py"]),
+    "extrema": (["fourbar/extrema.py"],
+                ["tests/test_extrema.py", "tests/test_extrema_special.py",
+                 "tests/test_extrema_grid.py", "tests/test_mutants_extrema.py"]),
+    "site": (["scripts/site/fourbar_site"],
+             ["tests/test_site_units.py", "tests/test_site_cache.py", "tests/test_site.py",
+              "tests/test_mutants_site.py"]),
+}
+
+#: Statuses that count as killed, and those left out of the score (never tested).
+KILLED = ("killed", "timeout", "segfault", "caught by type check")
+UNSCORED = ("skipped", "not checked", "check was interrupted by user")
 
 
 def staged(path: str) -> str:
@@ -51,25 +94,27 @@ def staged(path: str) -> str:
     raise SystemExit(2)
 
 
-def stage(paths: list[str], tests: list[str]) -> None:
-    """A fresh staging copy with mutmut's configuration for ``paths`` (staging paths), run
-    against the fast tests among ``tests`` (test files or folders)."""
-    if STAGE.exists():
-        shutil.rmtree(STAGE)
-    STAGE.mkdir(parents=True)
+def stage(where: Path, paths: list[str], tests: list[str], fresh: bool) -> None:
+    """The staging copy ``where`` with mutmut's configuration for ``paths`` (staging paths),
+    run against the fast tests among ``tests``; an existing copy is brought up to date (the
+    sources and tests are copied over it, mutmut's cache in ``mutants/`` is kept)."""
+    if fresh and where.exists():
+        shutil.rmtree(where)
+    where.mkdir(parents=True, exist_ok=True)
     for src, dest in PACKAGES.items():
-        shutil.copytree(ROOT / src, STAGE / dest, ignore=IGNORE)
-    shutil.copytree(ROOT / "tests", STAGE / "tests", ignore=IGNORE)
+        sync(ROOT / src, where / dest)
+    sync(ROOT / "tests", where / "tests")
     for name in ALSO_COPY:
         src = ROOT / name
         if src.is_dir():
-            shutil.copytree(src, STAGE / name, ignore=IGNORE)
+            sync(src, where / name)
         elif src.exists():
-            shutil.copy2(src, STAGE / name)
-    shutil.copy2(ROOT / "pyproject.toml", STAGE / "pyproject.toml")  # pytest's settings
+            shutil.copy2(src, where / name)
+    shutil.copy2(ROOT / "pyproject.toml", where / "pyproject.toml")  # pytest's settings
     roots = sorted({p.split("/")[0] for p in paths})
     also = [*sorted(set(PACKAGES.values()) - set(roots)), *ALSO_COPY]
     only = [p if p.endswith(".py") else p.rstrip("/") + "/*" for p in paths]
+    tests = [t for t in tests if (where / t).exists()]
     lines = ["[mutmut]", "source_paths=" + "\n    ".join(["", *roots]),
              "only_mutate=" + "\n    ".join(["", *only]),
              "also_copy=" + "\n    ".join(["", *also]),
@@ -77,18 +122,64 @@ def stage(paths: list[str], tests: list[str]) -> None:
              "pytest_add_cli_args=" + "\n    ".join(["", "-m", TESTS, "-p", "no:randomly",
                                                      "-p", "no:cacheprovider", "-q"]),
              ""]
-    (STAGE / "setup.cfg").write_text("\n".join(lines), encoding="utf-8")
+    text = "\n".join(lines)
+    cfg = where / "setup.cfg"
+    if not cfg.exists() or cfg.read_text(encoding="utf-8") != text:
+        cfg.write_text(text, encoding="utf-8")
 
 
-def mutmut(*args: str, capture: bool = False) -> subprocess.CompletedProcess[str]:
+def sync(src: Path, dest: Path) -> None:
+    """Copy the tree ``src`` over ``dest``, dropping files that are gone from ``src``; files
+    whose bytes are unchanged keep their time stamps (mutmut's change detection)."""
+    dest.mkdir(parents=True, exist_ok=True)
+    names = set(os.listdir(src)) - set(IGNORE(str(src), os.listdir(src)))
+    for name in set(os.listdir(dest)) - names - {"mutants", "__pycache__"}:
+        gone = dest / name
+        shutil.rmtree(gone) if gone.is_dir() else gone.unlink()
+    for name in sorted(names):
+        s, d = src / name, dest / name
+        if s.is_dir():
+            sync(s, d)
+        elif not d.exists() or d.read_bytes() != s.read_bytes():
+            shutil.copy2(s, d)
+
+
+def mutmut(where: Path, *args: str, nice: int = 19,
+           capture: bool = False) -> subprocess.CompletedProcess[str]:
     exe = Path(sys.executable).with_name("mutmut")
-    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-    return subprocess.run([str(exe), *args], cwd=STAGE, env=env, text=True, check=False,
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
+           "NUMBA_NUM_THREADS": "1"}
+    cmd = ["nice", "-n", str(nice), str(exe), *args] if nice else [str(exe), *args]
+    return subprocess.run(cmd, cwd=where, env=env, text=True, check=False,
                           capture_output=capture)
 
 
-#: Run inside the staging copy: every mutant's status and, for those not killed, its diff
-#: (one process, instead of one ``mutmut show`` per mutant).
+def python(where: Path, code: str) -> str:
+    """Run ``code`` in a Python inside the staging copy ``where``; its standard output."""
+    proc = subprocess.run([sys.executable, "-c", code], cwd=where, capture_output=True,
+                          text=True, check=False)
+    if proc.returncode:
+        sys.stderr.write(proc.stderr)
+        raise SystemExit(f"mutation.py: a step in {where} failed (status {proc.returncode})")
+    return proc.stdout
+
+
+#: Writes the mutants (mutmut's first step) without testing any; prints their names.
+_GENERATE = """
+import json, os
+from mutmut.configuration import config, get_mutants_dir
+from mutmut.__main__ import (copy_src_dir, copy_also_copy_files, setup_source_paths,
+    create_mutants, walk_mutatable_files, SourceFileMutationData)
+config(); os.makedirs(get_mutants_dir(), exist_ok=True)
+copy_src_dir(); copy_also_copy_files(); setup_source_paths(); create_mutants(1)
+names = []
+for path in walk_mutatable_files():
+    m = SourceFileMutationData(path=path); m.load(); names += list(m.exit_code_by_key)
+print(json.dumps(sorted(names)))
+"""
+
+#: Every mutant's status and, for those not killed, its diff (one process, instead of one
+#: ``mutmut show`` per mutant).
 _COLLECT = """
 import json, sys
 from mutmut.__main__ import walk_mutatable_files, SourceFileMutationData, status_by_exit_code
@@ -104,109 +195,174 @@ for path in walk_mutatable_files():
 json.dump(out, sys.stdout)
 """
 
-#: Statuses that count as killed, and those left out of the score (never tested).
-KILLED = ("killed", "timeout", "segfault", "caught by type check")
-UNSCORED = ("skipped", "not checked", "check was interrupted by user")
+
+def run_target(name: str, paths: list[str], tests: list[str], args: argparse.Namespace) -> int:
+    """Stage, run mutmut on (a sample of) the target's mutants and save its result."""
+    where = BUILD / name
+    stage(where, [staged(p) for p in paths], tests, args.fresh)
+    names: list[str] = json.loads(python(where, _GENERATE).strip().splitlines()[-1])
+    chosen = (sorted(random.Random(args.seed).sample(names, args.sample))
+              if args.sample and args.sample < len(names) else None)
+    print(f"{name}: {len(names)} mutants; testing "
+          f"{'all' if chosen is None else f'a sample of {len(chosen)} (seed {args.seed})'}")
+    run = mutmut(where, "run", "--max-children", str(args.max_children), *(chosen or []),
+                 nice=args.nice)
+    if run.returncode != 0:
+        print(f"mutation.py: mutmut run failed for {name} (status {run.returncode})",
+              file=sys.stderr)
+        return 1
+    data: dict[str, list[str]] = json.loads(python(where, _COLLECT))
+    if chosen is not None:
+        data = {k: v for k, v in data.items() if k in set(chosen)}
+    result = {"target": name, "paths": paths, "tests": tests, "mutants": len(names),
+              "sample": None if chosen is None else {"size": len(chosen), "seed": args.seed},
+              "date": datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC"),
+              "mutmut": mutmut_version(where), "data": data}
+    (where / "result.json").write_text(json.dumps(result, indent=1) + "\n", encoding="utf-8")
+    return 0
 
 
-def string_only(diff: str) -> bool:
-    """True when a mutant only changes the text of a string literal (mutmut's ``XX...XX``
-    wrap or a case change): for a message, an equivalent mutant unless a test reads it."""
-    old = [ln[1:] for ln in diff.splitlines() if ln.startswith("-") and not ln.startswith("---")]
-    new = [ln[1:] for ln in diff.splitlines() if ln.startswith("+") and not ln.startswith("+++")]
-    if not old or len(old) != len(new):
-        return False
-    return all(a.lower() == b.replace("XX", "").lower() and a != b
-               for a, b in zip(old, new, strict=True))
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """The 95% Wilson score interval of a proportion k/n."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def report(paths: list[str]) -> tuple[str, dict[str, int]]:
-    """The Markdown report of the finished run and the count per status."""
-    exe = Path(sys.executable)
-    proc = subprocess.run([str(exe), "-c", _COLLECT], cwd=STAGE, capture_output=True,
-                          text=True, check=True)
-    data: dict[str, list[str]] = json.loads(proc.stdout)
-    counts = Counter(status for _, status, _ in data.values())
-    scored = {k: v for k, v in data.items() if v[1] not in UNSCORED}
-    killed = sum(1 for _, st, _ in scored.values() if st in KILLED)
-    live = {k: v for k, v in scored.items() if v[1] not in KILLED}
-    strings = {k for k, (_, _, diff) in live.items() if string_only(diff)}
-
-    def pct(a: int, b: int) -> str:
-        return f"{100 * a / b:.1f}%" if b else "n/a"
-
-    total = len(scored)
-    per_file: dict[str, Counter] = {}
-    for _key, (path, st, _) in scored.items():
-        per_file.setdefault(path, Counter())["killed" if st in KILLED else st] += 1
-    lines = [f"# Mutation report: {', '.join(paths)}", "",
-             f"Score: {killed} of {total} mutants killed = {pct(killed, total)} "
-             f"(mutmut {mutmut_version()}, tests: -m \"{TESTS}\").", "",
-             f"Not killed: {len(live)}, of which {len(strings)} change only the text of a "
-             f"string literal (a message); without those: "
-             f"{pct(killed, total - len(strings))} of {total - len(strings)}.", "",
-             "| status | mutants |", "|---|--:|"]
-    lines += [f"| {k} | {v} |" for k, v in sorted(counts.items())]
-    lines += ["", "| file | killed | survived | no tests | other |", "|---|--:|--:|--:|--:|"]
-    for path, c in sorted(per_file.items()):
-        other = sum(c.values()) - c["killed"] - c["survived"] - c["no tests"]
-        lines.append(f"| {path} | {c['killed']} | {c['survived']} | {c['no tests']} | {other} |")
-    lines += ["", f"## Not killed, other than string-literal text ({len(live) - len(strings)})",
-              ""]
-    for key in sorted(set(live) - strings):
-        path, st, diff = live[key]
-        lines += [f"### {key} ({st})", "", "```diff", diff.strip(), "```", ""]
-    lines += ["", f"## String-literal text only ({len(strings)})", ""]
-    lines += [f"- {key} ({live[key][1]})" for key in sorted(strings)]
-    return "\n".join(lines) + "\n", dict(counts)
+def load_notes() -> dict[str, dict[str, str]]:
+    if not NOTES.exists():
+        return {"equivalent": {}, "killed_by": {}}
+    notes = tomllib.loads(NOTES.read_text(encoding="utf-8"))
+    return {"equivalent": notes.get("equivalent", {}), "killed_by": notes.get("killed_by", {})}
 
 
-def mutmut_version() -> str:
-    out = mutmut("--version", capture=True).stdout.strip()
+def pct(a: float, b: float) -> str:
+    return f"{100 * a / b:.1f}%" if b else "n/a"
+
+
+def report() -> str:
+    """``MUTATION.md``: the score table over every target run so far, then per target each
+    mutant not killed (diff and verdict) and each earlier survivor now killed (by what)."""
+    notes = load_notes()
+    equivalent, killed_by = notes["equivalent"], notes["killed_by"]
+    rows, sections = [], []
+    for name in TARGETS:
+        path = BUILD / name / "result.json"
+        if not path.exists():
+            rows.append(f"| {name} | {', '.join(TARGETS[name][0])} | not run | | | | | |")
+            continue
+        res = json.loads(path.read_text(encoding="utf-8"))
+        data = {k: v for k, v in res["data"].items() if v[1] not in UNSCORED}
+        killed = {k for k, v in data.items() if v[1] in KILLED}
+        live = sorted(set(data) - killed)
+        equiv = [k for k in live if k in equivalent]
+        open_ = [k for k in live if k not in equivalent]
+        n = len(data) - len(equiv)
+        lo, hi = wilson(len(killed), n)
+        sample = res["sample"]
+        tested = (f"{len(data)} of {res['mutants']} (sample, seed {sample['seed']})" if sample
+                  else f"{len(data)} (all)")
+        ci = f"{100 * lo:.1f}-{100 * hi:.1f}%" if sample else "exact"
+        rows.append(f"| {name} | {', '.join(res['paths'])} | {tested} | {len(killed)} | "
+                    f"{len(equiv)} | {len(open_)} | **{pct(len(killed), n)}** ({ci}) | "
+                    f"{pct(len(killed), len(data))} |")
+        counts = Counter(v[1] for v in data.values())
+        sec = [f"## {name}", "",
+               f"Measured {res['date']} with mutmut {res['mutmut']}; files: "
+               f"{', '.join(f'`{p}`' for p in res['paths'])}; tests: "
+               f"{', '.join(f'`{t}`' for t in res['tests'])} (`-m \"{TESTS}\"`). Statuses: "
+               f"{', '.join(f'{k} {v}' for k, v in sorted(counts.items()))}.", ""]
+        if open_:
+            sec += [f"### Not killed, not shown equivalent ({len(open_)})", ""]
+            for key in open_:
+                sec += [f"#### `{key}` ({data[key][1]})", "", "```diff",
+                        data[key][2].strip(), "```", ""]
+        if equiv:
+            sec += [f"### Equivalent ({len(equiv)})", ""]
+            for key in equiv:
+                sec += [f"#### `{key}`", "", f"equivalent: {equivalent[key]}", "", "```diff",
+                        data[key][2].strip(), "```", ""]
+        earlier = sorted(k for k in killed_by if k in data)
+        if earlier:
+            sec += [f"### Survivors of an earlier run, now killed ({len(earlier)})", ""]
+            for key in earlier:
+                flag = "" if key in killed else f" **but {data[key][1]} in this run**"
+                sec.append(f"- `{key}`: killed by `{killed_by[key]}`{flag}")
+            sec.append("")
+        sections += sec
+    head = ["# Mutation testing report (issue 22)", "",
+            "Written by `scripts/mutation.py` (see its docstring and the README); do not edit "
+            "by hand. Score = killed / (tested - equivalent), with a 95% Wilson interval when "
+            "a random sample was tested; raw = killed / tested. Verdicts on survivors are in "
+            "`scripts/mutation_notes.toml`.", "",
+            "| target | files | mutants tested | killed | equivalent | open | score | raw |",
+            "|---|---|--:|--:|--:|--:|--:|--:|", *rows, ""]
+    return "\n".join(head + sections).rstrip() + "\n"
+
+
+def mutmut_version(where: Path) -> str:
+    out = mutmut(where, "--version", nice=0, capture=True).stdout.strip()
     return out.rsplit(" ", 1)[-1] if out else "?"
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("paths", nargs="*", default=["fourbar", "scripts/site/fourbar_site"],
-                        help="files or folders to mutate (default: fourbar and the site layer)")
-    parser.add_argument("--max-children", type=int, default=os.cpu_count() or 1,
-                        help="mutants tested in parallel (default: one per core)")
+    parser.add_argument("targets", nargs="*", default=["all"], metavar="TARGET",
+                        help=f"'all', a target ({', '.join(TARGETS)}) or a file or folder "
+                             "to mutate with --tests (default: all)")
+    parser.add_argument("--tests", nargs="+", metavar="PATH",
+                        help="test files for a path target (the slow and browser tests are "
+                             "always left out)")
+    parser.add_argument("--sample", type=int, metavar="N",
+                        help="test a random sample of N mutants per target")
+    parser.add_argument("--seed", type=int, default=22, help="the sample's seed (default 22)")
+    parser.add_argument("--max-children", type=int, default=1,
+                        help="mutants tested in parallel (default: 1)")
+    parser.add_argument("--nice", type=int, default=19, help="niceness of mutmut (default 19)")
+    parser.add_argument("--fresh", action="store_true",
+                        help="discard the staging copy and mutmut's cache first")
     parser.add_argument("--report-only", action="store_true",
-                        help="only write the report of the last run in build/mutation/")
-    parser.add_argument("--tests", nargs="+", default=["tests/"], metavar="PATH",
-                        help="test files or folders to run (default: tests/; the slow and "
-                             "browser tests are always left out)")
+                        help=f"only rewrite {REPORT.name} from the runs in build/mutation/")
     args = parser.parse_args(argv)
     if shutil.which("mutmut", path=str(Path(sys.executable).parent)) is None:
         print("mutation.py: mutmut is not installed: pip install -e '.[mutation]'",
               file=sys.stderr)
         return 2
-    paths = [staged(p) for p in args.paths]
-    if args.report_only:
-        if not (STAGE / "mutants").is_dir():
-            print("mutation.py: no run to report on in build/mutation/", file=sys.stderr)
-            return 2
-        return write_report(args.paths)
-    for t in args.tests:
-        if not (ROOT / t).exists() or not (ROOT / t).resolve().is_relative_to(ROOT / "tests"):
-            print(f"mutation.py: {t} is not a test file or folder under tests/", file=sys.stderr)
-            return 2
-    stage(paths, [Path(t).as_posix() for t in args.tests])
-    run = mutmut("run", "--max-children", str(args.max_children))
-    if run.returncode != 0:
-        print(f"mutation.py: mutmut run failed (status {run.returncode})", file=sys.stderr)
-        return 1
-    return write_report(args.paths)
-
-
-def write_report(paths: list[str]) -> int:
-    text, counts = report(paths)
-    (STAGE / "report.md").write_text(text, encoding="utf-8")
-    (STAGE / "counts.json").write_text(json.dumps(counts, indent=1) + "\n", encoding="utf-8")
-    print("\n".join(text.split("\n\n")[1:3]))
-    print(f"report: {(STAGE / 'report.md').relative_to(ROOT)}")
-    return 0
+    if args.sample is not None and args.sample < 1:
+        print("mutation.py: --sample must be a positive count", file=sys.stderr)
+        return 2
+    jobs: list[tuple[str, list[str], list[str]]] = []
+    for t in args.targets:
+        if t == "all":
+            jobs += [(k, *v) for k, v in TARGETS.items()]
+        elif t in TARGETS:
+            jobs.append((t, *TARGETS[t]))
+        else:
+            staged(t)  # exits with status 2 outside the packages
+            if not args.tests:
+                print(f"mutation.py: {t} is not a target; give --tests for a path",
+                      file=sys.stderr)
+                return 2
+            jobs.append((Path(staged(t)).as_posix().replace("/", "."), [t], args.tests))
+    for _, _, tests in jobs:
+        for t in tests:
+            p = ROOT / t
+            if not p.resolve().is_relative_to(ROOT / "tests") or (
+                    not p.exists() and not Path(t).name.startswith("test_mutants_")):
+                print(f"mutation.py: {t} is not a test file or folder under tests/",
+                      file=sys.stderr)
+                return 2
+    status = 0
+    if not args.report_only:
+        for name, paths, tests in jobs:
+            status = max(status, run_target(name, paths, tests, args))
+    REPORT.write_text(report(), encoding="utf-8")
+    print(REPORT.read_text(encoding="utf-8").split("\n\n")[2])
+    print(f"report: {REPORT.relative_to(ROOT)}")
+    return status
 
 
 if __name__ == "__main__":

@@ -54,7 +54,27 @@ PACKAGES = {"fourbar": "fourbar", "scripts/site/fourbar_site": "fourbar_site"}
 #: What the tests read besides the packages (copied as they are).
 ALSO_COPY = ("scripts", "docs", "lectures", "mkdocs.yml")
 TESTS = "not slow and not browser"
+#: Examples per hypothesis test in a mutation run (the suite's "ci" profile has 300): the
+#: same derandomized examples, fewer of them, so a score measured this way is a lower bound
+#: of the whole suite's. Loaded through a plugin outside the checkout's tests (``-p``).
+EXAMPLES = 15
+_PROFILE = f"""from hypothesis import HealthCheck, settings
+settings.register_profile("mutation", max_examples={EXAMPLES}, deadline=None, derandomize=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+
+
+def pytest_configure(config):
+    # the verification report is cached on disk under a hash of the (mutated) sources, which
+    # is one file for all mutants: every mutant must build its own report, so that one entry
+    # is never read back in a mutation run (the symbolic derivations stay cached)
+    from fourbar.symbolic import cache
+    load = cache.load
+    cache.load = lambda name, key, validate=None: (
+        None if name == "report" else load(name, key, validate=validate))
+"""
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", ".cache", "mutants")
+#: What a staging copy holds besides the checkout's files (kept by ``sync``).
+KEEP = {"mutants", "__pycache__", "_plugins", "setup.cfg", "result.json", ".hypothesis"}
 
 #: The targets of issue 22: files to mutate (checkout paths) and the fast tests that cover
 #: them (mutmut picks, per mutant, the tests among these that call the mutated function).
@@ -120,9 +140,14 @@ def stage(where: Path, paths: list[str], tests: list[str], fresh: bool) -> None:
              "also_copy=" + "\n    ".join(["", *also]),
              "pytest_add_cli_args_test_selection=" + "\n    ".join(["", *tests]),
              "pytest_add_cli_args=" + "\n    ".join(["", "-m", TESTS, "-p", "no:randomly",
-                                                     "-p", "no:cacheprovider", "-q"]),
+                                                     "-p", "no:cacheprovider",
+                                                     "-p", "mutation_profile", "-q"]),
              ""]
     text = "\n".join(lines)
+    (where / "_plugins").mkdir(exist_ok=True)
+    plugin = where / "_plugins" / "mutation_profile.py"
+    if not plugin.exists() or plugin.read_text(encoding="utf-8") != _PROFILE:
+        plugin.write_text(_PROFILE, encoding="utf-8")
     cfg = where / "setup.cfg"
     if not cfg.exists() or cfg.read_text(encoding="utf-8") != text:
         cfg.write_text(text, encoding="utf-8")
@@ -133,7 +158,7 @@ def sync(src: Path, dest: Path) -> None:
     whose bytes are unchanged keep their time stamps (mutmut's change detection)."""
     dest.mkdir(parents=True, exist_ok=True)
     names = set(os.listdir(src)) - set(IGNORE(str(src), os.listdir(src)))
-    for name in set(os.listdir(dest)) - names - {"mutants", "__pycache__"}:
+    for name in set(os.listdir(dest)) - names - KEEP:
         gone = dest / name
         shutil.rmtree(gone) if gone.is_dir() else gone.unlink()
     for name in sorted(names):
@@ -148,7 +173,9 @@ def mutmut(where: Path, *args: str, nice: int = 19,
            capture: bool = False) -> subprocess.CompletedProcess[str]:
     exe = Path(sys.executable).with_name("mutmut")
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
-           "NUMBA_NUM_THREADS": "1"}
+           "NUMBA_NUM_THREADS": "1", "HYPOTHESIS_PROFILE": "mutation",
+           "PYTHONPATH": os.pathsep.join([str(where / "_plugins"),
+                                          *filter(None, [os.environ.get("PYTHONPATH")])])}
     cmd = ["nice", "-n", str(nice), str(exe), *args] if nice else [str(exe), *args]
     return subprocess.run(cmd, cwd=where, env=env, text=True, check=False,
                           capture_output=capture)

@@ -88,7 +88,7 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
                ["tests/test_verify.py", "tests/test_mutants_verify.py"]),
     "kinematics": (["fourbar/kinematics"],
                    ["tests/test_core.py", "tests/test_kernel_mutants.py", "tests/test_circuits.py",
-                    "tests/test_special_linkages.py", "tests/test_many_linkages.py",
+                    "tests/test_special_linkages.py",
                     "tests/test_mutants_kinematics.py"]),
     "extrema": (["fourbar/extrema.py"],
                 ["tests/test_extrema.py", "tests/test_extrema_special.py",

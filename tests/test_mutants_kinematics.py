@@ -1,0 +1,405 @@
+"""Mutation-killing tests for the kernel ``fourbar.kinematics`` (issue 22).
+
+Independent routes only: poses from a circle intersection written here, the assembly mode from
+the far triangle's orientation (the package's definition, restated), rates by Richardson
+finite differences of those poses (chain rule for each driver), the instant centres as line
+intersections solved here in Cartesian form, and exact special cases (a parallelogram, an
+isosceles trapezoid in its symmetric pose). Every driver, both modes, both signs of the angles
+and of the rates.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numpy as np
+import pytest
+
+from fourbar import FourbarError
+from fourbar import kinematics as K
+from fourbar.kinematics.rates import rates_from_points
+
+LINKS = [(5.0, 6.0, 8.0, 2.0), (7.0, 13.0, 8.0, 16.0), (2.0, 4.0, 5.0, 6.0),
+         (4.0, 2.0, 5.0, 5.0), (3.0, 7.0, 6.0, 8.0)]
+CRANK = [45.0, -45.0, 120.0, -150.0, 10.0, -100.0, 170.0]
+
+
+def points(a, t1: float, branch: int):
+    """(b, c) complex joint points P12, P23 for crank angle t1, on side ``branch`` of P12->P34."""
+    a1, a2, a3, a4 = a
+    b = a1 * cmath.exp(1j * t1)
+    d = abs(a4 - b)
+    x = (a2 * a2 - a3 * a3 + d * d) / (2 * d)
+    h2 = a2 * a2 - x * x
+    if h2 <= 1e-6 * a2 * a2:
+        return None
+    u = (a4 - b) / d
+    return b, b + x * u + branch * math.sqrt(h2) * 1j * u
+
+
+def angles_of(a, b, c) -> np.ndarray:
+    t1 = cmath.phase(b)
+    th2 = cmath.phase(c - b) - t1
+    th4 = cmath.phase(c - a[3])
+    return np.mod(np.array([t1, th2, th4 + math.pi - t1 - th2, th4]), 2 * math.pi)
+
+
+def sigma_of(a, b, c, driver: int) -> int:
+    """The mode: the orientation of the triangle of the three joints other than the driver's
+    ground pivot (P14 for drivers 1, 2; P34 for 3, 4 ... restated: the joint skipped is
+    P14, P12, P23, P34 for drivers 1..4), negative for "minus"."""
+    pts = [0j, b, c, complex(a[3], 0)]
+    far = [p for k, p in enumerate(pts) if k != driver - 1]
+    u, w = far[1] - far[0], far[2] - far[1]
+    return -1 if u.real * w.imag - u.imag * w.real < 0 else 1
+
+
+def wrap(x):
+    return (np.asarray(x) + math.pi) % (2 * math.pi) - math.pi
+
+
+def derivs(a, t1, branch):
+    """theta(theta1) and its first three derivatives: central differences with one Richardson
+    step each, at steps suited to each order (rounding grows as h^-n)."""
+    f0 = angles_of(a, *points(a, t1, branch))
+
+    def at(x):
+        return wrap(angles_of(a, *points(a, t1 + x, branch)) - f0)
+
+    def d1(h):
+        return (at(h) - at(-h)) / (2 * h)
+
+    def d2(h):
+        return (at(h) + at(-h)) / (h * h)
+
+    def d3(h):
+        return (at(2 * h) - 2 * at(h) + 2 * at(-h) - at(-2 * h)) / (2 * h**3)
+
+    def rich(d, h):
+        return (4 * d(h / 2) - d(h)) / 3
+
+    g3, g3_half = rich(d3, 2e-2), rich(d3, 1e-2)
+    # the third derivative only where two step sizes agree (none near a toggle)
+    smooth = np.max(np.abs(g3 - g3_half)) <= 1e-7 * (1 + np.max(np.abs(g3)))
+    return f0, rich(d1, 2e-4), rich(d2, 2e-3), g3_half if smooth else g3 * np.nan
+
+
+def cases():
+    for a in LINKS:
+        for t in CRANK:
+            for branch in (1, -1):
+                t1 = math.radians(t)
+                if any(points(a, t1 + k * 1e-2, branch) is None for k in (-4, 4)):
+                    continue
+                b, c = points(a, t1, branch)
+                f = derivs(a, t1, branch)
+                if np.min(np.abs(f[1][1:])) < 1e-2 or np.max(np.abs(f[1])) > 50:
+                    continue  # dead centres and near-toggles: handled by their own tests
+                yield a, b, c, f
+
+
+CASES = list(cases())
+
+
+def test_enough_cases():
+    assert len(CASES) >= 40
+
+
+def driven(f, d: int, wd: float, ad: float, jd: float = 0.0):
+    """Joint rates, accelerations and jerks when joint d turns at wd, ad, jd (chain rule on
+    theta(theta1): theta_d' = f_d' w1, theta_d'' = f_d'' w1^2 + f_d' a1, ...)."""
+    _, g1, g2, g3 = f[:4]
+    w1 = wd / g1[d - 1]
+    a1 = (ad - g2[d - 1] * w1**2) / g1[d - 1]
+    j1 = (jd - g3[d - 1] * w1**3 - 3 * g2[d - 1] * w1 * a1) / g1[d - 1]
+    return g1 * w1, g2 * w1**2 + g1 * a1, g3 * w1**3 + 3 * g2 * w1 * a1 + g1 * j1
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_angles_and_points_every_driver_and_mode(driver):
+    for a, b, c, f in CASES:
+        th = f[0]
+        sigma = sigma_of(a, b, c, driver)
+        got = K.angles(a, np.array([th[driver - 1]]), driver, sigma)[0]
+        assert np.max(np.abs(wrap(got - th))) < 1e-9
+        assert np.all((got >= 0) & (got < 2 * math.pi))
+        bx, by, cx, cy = K.joint_points(a, np.array([th[driver - 1]]), driver, sigma)
+        assert abs(complex(bx[0], by[0]) - b) < 1e-9 * sum(a)
+        assert abs(complex(cx[0], cy[0]) - c) < 1e-9 * sum(a)
+        one, pts, _, _ = K.pose_one(a, float(th[driver - 1]), driver, sigma)
+        assert np.max(np.abs(wrap(np.array(one) - th))) < 1e-9
+        assert abs(complex(pts[0], pts[1]) - b) < 1e-9 * sum(a)
+        assert abs(complex(pts[2], pts[3]) - c) < 1e-9 * sum(a)
+        # the other mode is the other pose (the mirror of the far triangle)
+        other = K.angles(a, np.array([th[driver - 1]]), driver, -sigma)[0]
+        assert np.max(np.abs(wrap(other - th))) > 1e-6
+
+
+def test_points_from_angles():
+    for a, b, c, f in CASES:
+        for th in (f[0], list(map(float, f[0]))):
+            bx, by, cx, cy = K.points_from_angles(a, th)
+            assert abs(complex(float(bx), float(by)) - b) < 1e-12 * sum(a)
+            assert abs(complex(float(cx), float(cy)) - c) < 1e-12 * sum(a)
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+@pytest.mark.parametrize(("wd", "ad"), [(3.0, -7.0), (-2.0, 5.0), (1.5, 0.0)])
+def test_rates_against_finite_differences(driver, wd, ad):
+    for a, b, c, f in CASES:
+        w, acc, _ = driven(f, driver, wd, ad)
+        th = f[0][None, :]
+        om, al, m = K.rates(a, th, driver, wd, ad)
+        scale_w = 1 + np.max(np.abs(w))
+        scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
+        assert np.allclose(om[0], w, rtol=0, atol=1e-7 * scale_w)
+        assert np.allclose(al[0], acc, rtol=0, atol=1e-6 * scale_a)
+        assert om[0, driver - 1] == pytest.approx(wd, rel=1e-12)
+        assert al[0, driver - 1] == pytest.approx(ad, rel=1e-9, abs=1e-9 * scale_a)
+        # the basis: theta_i' / theta_j' = m_i / m_j
+        assert np.allclose(m[0] / m[0, driver - 1], w / wd, atol=1e-7 * scale_w)
+        om2, al2, m2 = rates_from_points(a, np.array([b.real]), np.array([b.imag]),
+                                         np.array([c.real]), np.array([c.imag]), driver, wd, ad)
+        assert np.allclose(om2[0], w, rtol=0, atol=1e-7 * scale_w)
+        assert np.allclose(al2[0], acc, rtol=0, atol=1e-6 * scale_a)
+        assert np.allclose(m2[0] / m2[0, driver - 1], w / wd, atol=1e-7 * scale_w)
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_derivatives_three_orders(driver):
+    for a, b, c, f in CASES:
+        wd, ad, jd = -2.5, 4.0, 30.0
+        w, acc, jerk = driven(f, driver, wd, ad, jd)
+        pts = (b.real, b.imag, c.real, c.imag)
+        m = K.basis_one(a, list(f[0]))
+        out = K.derivatives(a, pts, m, driver, (wd, ad, jd))
+        assert len(out) == 3
+        scale_w = 1 + np.max(np.abs(w))
+        scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
+        scale_j = 1 + np.max(np.abs(np.nan_to_num(jerk))) + scale_w**3 + scale_a * scale_w
+        assert np.allclose(out[0], w, rtol=0, atol=1e-7 * scale_w)
+        assert np.allclose(out[1], acc, rtol=0, atol=1e-6 * scale_a)
+        if np.all(np.isfinite(jerk)):
+            assert np.allclose(out[2], jerk, rtol=0, atol=1e-6 * scale_j)
+        assert out[0][driver - 1] == wd and out[1][driver - 1] == ad
+        assert out[2][driver - 1] == jd
+        assert len(K.derivatives(a, pts, m, driver, (wd,))) == 1
+        two = K.derivatives(a, pts, m, driver, (wd, ad))
+        assert len(two) == 2 and two[1] == out[1]
+        # a fourth order exists and is finite
+        four = K.derivatives(a, pts, m, driver, (wd, ad, jd, 0.0))
+        assert len(four) == 4 and all(math.isfinite(x) for x in four[3])
+
+
+def test_basis_is_the_cross_product_of_the_rows():
+    # n = r1 x r2 with r1 = (-by, by - cy, cy), r2 = (bx, cx - bx, a4 - cx) (the rows of the
+    # velocity loop closure), m = (n1, n2 - n1, n3 - n2, n3): the sine form must agree
+    for a, b, c, f in CASES:
+        r1 = np.array([-b.imag, b.imag - c.imag, c.imag])
+        r2 = np.array([b.real, c.real - b.real, a[3] - c.real])
+        n = np.cross(r1, r2)
+        want = np.array([n[0], n[1] - n[0], n[2] - n[1], n[2]])
+        scale = sum(a) ** 2
+        assert np.allclose(K.basis(a, f[0][None, :])[0], want, atol=1e-12 * scale)
+        assert np.allclose(K.basis_one(a, list(f[0])), want, atol=1e-12 * scale)
+
+
+def meet(p, u, q, w):
+    """Intersection of the lines p + s u and q + t w (complex numbers), or None if parallel."""
+    den = u.real * w.imag - u.imag * w.real
+    if abs(den) < 1e-14 * abs(u) * abs(w):
+        return None
+    s = ((q - p).real * w.imag - (q - p).imag * w.real) / den
+    return p + s * u
+
+
+def test_instant_centres_as_line_intersections():
+    for a, b, c, f in CASES:
+        a4 = complex(a[3], 0)
+        p13 = meet(b, c - b, 0j, 1 + 0j)      # coupler line meets the ground line
+        p24 = meet(0j, b, a4, c - a4)         # input line meets the output line
+        arr = K.icv_homogeneous(a, f[0][None, :])
+        one = K.icv_one(a, (b.real, b.imag, c.real, c.imag))
+        want = {"P12": b, "P13": p13, "P14": 0j, "P23": c, "P24": p24, "P34": a4}
+        assert set(arr) == set(one) == set(K.ICV_NAMES)
+        for name, z in want.items():
+            for X, Y, W in (arr[name][0], one[name]):
+                if z is None:
+                    assert W == 0.0
+                else:
+                    assert complex(X / W, Y / W) == pytest.approx(z, abs=1e-9 * (1 + abs(z)))
+
+
+def test_ratios_from_centres_against_finite_differences():
+    for a, _b, _c, f in CASES:
+        g1 = f[1]
+        r = K.ratios_from_centres(a, f[0][None, :])
+        want = {(4, 1): g1[3] / g1[0], (1, 2): g1[0] / g1[1], (3, 2): g1[2] / g1[1],
+                (4, 3): g1[3] / g1[2]}
+        assert set(r) == set(want)
+        for k, v in want.items():
+            assert float(r[k][0]) == pytest.approx(v, rel=1e-7, abs=1e-9)
+
+
+def oriented(z: complex) -> complex:
+    """A unit direction with positive x (positive y when vertical)."""
+    if z.real < 0 or (z.real == 0 and z.imag < 0):
+        z = -z
+    return z / abs(z)
+
+
+def test_kennedy_distances_by_hand():
+    for a, b, c, f in CASES:
+        a4 = complex(a[3], 0)
+        p13, p24 = meet(b, c - b, 0j, 1 + 0j), meet(0j, b, a4, c - a4)
+        pts = {"P12": b, "P13": p13, "P14": 0j, "P23": c, "P24": p24, "P34": a4}
+        got = K.kennedy_distances(a, f[0])
+        assert set(got) == set(K.KENNEDY_LINES)
+        for name, (names, _) in K.KENNEDY_LINES.items():
+            u = oriented(pts[names[2]] - pts[names[1]])
+            d = got[name]
+            assert len(d) == 6
+            for x in names:
+                for y in names:
+                    if x == y:
+                        continue
+                    if pts[x] is None or pts[y] is None:
+                        assert d[x + y] is None
+                        continue
+                    want = ((pts[y] - pts[x]) * u.conjugate()).real
+                    assert d[x + y] == pytest.approx(want, abs=1e-8 * (1 + abs(want)))
+                    # and the one home of d_XY agrees
+                    hx = (pts[x].real, pts[x].imag, 1.0)
+                    hy = (pts[y].real, pts[y].imag, 1.0)
+                    assert K.signed_distance(hx, hy, (u.real, u.imag)) == pytest.approx(
+                        want, abs=1e-8 * (1 + abs(want)))
+
+
+def test_line_direction_orientation():
+    P = np.array
+    # a line going left-down is flipped to right-up; a vertical one points up
+    np.testing.assert_allclose(K.line_direction(P([3.0, 4.0, 1.0]), P([0.0, 0.0, 1.0])),
+                               [0.6, 0.8], atol=1e-15)
+    np.testing.assert_allclose(K.line_direction(P([0.0, 0.0, 1.0]), P([3.0, -4.0, 1.0])),
+                               [0.6, -0.8], atol=1e-15)
+    np.testing.assert_allclose(K.line_direction(P([2.0, 5.0, 1.0]), P([2.0, 1.0, 1.0])),
+                               [0.0, 1.0], atol=1e-15)
+    np.testing.assert_allclose(K.line_direction(P([2.0, 1.0, 1.0]), P([2.0, 5.0, 1.0])),
+                               [0.0, 1.0], atol=1e-15)
+
+
+def test_collineation_axis_generic():
+    for a, b, c, f in CASES:
+        a4 = complex(a[3], 0)
+        p13, p24 = meet(b, c - b, 0j, 1 + 0j), meet(0j, b, a4, c - a4)
+        ax = K.collineation_axis(a, f[0])
+        if p13 is None or p24 is None:
+            continue
+        u = oriented(p24 - p13)
+        assert ax["point"] == pytest.approx([p13.real, p13.imag], abs=1e-8 * (1 + abs(p13)))
+        assert ax["direction"] == pytest.approx([u.real, u.imag], abs=1e-8)
+
+
+def test_trapezoid_centre_at_infinity_and_axis():
+    # a1 = a3 = 5, a2 = 4, a4 = 10: at theta1 = atan2(4, 3) the pose is symmetric, P12 = (3, 4),
+    # P23 = (7, 4): the coupler is parallel to the ground (P13 at infinity along x) and P24 is
+    # on the axis of symmetry, x = 5, where y = 4 * 5 / 3
+    a = (5.0, 4.0, 5.0, 10.0)
+    t1 = math.atan2(4.0, 3.0)
+    th = K.angles(a, np.array([t1]), 1, -1)[0]
+    bx, by, cx, cy = K.points_from_angles(a, th)
+    if abs(complex(cx, cy) - (7 + 4j)) > 1e-9:
+        th = K.angles(a, np.array([t1]), 1, 1)[0]
+    c = K.icv_homogeneous(a, th[None, :])
+    assert c["P13"][0, 2] == 0.0
+    X, Y, W = c["P24"][0]
+    assert (X / W, Y / W) == pytest.approx((5.0, 20.0 / 3.0), abs=1e-12)
+    one = K.icv_one(a, K.points_from_angles(a, list(map(float, th))))
+    assert one["P13"][2] == 0.0
+    ax = K.collineation_axis(a, th)
+    assert ax["point"] == pytest.approx([5.0, 20.0 / 3.0], abs=1e-12)
+    assert ax["direction"] == pytest.approx([1.0, 0.0], abs=1e-12)
+    # distances on the line through P13 are unknown (None), the others are finite
+    d = K.kennedy_distances(a, th)
+    assert d["P13-P14-P34"]["P13P14"] is None and d["P13-P14-P34"]["P14P34"] == 10.0
+    assert d["P13-P12-P23"]["P12P23"] == pytest.approx(4.0, abs=1e-12)
+    # the ratio theta4'/theta1' with P13 at infinity: the far centre gives 1 (a1 = a3 move
+    # together in this pose by symmetry: theta4' = theta1'... mirrored: see finite differences)
+    r = K.ratios_from_centres(a, th[None, :])
+    assert float(r[(4, 1)][0]) == pytest.approx(1.0, abs=1e-9)
+
+
+def test_parallelogram_both_centres_at_infinity():
+    a = (2.0, 5.0, 2.0, 5.0)
+    for t in (40.0, -40.0, 130.0):
+        t1 = math.radians(t)
+        for sigma in (-1, 1):
+            th = K.angles(a, np.array([t1]), 1, sigma)[0]
+            if abs(wrap(th[3] - t1)) > 1e-9:
+                continue  # the crossed (anti-parallelogram) branch
+            c = K.icv_homogeneous(a, th[None, :])
+            assert c["P13"][0, 2] == 0.0 and c["P24"][0, 2] == 0.0
+            assert K.collineation_axis(a, th) is None
+            om, al, _ = K.rates(a, th[None, :], 1, 2.0, -3.0)
+            np.testing.assert_allclose(om[0], [2.0, -2.0, 2.0, 2.0], atol=1e-12)
+            np.testing.assert_allclose(al[0], [-3.0, 3.0, -3.0, -3.0], atol=1e-11)
+
+
+def test_dead_centre_gives_non_finite_rates():
+    # driver 4 of (5, 6, 8, 2) can not pass theta1 = 0 and 180... use the input's dead
+    # centre of the crank-rocker (2, 4, 5, 6): output rocker at its limit means theta4' = 0,
+    # so driving joint 4 there divides by m_4 = 0
+    a = (2.0, 4.0, 5.0, 6.0)
+    # extended dead centre: P23 at distance a1 + a2 = 6 from P14 and a3 from P34
+    x = (36.0 - 25.0 + 36.0) / 12.0
+    c = complex(x, -math.sqrt(36.0 - x * x))
+    b = c * 2.0 / 6.0
+    th = angles_of(a, b, c)
+    m = K.basis_one(a, list(th))
+    assert abs(m[3]) < 1e-12  # theta4' = 0: the rocker at its limit
+    om, al, _ = K.rates(a, th[None, :], 4, 1.0, 0.0)
+    assert np.max(np.abs(om)) > 1e8  # 1 / m_4: the driver can not move the chain here
+
+
+def test_small_helpers():
+    np.testing.assert_array_equal(K.wrap360([0.0, 360.0, -90.0, 720.5, -1e-20, 359.5]),
+                                  [0.0, 0.0, 270.0, 0.5, 0.0, 359.5])
+    assert K.wrap360(np.array([10.0, 20.0])).tolist() == [10.0, 20.0]
+    assert K.half_angle([0.0, 90.0, 180.0, 270.0, -90.0, 540.0]).tolist() == \
+        [0.0, 1.0, math.inf, -1.0, -1.0, math.inf]
+    assert K.half_angle([60.0])[0] == pytest.approx(math.tan(math.pi / 6), rel=1e-15)
+    for m in ("minus", "-", "-1", -1, " Minus "):
+        assert K.mode_sign(m) == -1
+    for m in ("plus", "+", "+1", "1", 1, "PLUS"):
+        assert K.mode_sign(m) == 1
+    for bad in (True, 0, 2, "x", None):
+        with pytest.raises(FourbarError) as exc:
+            K.mode_sign(bad)
+        assert str(exc.value) == f"unknown assembly mode {bad!r}: use 'minus' or 'plus'"
+    assert K.mode_name(-1) == "minus" and K.mode_name(1) == "plus" and K.mode_name(0) == "plus"
+    assert K.MODES == ("minus", "plus")
+
+
+def test_triangle_excess_flat_and_open():
+    # sides 3, 4, 5: f1 = (3 + 4)^2 - 25 = 24, f2 = 25 - 1 = 24, not flat, closes
+    f1, f2, flat, out = K.triangle_excess(25.0, 3.0, 4.0, 12.0)
+    assert (f1, f2, bool(flat), bool(out)) == (24.0, 24.0, False, False)
+    # sides 7, 3, 4: flat (3 + 4 = 7) both ways of being flat
+    assert bool(K.triangle_excess(49.0, 3.0, 4.0, 14.0)[2])
+    assert bool(K.triangle_excess(1.0, 3.0, 4.0, 8.0)[2])
+    # sides 8, 3, 4 cannot close; sides 0.5, 3, 4 cannot close either
+    assert bool(K.triangle_excess(64.0, 3.0, 4.0, 15.0)[3])
+    assert bool(K.triangle_excess(0.25, 3.0, 4.0, 7.5)[3])
+    # just open by more than the tolerance, either way
+    assert not bool(K.triangle_excess(49.0 - 1e-9, 3.0, 4.0, 14.0)[3])
+    assert bool(K.triangle_excess(49.0 + 1e-9, 3.0, 4.0, 14.0)[3])
+    # a kite's tall triangle on a short base is not flat: base 1e-6, sides 1, 1
+    _, _, flat, out = K.triangle_excess(1e-12, 1.0, 1.0, 2.0)
+    assert not bool(flat) and not bool(out)
+    # just inside the tolerance is flat, just outside is not (scale 1: tol = 64 ulp)
+    tol = K.FLAT_TOL
+    d = 7.0 - 0.5 * tol
+    assert bool(K.triangle_excess(d * d, 3.0, 4.0, 1.0)[2])
+    d = 7.0 - 4 * tol
+    assert not bool(K.triangle_excess(d * d, 3.0, 4.0, 1.0)[2])

@@ -349,6 +349,20 @@ def test_table_text_wide_cells():
                                "0/2 marks in all\n")
 
 
+def test_table_text_header_wider_than_cells():
+    # a question name wider than every cell of its column sets the width; an empty key gives
+    # the header alone
+    res = [{"id": "s1", "submitted": True, "score": 1, "max": 1,
+            "questions": {"long_question": {"status": "ok"}}}]
+    assert table_text(res) == ("id  long_question  score\n"
+                               "s1  ok             1/1\n"
+                               "\n"
+                               "1 students in the key, 1 submitted; 1 with full marks; "
+                               "1/1 marks in all\n")
+    assert table_text([]) == ("id  score\n\n0 students in the key, 0 submitted; 0 with full "
+                              "marks; 0/0 marks in all\n")
+
+
 def test_scores_csv_exact():
     # a formula-like id gets a leading quote; 1 only for "ok"; a question a student does not
     # have is 0; Unix line ends

@@ -1,0 +1,238 @@
+"""Mutation-killing tests for ``fourbar.extrema`` (issue 22).
+
+Independent routes: the extremes are located here by a dense scan of the loop-closure kernel
+(``fourbar.analyze``, not Freudenstein's equation) refined by golden-section search; the
+unit-ratio poses are checked as coupler-parallel poses (theta1 + theta2 = 0 or 180 deg) with
+ratio 1; theta4'' and the jerk by finite differences of the kernel's rates; the mirror
+symmetry (mode plus at -theta1 is mode minus at theta1) is exact. Plus every refusal message
+and the record accessors.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fourbar import FourbarError, Linkage, analyze
+from fourbar import extrema as E
+
+LINKS = [(5.0, 6.0, 8.0, 2.0), (2.0, 4.0, 5.0, 6.0), (7.0, 13.0, 8.0, 16.0),
+         (3.0, 7.0, 6.0, 8.0)]
+
+
+def ratio(lk, t1, mode):
+    return analyze(lk, t1, 1, mode).ratios[(4, 1)]
+
+
+def alpha4(lk, t1, mode, w):
+    return analyze(lk, t1, 1, mode, w, 0.0).alpha[4]
+
+
+def scan(f, lo, hi, n=400):
+    """Interior extremes of f on [lo, hi] (degrees): a scan, then golden-section refinement."""
+    xs = np.linspace(lo, hi, n)
+    ys = []
+    for x in xs:
+        try:
+            ys.append(f(x))
+        except FourbarError:
+            ys.append(math.nan)
+    ys = np.array(ys)
+    out = []
+    g = (math.sqrt(5) - 1) / 2
+    for k in range(1, n - 1):
+        y0, y1, y2 = ys[k - 1], ys[k], ys[k + 1]
+        if not np.all(np.isfinite([y0, y1, y2])):
+            continue
+        for sign, kind in ((1, "max"), (-1, "min")):
+            if sign * y1 > sign * y0 and sign * y1 >= sign * y2:
+                a, b = xs[k - 1], xs[k + 1]
+                for _ in range(40):
+                    c, d = b - g * (b - a), a + g * (b - a)
+                    if sign * f(c) > sign * f(d):
+                        b = d
+                    else:
+                        a = c
+                out.append(((a + b) / 2, kind))
+    return out
+
+
+def motion_range(lk):
+    r = lk.range_of_motion(1)
+    if r is None:
+        return [(-180.0, 180.0)]
+    return r
+
+
+def wrap180(d):
+    return (d + 180.0) % 360.0 - 180.0
+
+
+@pytest.mark.parametrize("a", LINKS)
+def test_ratio_extrema_against_a_scan(a):
+    lk = Linkage(*a)
+    for mode in ("minus", "plus"):
+        got = E.ratio_extrema(lk, mode)
+        want = []
+        for lo, hi in motion_range(lk):
+            want += scan(lambda t, m=mode: ratio(lk, t, m), lo + 1e-6, hi - 1e-6)
+        assert len(got) == len(want), (mode, got, want)
+        for g, (t, kind) in zip(sorted(got, key=lambda e: e["theta1"]),
+                                sorted(want, key=lambda w: wrap180(w[0])), strict=True):
+            assert abs(wrap180(g["theta1"] - t)) < 1e-5
+            assert g["kind"] == kind
+            assert g["ratio"] == pytest.approx(ratio(lk, t, mode), rel=1e-9, abs=1e-12)
+            st = analyze(lk, g["theta1"], 1, mode)
+            p13 = st.icv["P13"]
+            assert g["P13"] == pytest.approx(p13[0], rel=1e-9, abs=1e-9)
+            assert -180.0 < g["theta1"] <= 180.0
+
+
+@pytest.mark.parametrize("a", LINKS)
+@pytest.mark.parametrize("w", [10.0, -3.0])
+def test_alpha4_extrema_against_a_scan(a, w):
+    lk = Linkage(*a)
+    for mode in ("minus", "plus"):
+        got = E.alpha4_extrema(lk, mode, w)
+        want = []
+        for lo, hi in motion_range(lk):
+            want += scan(lambda t, m=mode: alpha4(lk, t, m, w), lo + 1e-6, hi - 1e-6)
+        assert len(got) == len(want), (mode, got, want)
+        for g, (t, kind) in zip(sorted(got, key=lambda e: e["theta1"]),
+                                sorted(want, key=lambda x: wrap180(x[0])), strict=True):
+            assert abs(wrap180(g["theta1"] - t)) < 1e-4
+            assert g["kind"] == kind
+            st = analyze(lk, g["theta1"], 1, mode, w, 0.0)
+            assert g["omega4"] == pytest.approx(st.omega[4], rel=1e-9)
+            assert g["alpha4"] == pytest.approx(st.alpha[4], rel=1e-9)
+
+
+@pytest.mark.parametrize("a", LINKS)
+def test_unit_ratio_poses_are_coupler_parallel(a):
+    lk = Linkage(*a)
+    for mode in ("minus", "plus"):
+        got = E.unit_ratio_poses(lk, mode)
+        for g in got:
+            st = analyze(lk, g["theta1"], 1, mode)
+            # the coupler's direction theta1 + theta2 is 0 or 180 deg
+            assert abs(math.sin(math.radians(st.theta[1] + st.theta[2]))) < 1e-9
+            assert st.ratios[(4, 1)] == pytest.approx(1.0, abs=1e-8)
+            assert abs(wrap180(g["theta4"] - st.theta[4])) < 1e-8
+        # and there is no other: the scan of sin(theta1 + theta2) finds as many sign changes
+        count = 0
+        for lo, hi in motion_range(lk):
+            xs = np.linspace(lo + 1e-6, hi - 1e-6, 721)
+            s = [math.sin(math.radians(sum(analyze(lk, x, 1, mode).theta[k] for k in (1, 2))))
+                 for x in xs]
+            count += sum(1 for p, q in zip(s, s[1:], strict=False) if p * q < 0)
+        assert len(got) == count
+
+
+@pytest.mark.parametrize("a", LINKS)
+def test_modes_are_mirror_images(a):
+    ex = E.extrema(Linkage(*a), omega1=2.0)
+    m, p = ex.mode("minus"), ex.mode("plus")
+    assert sorted(wrap180(-e.theta1) for e in m.ratio_extrema) == pytest.approx(
+        sorted(wrap180(e.theta1) for e in p.ratio_extrema), abs=1e-7)
+    assert sorted(e.ratio for e in m.ratio_extrema) == pytest.approx(
+        sorted(e.ratio for e in p.ratio_extrema), rel=1e-9)
+    # theta4'' flips sign with the mirror (theta4 -> -theta4 at -theta1, same omega1)
+    assert sorted(e.alpha4 for e in m.alpha4_extrema) == pytest.approx(
+        sorted(-e.alpha4 for e in p.alpha4_extrema), rel=1e-8)
+    assert ex.omega1 == 2.0 and ex.linkage == Linkage(*a)
+
+
+def test_output_derivatives_against_the_kernel():
+    lk = Linkage(5, 6, 8, 2)
+    for mode in ("minus", "plus"):
+        for t in (12.36851, -60.0, 150.0):
+            w = -4.0
+            d = E.output_derivatives(lk, t, mode, w, 3)
+            st = analyze(lk, t, 1, mode, w, 0.0)
+            assert len(d) == 3
+            assert d[0] == pytest.approx(st.omega[4], rel=1e-9)
+            assert d[1] == pytest.approx(st.alpha[4], rel=1e-9)
+            # the jerk: d(theta4'')/dt = d(alpha4)/dtheta1 * omega1, by central differences
+            h = 1e-4
+            da = (alpha4(lk, t + math.degrees(h), mode, w)
+                  - alpha4(lk, t - math.degrees(h), mode, w)) / (2 * h)
+            assert d[2] == pytest.approx(da * w, rel=1e-6, abs=1e-7 * abs(w) ** 3 * 100)
+            assert E.output_derivatives(lk, t, mode, w, 1) == pytest.approx(d[:1], rel=1e-12)
+
+
+def test_refusals():
+    lk = Linkage(5, 6, 8, 2)
+    for bad in (0, -1, 1.5, True, "2"):
+        with pytest.raises(FourbarError) as exc:
+            E.output_derivatives(lk, 10.0, "minus", 1.0, bad)
+        assert str(exc.value) == f"order must be a positive integer, got {bad!r}"
+    for w in (0.0, math.inf, math.nan, 2e100, -2e100):
+        with pytest.raises(FourbarError) as exc:
+            E.extrema(lk, w)
+        assert str(exc.value) == ("omega1 must be a finite, non-zero rate of at most 1e100 "
+                                  "rad/s (at rest theta4'' is zero everywhere)")
+        with pytest.raises(FourbarError):
+            E.alpha4_extrema(lk, "minus", w)
+    assert E.extrema(lk, 1e100).omega1 == 1e100
+    crank_rocker = Linkage(2, 4, 5, 6)
+    rocker = Linkage(4, 2, 5, 5)  # input cannot turn fully
+    if rocker.range_of_motion(1) is not None:
+        lo, hi = rocker.range_of_motion(1)[0]
+        outside = hi + 1.0 if hi + 1.0 < 180 else lo - 1.0
+        with pytest.raises(FourbarError) as exc:
+            E.output_derivatives(rocker, outside)
+        assert str(exc.value) == (f"theta1 = {outside} is outside the range of motion of "
+                                  f"{rocker}")
+    assert len(E.output_derivatives(crank_rocker, 33.0, order=5)) == 5
+
+
+def test_records_and_unique_extremes():
+    ex = E.extrema(Linkage(5, 6, 8, 2), omega1=10.0)
+    m = ex.mode("-")
+    assert m is ex.mode("minus") and m.mode == "minus" and ex.mode("plus").mode == "plus"
+    assert ex.mode(1).mode == "plus" and ex.mode(-1).mode == "minus"
+    assert m.ratio_max.ratio == max(e.ratio for e in m.ratio_extrema)
+    assert m.ratio_min.ratio == min(e.ratio for e in m.ratio_extrema)
+    assert m.alpha4_max.alpha4 == max(e.alpha4 for e in m.alpha4_extrema)
+    assert m.alpha4_min.alpha4 == min(e.alpha4 for e in m.alpha4_extrema)
+    r = m.ratio_extrema[0]
+    assert r["theta1"] == r.theta1 and r.get("kind") == r.kind and r.get("nope", 7) == 7
+    assert r.keys() == ("theta1", "ratio", "P13", "kind")
+    assert "P13" in r and "x" not in r
+    with pytest.raises(KeyError):
+        _ = r["theta4"]
+    d = ex.to_dict()
+    assert d["linkage"] == [5.0, 6.0, 8.0, 2.0] and d["omega1"] == 10.0
+    assert d["special"] is None
+    assert [x["mode"] for x in d["modes"]] == ["minus", "plus"]
+    assert d["modes"][0]["ratio_extrema"][0] == {"theta1": r.theta1, "ratio": r.ratio,
+                                                 "P13": r.P13, "kind": r.kind}
+    assert isinstance(d["modes"][0]["notes"], list)
+    assert ex["modes"][0]["ratio_extrema"][1]["ratio"] == m.ratio_extrema[1].ratio
+    # a mode with two maxima refuses to pick one
+    two = E.ModeExtrema("plus", (E.RatioExtremum(1.0, 2.0, None, "max"),
+                                 E.RatioExtremum(3.0, 4.0, 5.0, "max")), (), (), ())
+    with pytest.raises(FourbarError) as exc:
+        _ = two.ratio_max
+    assert str(exc.value) == ("mode plus has 2 ratio maxima (theta1 = 1.0000, 3.0000 deg), "
+                              "not one: pick from the tuple instead")
+    with pytest.raises(FourbarError) as exc:
+        _ = two.ratio_min
+    assert str(exc.value) == ("mode plus has 0 ratio minima (theta1 = none deg), not one: "
+                              "pick from the tuple instead")
+    with pytest.raises(FourbarError) as exc:
+        _ = two.alpha4_max
+    assert "theta4'' maxima" in str(exc.value)
+
+
+def test_special_linkages_named():
+    assert E.special(Linkage(2, 5, 2, 5)) == "parallelogram"
+    assert E.special(Linkage(5, 6, 8, 2)) is None
+    ex = E.extrema(Linkage(2, 5, 2, 5))
+    assert ex.special == "parallelogram"
+    assert any(n.startswith("parallelogram: special lengths") for n in ex.mode("minus").notes)
+    # a tiny link is flagged
+    tiny = E.extrema(Linkage(1e-9, 5.0, 5.0, 1.0))
+    assert any("shorter than 1e-8" in n for n in tiny.mode("minus").notes)

@@ -203,3 +203,57 @@ def test_terms_value_and_label():
     assert alg.Factors(("A1", "B1")).value(lk) == 11.0
     assert alg.Factors(("A1", "B1")).label == "A1B1"
     assert alg.Factors(("A",)).label == "A"
+
+
+def test_integer_inputs_are_floats():
+    # Python ints (even beyond int64) are real numbers: the same float64 results as floats,
+    # no integer overflow in v^2 and no object arrays
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    big = 2**70
+    for i, j in PAIRS:
+        r_int = alg.io_residual(lk, i, j, 3, big)
+        r_flt = alg.io_residual(lk, i, j, 3.0, float(big))
+        assert r_int.dtype == np.float64 and float(r_int) == float(r_flt)
+        r_int = alg.io_residual(lk, i, j, big, 2)
+        assert float(r_int) == float(alg.io_residual(lk, i, j, float(big), 2.0))
+        for f in (alg.vdot_ratio, alg.theta_dot_ratio):
+            a_, b_ = f(lk, i, j, 3, 2), f(lk, i, j, 3.0, 2.0)
+            assert a_.dtype == np.float64 and float(a_) == float(b_)
+        assert float(alg.vdot_ratio(lk, i, j, 2**40, 3)) == float(
+            alg.vdot_ratio(lk, i, j, 2.0**40, 3.0))
+        assert float(alg.vdot_ratio(lk, i, j, 3, 2**40)) == float(
+            alg.vdot_ratio(lk, i, j, 3.0, 2.0**40))
+        got = alg.theta_ddot(lk, i, j, 30, 2**70, 2, 3)
+        want = alg.theta_ddot(lk, i, j, 30.0, 2.0**70, 2.0, 3.0)
+        assert [x.dtype for x in got] == [np.float64, np.float64]
+        np.testing.assert_array_equal(got, want)
+        got = alg.theta_ddot(lk, i, j, 2**70, 30, 2**70, 2**70)
+        want = alg.theta_ddot(lk, i, j, 2.0**70, 30.0, 2.0**70, 2.0**70)
+        np.testing.assert_array_equal(got, want)
+        got = alg.vddot(lk, i, j, 2**40, 2**40, 2**70, 2**70, 2**70)
+        want = alg.vddot(lk, i, j, 2.0**40, 2.0**40, 2.0**70, 2.0**70, 2.0**70)
+        assert got.dtype == np.float64
+        np.testing.assert_array_equal(got, want)
+        got = alg.vddot(lk, i, j, 3, 2, 2**70, 5, 7)
+        np.testing.assert_array_equal(got, alg.vddot(lk, i, j, 3.0, 2.0, 2.0**70, 5.0, 7.0))
+    for f, args in ((alg.vdot, (big, big)), (alg.vdot, (3, 2**40)),
+                    (alg.theta_dot_from_v, (big, 3)), (alg.theta_dot_from_v, (3, 2**40)),
+                    (alg.theta_ddot_from_v, (big, 3, 2)), (alg.theta_ddot_from_v, (3, 2**40, 2)),
+                    (alg.theta_ddot_from_v, (3, 2, big))):
+        got, want = f(*args), f(*(float(x) for x in args))
+        assert got.dtype == np.float64 and float(got) == float(want), (f, args)
+
+
+def test_division_by_zero_is_silent():
+    # S = 0 for the pairing (1, 3): at v3 = 0, v1 = 1 the denominator (P v1^2 + R) v3 vanishes
+    # while the numerator Q v1 does not: a division by zero, silently infinite
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isinf(alg.vdot_ratio(lk, 1, 3, 1.0, 0.0))
+        assert np.isinf(alg.vddot(lk, 1, 3, 1.0, 0.0, 1.0, 0.0, 0.0))
+        # the trigonometric form: fj = -a2 sin tj - a3 cos ti sin tj + S sin ti cos tj = 0 at
+        # tj = 0 with S = 0, while fi = -a1 sin ti != 0 at ti = 90
+        assert np.isinf(alg.theta_dot_ratio(lk, 1, 3, 90.0, 0.0))
+        wj, aj = alg.theta_ddot(lk, 1, 3, 90.0, 0.0, 1.0, 0.0)
+        assert np.isinf(wj)

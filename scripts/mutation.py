@@ -260,10 +260,32 @@ def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
 
 
 def load_notes() -> dict[str, dict[str, str]]:
-    if not NOTES.exists():
-        return {"equivalent": {}, "killed_by": {}}
-    notes = tomllib.loads(NOTES.read_text(encoding="utf-8"))
-    return {"equivalent": notes.get("equivalent", {}), "killed_by": notes.get("killed_by", {})}
+    notes = tomllib.loads(NOTES.read_text(encoding="utf-8")) if NOTES.exists() else {}
+    return {k: notes.get(k, {}) for k in ("equivalent", "killed_by", "history")}
+
+
+def check_kills(name: str) -> dict[str, bool]:
+    """For each mutant of target ``name`` listed as "killed by <test>", whether that test
+    really fails with the mutant active (pytest in the staging copy's ``mutants/`` with
+    ``MUTANT_UNDER_TEST`` set, as mutmut runs it); saved beside the target's result."""
+    where = BUILD / name
+    res = json.loads((where / "result.json").read_text(encoding="utf-8"))
+    sync(ROOT / "tests", where / "mutants" / "tests")  # the tests as they are now
+    out = {}
+    for key, test in load_notes()["killed_by"].items():
+        if key not in res["data"]:
+            continue
+        env = {**os.environ, "MUTANT_UNDER_TEST": key, "HYPOTHESIS_PROFILE": "mutation",
+               "PYTHONPATH": str(where / "_plugins")}
+        proc = subprocess.run(["nice", "-n", "19", sys.executable, "-m", "pytest", test, "-x",
+                               "-q", "-p", "no:randomly", "-p", "no:cacheprovider",
+                               "-p", "mutation_profile"],
+                              cwd=where / "mutants", env=env, capture_output=True, text=True,
+                              check=False)
+        out[key] = proc.returncode == 1  # 1: tests failed (not 4/5: no such test)
+        print(f"{key}: {'fails' if out[key] else 'DOES NOT FAIL'} with {test}")
+    (where / "kills.json").write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
+    return out
 
 
 def pct(a: float, b: float) -> str:
@@ -279,11 +301,15 @@ def report() -> str:
     for name in TARGETS:
         path = BUILD / name / "result.json"
         if not path.exists():
-            rows.append(f"| {name} | {', '.join(TARGETS[name][0])} | not run | | | | | |")
+            rows.append(f"| {name} | {', '.join(TARGETS[name][0])} | not run | | | | | | |")
             continue
         res = json.loads(path.read_text(encoding="utf-8"))
         data = {k: v for k, v in res["data"].items() if v[1] not in UNSCORED}
-        killed = {k for k, v in data.items() if v[1] in KILLED}
+        kills = BUILD / name / "kills.json"
+        checked = json.loads(kills.read_text(encoding="utf-8")) if kills.exists() else {}
+        ran_killed = {k for k, v in data.items() if v[1] in KILLED}
+        # a survivor of the run that its "killed by" test was seen to kill counts as killed
+        killed = ran_killed | {k for k in data if checked.get(k)}
         live = sorted(set(data) - killed)
         equiv = [k for k in live if k in equivalent]
         open_ = [k for k in live if k not in equivalent]
@@ -293,9 +319,9 @@ def report() -> str:
         tested = (f"{len(data)} of {res['mutants']} (sample, seed {sample['seed']})" if sample
                   else f"{len(data)} (all)")
         ci = f"{100 * lo:.1f}-{100 * hi:.1f}%" if sample else "exact"
-        rows.append(f"| {name} | {', '.join(res['paths'])} | {tested} | {len(killed)} | "
-                    f"{len(equiv)} | {len(open_)} | **{pct(len(killed), n)}** ({ci}) | "
-                    f"{pct(len(killed), len(data))} |")
+        rows.append(f"| {name} | {', '.join(res['paths'])} | {tested} | {len(ran_killed)} | "
+                    f"{len(killed) - len(ran_killed)} | {len(equiv)} | {len(open_)} | "
+                    f"**{pct(len(killed), n)}** ({ci}) | {pct(len(ran_killed), len(data))} |")
         counts = Counter(v[1] for v in data.values())
         sec = [f"## {name}", "",
                f"Measured {res['date']} with mutmut {res['mutmut']}; files: "
@@ -312,21 +338,31 @@ def report() -> str:
             for key in equiv:
                 sec += [f"#### `{key}`", "", f"equivalent: {equivalent[key]}", "", "```diff",
                         data[key][2].strip(), "```", ""]
+        if name in notes["history"]:
+            sec += [notes["history"][name], ""]
         earlier = sorted(k for k in killed_by if k in data)
         if earlier:
             sec += [f"### Survivors of an earlier run, now killed ({len(earlier)})", ""]
             for key in earlier:
-                flag = "" if key in killed else f" **but {data[key][1]} in this run**"
+                flag = "" if key in ran_killed else f" (the run: {data[key][1]})"
+                if key in checked:
+                    flag += (" (checked: that test fails with the mutant)" if checked[key]
+                             else " **(not confirmed: that test passes with the mutant)**")
                 sec.append(f"- `{key}`: killed by `{killed_by[key]}`{flag}")
             sec.append("")
         sections += sec
     head = ["# Mutation testing report (issue 22)", "",
             "Written by `scripts/mutation.py` (see its docstring and the README); do not edit "
-            "by hand. Score = killed / (tested - equivalent), with a 95% Wilson interval when "
-            "a random sample was tested; raw = killed / tested. Verdicts on survivors are in "
-            "`scripts/mutation_notes.toml`.", "",
-            "| target | files | mutants tested | killed | equivalent | open | score | raw |",
-            "|---|---|--:|--:|--:|--:|--:|--:|", *rows, ""]
+            "by hand. *killed in run*: by mutmut's run; *killed after*: survivors of that run "
+            "whose \"killed by <test>\" verdict (`scripts/mutation_notes.toml`) was checked by "
+            "running that test against the mutant (`--check-kills`: it fails). Score = "
+            "killed / (tested - equivalent), with a 95% Wilson interval when a random sample "
+            "was tested; raw = killed in run / tested. Hypothesis tests run 15 derandomized "
+            "examples each in these runs (the suite's profile: 300), so the scores are lower "
+            "bounds for the whole suite.", "",
+            "| target | files | mutants tested | killed in run | killed after | equivalent | "
+            "open | score | raw |",
+            "|---|---|--:|--:|--:|--:|--:|--:|--:|", *rows, ""]
     return "\n".join(head + sections).rstrip() + "\n"
 
 
@@ -351,6 +387,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--nice", type=int, default=19, help="niceness of mutmut (default 19)")
     parser.add_argument("--fresh", action="store_true",
                         help="discard the staging copy and mutmut's cache first")
+    parser.add_argument("--check-kills", action="store_true",
+                        help="after the runs, check each 'killed by <test>' verdict of the "
+                             "notes by running that test against its mutant")
     parser.add_argument("--report-only", action="store_true",
                         help=f"only rewrite {REPORT.name} from the runs in build/mutation/")
     args = parser.parse_args(argv)
@@ -386,6 +425,10 @@ def main(argv: list[str] | None = None) -> int:
     if not args.report_only:
         for name, paths, tests in jobs:
             status = max(status, run_target(name, paths, tests, args))
+    if args.check_kills:
+        for name, _, _ in jobs:
+            if (BUILD / name / "result.json").exists():
+                check_kills(name)
     REPORT.write_text(report(), encoding="utf-8")
     print(REPORT.read_text(encoding="utf-8").split("\n\n")[2])
     print(f"report: {REPORT.relative_to(ROOT)}")

@@ -216,6 +216,12 @@ def test_integer_inputs_are_floats():
         assert r_int.dtype == np.float64 and float(r_int) == float(r_flt)
         r_int = alg.io_residual(lk, i, j, big, 2)
         assert float(r_int) == float(alg.io_residual(lk, i, j, float(big), 2.0))
+        # int64-sized ints squared overflow int64, and lists of ints make integer arrays
+        for vi, vj in ((2**40, 3), (3, 2**40), ([2**70, 1], [2, 2**70]), ([3, 1], [2**40, 5])):
+            got = alg.io_residual(lk, i, j, vi, vj)
+            want = alg.io_residual(lk, i, j, np.array(vi, float), np.array(vj, float))
+            assert got.dtype == np.float64
+            np.testing.assert_array_equal(got, want)
         for f in (alg.vdot_ratio, alg.theta_dot_ratio):
             a_, b_ = f(lk, i, j, 3, 2), f(lk, i, j, 3.0, 2.0)
             assert a_.dtype == np.float64 and float(a_) == float(b_)
@@ -236,6 +242,11 @@ def test_integer_inputs_are_floats():
         np.testing.assert_array_equal(got, want)
         got = alg.vddot(lk, i, j, 3, 2, 2**70, 5, 7)
         np.testing.assert_array_equal(got, alg.vddot(lk, i, j, 3.0, 2.0, 2.0**70, 5.0, 7.0))
+    for f, args in ((alg.vdot, ([big, 1], [3, big])), (alg.theta_dot_from_v, ([big, 2], [1, 3])),
+                    (alg.theta_ddot_from_v, ([big, 2], [3, 2**40], [big, 1]))):
+        got, want = f(*args), f(*(np.array(x, float) for x in args))
+        assert got.dtype == np.float64, (f, args)
+        np.testing.assert_array_equal(got, want)
     for f, args in ((alg.vdot, (big, big)), (alg.vdot, (3, 2**40)),
                     (alg.theta_dot_from_v, (big, 3)), (alg.theta_dot_from_v, (3, 2**40)),
                     (alg.theta_ddot_from_v, (big, 3, 2)), (alg.theta_ddot_from_v, (3, 2**40, 2)),

@@ -236,3 +236,14 @@ def test_special_linkages_named():
     # a tiny link is flagged
     tiny = E.extrema(Linkage(1e-9, 5.0, 5.0, 1.0))
     assert any("shorter than 1e-8" in n for n in tiny.mode("minus").notes)
+
+
+def test_secant_keeps_the_start_of_a_point_that_wanders_off():
+    # f(x) = x - r is solved exactly by one secant step; a root within 1e3 steps of the start
+    # is taken, one farther away is not (the point keeps its start), and so is a start whose
+    # |f| grows
+    step = 0.01
+    got = E._secant(lambda x: x - np.array([5.0, 100.0, 9.0]), np.zeros(3), step)
+    np.testing.assert_allclose(got, [5.0, 0.0, 9.0], atol=1e-12)
+    got = E._secant(lambda x: np.exp(-x * x), np.array([0.5]), step)  # no root: |f| shrinks
+    assert abs(got[0] - 0.5) <= 1e3 * step

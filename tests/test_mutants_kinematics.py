@@ -403,3 +403,62 @@ def test_triangle_excess_flat_and_open():
     assert bool(K.triangle_excess(d * d, 3.0, 4.0, 1.0)[2])
     d = 7.0 - 4 * tol
     assert not bool(K.triangle_excess(d * d, 3.0, 4.0, 1.0)[2])
+
+
+def test_half_angle_of_any_real_number():
+    # ints beyond int64 and int arrays are real angles too: the same values as floats
+    assert K.half_angle([2**70]).tolist() == K.half_angle([float(2**70)]).tolist()
+    assert K.half_angle([90, 180, -90]).tolist() == [1.0, math.inf, -1.0]
+
+
+def test_loop_residual_by_hand():
+    from fourbar import Linkage
+    from fourbar.kinematics.circuits import loop_residual
+
+    for a, _b, _c, f in CASES[:12]:
+        th = np.degrees(f[0])
+        assert float(loop_residual(Linkage(*a), th)) < 1e-12 * sum(a)
+        # turning the coupler by delta moves P23 by 2 a2 sin(delta/2) and breaks the angle sum
+        # by delta: the residual is their sum (the second in length units, times a3)
+        for delta in (1.0, -2.0):
+            bad = th.copy()
+            bad[1] += delta
+            d = math.radians(delta)
+            want = 2 * a[1] * abs(math.sin(d / 2)) + a[2] * abs(d)
+            assert float(loop_residual(Linkage(*a), bad)) == pytest.approx(want, rel=1e-9)
+        # theta3 alone only breaks the angle sum
+        bad = th.copy()
+        bad[2] += 3.0
+        assert float(loop_residual(Linkage(*a), bad)) == pytest.approx(
+            a[2] * math.radians(3.0), rel=1e-9)
+
+
+def test_sweep_with_array_rates():
+    from fourbar import Linkage, analyze, sweep
+    from fourbar.kinematics.state import _MAX_ACC, MAX_RATE
+
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    t = np.linspace(-170.0, 170.0, 40)
+    w = np.linspace(-5.0, 5.0, 40)
+    al = np.linspace(3.0, -3.0, 40)
+    for omega, alpha in ((w, al), (w, 2.0), (np.array(2.5), al), (np.array(-1.5), np.array(4.0)),
+                         (w[:5].tolist(), al[:5].tolist())):
+        n = len(omega) if np.ndim(omega) else (len(alpha) if np.ndim(alpha) else 40)
+        sw = sweep(lk, t[:n], 1, "plus", omega, alpha)
+        ob = np.broadcast_to(np.asarray(omega, float), (n,))
+        ab = np.broadcast_to(np.asarray(alpha, float), (n,))
+        for k in range(n):
+            st = analyze(lk, float(t[k]), 1, "plus", float(ob[k]), float(ab[k]))
+            np.testing.assert_allclose(sw.omega[k], [st.omega[i] for i in range(1, 5)],
+                                       rtol=1e-9, atol=1e-9)
+            np.testing.assert_allclose(sw.alpha[k], [st.alpha[i] for i in range(1, 5)],
+                                       rtol=1e-9, atol=1e-9)
+    msg = f"|omega| must be at most {MAX_RATE:g} and |alpha| {_MAX_ACC:g}"
+    for omega, alpha in ((np.array([1.0, 2 * MAX_RATE]), 0.0),
+                         (np.array([1.0, 2.0]), np.array([0.0, -2 * _MAX_ACC]))):
+        with pytest.raises(FourbarError) as exc:
+            sweep(lk, [10.0, 20.0], 1, "minus", omega, alpha)
+        assert str(exc.value) == msg
+    # at the limits themselves: accepted
+    sweep(lk, [10.0, 20.0], 1, "minus", np.array([MAX_RATE, -MAX_RATE]),
+          np.array([_MAX_ACC, 0.0]))

@@ -342,14 +342,15 @@ def report() -> str:
             sec += [notes["history"][name], ""]
         earlier = sorted(k for k in killed_by if k in data)
         if earlier:
-            sec += [f"### Survivors of an earlier run, now killed ({len(earlier)})", ""]
+            sec += [f"### Survivors, killed by a test added after ({len(earlier)})", ""]
             for key in earlier:
                 flag = "" if key in ran_killed else f" (the run: {data[key][1]})"
                 if key in checked:
                     flag += (" (checked: that test fails with the mutant)" if checked[key]
                              else " **(not confirmed: that test passes with the mutant)**")
-                sec.append(f"- `{key}`: killed by `{killed_by[key]}`{flag}")
-            sec.append("")
+                sec += [f"#### `{key}`", "", f"killed by `{killed_by[key]}`{flag}", ""]
+                if data[key][2]:
+                    sec += ["```diff", data[key][2].strip(), "```", ""]
         sections += sec
     head = ["# Mutation testing report (issue 22)", "",
             "Written by `scripts/mutation.py` (see its docstring and the README); do not edit "

@@ -95,6 +95,7 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
                  "tests/test_extrema_grid.py", "tests/test_mutants_extrema.py"]),
     "site": (["scripts/site/fourbar_site"],
              ["tests/test_site_units.py", "tests/test_site_cache.py", "tests/test_site.py",
+              "tests/test_site_render.py", "tests/test_downloads.py", "tests/test_book.py",
               "tests/test_mutants_site.py"]),
 }
 
@@ -217,7 +218,9 @@ for path in walk_mutatable_files():
     m.load()
     for key, code in m.exit_code_by_key.items():
         status = status_by_exit_code[code]
-        diff = "" if status == "killed" else get_diff_for_mutant(key, path=path)
+        # a diff only for what the report shows (not for killed or never-tested mutants)
+        diff = ("" if status in ("killed", "not checked")
+                else get_diff_for_mutant(key, path=path))
         out[key] = [str(path), status, diff]
 json.dump(out, sys.stdout)
 """

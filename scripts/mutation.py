@@ -304,6 +304,8 @@ def report() -> str:
     for name in TARGETS:
         path = BUILD / name / "result.json"
         if not path.exists():
+            if name in notes["history"]:
+                sections += [f"## {name}", "", notes["history"][name], ""]
             rows.append(f"| {name} | {', '.join(TARGETS[name][0])} | not run | | | | | | |")
             continue
         res = json.loads(path.read_text(encoding="utf-8"))

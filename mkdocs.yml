@@ -41,7 +41,7 @@ nav:
       - 4. Instant centres: lectures/04-instant-centres.md
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
-      - Course pack (all lectures, printable): print.md
+      - The whole book (printable, PDF): print.md
       - Run this book: run.md
   - Instructors:
       - instructors/index.md
@@ -96,6 +96,7 @@ extra:
 extra_css:
   - assets/katex/katex.min.css
   - assets/stylesheets/fourbar.css
+  - assets/stylesheets/print.css
 
 extra_javascript:
   - assets/javascripts/scroll-cue.js

@@ -21,14 +21,15 @@ Counted per page (``MEASURE_JS``):
 
 from __future__ import annotations
 
-import functools
 import json
 import sys
-import threading
-from collections.abc import Iterator
-from contextlib import contextmanager
-from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
+
+_SITE_LAYER = str(Path(__file__).resolve().parents[1] / "scripts" / "site")
+if _SITE_LAYER not in sys.path:
+    sys.path.append(_SITE_LAYER)  # appended: a mutated copy put first (mutation run) stays first
+
+import serve_static  # noqa: E402
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMEDRIVER = Path("/usr/bin/chromedriver")
@@ -120,21 +121,9 @@ return res;
 """
 
 
-class _Quiet(SimpleHTTPRequestHandler):
-    def log_message(self, format: str, *args: object) -> None:  # noqa: A002 - stdlib name
-        pass
-
-
-@contextmanager
-def serve(site: Path) -> Iterator[str]:
-    httpd = ThreadingHTTPServer(("127.0.0.1", 0), functools.partial(_Quiet, directory=str(site)))
-    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{httpd.server_address[1]}/"
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+#: The one local static server (gzip, sub-path prefix, the site's 404 page), shared with the
+#: other browser tests and the PDF script.
+serve = serve_static.serve
 
 
 def chromium(profile: Path, width: int = 1280):

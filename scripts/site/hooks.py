@@ -291,7 +291,7 @@ def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Fil
 
 
 def on_page_content(html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
-    if page.file.src_uri.startswith(f"{LECTURES}/"):
+    if page.file.src_uri.startswith(f"{LECTURES}/") or pack.is_appendix(page.file.src_uri):
         _state["contents"][page.file.src_uri] = html
     return html
 
@@ -302,16 +302,22 @@ def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -
         return context
     from mkdocs.structure.toc import AnchorLink, TableOfContents
 
-    lectures = [
+    chosen = [
         pack.Lecture(p.url, pack.stem_of(p.file.src_uri), p.title or p.file.name,
                      _state["contents"][p.file.src_uri])
         for p in nav.pages if p.file.src_uri in _state["contents"]
     ]
+    appendix = {pack.stem_of(uri) for uri in pack.APPENDICES}
+    lectures = [lec for lec in chosen if lec.stem not in appendix]
+    appendices = [lec for lec in chosen if lec.stem in appendix]
     content = page.content or ""
     if content.count(pack.PLACEHOLDER) != 1:
         raise _fail(SiteError(f"{page.file.src_uri}: the course pack's placeholder is missing"))
-    page.content = content.replace(pack.PLACEHOLDER, pack.assemble(lectures, page.url))
-    page.toc = TableOfContents([AnchorLink(lec.title, lec.stem, 2) for lec in lectures])
+    page.content = content.replace(pack.PLACEHOLDER,
+                                   pack.assemble(lectures, page.url, appendices))
+    page.toc = TableOfContents([AnchorLink(lec.title, lec.stem, 2)
+                                for lec in [*lectures, *appendices]]
+                               + [AnchorLink("Answers", pack.ANSWERS_ID, 2)])
     return context
 
 

@@ -10,6 +10,14 @@ rewritten for the new page:
 * a link to another lecture in the pack becomes a link into the pack (``#STEM--eq-18``);
 * every other relative URL (figures, the explorer's data, other pages) is rebased from the
   lecture's URL to the pack's.
+
+The pack is the book on paper (``scripts/book_pdf.py`` prints it), so it also has
+
+* appendices after the lectures (``APPENDICES``: notation, verification and errata,
+  bibliography), each a ``<section class="fb-pack-appendix">``;
+* every folded answer (and, in the instructor edition, worked solution) taken out of the body
+  into a last appendix, "Answers", each with a link back to its exercise; the exercise keeps a
+  link to its answer. Other folded blocks ("Checking the source") are printed open.
 """
 
 from __future__ import annotations
@@ -23,6 +31,16 @@ from urllib.parse import urlsplit
 from . import text
 
 PLACEHOLDER = '<div class="fb-pack" id="fb-pack"></div>'
+#: Pages printed after the lectures, in this order (source paths).
+APPENDICES = ("notation.md", "reference/verification.md", "bibliography.md")
+#: Summaries of the folded blocks that go to the answers appendix.
+ANSWER_SUMMARIES = ("Answer", "Answers", "Worked solution")
+ANSWERS_ID = "answers"
+_DETAILS = re.compile(r"<(/?)details\b[^>]*>")
+_SUMMARY = re.compile(r"\A\s*<summary>(?P<text>.*?)</summary>", re.DOTALL)
+_TITLE = re.compile(
+    r'<p class="admonition-title">(?P<a>.*?)</p>|<h(?P<l>[1-6])\b[^>]*>(?P<h>.*?)</h(?P=l)>',
+    re.DOTALL)
 _ATTR = re.compile(
     r'(?P<pre>\s(?P<name>xlink:href|href|src|data-src|id|for|name)=")(?P<value>[^"]*)"')
 _URL_REF = re.compile(r"url\(#(?P<id>[^)]+)\)")
@@ -95,13 +113,121 @@ def rebase(lecture: Lecture, pack_url: str, in_pack: dict[str, str]) -> str:
         lambda m: f"url(#{prefix}{m['id']})" if m["id"] in ids else m.group(0), out)
 
 
-def assemble(lectures: list[Lecture], pack_url: str) -> str:
-    """The pack's HTML: a contents list, then each lecture in its own section."""
-    in_pack = {lec.url: lec.stem for lec in lectures}
-    items = "".join(f'<li><a href="#{lec.stem}">{text.html(lec.title)}</a></li>'
-                    for lec in lectures)
-    parts = [f'<nav class="fb-pack-contents"><ol>{items}</ol></nav>']
-    for lec in lectures:
-        parts.append(f'<section class="fb-pack-lecture" id="{lec.stem}">'
-                     f"{rebase(lec, pack_url, in_pack)}</section>")
+def is_appendix(src_uri: str) -> bool:
+    """Whether the page at ``src_uri`` is printed as an appendix of the pack."""
+    return src_uri in APPENDICES
+
+
+@dataclass(frozen=True)
+class Answer:
+    """A folded answer taken out of the body: its appendix anchor, the anchor of the link left
+    in the body, the exercise it answers and the answer's HTML (the folded block's content)."""
+
+    id: str
+    ref: str
+    exercise: str
+    html: str
+
+
+def _plain(fragment: str) -> str:
+    """Visible text of an HTML fragment (typeset math excluded: only its TeX is there yet)."""
+    fragment = re.sub(r'<a class="headerlink".*?</a>', "", fragment, flags=re.DOTALL)
+    return " ".join(html.unescape(re.sub(r"<[^>]+>", "", fragment)).split())
+
+
+def _title_html(fragment: str) -> str:
+    """An exercise title's HTML (its math kept) without ids and links, to sit inside a link."""
+    fragment = re.sub(r'<a class="headerlink".*?</a>', "", fragment, flags=re.DOTALL)
+    fragment = re.sub(r"</?a\b[^>]*>", "", fragment)
+    return re.sub(r'\sid="[^"]*"', "", fragment).strip()
+
+
+def _blocks(body: str) -> list[tuple[int, int]]:
+    """Spans of the outermost ``<details>`` elements of ``body``."""
+    spans, depth, start = [], 0, 0
+    for m in _DETAILS.finditer(body):
+        if not m[1]:
+            depth += 1
+            start = m.start() if depth == 1 else start
+        elif depth:
+            depth -= 1
+            if depth == 0:
+                spans.append((start, m.end()))
+    return spans
+
+
+def extract_answers(body: str, stem: str, first: int = 1) -> tuple[str, list[Answer]]:
+    """``body`` with every folded answer replaced by a link to the answers appendix, and the
+    answers (numbered from ``first``). Other folded blocks are opened (paper cannot unfold)."""
+    out, answers, pos = [], [], 0
+    for start, end in _blocks(body):
+        block = body[start:end]
+        inner = block[block.index(">") + 1:block.rindex("</details>")]
+        summary = _SUMMARY.match(inner)
+        title = _plain(summary["text"]) if summary else ""
+        out.append(body[pos:start])
+        pos = end
+        if title not in ANSWER_SUMMARIES:
+            out.append(block.replace("<details", "<details open", 1)
+                       if " open" not in block[:block.index(">")] else block)
+            continue
+        n = first + len(answers)
+        heads = list(_TITLE.finditer(body, 0, start))
+        exercise = _title_html(heads[-1]["a"] or heads[-1]["h"]) if heads else f"Exercise {n}"
+        ref = f"{stem}--answer-{n}-ref"
+        content = inner[summary.end():] if summary else inner
+        answers.append(Answer(f"{ANSWERS_ID}-{n}", ref, exercise, content))
+        out.append(f'<p class="fb-answer-ref" id="{ref}">{text.html(title)}: '
+                   f'<a href="#{ANSWERS_ID}-{n}">Answers, {n}</a></p>')
+    out.append(body[pos:])
+    return "".join(out), answers
+
+
+def answers_appendix(groups: list[tuple[Lecture, list[Answer]]]) -> str:
+    """The last appendix: every answer under its lecture's title, each linking back."""
+    parts = [f'<section class="fb-pack-appendix fb-pack-answers" id="{ANSWERS_ID}">',
+             f'<h1 id="{ANSWERS_ID}-title">Answers</h1>',
+             "<p>The answers of every exercise, in the order of the lectures. Each number links "
+             "back to its exercise.</p>"]
+    for lec, answers in groups:
+        if not answers:
+            continue
+        parts.append(f'<h2 id="{ANSWERS_ID}-{lec.stem}">{text.html(lec.title)}</h2>')
+        for a in answers:
+            parts.append(
+                f'<div class="fb-answer" id="{a.id}"><p class="fb-answer-title">'
+                f'<a href="#{a.ref}">{a.id.rsplit("-", 1)[1]}. {a.exercise}</a></p>'
+                f"{a.html}</div>")
+    parts.append("</section>")
+    return "\n".join(parts)
+
+
+def assemble(lectures: list[Lecture], pack_url: str,
+             appendices: list[Lecture] | None = None) -> str:
+    """The pack's HTML: a contents list, each lecture in its own section, then the appendices
+    and the answers appendix."""
+    appendices = appendices or []
+    in_pack = {lec.url: lec.stem for lec in [*lectures, *appendices]}
+    groups: list[tuple[Lecture, list[Answer]]] = []
+    bodies: list[str] = []
+    for lec in [*lectures, *appendices]:
+        body, answers = extract_answers(rebase(lec, pack_url, in_pack), lec.stem,
+                                        1 + sum(len(g[1]) for g in groups))
+        groups.append((lec, answers))
+        bodies.append(body)
+    items = [(lec.stem, lec.title) for lec in lectures]
+    extra = [(lec.stem, lec.title) for lec in appendices]
+    if any(g[1] for g in groups):
+        extra.append((ANSWERS_ID, "Answers"))
+    toc = "".join(f'<li><a href="#{stem}">{text.html(title)}</a></li>' for stem, title in items)
+    if extra:
+        toc += '<li class="fb-pack-appendices">Appendices<ul>' + "".join(
+            f'<li><a href="#{stem}">{text.html(title)}</a></li>' for stem, title in extra
+        ) + "</ul></li>"
+    parts = [f'<nav class="fb-pack-contents" aria-label="Contents"><ul>{toc}</ul></nav>']
+    for i, lec in enumerate([*lectures, *appendices]):
+        kind = "fb-pack-lecture" if i < len(lectures) else "fb-pack-appendix"
+        parts.append(f'<section class="{kind}" id="{lec.stem}">{bodies[i]}</section>')
+    if any(g[1] for g in groups):
+        parts.append(answers_appendix(groups))
     return '<div class="fb-pack" id="fb-pack">' + "\n".join(parts) + "</div>"

@@ -6,7 +6,7 @@ export NO_MKDOCS_2_WARNING := 1
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup system-deps serve build test lint bench clean
+.PHONY: setup system-deps serve build test lint bench clean pdf
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
@@ -25,6 +25,12 @@ serve: setup
 build: setup
 	@command -v node >/dev/null 2>&1 || bash scripts/system-deps.sh
 	$(BIN)/mkdocs build --strict
+
+# The whole book as one PDF (lectures, appendices, answers; page numbers, contents):
+# builds the book and prints docs/print.md with headless Chromium -> build/fourbar-book.pdf
+pdf: setup
+	@command -v node >/dev/null 2>&1 || bash scripts/system-deps.sh
+	$(BIN)/python scripts/book_pdf.py
 
 lint: setup
 	$(BIN)/ruff check fourbar tests scripts

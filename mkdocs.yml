@@ -104,7 +104,10 @@ extra_javascript:
 
 
 plugins:
-  - search
+  # brackets and a full stop before a non-digit separate terms, so that "Eq. (22)" is "eq" and
+  # "22"; an underscore does not ("k_1"). The hook rewrites the index (scripts/site/search_text.py).
+  - search:
+      separator: '[\s\-,:;!=\[\]()"/|]+|\.(?!\d)'
   - mkdocstrings:
       default_handler: python
       handlers:

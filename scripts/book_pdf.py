@@ -75,6 +75,25 @@ for (const el of root.querySelectorAll(sel)) {
 return out;
 """
 
+#: Links into the local server would print as http://127.0.0.1:PORT/...: they point to the
+#: published book instead when it has a canonical URL (SITE_URL), else they are dropped (text
+#: kept). In-page links and links to other hosts stay.
+LINKS_JS = r"""
+const canon = document.querySelector('link[rel="canonical"]');
+const here = new URL(location.href);
+const site = new URL(arguments[0], here);
+const published = canon ? new URL('../', canon.href) : null;  // the page is print/
+for (const a of document.querySelectorAll('a[href]')) {
+  const u = new URL(a.getAttribute('href'), here);
+  if (u.origin !== here.origin) continue;
+  if (u.pathname === here.pathname && u.hash) { a.setAttribute('href', u.hash); continue; }
+  if (published && u.pathname.startsWith(site.pathname))
+    a.setAttribute('href', new URL(u.pathname.slice(site.pathname.length) + u.search + u.hash,
+                                   published).href);
+  else a.removeAttribute('href');
+}
+"""
+
 #: Section starts of the book (lectures, appendices, answers): id and title.
 SECTIONS_JS = r"""
 return [...document.querySelectorAll('.fb-pack > section')].map(s => {
@@ -227,24 +246,29 @@ def source_date_epoch() -> int:
     return int(out) if out.isdigit() else 0
 
 
-def render(site: Path, tmp: Path) -> tuple[bytes, dict]:
+def render(site: Path, tmp: Path, inspect=None) -> tuple[bytes, dict]:
     """Print the book page of ``site`` (two passes); returns the PDF and a report: the page
-    geometry measured in print media, the number of pages and the start page of each part."""
+    geometry measured in print media, the number of pages and the start page of each part.
+    ``inspect(driver)``, if given, runs on the loaded page and its result is ``report["page"]``
+    (the tests read what the page shows with it)."""
     drv = driver(tmp / "profile")
     try:
         with serve_static.serve(site) as base:
             open_book(drv, base + BOOK_PAGE)
+            drv.execute_script(LINKS_JS, base)
             geometry = measure(drv)
             sections = drv.execute_script(SECTIONS_JS)
             first = print_pdf(drv)
             starts = start_pages(sections, page_texts(first, tmp))
             drv.execute_script(TOC_JS, starts)
             pdf = print_pdf(drv)
+            seen = inspect(drv) if inspect is not None else None
     finally:
         drv.quit()
     texts = page_texts(pdf, tmp)
     return pdf, {"geometry": geometry, "pages": len([t for t in texts if t.strip()]),
-                 "starts": starts, "sections": len(sections)}
+                 "starts": starts, "sections": len(sections), "page": seen,
+                 "titles": dict(sections)}
 
 
 def make_book(site: Path | None, out: Path) -> tuple[Path, dict]:

@@ -44,6 +44,7 @@ from typing import Any
 
 from mkdocs.config.defaults import MkDocsConfig
 from mkdocs.exceptions import PluginError
+from mkdocs.plugins import event_priority
 from mkdocs.structure.files import File, Files
 from mkdocs.structure.pages import Page
 
@@ -56,6 +57,7 @@ from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 from html_fixes import fix as fix_html  # noqa: E402
 from katex_render import Katex, KatexError, typeset  # noqa: E402
+from search_text import collect_equations, exclude_answers, rewrite_index  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
@@ -111,6 +113,7 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     _state["figures"] = {}
     _state["explorers"] = {}
     _state["contents"] = {}
+    _state["equations"] = []
     _state["pack"] = None
     if _state.get("katex") is not None:
         _state["katex"].close()
@@ -296,8 +299,14 @@ def on_page_content(html: str, page: Page, config: MkDocsConfig, files: Files) -
     return html
 
 
+@event_priority(50)  # before Material's search plugin indexes the page (priority 0)
 def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -> dict:
-    """Fill the course pack with every lecture of the navigation, in order."""
+    """Fill the course pack with every lecture of the navigation, in order. Before that (and
+    before the search plugin reads the page): folded answers are kept out of the search
+    index, and the numbered equations are kept for it (``search_text``)."""
+    if page.content:
+        page.content = exclude_answers(page.content)
+        _state["equations"].extend(collect_equations(page.content, page.file.src_uri, page.url))
     if page.file.src_uri != _state["pack"]:
         return context
     from mkdocs.structure.toc import AnchorLink, TableOfContents
@@ -336,7 +345,10 @@ def on_post_template(output_content: str, template_name: str, config: MkDocsConf
     return fix_html(output_content)
 
 
+@event_priority(-50)  # after the search plugin has written its index
 def on_post_build(config: MkDocsConfig) -> None:
+    added = rewrite_index(Path(config.site_dir), _state.get("equations", []))
+    log.info("fourbar site: search index without TeX, %d equation entries", added)
     cache: BlockCache = _state["cache"]
     log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)
     katex: Katex = _state["katex"]

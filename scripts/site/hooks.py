@@ -57,6 +57,7 @@ from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 from html_fixes import fix as fix_html  # noqa: E402
 from katex_render import Katex, KatexError, typeset  # noqa: E402
+from notfound import relocatable  # noqa: E402
 from search_text import collect_equations, exclude_answers, rewrite_index  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
@@ -174,6 +175,9 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
             _add_explorer(files, config, links, linkages[links])
         _refuse_keys(files)
         _add_downloads(files, config, root)
+        # the names at the top of the site, by which 404.html finds the root (notfound.py)
+        _state["top_level"] = sorted({f.dest_uri.split("/", 1)[0] for f in files}
+                                     | {"404.html", "search", "sitemap.xml", "sitemap.xml.gz"})
     except SiteError as exc:
         raise _fail(exc) from exc
     return files
@@ -341,7 +345,11 @@ def on_post_page(output: str, page: Page, config: MkDocsConfig) -> str:
 
 
 def on_post_template(output_content: str, template_name: str, config: MkDocsConfig) -> str:
-    """The theme's static pages (``404.html``): the same fixes as every page."""
+    """The theme's static pages (``404.html``): the same fixes as every page, and links that
+    work on any host, sub-path included (``notfound``)."""
+    if template_name == "404.html":
+        output_content = relocatable(output_content, config.site_url or "",
+                                     _state.get("top_level", []))
     return fix_html(output_content)
 
 

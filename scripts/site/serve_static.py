@@ -95,7 +95,10 @@ class Handler(SimpleHTTPRequestHandler):
         self.send_header("Content-Length", str(len(data)))
         self.end_headers()
         if body:
-            self.wfile.write(data)
+            try:
+                self.wfile.write(data)
+            except (BrokenPipeError, ConnectionResetError):
+                pass  # the browser dropped the request (a prefetch, a cancelled load)
 
 
 def handler(site: Path, prefix: str = "/") -> functools.partial[Handler]:

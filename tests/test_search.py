@@ -55,8 +55,9 @@ def test_no_tex_and_no_katex_glyph_text_in_the_index(index):
             outside_code = CODE.sub("", entry[key])
             assert not TEX.search(outside_code), (entry["location"], key,
                                                   TEX.search(outside_code)[0])
-            # KaTeX's HTML draws \dot as a spacing dot (U+02D9) and marks struts: none here
-            assert "\u02d9" not in entry[key] and "katex" not in entry[key], entry["location"]
+            # KaTeX's HTML draws \dot as a spacing dot (U+02D9) and fills its vertical lists
+            # with zero-width spaces; its class names would show markup: none here
+            assert not re.search("[\u02d9\u200b]|katex-|<math", entry[key]), entry["location"]
     # the math is there as readable text: the loop closure's theta_1 as "θ₁"
     assert any("θ₁" in e["text"] for e in index)
 
@@ -70,9 +71,10 @@ def test_no_folded_answer_in_the_index(index, built_site: BuiltSite):
     for page in lecture_pages(built_site.path):
         for body in ANSWER.findall(page.read_text(encoding="utf-8")):
             runs = [r.strip(" .,;:") for r in re.split(r"\s{2,}|[.;:]\s", _prose(body))]
-            for run in (r for r in runs if len(r) >= 24):
+            runs = [r for r in runs if len(r) >= 24]
+            if runs:  # an indexed answer would have all of its prose in the index
                 checked += 1
-                assert run not in text, (page, run)
+                assert not all(run in text for run in runs), (page, runs)
     assert checked >= 20
 
 

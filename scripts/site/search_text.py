@@ -257,8 +257,15 @@ def equation_entries(equations: list[Equation]) -> list[dict[str, str]]:
     return entries
 
 
+_TEX_BLOCK = re.compile(r"<pre>(?:(?!</pre>).)*?\\[A-Za-z]{2,}.*?</pre>", re.DOTALL)
+
+
 def clean_entry(entry: dict) -> dict:
-    """An index entry with the TeX of its title and text made readable."""
+    """An index entry with the TeX of its title and text made readable, and without the code
+    blocks that hold TeX source (the API reference's data of printed equations: a preview
+    of them would be raw TeX, and the equations have their own entries)."""
+    if "text" in entry:
+        entry["text"] = _TEX_BLOCK.sub("", entry["text"])
     for key in ("title", "text"):
         if key in entry:
             entry[key] = _MATH.sub(

@@ -156,8 +156,12 @@ def driver(profile: Path):
         opts.add_argument(flag)
     exe = str(CHROMEDRIVER) if CHROMEDRIVER.is_file() else shutil.which("chromedriver")
     drv = webdriver.Chrome(service=Service(exe), options=opts)
-    drv.set_page_load_timeout(120)
-    drv.set_script_timeout(120)
+    drv.set_page_load_timeout(300)
+    drv.set_script_timeout(300)
+    # printing the whole book takes minutes on a busy machine; Selenium's default is 120 s
+    config = getattr(drv.command_executor, "_client_config", None)
+    if config is not None:
+        config.timeout = 900
     return drv
 
 

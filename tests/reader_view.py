@@ -138,7 +138,7 @@ def chromium(profile: Path, width: int = 1280):
                  "--disable-sync", f"--window-size={width},1000", f"--user-data-dir={profile}"):
         opts.add_argument(flag)
     drv = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
-    drv.set_page_load_timeout(60)
+    drv.set_page_load_timeout(180)  # a busy CI machine (the PDF printing beside it)
     return drv
 
 
@@ -163,7 +163,7 @@ def load(driver, url: str) -> None:
 
     driver.get(url)
     # client-side typesetting (older builds) finishes when every .arithmatex holds a .katex
-    WebDriverWait(driver, 30).until(lambda d: d.execute_script(
+    WebDriverWait(driver, 120).until(lambda d: d.execute_script(
         "return document.readyState === 'complete' && document.fonts.status === 'loaded' && "
         "[...document.querySelectorAll('.arithmatex')].every(e => e.querySelector('.katex'))"))
 

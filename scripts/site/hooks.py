@@ -44,6 +44,7 @@ from typing import Any
 
 from mkdocs.config.defaults import MkDocsConfig
 from mkdocs.exceptions import PluginError
+from mkdocs.plugins import event_priority
 from mkdocs.structure.files import File, Files
 from mkdocs.structure.pages import Page
 
@@ -56,6 +57,8 @@ from fourbar_site.cache import BlockCache, tree_digest  # noqa: E402
 from fourbar_site.errors import SiteError  # noqa: E402
 from html_fixes import fix as fix_html  # noqa: E402
 from katex_render import Katex, KatexError, typeset  # noqa: E402
+from notfound import relocatable  # noqa: E402
+from search_text import collect_equations, exclude_answers, rewrite_index  # noqa: E402
 
 log = logging.getLogger("mkdocs.plugins.fourbar_site")
 
@@ -111,6 +114,7 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     _state["figures"] = {}
     _state["explorers"] = {}
     _state["contents"] = {}
+    _state["equations"] = []
     _state["pack"] = None
     if _state.get("katex") is not None:
         _state["katex"].close()
@@ -176,6 +180,9 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
             _add_explorer(files, config, links, linkages[links])
         _refuse_keys(files)
         _add_downloads(files, config, root)
+        # the names at the top of the site, by which 404.html finds the root (notfound.py)
+        _state["top_level"] = sorted({f.dest_uri.split("/", 1)[0] for f in files}
+                                     | {"404.html", "search", "sitemap.xml", "sitemap.xml.gz"})
     except SiteError as exc:
         raise _fail(exc) from exc
     return files
@@ -299,27 +306,39 @@ def on_page_markdown(markdown: str, page: Page, config: MkDocsConfig, files: Fil
 
 
 def on_page_content(html: str, page: Page, config: MkDocsConfig, files: Files) -> str:
-    if page.file.src_uri.startswith(f"{LECTURES}/"):
+    if page.file.src_uri.startswith(f"{LECTURES}/") or pack.is_appendix(page.file.src_uri):
         _state["contents"][page.file.src_uri] = html
     return html
 
 
+@event_priority(50)  # before Material's search plugin indexes the page (priority 0)
 def on_page_context(context: dict, page: Page, config: MkDocsConfig, nav: Any) -> dict:
-    """Fill the course pack with every lecture of the navigation, in order."""
+    """Fill the course pack with every lecture of the navigation, in order. Before that (and
+    before the search plugin reads the page): folded answers are kept out of the search
+    index, and the numbered equations are kept for it (``search_text``)."""
+    if page.content:
+        page.content = exclude_answers(page.content)
+        _state["equations"].extend(collect_equations(page.content, page.file.src_uri, page.url))
     if page.file.src_uri != _state["pack"]:
         return context
     from mkdocs.structure.toc import AnchorLink, TableOfContents
 
-    lectures = [
+    chosen = [
         pack.Lecture(p.url, pack.stem_of(p.file.src_uri), p.title or p.file.name,
                      _state["contents"][p.file.src_uri])
         for p in nav.pages if p.file.src_uri in _state["contents"]
     ]
+    appendix = {pack.stem_of(uri) for uri in pack.APPENDICES}
+    lectures = [lec for lec in chosen if lec.stem not in appendix]
+    appendices = [lec for lec in chosen if lec.stem in appendix]
     content = page.content or ""
     if content.count(pack.PLACEHOLDER) != 1:
         raise _fail(SiteError(f"{page.file.src_uri}: the course pack's placeholder is missing"))
-    page.content = content.replace(pack.PLACEHOLDER, pack.assemble(lectures, page.url))
-    page.toc = TableOfContents([AnchorLink(lec.title, lec.stem, 2) for lec in lectures])
+    page.content = content.replace(pack.PLACEHOLDER,
+                                   pack.assemble(lectures, page.url, appendices))
+    page.toc = TableOfContents([AnchorLink(lec.title, lec.stem, 2)
+                                for lec in [*lectures, *appendices]]
+                               + [AnchorLink("Answers", pack.ANSWERS_ID, 2)])
     return context
 
 
@@ -334,12 +353,19 @@ def on_post_page(output: str, page: Page, config: MkDocsConfig) -> str:
 
 
 def on_post_template(output_content: str, template_name: str, config: MkDocsConfig) -> str:
-    """The theme's static pages (``404.html``): the same fixes as every page."""
+    """The theme's static pages (``404.html``): the same fixes as every page, and links that
+    work on any host, sub-path included (``notfound``)."""
+    if template_name == "404.html":
+        output_content = relocatable(output_content, config.site_url or "",
+                                     _state.get("top_level", []))
     return fix_html(output_content)
 
 
+@event_priority(-50)  # after the search plugin has written its index
 def on_post_build(config: MkDocsConfig) -> None:
     _state["prefetch"].close()
+    added = rewrite_index(Path(config.site_dir), _state.get("equations", []))
+    log.info("fourbar site: search index without TeX, %d equation entries", added)
     cache: BlockCache = _state["cache"]
     log.info("fourbar site: %d computed blocks from cache, %d computed", cache.hits, cache.misses)
     katex: Katex = _state["katex"]

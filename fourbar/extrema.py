@@ -131,6 +131,36 @@ class Alpha4Extremum(_Record):
 
 
 @dataclass(frozen=True)
+class TransmissionExtremum(_Record):
+    """An extreme of the transmission angle mu (degrees in [0, 180]) over the motion, at
+    theta1 (degrees); ``kind`` "max" or "min"; ``at`` says where: "crossing" (theta1 = 0 or
+    180 deg, the input collinear with the ground: a root of d(cos mu)/d theta1, which is
+    proportional to v1 / (1 + v1^2)), "toggle" (an end of a rocker input's range, the coupler
+    and output collinear: mu = 0 or 180) or "change-point" (both at once: a flat pose where
+    the modes cross)."""
+
+    theta1: float
+    transmission: float
+    kind: str
+    at: str
+    _KEYS = ("theta1", "transmission", "kind", "at")
+
+
+@dataclass(frozen=True)
+class Jerk4Extremum(_Record):
+    """An extreme of the output jerk (third time derivative of theta4) at constant input rate:
+    a root of the fourth derivative. theta1 in degrees, omega4 rad/s, alpha4 rad/s^2, jerk4
+    rad/s^3, kind "max" or "min"."""
+
+    theta1: float
+    omega4: float
+    alpha4: float
+    jerk4: float
+    kind: str
+    _KEYS = ("theta1", "omega4", "alpha4", "jerk4", "kind")
+
+
+@dataclass(frozen=True)
 class ConstantRatio(_Record):
     """A stretch theta1_from < theta1 < theta1_to (degrees) of one mode on which the mode runs
     on a special branch where theta4'/theta1' is identically ``ratio``."""
@@ -152,7 +182,17 @@ class ModeExtrema(_Record):
     alpha4_extrema: tuple[Alpha4Extremum, ...]
     notes: tuple[str, ...]
     constant_ratio: tuple[ConstantRatio, ...] = ()
-    _KEYS = ("mode", "ratio_extrema", "unit_ratio", "alpha4_extrema", "notes", "constant_ratio")
+    #: issue 20's extremes: None when not asked for (``extrema(..., beyond=False)``), and then
+    #: absent from the JSON shape
+    transmission_extrema: tuple[TransmissionExtremum, ...] | None = None
+    jerk4_extrema: tuple[Jerk4Extremum, ...] | None = None
+
+    @property
+    def _KEYS(self) -> tuple[str, ...]:  # type: ignore[override]
+        base = ("mode", "ratio_extrema", "unit_ratio", "alpha4_extrema", "notes",
+                "constant_ratio")
+        return base + tuple(k for k in ("transmission_extrema", "jerk4_extrema")
+                            if getattr(self, k) is not None)
 
     def _unique(self, items: tuple, kind: str, what: str):
         hits = [e for e in items if e.kind == kind]
@@ -212,6 +252,15 @@ def _series_sincos(x: list[float]) -> tuple[list[float], list[float]]:
     return s, c
 
 
+def _series_cos_np(x: list, k: int):
+    """Coefficient k of the Taylor series of cos of a truncated series x (arrays)."""
+    s, c = [np.sin(x[0])], [np.cos(x[0])]
+    for n in range(1, k + 1):
+        s.append(sum(j * x[j] * c[n - j] for j in range(1, n + 1)) / n)
+        c.append(-sum(j * x[j] * s[n - j] for j in range(1, n + 1)) / n)
+    return c[k]
+
+
 class _Freudenstein:
     """Freudenstein's equation (Eq. 1 times 2 a1 a3) and its partials up to third order."""
 
@@ -254,6 +303,18 @@ class _Freudenstein:
             x4[k] = -fk / f4
         return [math.factorial(k) * x4[k] for k in range(1, order + 1)]
 
+    def taylor_array(self, t1, t4, order: int) -> list:
+        """:meth:`taylor` on arrays (real or complex: the resultant samples complex theta4)."""
+        x1 = [t1, np.ones_like(t1)] + [np.zeros_like(t1)] * (order - 1)
+        x4 = [np.asarray(t4)] + [np.zeros_like(t4)] * order
+        f4 = self.partials(t1, t4)["4"]
+        for k in range(1, order + 1):
+            c4 = _series_cos_np(x4, k)
+            c1 = _series_cos_np(x1, k)
+            cd = _series_cos_np([b - a for a, b in zip(x1, x4, strict=True)], k)
+            x4[k] = -(self.p * c4 - self.q * c1 - self.r * cd) / f4
+        return [math.factorial(k) * x4[k] for k in range(1, order + 1)]
+
     # -- the conditions, as trigonometric polynomials in (t1, t4) ------------------------------
 
     def p13_parts(self, t1, t4):
@@ -284,6 +345,14 @@ class _Freudenstein:
         cubic = f["111"] * f4**3 - 3 * f["114"] * f1 * f4**2 + 3 * f["144"] * f1**2 * f4
         cubic = cubic - f["444"] * f1**3
         return cubic * f4 - 3 * (f["14"] * f4 - f["44"] * f1) * n
+
+    def g_jerk4(self, t1, t4):
+        """d^4 theta4 / d theta1^4 times F4^7, degree (7, 7): zero at the extremes of the
+        output jerk at constant input rate. Each order of implicit differentiation of Eq. (1)
+        divides by F4 twice more (d^k theta4 / d theta1^k = N_k / F4^(2k-1), N_1 = -F1), so
+        the product is the trigonometric polynomial N_4."""
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            return self.taylor_array(t1, t4, 4)[3] * self.partials(t1, t4)["4"] ** 7
 
     def resultant_angles(self, g: Trig, deg: tuple[int, int]) -> np.ndarray:
         """Real roots theta1 (radians) of R(v1) = Res_v4(Eq. 5, G), G = g (1+v1^2)^p (1+v4^2)^q.
@@ -358,6 +427,7 @@ class _Condition:
 RATIO = _Condition("ratio", "g_p13", (3, 3))
 UNIT = _Condition("unit", "g_parallel", (1, 1))
 ALPHA4 = _Condition("alpha4", "g_jerk", (5, 5))
+JERK4 = _Condition("jerk4", "g_jerk4", (7, 7))
 CONDITIONS = (RATIO, UNIT, ALPHA4)
 
 # ---------------------------------------------------------------------------------------------
@@ -753,6 +823,7 @@ class _ModeResult:
     alpha4: tuple[Alpha4Extremum, ...]
     constant: tuple[ConstantRatio, ...]
     notes: tuple[str, ...]
+    jerk4: tuple[Jerk4Extremum, ...] = ()
 
 
 def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
@@ -774,12 +845,17 @@ def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
     for t1, t4 in _regular(lk, roots.get("alpha4", []), "alpha4", notes):
         d1, d2, _, d4 = fr.taylor(t1, t4, 4)
         alpha4.append(Alpha4Extremum(math.degrees(t1), d1 * w, d2 * w * w, _kind(d4)))
+    jerk4 = []
+    for t1, t4 in _regular(lk, roots.get("jerk4", []), "jerk4", notes):
+        d1, d2, d3, _, d5 = fr.taylor(t1, t4, 5)
+        jerk4.append(Jerk4Extremum(math.degrees(t1), d1 * w, d2 * w * w, d3 * w**3,
+                                   _kind(d5 * w)))
     for c in constant:
         what = ("the parallelogram branch: theta4 = theta1" if c.branch == "parallelogram"
                 else "the folded branch: P23 stays on P14, theta4 = 180")
         notes.append(f"for theta1 in ({c.theta1_from:g}, {c.theta1_to:g}) this mode runs on "
-                     f"{what}, so theta4'/theta1' = {c.ratio:g} identically and theta4'' = 0: "
-                     "no extremes and no isolated unit-ratio poses there")
+                     f"{what}, so thetadot4/thetadot1 = {c.ratio:g} identically and "
+                     "thetaddot4 = 0: no extremes and no isolated unit-ratio poses there")
         other = (-180.0, 0.0) if c.theta1_from == 0.0 else (0.0, 180.0)
         if c.branch == "parallelogram" and len(constant) == 1:
             a1, a2 = lk.a[0], lk.a[1]
@@ -789,7 +865,8 @@ def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
         elif c.branch == "folded" and len(constant) == 1:
             notes.append(f"for theta1 in ({other[0]:g}, {other[1]:g}) this mode runs on the "
                          "kite branch: P23 is P14 mirrored in the line P12-P34")
-    return _ModeResult(tuple(ratio), tuple(unit), tuple(alpha4), tuple(constant), tuple(notes))
+    return _ModeResult(tuple(ratio), tuple(unit), tuple(alpha4), tuple(constant), tuple(notes),
+                       tuple(jerk4))
 
 
 def output_derivatives(linkage: Linkage, theta1: float, mode: object = "minus",
@@ -863,7 +940,81 @@ def _check_omega(omega1: object) -> float:
     return w
 
 
-def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
+def transmission_extrema(linkage: Linkage, mode: object = "minus") -> list:
+    """Extremes of the transmission angle mu over the motion of one mode (Lecture 7).
+
+    Along the motion cos mu = (a2^2 + a3^2 - d^2) / (2 a2 a3) with d^2 = a1^2 + a4^2 -
+    2 a1 a4 cos theta1, so d(cos mu)/d theta1 = -(a1 a4 / (a2 a3)) sin theta1, which in the
+    half-angle v1 = tan(theta1/2) is -(a1 a4 / (a2 a3)) 2 v1 / (1 + v1^2): its roots are
+    v1 = 0 (theta1 = 0) and, where the numerator drops degree, v1 = infinity (theta1 = 180),
+    exactly, in either mode (mu does not depend on the mode). The other extremes are the ends
+    of a rocker input's range, where the coupler and output link fold (mu = 0 or 180 deg: d
+    equals |a2 - a3| or a2 + a3).
+
+    Returns ``[TransmissionExtremum]`` sorted by theta1 (degrees in (-180, 180]).
+
+    Examples
+    --------
+    >>> [(e.theta1, round(e.transmission, 4), e.kind)
+    ...  for e in transmission_extrema(Linkage(2, 4, 5, 6))]   # a crank-rocker
+    [(0.0, 51.3178, 'min'), (180.0, 125.0996, 'max')]
+    """
+    sigma = mode_sign(mode)
+    lk = Linkage(*linkage.unit)
+    a1, a2, a3, a4 = lk.a
+    tol = REL_TOL * lk.scale
+    out = []
+    rom = linkage.range_of_motion(1)
+    spans = [(-180.0, 180.0)] if rom is None else rom
+
+    def inside(t: float) -> bool:
+        return any(lo <= t <= hi or lo <= t + 360.0 <= hi for lo, hi in spans)
+
+    ends = set()
+    if rom is not None:
+        for lo, hi in rom:
+            if (lo, hi) != (-180.0, 180.0):
+                ends.update(x for x in (lo, hi) if x not in (-180.0, 180.0))
+    for t1, d in ((0.0, abs(a1 - a4)), (180.0, a1 + a4)):
+        if not inside(t1):
+            continue
+        cos_mu = (a2 * a2 + a3 * a3 - d * d) / (2 * a2 * a3)
+        flat = abs(d - (a2 + a3)) <= tol or abs(d - abs(a2 - a3)) <= tol
+        mu = 180.0 if abs(d - (a2 + a3)) <= tol else 0.0 if flat else math.degrees(
+            math.acos(max(-1.0, min(1.0, cos_mu))))
+        out.append(TransmissionExtremum(t1, mu, "min" if t1 == 0.0 else "max",
+                                        "change-point" if flat else "crossing"))
+    for t1 in sorted(ends):
+        t = math.remainder(t1, 360.0)
+        t = 180.0 if t == -180.0 else t
+        if any(abs(e.theta1 - t) < 1e-9 for e in out):
+            continue
+        # the end of the range: the diagonal is a2 + a3 (mu = 180) or |a2 - a3| (mu = 0)
+        d2 = (a1 - a4) ** 2 + 4 * a1 * a4 * math.sin(math.radians(t) / 2) ** 2
+        big = abs(d2 - (a2 + a3) ** 2) < abs(d2 - (a2 - a3) ** 2)
+        out.append(TransmissionExtremum(t, 180.0 if big else 0.0, "max" if big else "min",
+                                        "toggle"))
+    del sigma  # the same in both modes
+    return sorted(out, key=lambda e: e.theta1)
+
+
+def jerk4_extrema(linkage: Linkage, mode: object = "minus", omega1: float = 1.0,
+                  notes: list | None = None) -> list:
+    """Extremes of the output jerk (the third time derivative of theta4) at constant input
+    rate omega1 (Lecture 9): the sign changes of d^4 theta4 / d theta1^4, found as the roots
+    of its numerator N_4 (:meth:`_Freudenstein.g_jerk4`, degree (7, 7)) like the paper's
+    extremes: the resultant in v1 and the branch's Chebyshev pieces, polished and certified
+    by a sign change.
+
+    Returns ``[Jerk4Extremum]`` sorted by theta1 (degrees in (-180, 180]).
+    """
+    r = _solve_mode(linkage, mode_sign(mode), _check_omega(omega1), (JERK4,))
+    if notes is not None:
+        notes += r.notes
+    return list(r.jerk4)
+
+
+def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False) -> Extrema:
     """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1',
     in both assembly modes (:func:`ratio_extrema`, :func:`unit_ratio_poses`,
     :func:`alpha4_extrema`).
@@ -873,6 +1024,10 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     linkage : Linkage
     omega1 : float
         The constant input rate theta1' in rad/s (scales omega4 by omega1, alpha4 by omega1^2).
+    beyond : bool
+        Also the extremes of the transmission angle (:func:`transmission_extrema`) and of the
+        output jerk (:func:`jerk4_extrema`), as ``transmission_extrema`` and ``jerk4_extrema``
+        of each mode (issue 20; ``fourbar extrema`` asks for them).
 
     Returns
     -------
@@ -898,19 +1053,20 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     kind = special(linkage)
     modes = []
     for mode in MODES:
-        r = _solve_mode(linkage, mode_sign(mode), w)
+        r = _solve_mode(linkage, mode_sign(mode), w, CONDITIONS + ((JERK4,) if beyond else ()))
         notes: list[str] = []
         if kind is not None:
-            notes.append(f"{kind}: special lengths, with branches on which theta4'/theta1' is "
+            notes.append(f"{kind}: special lengths, with branches on which thetadot4/thetadot1 is "
                          "constant (see constant_ratio) or given by a closed form")
         if min(linkage.a) < 1e-8 * linkage.scale:
             notes.append("a link shorter than 1e-8 of the linkage's size: the ratio and "
-                         "theta4'' vary at about that relative level, below which double "
+                         "thetaddot4 vary at about that relative level, below which double "
                          "precision cannot place their extremes (some may be missing or "
                          "spurious)")
         if linkage.grashof == "change-point":
             notes.append("change-point linkage: the two modes cross at the flat pose(s), "
                          "theta1 = 0 or 180 deg, where each mode passes to the other branch")
+        more = (tuple(transmission_extrema(linkage, mode)), r.jerk4) if beyond else (None, None)
         modes.append(ModeExtrema(mode, r.ratio, r.unit, r.alpha4, tuple(notes) + r.notes,
-                                 r.constant))
+                                 r.constant, *more))
     return Extrema(linkage, w, tuple(modes), kind)

@@ -9,14 +9,17 @@ from fourbar.extrema import extrema
 from fourbar.linkage import Linkage
 
 HELP = """\
-For constant input rate theta1' = W, find in each assembly mode, as roots of polynomials (the
-paper's resultant and short Chebyshev series of each branch, not a scan of a grid): the
-extreme velocity ratios theta4'/theta1' (where dP13/dtheta1 = 0, the paper's Eq. 32, and the
-collineation axis is perpendicular to the coupler), the poses where the ratio is exactly 1
-because the coupler is parallel to the ground (Table II), and the extremes of the output
-acceleration theta4'' (Table IV). Parallelograms, kites and rhombi have branches on
-which the ratio is constant: those stretches are reported instead of extremes. Angles in
-degrees in (-180, 180]."""
+For constant input rate thetadot1 = W, find in each assembly mode, as roots of polynomials
+(the paper's resultant and short Chebyshev series of each branch, not a scan of a grid): the
+extreme velocity ratios thetadot4/thetadot1 (where dP13/dtheta1 = 0, the paper's Eq. 32, and
+the collineation axis is perpendicular to the coupler), the poses where the ratio is exactly 1
+because the coupler is parallel to the ground (Table II), the extremes of the output
+acceleration thetaddot4 (Table IV), of the output jerk thetadddot4 (roots of the fourth
+derivative of theta4) and of the transmission angle mu (the angle at P23 between coupler and
+output link: its extremes are at theta1 = 0 and 180 deg, where d(cos mu)/dtheta1 ~ v1 vanishes,
+and at the ends of a rocker input's range, where mu = 0 or 180 deg). Parallelograms, kites and
+rhombi have branches on which the ratio is constant: those stretches are reported instead of
+extremes. Angles in degrees in (-180, 180]; a dot is a time derivative."""
 
 
 def _num(x: float) -> str:
@@ -29,27 +32,29 @@ def register(sub: argparse._SubParsersAction) -> None:
         "extrema",
         help="extreme velocity ratios and output accelerations (Tables II-IV)",
         description=HELP,
-        epilog="example:\n  fourbar extrema 5 6 8 2 --omega1 10      the paper's Tables III and IV",
+        epilog="example:\n  fourbar extrema 5 6 8 2 --omega1 10      the paper's Tables III "
+               "and IV, and the jerk and transmission extremes",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_links(p)
     p.add_argument("--omega1", type=finite, default=1.0, metavar="W",
-                   help="constant input rate theta1' in rad/s (default 1)")
+                   help="constant input rate thetadot1 in rad/s (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object (for scripts)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     lk = Linkage(args.a1, args.a2, args.a3, args.a4)
-    ex = extrema(lk, args.omega1).to_dict()
+    ex = extrema(lk, args.omega1, beyond=True).to_dict()
     if args.json:
         dump(ex)
         return 0
     kind = f" ({ex['special']})" if ex["special"] else ""
-    print(f"{lk}: {lk.grashof}{kind}, theta1' = {args.omega1:g} rad/s")
+    print(f"{lk}: {lk.grashof}{kind}, thetadot1 = {args.omega1:g} rad/s")
     for m in ex["modes"]:
         print(f"\nmode {m['mode']}")
-        print("  extreme ratios theta4'/theta1' (collineation axis perpendicular to the coupler):")
+        print("  extreme ratios thetadot4/thetadot1 (collineation axis perpendicular to the "
+              "coupler):")
         for e in m["ratio_extrema"] or [None]:
             if e is None:
                 print("    none")
@@ -60,16 +65,30 @@ def run(args: argparse.Namespace) -> int:
         print("  unit ratio (coupler parallel to x0, P13 at infinity):")
         for e in m["unit_ratio"] or [None]:
             print("    none" if e is None else f"    theta1 = {e['theta1']:10.4f}")
-        print("  extreme output accelerations theta4'':")
+        print("  extreme output accelerations thetaddot4:")
         for e in m["alpha4_extrema"] or [None]:
             if e is None:
                 print("    none")
                 continue
-            print(f"    theta1 = {e['theta1']:10.4f}  theta4' = {e['omega4']:9.4f} rad/s"
-                  f"  theta4'' = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+            print(f"    theta1 = {e['theta1']:10.4f}  thetadot4 = {e['omega4']:9.4f} rad/s"
+                  f"  thetaddot4 = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+        print("  extreme output jerks thetadddot4:")
+        for e in m["jerk4_extrema"] or [None]:
+            if e is None:
+                print("    none")
+                continue
+            print(f"    theta1 = {e['theta1']:10.4f}  thetadddot4 = {_num(e['jerk4']):>10} "
+                  f"rad/s^3 ({e['kind']})")
+        print("  extreme transmission angles mu (the same in both modes):")
+        for e in m["transmission_extrema"] or [None]:
+            if e is None:
+                print("    none")
+                continue
+            print(f"    theta1 = {e['theta1']:10.4f}  mu = {e['transmission']:8.4f} deg "
+                  f"({e['kind']}, {e['at']})")
         for c in m["constant_ratio"]:
             print(f"  theta1 in ({c['theta1_from']:g}, {c['theta1_to']:g}): {c['branch']} branch,"
-                  f" theta4'/theta1' = {c['ratio']:g} identically")
+                  f" thetadot4/thetadot1 = {c['ratio']:g} identically")
         for note in m["notes"]:
             print(f"  note: {note}")
     return 0

@@ -401,3 +401,8 @@ def exercise(set_name: str) -> dict:
         ],
         "steps": ps.steps(w),
     }
+
+# issue 20: the chapters beyond the paper (helper beyond's module; one additive line)
+from fourbar.assign.sets_beyond import BEYOND_SETS  # noqa: E402
+
+SETS.update(BEYOND_SETS)

@@ -1286,6 +1286,72 @@ FIGURES = FIGURES + (
 )
 
 
+# --------------------------------------------------------------------------------------------
+# Beyond the paper (issue 20): Lecture 7's transmission angle
+# --------------------------------------------------------------------------------------------
+
+#: Lecture 7's three linkages: (lengths, colour).
+TRANSMISSION_LINKAGES = (((2.0, 4.0, 5.0, 6.0), style.BLUE), (PAPER_LINKAGE, style.ORANGE),
+                         ((7.0, 13.0, 8.0, 16.0), style.GREEN))
+
+
+@_styled
+def transmission_angle() -> Figure:
+    """The transmission angle mu over the input's range for a crank-rocker, the paper's
+    drag-link and Eq. (23)'s triple-rocker, with the extremes of
+    :func:`fourbar.extrema.transmission_extrema` marked (the same in both modes)."""
+    from fourbar.extrema import transmission_extrema
+    from fourbar.kinematics.extras import pose_extras
+
+    name = "transmission-angle"
+    fig = _new(6.8, 3.9, name)
+    ax = fig.subplots()
+    ax.axhline(90.0, color=style.MUTED, lw=0.8, ls=(0, (4, 3)))
+    marks, told = [], []
+    for lengths, col in TRANSMISSION_LINKAGES:
+        lk = Linkage(*lengths)
+        rom = lk.range_of_motion(1) or [(-180.0, 180.0)]
+        label = f"a = ({', '.join(f'{x:g}' for x in lengths)}), {lk.grashof}"
+        for k, (lo, hi) in enumerate(rom):
+            t = np.linspace(lo, hi, 721)
+            mu = [pose_extras(lk, float(x)).transmission for x in t]
+            ax.plot(t, mu, color=col, lw=1.8, label=label if k == 0 else None)
+        found = transmission_extrema(lk)
+        for e in found:
+            ax.plot(e.theta1, e.transmission, "o", color=col, mfc="none", ms=6.5, mew=1.4)
+            if e.at != "toggle" or e.theta1 > 0:
+                marks.append(ax.annotate(_deg(e.transmission), (e.theta1, e.transmission),
+                                         xytext=(6, 6), textcoords="offset points",
+                                         fontsize=9.5, color=style.INK))
+        told.append(f"{label}: " + ", ".join(
+            f"{e.kind} {_deg(e.transmission)} at θ₁ = {_deg(e.theta1)} ({e.at})"
+            for e in found))
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    ax.set_ylim(0, 200)
+    ax.set_yticks(np.arange(0, 181, 30))
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("μ (deg)")
+    ax.legend(loc="upper center", ncol=1, fontsize=9.5, framealpha=1.0)
+    draw.place_labels(ax, marks, radius=7.0, inside_axes=True)
+    alt = (
+        "Plot of the transmission angle mu in degrees against the input angle theta1 from -180 "
+        "to 180 degrees for three linkages, with a dashed line at 90 degrees. "
+        + "; ".join(told) + ". The crank-rocker stays near 90 degrees, the drag-link far from "
+        "it, and the triple-rocker's curve reaches 180 degrees at the ends of its range."
+    )
+    cap = (
+        "The transmission angle μ (at P₂₃, between coupler and output link) over the input's "
+        "range, the same in both assembly modes. Circles: its extremes, at θ₁ = 0 and 180° "
+        "(roots of d(cos μ)/dθ₁ ∝ v₁) and, for the triple-rocker, at the ends of its range, "
+        "where μ = 180° (toggles). " + "; ".join(told) + "."
+    )
+    return _finish(fig, name, None, "The transmission angle over the motion", alt, cap)
+
+
+FIGURES = FIGURES + (transmission_angle,)
+
+
 def all_figures() -> list[Figure]:
     """Render every figure (the paper's eight first, then the course's)."""
     return [f() for f in FIGURES]

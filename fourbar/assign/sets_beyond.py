@@ -1,0 +1,74 @@
+"""Problem sets of the chapters beyond the paper (issue 20): Lecture 7's transmission angle and
+mechanical advantage. Registered in :data:`fourbar.assign.sets.SETS` by one line there, so
+``fourbar assignment --set transmission`` draws variants of it like any other set.
+
+Text is plain Unicode with a dot for a time derivative (θ̇₁), as on the notation page.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fourbar.assign.sets import ProblemSet, Question, _moderate, _position_steps
+from fourbar.assign.work import Work, fmt, fmt_len
+
+
+def transmission_angle(w: Work) -> float:
+    """mu = |theta3 - 180| in degrees, [0, 180]: the angle at P23 between the coupler and the
+    output link (Lecture 7)."""
+    return abs(w.state.theta[3] % 360.0 - 180.0)
+
+
+def mechanical_advantage(w: Work) -> float:
+    """MA = thetadot1 / thetadot4 (signed; lossless output torque over input torque)."""
+    return 1.0 / w.state.ratios[4, 1]
+
+
+def _transmission_steps(w: Work) -> list[str]:
+    a1, a2, a3, a4 = w.linkage.a
+    st = w.state
+    bx, by = w.points["P12"]
+    d2 = (bx - a4) ** 2 + by * by
+    cos_mu = (a2 * a2 + a3 * a3 - d2) / (2 * a2 * a3)
+    x13 = st.icv["P13"][0] if st.icv["P13"] is not None else math.inf
+    t2, t3 = (math.radians(st.theta[i]) for i in (2, 3))
+    where = (f"P₁₃ = ({fmt(x13)}, 0) on the ground line, so MA = (x₁₃ − a₄)/x₁₃ = "
+             f"{fmt((x13 - a4) / x13)}" if math.isfinite(x13)
+             else "P₁₃ is at infinity (coupler parallel to the ground), so MA = 1")
+    return _position_steps(w) + [
+        f"The diagonal P₁₂P₃₄: d² = a₁² + a₄² − 2a₁a₄ cos θ₁ = {fmt(d2)}.",
+        f"Law of cosines in the triangle P₁₂P₂₃P₃₄: cos μ = (a₂² + a₃² − d²)/(2a₂a₃) = "
+        f"{fmt(cos_mu)}, so μ = {fmt(transmission_angle(w))}° (the same as |θ₃ − 180°|; "
+        "it does not depend on the assembly mode).",
+        f"Mechanical advantage from the velocity ratio: MA = θ̇₁/θ̇₄ = a₃ sin θ₃ / (a₁ sin θ₂) = "
+        f"{fmt_len(a3)} × {fmt(math.sin(t3))} / ({fmt_len(a1)} × {fmt(math.sin(t2))}) = "
+        f"{fmt(mechanical_advantage(w))}.",
+        f"Check with the instant centres: {where}.",
+    ]
+
+
+def _transmission_clear(w: Work) -> bool:
+    mu = transmission_angle(w)
+    return _moderate(w) and 15.0 <= mu <= 165.0 and abs(w.state.ratios[4, 1]) >= 0.125
+
+
+TRANSMISSION = ProblemSet(
+    name="transmission",
+    title="Transmission angle and mechanical advantage",
+    lecture="lectures/07-transmission.md",
+    intro="At the given pose of the linkage (the input link a₁ at θ₁ = {theta1}°):",
+    default={"links": [5.0, 6.0, 8.0, 2.0], "theta1": 45.0, "mode": "minus", "omega1": 1.0,
+             "alpha1": 0.0},
+    questions=(
+        Question("mu", "The transmission angle μ at P₂₃ between the coupler and the output "
+                 "link a₃, in [0°, 180°].", transmission_angle, "°", tol_abs=0.05),
+        Question("ma", "The mechanical advantage MA = θ̇₁/θ̇₄ (signed): the output torque per "
+                 "unit input torque, losses neglected.", mechanical_advantage,
+                 tol_abs=0.002, tol_rel=0.002),
+    ),
+    steps=_transmission_steps,
+    accept=_transmission_clear,
+)
+
+#: The sets of this module, by name (merged into :data:`fourbar.assign.sets.SETS`).
+BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION,)}

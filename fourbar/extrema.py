@@ -135,7 +135,7 @@ class TransmissionExtremum(_Record):
     """An extreme of the transmission angle mu (degrees in [0, 180]) over the motion, at
     theta1 (degrees); ``kind`` "max" or "min"; ``at`` says where: "crossing" (theta1 = 0 or
     180 deg, the input collinear with the ground: a root of d(cos mu)/d theta1, which is
-    proportional to v1 / (1 + v1^2)), "toggle" (an end of a rocker input's range, the coupler
+    proportional to v1 / (1 + v1^2)), "dead-centre" (an end of a rocker input's range, the coupler
     and output collinear: mu = 0 or 180) or "change-point" (both at once: a flat pose where
     the modes cross)."""
 
@@ -993,7 +993,7 @@ def transmission_extrema(linkage: Linkage, mode: object = "minus") -> list:
         d2 = (a1 - a4) ** 2 + 4 * a1 * a4 * math.sin(math.radians(t) / 2) ** 2
         big = abs(d2 - (a2 + a3) ** 2) < abs(d2 - (a2 - a3) ** 2)
         out.append(TransmissionExtremum(t, 180.0 if big else 0.0, "max" if big else "min",
-                                        "toggle"))
+                                        "dead-centre"))
     del sigma  # the same in both modes
     return sorted(out, key=lambda e: e.theta1)
 

@@ -61,7 +61,7 @@ def test_extremes_against_dense_sampling(lk):
                for t in seg]
     values = [m for _, m in samples]
     reported = [e.transmission for e in found]
-    # (at a toggle mu ~ sqrt of the distance to the range's end: the end's last-digit
+    # (at a dead centre mu ~ sqrt of the distance to the range's end: the end's last-digit
     # rounding moves the sampled mu by ~1e-6 deg, hence 1e-5)
     assert max(reported) == pytest.approx(max(values), abs=1e-5)
     assert min(reported) == pytest.approx(min(values), abs=1e-5)
@@ -73,16 +73,16 @@ def test_extremes_against_dense_sampling(lk):
             assert max(near) <= e.transmission + 1e-9
         else:
             assert min(near) >= e.transmission - 1e-9
-        assert e.at in ("crossing", "toggle", "change-point")
+        assert e.at in ("crossing", "dead-centre", "change-point")
 
 
-def test_rocker_ends_are_toggles():
+def test_rocker_ends_are_dead_centres():
     lk = Linkage(7, 13, 8, 16)  # triple rocker, the paper's Eq. (23) linkage
     (lo, hi), = lk.range_of_motion(1)
     found = {round(e.theta1, 6): e for e in transmission_extrema(lk)}
     for end in (lo, hi):
         e = found[round(end, 6)]
-        assert (e.transmission, e.kind, e.at) == (180.0, "max", "toggle")
+        assert (e.transmission, e.kind, e.at) == (180.0, "max", "dead-centre")
         # at the end of its range the input is at a dead centre: coupler and output collinear
         st = analyze(lk, end)
         assert "dead-centre" in st.flags
@@ -142,3 +142,50 @@ def test_cli_help_writes_rates_with_dots(capsys):
     out = capsys.readouterr().out
     assert "transmission angle mu = 27.5141 deg" in out
     assert "theta_i'" not in out and "theta1'" not in out
+
+
+# -- limit positions and circuits from the IO discriminant (Lecture 7) ------------------------
+
+from fourbar.kinematics.circuits import follow_circuit  # noqa: E402
+from fourbar.kinematics.limits import discriminant, limits  # noqa: E402
+
+
+@settings(max_examples=60)
+@given(classed_linkages())
+def test_limits_match_the_range_of_motion_and_the_grashof_count(lk):
+    """The roots of the discriminant are the ends of the range of motion (Lecture 1's triangle
+    inequality, another route), the sign of Delta says whether the chain closes (by solving
+    the pose), and a Grashof linkage has two circuits, a non-Grashof one one."""
+    lim = limits(lk)
+    rom = lk.range_of_motion(1)
+    ends = sorted(x for iv in (rom or []) for x in iv if abs(x) != 180.0)
+    assert [round(t, 6) for t in lim.positions] == [round(math.remainder(t, 360.0), 6)
+                                                    for t in sorted(ends, key=lambda x:
+                                                                    math.remainder(x, 360.0))]
+    assert lim.circuits == (1 if lk.grashof == "triple-rocker" else 2)
+    for t in np.linspace(-179.0, 179.0, 37):
+        closes = True
+        try:
+            analyze(lk, float(t))
+        except Exception:  # noqa: BLE001 - out of range
+            closes = False
+        d = discriminant(lk, float(t))
+        if abs(d) > 1e-9:
+            assert closes == (d > 0), (t, d)
+
+
+def test_a_triple_rockers_one_circuit_passes_both_modes():
+    """follow_circuit (continuation, no discriminant) from a mode-minus pose reaches the
+    mode-plus pose at the same input angle: one circuit."""
+    lk = Linkage(7, 13, 8, 16)
+    assert limits(lk).circuits == 1
+    path = follow_circuit(lk, 60.0, step=0.5)
+    assert set(path.input_mode) == {"minus", "plus"}
+
+
+@pytest.mark.parametrize("lengths, crossings", [((2, 1, 2, 1), (0.0, 180.0)),
+                                                ((4, 1, 3, 6), (0.0,)),
+                                                ((3, 5, 4, 2), (0.0,))])
+def test_change_points_are_crossings(lengths, crossings):
+    lim = limits(Linkage(*lengths))
+    assert lim.crossings == crossings and lim.circuits == 2

@@ -6,7 +6,8 @@ this module, so a change of the kinematics' layout touches this file alone.
 * :func:`mode_sign` - the sign sigma of an assembly-mode name;
 * :func:`basis` - the velocity basis m, theta_i'/theta_j' = m_i/m_j (Eq. 14);
 * :func:`icv` - the six instant centres as points, vectorized (Aronhold-Kennedy, Eq. 21);
-* :func:`ratio_extrema` - the extremes of theta4'/theta1' over a turn (Eq. 32).
+* :func:`ratio_extrema` - the extremes of theta4'/theta1' over a turn (Eq. 32);
+* :func:`pose_extras` - transmission angle, jerk and coupler point of one pose (issue 20).
 
 All take lengths scaled to unit sum (:attr:`fourbar.Linkage.unit`) where they take lengths,
 except :func:`ratio_extrema`, which takes a :class:`fourbar.Linkage`.
@@ -19,6 +20,7 @@ from numpy.typing import NDArray
 
 from fourbar.extrema import ratio_extrema
 from fourbar.kinematics.centres import icv_homogeneous
+from fourbar.kinematics.extras import pose_extras
 from fourbar.kinematics.position import angles, mode_sign
 from fourbar.kinematics.rates import basis
 
@@ -34,4 +36,4 @@ def icv(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]
     return out
 
 
-__all__ = ["angles", "basis", "icv", "mode_sign", "ratio_extrema"]
+__all__ = ["angles", "basis", "icv", "mode_sign", "pose_extras", "ratio_extrema"]

@@ -1,6 +1,7 @@
 """Problem sets of the chapters beyond the paper (issue 20): Lecture 7's transmission angle and
-mechanical advantage. Registered in :data:`fourbar.assign.sets.SETS` by one line there, so
-``fourbar assignment --set transmission`` draws variants of it like any other set.
+mechanical advantage, Lecture 9's jerk. Registered in :data:`fourbar.assign.sets.SETS` by one
+line there, so ``fourbar assignment --set transmission`` (or ``jerk``) draws variants of them
+like any other set.
 
 Text is plain Unicode with a dot for a time derivative (θ̇₁), as on the notation page.
 """
@@ -9,7 +10,8 @@ from __future__ import annotations
 
 import math
 
-from fourbar.assign.sets import ProblemSet, Question, _moderate, _position_steps
+from fourbar.assign.kernel import pose_extras
+from fourbar.assign.sets import ProblemSet, Question, _accel_moderate, _moderate, _position_steps
 from fourbar.assign.work import Work, fmt, fmt_len
 
 
@@ -70,5 +72,57 @@ TRANSMISSION = ProblemSet(
     accept=_transmission_clear,
 )
 
+# -- jerk (lecture 9) ---------------------------------------------------------------------------
+
+
+def _jerk(i: int):
+    def answer(w: Work) -> float:
+        ex = pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1, 0.0)
+        return ex.jerk[i]
+
+    return answer
+
+
+def _jerk_steps(w: Work) -> list[str]:
+    st = w.state
+    ex = pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1, 0.0)
+    return _position_steps(w) + [
+        f"Rates and accelerations (Lectures 3 and 6): θ̇₂ = {fmt(st.omega[2])}, "
+        f"θ̇₄ = {fmt(st.omega[4])} rad/s; θ̈₂ = {fmt(st.alpha[2])}, θ̈₄ = {fmt(st.alpha[4])} "
+        "rad/s².",
+        "Differentiate the loop a₁e^{iψ₁} + a₂e^{iψ₂} − a₃e^{iψ₄} = a₄ three times "
+        "(ψ₁ = θ₁, ψ₂ = θ₁ + θ₂, ψ₄ = θ₄): the unknown third derivatives ψ₂⃛, ψ₄⃛ enter "
+        "linearly with the same 2 × 2 matrix as the rates, and the right-hand side holds "
+        "the products of lower derivatives (i³ψ̇³ + 3i²ψ̇ψ̈ + iψ⃛ for each link, with "
+        "θ⃛₁ = 0).",
+        f"Solving: θ⃛₄ = {fmt(ex.jerk[4])} rad/s³ and θ⃛₂ = {fmt(ex.jerk[2])} rad/s³ "
+        f"(θ⃛₃ = θ⃛₄ − θ⃛₁ − θ⃛₂ = {fmt(ex.jerk[3])} rad/s³).",
+    ]
+
+
+def _jerk_moderate(w: Work) -> bool:
+    lim = 60.0 * (abs(w.omega1) ** 3 + abs(w.omega1 * w.alpha1))
+    return _accel_moderate(w) and all(abs(_jerk(i)(w)) <= lim for i in (2, 3, 4))
+
+
+JERK = ProblemSet(
+    name="jerk",
+    title="Jerk",
+    lecture="lectures/09-jerk.md",
+    intro="At this instant the input link a₁ turns at θ̇₁ = {omega1} rad/s with angular "
+    "acceleration θ̈₁ = {alpha1} rad/s² and no jerk (θ⃛₁ = 0).",
+    default={"links": [5.0, 6.0, 8.0, 2.0], "theta1": 45.0, "mode": "minus", "omega1": 10.0,
+             "alpha1": 0.0},
+    given=("links", "theta1", "mode", "omega1", "alpha1"),
+    questions=(
+        Question("jerk4", "The output jerk θ⃛₄.", _jerk(4), "rad/s³", tol_abs=0.5,
+                 tol_rel=0.003),
+        Question("jerk2", "The jerk θ⃛₂ of the coupler joint P₁₂ (relative to a₁).", _jerk(2),
+                 "rad/s³", tol_abs=0.5, tol_rel=0.003),
+    ),
+    steps=_jerk_steps,
+    accept=_jerk_moderate,
+)
+
 #: The sets of this module, by name (merged into :data:`fourbar.assign.sets.SETS`).
-BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION,)}
+BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION, JERK)}

@@ -1319,7 +1319,7 @@ def transmission_angle() -> Figure:
         found = transmission_extrema(lk)
         for e in found:
             ax.plot(e.theta1, e.transmission, "o", color=col, mfc="none", ms=6.5, mew=1.4)
-            if e.at != "toggle" or e.theta1 > 0:
+            if e.at != "dead-centre" or e.theta1 > 0:
                 marks.append(ax.annotate(_deg(e.transmission), (e.theta1, e.transmission),
                                          xytext=(6, 6), textcoords="offset points",
                                          fontsize=9.5, color=style.INK))
@@ -1344,12 +1344,65 @@ def transmission_angle() -> Figure:
         "The transmission angle μ (at P₂₃, between coupler and output link) over the input's "
         "range, the same in both assembly modes. Circles: its extremes, at θ₁ = 0 and 180° "
         "(roots of d(cos μ)/dθ₁ ∝ v₁) and, for the triple-rocker, at the ends of its range, "
-        "where μ = 180° (toggles). " + "; ".join(told) + "."
+        "where μ = 180° (the input's dead centres). " + "; ".join(told) + "."
     )
     return _finish(fig, name, None, "The transmission angle over the motion", alt, cap)
 
 
-FIGURES = FIGURES + (transmission_angle,)
+@_styled
+def output_jerk() -> Figure:
+    """The output jerk over a cycle at constant input rate (the paper's linkage, mode minus,
+    Table IV's 10 rad/s), with its extremes from :func:`fourbar.extrema.jerk4_extrema` and
+    the zeros at Table IV's acceleration extremes."""
+    from fourbar.extrema import jerk4_extrema
+    from fourbar.kinematics.extras import pose_extras
+
+    name = "output-jerk"
+    lk = _paper()
+    mode = TABLE_I_MODE
+    t = np.linspace(-180.0, 180.0, 721)
+    j = np.array([pose_extras(lk, float(x), 1, mode, OMEGA1).jerk[4] for x in t])
+    found = jerk4_extrema(lk, mode, OMEGA1)
+    acc = _table_iii(lk, mode)["alpha4_extrema"]
+    fig = _new(6.8, 3.8, name)
+    ax = fig.subplots()
+    col = style.MODE_COLOURS[mode]
+    ax.axhline(0.0, color=style.MUTED, lw=0.6)
+    for e in acc:
+        ax.axvline(e["theta1"], color=style.MUTED, lw=0.8, ls=(0, (3, 3)))
+    ax.plot(t, j, color=col, lw=1.8)
+    marks = []
+    for e in found:
+        ax.plot(e.theta1, e.jerk4, "o", color=col, mfc="none", ms=7, mew=1.4)
+        marks.append(ax.annotate(f"{e.kind} {_f(e.jerk4, 1)}\nat {_f(e.theta1, 2)}°",
+                                 (e.theta1, e.jerk4), xytext=(7, 7), textcoords="offset points",
+                                 fontsize=9.5))
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    lo, hi = min(e.jerk4 for e in found), max(e.jerk4 for e in found)
+    ax.set_ylim(lo * 1.35, hi * 2.2)
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("d³θ₄/dt³ (rad/s³)")  # a triple dot is not in the figure font
+    draw.place_labels(ax, marks, radius=7.0, inside_axes=True)
+    told = "; ".join(f"{e.kind} {_f(e.jerk4, 1)} rad/s³ at θ₁ = {_deg(e.theta1)}" for e in found)
+    zeros = " and ".join(_deg(e["theta1"]) for e in acc)
+    alt = (
+        f"Plot of the output jerk over one turn of the input, theta1 from -180 to 180 degrees, "
+        f"for the paper's linkage in mode {mode} at a constant input rate of {OMEGA1:g} rad/s. "
+        f"The curve has a deep negative spike shortly before theta1 = 0 and smaller swings "
+        f"elsewhere; its extremes are circled: {told}. Dashed vertical lines at {zeros} mark "
+        "where the curve crosses zero, the extremes of the output acceleration."
+    )
+    cap = (
+        f"The output jerk θ⃛₄ over a cycle at constant θ̇₁ = {OMEGA1:g} rad/s (a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), mode {mode}). Circles: its extremes, roots of "
+        f"the fourth derivative of θ₄ (jerk4_extrema): {told}. Dashed: θ⃛₄ = 0 at "
+        f"θ₁ = {zeros}, Table IV's extremes of θ̈₄."
+    )
+    return _finish(fig, name, None, "The output jerk over a cycle", alt, cap)
+
+
+FIGURES = FIGURES + (transmission_angle, output_jerk)
 
 
 def all_figures() -> list[Figure]:

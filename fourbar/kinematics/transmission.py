@@ -7,8 +7,8 @@ cosines gives the transmission angle mu in [0, 180] deg,
 
 so mu depends on theta1 alone (not on the assembly mode, which only mirrors that triangle).
 In the joint angles it is mu = |theta3 - 180 deg| (theta3 is the direction of P23 -> P34 from
-the extension of the coupler). mu = 0 or 180 deg is a toggle of the output side: the coupler
-and the output link are collinear, the input at a dead centre of its range.
+the extension of the coupler). mu = 0 or 180 deg: the coupler and the output link are
+collinear, the input at a dead centre of its range (it cannot drive the chain there).
 """
 
 from __future__ import annotations

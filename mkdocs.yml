@@ -42,6 +42,7 @@ nav:
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
       - 7. Transmission and circuits: lectures/07-transmission.md
+      - 8. Coupler curves: lectures/08-coupler-curves.md
       - 9. Jerk: lectures/09-jerk.md
       - Course pack (all lectures, printable): print.md
       - Run this book: run.md

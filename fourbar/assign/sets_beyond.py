@@ -1,10 +1,9 @@
 """Problem sets of the chapters beyond the paper (issue 20): Lecture 7's transmission angle and
-mechanical advantage, Lecture 9's jerk. Registered in :data:`fourbar.assign.sets.SETS` by one
-line there, so ``fourbar assignment --set transmission`` (or ``jerk``) draws variants of them
-like any other set.
+mechanical advantage, Lecture 8's coupler point and Lecture 9's jerk. Registered in
+:data:`fourbar.assign.sets.SETS` by one line there, so ``fourbar assignment --set
+transmission`` (``coupler-point``, ``jerk``) draws variants of them like any other set.
 
-Text is plain Unicode with a dot for a time derivative (θ̇₁), as on the notation page.
-"""
+Text is plain Unicode with a dot for a time derivative (θ̇₁), as on the notation page."""
 
 from __future__ import annotations
 
@@ -72,6 +71,64 @@ TRANSMISSION = ProblemSet(
     accept=_transmission_clear,
 )
 
+# -- a coupler point (lecture 8) ---------------------------------------------------------------
+
+
+def _apex(w: Work):
+    """The coupler point of the set: the apex of the right isosceles triangle erected on the
+    coupler to its left, (u, v) = (a2/2, a2/2) in the coupler's frame."""
+    a2 = w.linkage.a[1]
+    return pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1,
+                       coupler=(a2 / 2, a2 / 2)).coupler
+
+
+def _coupler_steps(w: Work) -> list[str]:
+    st, cp = w.state, _apex(w)
+    a1, a2 = w.linkage.a[0], w.linkage.a[1]
+    bx, by = w.points["P12"]
+    phi = st.theta[1] + st.theta[2]
+    wc = st.omega[1] + st.omega[2]
+    return _position_steps(w) + [
+        f"The coupler's absolute angle φ₂ = θ₁ + θ₂ = {fmt(phi % 360.0)}°; the point is "
+        f"P = P₁₂ + (u + iv) e^{{iφ₂}} with u = v = a₂/2 = {fmt_len(a2 / 2)}: "
+        f"P = ({fmt(cp.xy[0])}, {fmt(cp.xy[1])}).",
+        f"Rates (Lecture 3): θ̇₂ = {fmt(st.omega[2])} rad/s, so the coupler turns at "
+        f"φ̇₂ = θ̇₁ + θ̇₂ = {fmt(wc)} rad/s.",
+        f"Rigid-body transport: Ṗ = iθ̇₁ a₁e^{{iθ₁}} + iφ̇₂ (P − P₁₂) = "
+        f"({fmt(cp.v[0])}, {fmt(cp.v[1])}) (with P₁₂ = ({fmt(bx)}, {fmt(by)}), "
+        f"a₁ = {fmt_len(a1)}), so the speed is |Ṗ| = {fmt(math.hypot(*cp.v))}.",
+        "Check: Ṗ is perpendicular to the line from the coupler's instant centre P₂₄ to P, "
+        "and |Ṗ| = |φ̇₂| |P − P₂₄|.",
+    ]
+
+
+def _coupler_clear(w: Work) -> bool:
+    return _moderate(w) and math.hypot(*_apex(w).v) <= 30.0 * abs(w.omega1) * w.linkage.scale
+
+
+COUPLER_POINT = ProblemSet(
+    name="coupler-point",
+    title="A coupler point",
+    lecture="lectures/08-coupler-curves.md",
+    intro="The point P is fixed to the coupler at the apex of the right isosceles triangle "
+    "erected on it to its left: (u, v) = (a₂/2, a₂/2) in the coupler's frame (origin P₁₂, "
+    "x axis towards P₂₃). The input link turns at θ̇₁ = {omega1} rad/s.",
+    default={"links": [5.0, 6.0, 8.0, 2.0], "theta1": 45.0, "mode": "minus", "omega1": 10.0,
+             "alpha1": 0.0},
+    given=("links", "theta1", "mode", "omega1"),
+    questions=(
+        Question("x", "The x-coordinate of P (P₁₄ at the origin, P₃₄ at (a₄, 0)).",
+                 lambda w: _apex(w).xy[0], tol_abs=0.01, tol_rel=0.002),
+        Question("y", "The y-coordinate of P.", lambda w: _apex(w).xy[1], tol_abs=0.01,
+                 tol_rel=0.002),
+        Question("speed", "The speed |Ṗ| of P (length units per second).",
+                 lambda w: math.hypot(*_apex(w).v), tol_abs=0.02, tol_rel=0.003),
+    ),
+    steps=_coupler_steps,
+    accept=_coupler_clear,
+)
+
+
 # -- jerk (lecture 9) ---------------------------------------------------------------------------
 
 
@@ -125,4 +182,4 @@ JERK = ProblemSet(
 )
 
 #: The sets of this module, by name (merged into :data:`fourbar.assign.sets.SETS`).
-BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION, JERK)}
+BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION, COUPLER_POINT, JERK)}

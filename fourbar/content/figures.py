@@ -1402,7 +1402,70 @@ def output_jerk() -> Figure:
     return _finish(fig, name, None, "The output jerk over a cycle", alt, cap)
 
 
-FIGURES = FIGURES + (transmission_angle, output_jerk)
+@_styled
+def coupler_curves() -> Figure:
+    """One coupler curve per Grashof class (Lecture 8's points), traced by sweeping both
+    assembly modes, with the real singular points of the implicit sextic
+    (:func:`fourbar.coupler_curve.coupler_curve`) marked: crunodes by crosses, acnodes by
+    open squares."""
+    from fourbar.content.book.lecture08 import CLASS_CURVES, MIDPOINT
+    from fourbar.coupler_curve import coupler_curve
+    from fourbar.kinematics.coupler import coupler_curve_points
+
+    name = "coupler-curves"
+    cases = [*CLASS_CURVES.items(), ("crank-rocker, coupler midpoint", MIDPOINT)]
+    fig = _new(6.8, 5.6, name)
+    axs = fig.subplots(2, 3)
+    told = []
+    for ax, (cls, (lengths, (u, v))) in zip(axs.flat, cases, strict=True):
+        lk = Linkage(*lengths)
+        rom = lk.range_of_motion(1) or [(-180.0, 180.0)]
+        pts = []
+        for m in MODES:
+            for lo, hi in rom:
+                t = np.linspace(lo, hi, 1441)
+                sw = sweep(lk, t, mode=m)
+                x, y = coupler_curve_points(lk.a, np.radians(sw.theta), u, v)
+                ax.plot(x, y, color=style.MODE_COLOURS[m], lw=1.3)
+                pts += list(zip(x, y, strict=True))
+        cc = coupler_curve(lk, u, v)
+        for p in cc.singular:
+            if p.kind == "crunode":
+                ax.plot(p.x, p.y, "x", color=style.INK, ms=7, mew=1.6)
+            else:
+                ax.plot(p.x, p.y, "s", color=style.INK, mfc="none", ms=6, mew=1.3)
+            pts.append((p.x, p.y))
+        ax.plot([0.0, lk.a4], [0.0, 0.0], "^", color=style.MUTED, ms=6)
+        pts += [(0.0, 0.0), (lk.a4, 0.0)]
+        arr = np.array(pts)
+        (x0, x1), (y0, y1) = _auto_view(arr, 0.08 * float(np.ptp(arr[:, 0]) + np.ptp(arr[:, 1])))
+        draw.equal_view(ax, (x0, x1), (y0, y1))
+        ax.set_xticks([])
+        ax.set_yticks([])
+        short = cls.split(",")[0] + (" midpoint" if "," in cls else "")
+        ax.set_title(f"{short}\n({_f(u)}, {_f(v)})", fontsize=10)
+        kinds = {k: sum(p.kind == k for p in cc.singular) for k in ("crunode", "acnode", "cusp")}
+        told.append(f"{cls}, a = ({', '.join(f'{x:g}' for x in lengths)}), (u, v) = "
+                    f"({u:g}, {v:g}): {kinds['crunode']} crunode(s), {kinds['acnode']} "
+                    f"acnode(s), {cc.complex_singular} complex double point(s)")
+    alt = (
+        "Six small plots of coupler curves, one per Grashof class and a sixth for the midpoint "
+        "of a crank-rocker's coupler, each traced in two colours for the two assembly modes, "
+        "with the ground pivots as grey triangles, crunodes (self-crossings) as crosses and "
+        "acnodes (isolated real points) as open squares. " + "; ".join(told) + "."
+    )
+    cap = (
+        "Coupler curves of one point per Grashof class (the title gives the point (u, v) in "
+        "the coupler's frame), mode minus in blue and mode plus in orange, ground pivots as "
+        "triangles. The real singular points of each implicit sextic F(x, y) = 0, found exactly: "
+        "crosses are crunodes, where the curve crosses itself (two poses put the point there), "
+        "squares acnodes, real points of F = 0 the linkage never reaches. "
+        + "; ".join(told) + "."
+    )
+    return _finish(fig, name, None, "Coupler curves and their double points", alt, cap)
+
+
+FIGURES = FIGURES + (transmission_angle, output_jerk, coupler_curves)
 
 
 def all_figures() -> list[Figure]:

@@ -71,6 +71,12 @@ TRANSMISSION = ProblemSet(
     accept=_transmission_clear,
 )
 
+def _rates(w: Work) -> tuple[float, float]:
+    """The input's rate and acceleration of a variant, read from its givens (the sheets'
+    figure evaluates answers on a drawn pose that carries the givens but no Work fields)."""
+    return float(w.params.get("omega1", 1.0)), float(w.params.get("alpha1", 0.0))
+
+
 # -- a coupler point (lecture 8) ---------------------------------------------------------------
 
 
@@ -78,7 +84,7 @@ def _apex(w: Work):
     """The coupler point of the set: the apex of the right isosceles triangle erected on the
     coupler to its left, (u, v) = (a2/2, a2/2) in the coupler's frame."""
     a2 = w.linkage.a[1]
-    return pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1,
+    return pose_extras(w.linkage, w.theta1, 1, w.mode, *_rates(w),
                        coupler=(a2 / 2, a2 / 2)).coupler
 
 
@@ -103,7 +109,7 @@ def _coupler_steps(w: Work) -> list[str]:
 
 
 def _coupler_clear(w: Work) -> bool:
-    return _moderate(w) and math.hypot(*_apex(w).v) <= 30.0 * abs(w.omega1) * w.linkage.scale
+    return _moderate(w) and math.hypot(*_apex(w).v) <= 30.0 * abs(_rates(w)[0]) * w.linkage.scale
 
 
 COUPLER_POINT = ProblemSet(
@@ -134,15 +140,14 @@ COUPLER_POINT = ProblemSet(
 
 def _jerk(i: int):
     def answer(w: Work) -> float:
-        ex = pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1, 0.0)
-        return ex.jerk[i]
+        return pose_extras(w.linkage, w.theta1, 1, w.mode, *_rates(w), 0.0).jerk[i]
 
     return answer
 
 
 def _jerk_steps(w: Work) -> list[str]:
     st = w.state
-    ex = pose_extras(w.linkage, w.theta1, 1, w.mode, w.omega1, w.alpha1, 0.0)
+    ex = pose_extras(w.linkage, w.theta1, 1, w.mode, *_rates(w), 0.0)
     return _position_steps(w) + [
         f"Rates and accelerations (Lectures 3 and 6): θ̇₂ = {fmt(st.omega[2])}, "
         f"θ̇₄ = {fmt(st.omega[4])} rad/s; θ̈₂ = {fmt(st.alpha[2])}, θ̈₄ = {fmt(st.alpha[4])} "
@@ -158,7 +163,8 @@ def _jerk_steps(w: Work) -> list[str]:
 
 
 def _jerk_moderate(w: Work) -> bool:
-    lim = 60.0 * (abs(w.omega1) ** 3 + abs(w.omega1 * w.alpha1))
+    om, al = _rates(w)
+    lim = 60.0 * (abs(om) ** 3 + abs(om * al))
     return _accel_moderate(w) and all(abs(_jerk(i)(w)) <= lim for i in (2, 3, 4))
 
 

@@ -36,6 +36,9 @@ from fourbar.linkage import Linkage
 
 #: Digits of the singular points' refinement.
 DIGITS = 50
+#: How far from P12 a coupler point may be, in units of the linkage's size (the sum of its
+#: lengths): exact arithmetic on a point a billion sizes away only produces huge integers.
+MAX_REACH = 1e3
 
 
 def exact(x: float):
@@ -242,6 +245,10 @@ def coupler_curve(linkage: Linkage, u: float, v: float) -> CouplerCurve:
     for name, t in (("u", u), ("v", v)):
         if not math.isfinite(float(t)):
             raise FourbarError(f"the coupler coordinate {name} must be a finite number")
+        if abs(float(t)) > MAX_REACH * linkage.scale:
+            raise FourbarError(f"the coupler coordinate {name} = {float(t):g} is more than "
+                               f"{MAX_REACH:g} times the linkage's size from P12: give a point "
+                               "nearer the coupler")
     deg, terms, factors, points, n_complex = _curve(tuple(float(t) for t in linkage.a),
                                                     float(u), float(v))
     return CouplerCurve(linkage, (float(u), float(v)), deg, terms, factors, points, n_complex)

@@ -179,7 +179,8 @@ def test_cli_curve_json(capsys):
 @pytest.mark.parametrize("args", [["2", "4", "5", "6"], ["2", "4", "5", "6", "--coupler", "1"],
                                   ["2", "4", "5", "x", "--coupler", "1", "1"],
                                   ["1", "1", "1", "9", "--coupler", "1", "1"],
-                                  ["2", "4", "5", "6", "--coupler", "inf", "1"]])
+                                  ["2", "4", "5", "6", "--coupler", "inf", "1"],
+                                  ["2", "4", "5", "6", "--coupler", "1e300", "1"]])
 def test_cli_curve_bad_input(args, capsys):
     try:
         code = main(["curve", *args])

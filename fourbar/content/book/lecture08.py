@@ -68,7 +68,7 @@ def latex_blocks() -> dict[str, str]:
         "tex_velocity": rf"\dot{{P}} = {sp.latex(vel_n)}",
         "tex_acceleration": rf"\ddot{{P}} = {sp.latex(acc_n)}",
         "tex_linear": f"E_k = {sp.latex(pk * c + qk * s + rk)} = 0",
-        "tex_curve": f"F(x, y) = {sp.latex(Dc**2 + Ds**2 - D**2)} = 0",
+        "tex_curve": f"F(x, y) = {sp.latex(Dc**2)} + {sp.latex(Ds**2)} - {sp.latex(D**2)} = 0",
     }
 
 

@@ -41,6 +41,9 @@ nav:
       - 4. Instant centres: lectures/04-instant-centres.md
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
+      - 7. Transmission and circuits: lectures/07-transmission.md
+      - 8. Coupler curves: lectures/08-coupler-curves.md
+      - 9. Jerk: lectures/09-jerk.md
       - The whole book (printable, PDF): print.md
       - Run this book: run.md
   - Instructors:

@@ -1286,6 +1286,188 @@ FIGURES = FIGURES + (
 )
 
 
+# --------------------------------------------------------------------------------------------
+# Beyond the paper (issue 20): Lecture 7's transmission angle
+# --------------------------------------------------------------------------------------------
+
+#: Lecture 7's three linkages: (lengths, colour).
+TRANSMISSION_LINKAGES = (((2.0, 4.0, 5.0, 6.0), style.BLUE), (PAPER_LINKAGE, style.ORANGE),
+                         ((7.0, 13.0, 8.0, 16.0), style.GREEN))
+
+
+@_styled
+def transmission_angle() -> Figure:
+    """The transmission angle mu over the input's range for a crank-rocker, the paper's
+    drag-link and Eq. (23)'s triple-rocker, with the extremes of
+    :func:`fourbar.extrema.transmission_extrema` marked (the same in both modes)."""
+    from fourbar.extrema import transmission_extrema
+    from fourbar.kinematics.extras import pose_extras
+
+    name = "transmission-angle"
+    fig = _new(6.8, 3.9, name)
+    ax = fig.subplots()
+    ax.axhline(90.0, color=style.MUTED, lw=0.8, ls=(0, (4, 3)))
+    marks, told = [], []
+    for lengths, col in TRANSMISSION_LINKAGES:
+        lk = Linkage(*lengths)
+        rom = lk.range_of_motion(1) or [(-180.0, 180.0)]
+        label = f"a = ({', '.join(f'{x:g}' for x in lengths)}), {lk.grashof}"
+        for k, (lo, hi) in enumerate(rom):
+            t = np.linspace(lo, hi, 721)
+            mu = [pose_extras(lk, float(x)).transmission for x in t]
+            ax.plot(t, mu, color=col, lw=1.8, label=label if k == 0 else None)
+        found = transmission_extrema(lk)
+        for e in found:
+            ax.plot(e.theta1, e.transmission, "o", color=col, mfc="none", ms=6.5, mew=1.4)
+            if e.at != "dead-centre" or e.theta1 > 0:
+                marks.append(ax.annotate(_deg(e.transmission), (e.theta1, e.transmission),
+                                         xytext=(6, 6), textcoords="offset points",
+                                         fontsize=9.5, color=style.INK))
+        told.append(f"{label}: " + ", ".join(
+            f"{e.kind} {_deg(e.transmission)} at θ₁ = {_deg(e.theta1)} ({e.at})"
+            for e in found))
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    ax.set_ylim(0, 200)
+    ax.set_yticks(np.arange(0, 181, 30))
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("μ (deg)")
+    ax.legend(loc="upper center", ncol=1, fontsize=9.5, framealpha=1.0)
+    draw.place_labels(ax, marks, radius=7.0, inside_axes=True)
+    alt = (
+        "Plot of the transmission angle mu in degrees against the input angle theta1 from -180 "
+        "to 180 degrees for three linkages, with a dashed line at 90 degrees. "
+        + "; ".join(told) + ". The crank-rocker stays near 90 degrees, the drag-link far from "
+        "it, and the triple-rocker's curve reaches 180 degrees at the ends of its range."
+    )
+    cap = (
+        "The transmission angle μ (at P₂₃, between coupler and output link) over the input's "
+        "range, the same in both assembly modes. Circles: its extremes, at θ₁ = 0 and 180° "
+        "(roots of d(cos μ)/dθ₁ ∝ v₁) and, for the triple-rocker, at the ends of its range, "
+        "where μ = 180° (the input's dead centres). " + "; ".join(told) + "."
+    )
+    return _finish(fig, name, None, "The transmission angle over the motion", alt, cap)
+
+
+@_styled
+def output_jerk() -> Figure:
+    """The output jerk over a cycle at constant input rate (the paper's linkage, mode minus,
+    Table IV's 10 rad/s), with its extremes from :func:`fourbar.extrema.jerk4_extrema` and
+    the zeros at Table IV's acceleration extremes."""
+    from fourbar.extrema import jerk4_extrema
+    from fourbar.kinematics.extras import pose_extras
+
+    name = "output-jerk"
+    lk = _paper()
+    mode = TABLE_I_MODE
+    t = np.linspace(-180.0, 180.0, 721)
+    j = np.array([pose_extras(lk, float(x), 1, mode, OMEGA1).jerk[4] for x in t])
+    found = jerk4_extrema(lk, mode, OMEGA1)
+    acc = _table_iii(lk, mode)["alpha4_extrema"]
+    fig = _new(6.8, 3.8, name)
+    ax = fig.subplots()
+    col = style.MODE_COLOURS[mode]
+    ax.axhline(0.0, color=style.MUTED, lw=0.6)
+    for e in acc:
+        ax.axvline(e["theta1"], color=style.MUTED, lw=0.8, ls=(0, (3, 3)))
+    ax.plot(t, j, color=col, lw=1.8)
+    marks = []
+    for e in found:
+        ax.plot(e.theta1, e.jerk4, "o", color=col, mfc="none", ms=7, mew=1.4)
+        marks.append(ax.annotate(f"{e.kind} {_f(e.jerk4, 1)}\nat {_f(e.theta1, 2)}°",
+                                 (e.theta1, e.jerk4), xytext=(7, 7), textcoords="offset points",
+                                 fontsize=9.5))
+    ax.set_xlim(-180, 180)
+    ax.set_xticks(np.arange(-180, 181, 45))
+    lo, hi = min(e.jerk4 for e in found), max(e.jerk4 for e in found)
+    ax.set_ylim(lo * 1.35, hi * 2.2)
+    ax.set_xlabel("θ₁ (deg)")
+    ax.set_ylabel("d³θ₄/dt³ (rad/s³)")  # a triple dot is not in the figure font
+    draw.place_labels(ax, marks, radius=7.0, inside_axes=True)
+    told = "; ".join(f"{e.kind} {_f(e.jerk4, 1)} rad/s³ at θ₁ = {_deg(e.theta1)}" for e in found)
+    zeros = " and ".join(_deg(e["theta1"]) for e in acc)
+    alt = (
+        f"Plot of the output jerk over one turn of the input, theta1 from -180 to 180 degrees, "
+        f"for the paper's linkage in mode {mode} at a constant input rate of {OMEGA1:g} rad/s. "
+        f"The curve has a deep negative spike shortly before theta1 = 0 and smaller swings "
+        f"elsewhere; its extremes are circled: {told}. Dashed vertical lines at {zeros} mark "
+        "where the curve crosses zero, the extremes of the output acceleration."
+    )
+    cap = (
+        f"The output jerk θ⃛₄ over a cycle at constant θ̇₁ = {OMEGA1:g} rad/s (a = "
+        f"({', '.join(f'{x:g}' for x in lk.a)}), mode {mode}). Circles: its extremes, roots of "
+        f"the fourth derivative of θ₄ (jerk4_extrema): {told}. Dashed: θ⃛₄ = 0 at "
+        f"θ₁ = {zeros}, Table IV's extremes of θ̈₄."
+    )
+    return _finish(fig, name, None, "The output jerk over a cycle", alt, cap)
+
+
+@_styled
+def coupler_curves() -> Figure:
+    """One coupler curve per Grashof class (Lecture 8's points), traced by sweeping both
+    assembly modes, with the real singular points of the implicit sextic
+    (:func:`fourbar.coupler_curve.coupler_curve`) marked: crunodes by crosses, acnodes by
+    open squares."""
+    from fourbar.content.book.lecture08 import CLASS_CURVES, MIDPOINT
+    from fourbar.coupler_curve import coupler_curve
+    from fourbar.kinematics.coupler import coupler_curve_points
+
+    name = "coupler-curves"
+    cases = [*CLASS_CURVES.items(), ("crank-rocker, coupler midpoint", MIDPOINT)]
+    fig = _new(6.8, 5.6, name)
+    axs = fig.subplots(2, 3)
+    told = []
+    for ax, (cls, (lengths, (u, v))) in zip(axs.flat, cases, strict=True):
+        lk = Linkage(*lengths)
+        rom = lk.range_of_motion(1) or [(-180.0, 180.0)]
+        pts = []
+        for m in MODES:
+            for lo, hi in rom:
+                t = np.linspace(lo, hi, 1441)
+                sw = sweep(lk, t, mode=m)
+                x, y = coupler_curve_points(lk.a, np.radians(sw.theta), u, v)
+                ax.plot(x, y, color=style.MODE_COLOURS[m], lw=1.3)
+                pts += list(zip(x, y, strict=True))
+        cc = coupler_curve(lk, u, v)
+        for p in cc.singular:
+            if p.kind == "crunode":
+                ax.plot(p.x, p.y, "x", color=style.INK, ms=7, mew=1.6)
+            else:
+                ax.plot(p.x, p.y, "s", color=style.INK, mfc="none", ms=6, mew=1.3)
+            pts.append((p.x, p.y))
+        ax.plot([0.0, lk.a4], [0.0, 0.0], "^", color=style.MUTED, ms=6)
+        pts += [(0.0, 0.0), (lk.a4, 0.0)]
+        arr = np.array(pts)
+        (x0, x1), (y0, y1) = _auto_view(arr, 0.08 * float(np.ptp(arr[:, 0]) + np.ptp(arr[:, 1])))
+        draw.equal_view(ax, (x0, x1), (y0, y1))
+        ax.set_xticks([])
+        ax.set_yticks([])
+        short = cls.split(",")[0] + (" midpoint" if "," in cls else "")
+        ax.set_title(f"{short}\n({_f(u)}, {_f(v)})", fontsize=10)
+        kinds = {k: sum(p.kind == k for p in cc.singular) for k in ("crunode", "acnode", "cusp")}
+        told.append(f"{cls}, a = ({', '.join(f'{x:g}' for x in lengths)}), (u, v) = "
+                    f"({u:g}, {v:g}): {kinds['crunode']} crunode(s), {kinds['acnode']} "
+                    f"acnode(s), {cc.complex_singular} complex double point(s)")
+    alt = (
+        "Six small plots of coupler curves, one per Grashof class and a sixth for the midpoint "
+        "of a crank-rocker's coupler, each traced in two colours for the two assembly modes, "
+        "with the ground pivots as grey triangles, crunodes (self-crossings) as crosses and "
+        "acnodes (isolated real points) as open squares. " + "; ".join(told) + "."
+    )
+    cap = (
+        "Coupler curves of one point per Grashof class (the title gives the point (u, v) in "
+        "the coupler's frame), mode minus in blue and mode plus in orange, ground pivots as "
+        "triangles. The real singular points of each implicit sextic F(x, y) = 0, found exactly: "
+        "crosses are crunodes, where the curve crosses itself (two poses put the point there), "
+        "squares acnodes, real points of F = 0 the linkage never reaches. "
+        + "; ".join(told) + "."
+    )
+    return _finish(fig, name, None, "Coupler curves and their double points", alt, cap)
+
+
+FIGURES = FIGURES + (transmission_angle, output_jerk, coupler_curves)
+
+
 def all_figures() -> list[Figure]:
     """Render every figure (the paper's eight first, then the course's)."""
     return [f() for f in FIGURES]

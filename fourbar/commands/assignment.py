@@ -20,9 +20,20 @@ poses, and different for every student. Writes, atomically (nothing if anything 
   DIR/key/answers.json            [{"id", "params": {"links", "theta1", "mode", ...},
                                     "answers": {name: number}, "tolerances": {...}}, ...]
   DIR/key/solutions.md, .html     the readable key with the worked steps
-  DIR/key/moodle.xml              Moodle numerical questions with tolerances
-  DIR/key/gradebook.csv           answers and tolerances, one row per student
+  DIR/key/moodle.xml              a Moodle category per student (one quiz per student:
+                                  Moodle cannot give category X to student X alone)
+  DIR/key/gradebook.csv           the ANSWER KEY as a table (answers, tolerances): never
+                                  import it into a gradebook; import `fourbar grade --marks`
   DIR/key/submissions-template.csv  the file `fourbar grade` scores
+
+Two ways into an LMS (docs/instructors/lms-keyed.md, lms-pool.md):
+  keyed sheets   hand out the sheets, score with `fourbar grade`, import its --marks file
+  LMS-graded     --export moodle-pool --variants N --out pool.xml: a Moodle category of N
+                 verified variants per question (figure, units, typing rules) for a quiz of
+                 "random question from category" slots, graded by Moodle; every student
+                 gets some variant, not their keyed one. --export prairielearn --out DIR:
+                 a PrairieLearn question per set whose server.py draws the variant from
+                 PrairieLearn's seed with fourbar. Pool variants never equal a keyed one.
 
 Same seed and roster: byte-identical output. The seed must be strong (at least 128 random
 bits): make one with --new-secret FILE (256 bits from the system's secure generator, a file of
@@ -41,7 +52,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "  fourbar assignment --new-secret ~/private/course.seed\n"
         "  fourbar assignment --roster class.csv --seed-file ~/private/course.seed --out hw3\n"
         "  fourbar assignment --count 30 --seed-file ~/private/course.seed --out hw4 "
-        "--set acceleration --kind drag-link",
+        "--set acceleration --kind drag-link\n"
+        "  fourbar assignment --export moodle-pool --variants 40 --set velocity "
+        "--seed-file ~/private/course.seed --out velocity-pool.xml\n"
+        "  fourbar assignment --export prairielearn --set all --out pl-fourbar",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--new-secret", metavar="FILE",
@@ -57,10 +71,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                       "and the process list: prefer --seed-file)")
     p.add_argument("--out", metavar="DIR", help="output directory (new or empty)")
     p.add_argument("--set", default="velocity", metavar="NAME",
-                   help=f"problem set: {', '.join(SETS)} (default velocity)")
+                   help=f"problem set: {', '.join(SETS)} (default velocity; 'all' with "
+                   "--export prairielearn)")
     p.add_argument("--kind", default="crank-rocker", metavar="CLASS",
                    help="Grashof class of every linkage: " + ", ".join(DRAWABLE)
                    + " (default crank-rocker; extreme-ratios needs crank-rocker or drag-link)")
+    p.add_argument("--export", choices=("moodle-pool", "prairielearn"), metavar="FORMAT",
+                   help="instead of sheets: moodle-pool (a Moodle XML file --out FILE.xml of "
+                   "--variants N variants per question, for random-question quizzes) or "
+                   "prairielearn (a course fragment --out DIR); --set all exports every set")
+    p.add_argument("--variants", metavar="N", default="50",
+                   help="variants per question in a moodle-pool export (default 50)")
     p.add_argument("--force", action="store_true",
                    help="replace the files of an earlier run in DIR (other files are kept)")
     bar = p.add_mutually_exclusive_group()
@@ -89,6 +110,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"new secret seed in {args.new_secret} (mode 0600): keep it private and pass "
               f"--seed-file {args.new_secret}", file=sys.stdout)
         return 0
+    if args.export is not None:
+        return _export(args)
     if args.roster is None and args.count is None:
         args.parser.error("one of the arguments --roster --count is required")
     if args.out is None:
@@ -109,5 +132,51 @@ def run(args: argparse.Namespace) -> int:
     summary = generate(ps, table, seed, args.kind, args.out, args.force, args.progress)
     print(f"{summary['students']} students, set {ps.name} ({ps.title}), {args.kind}: "
           f"sheets in {args.out}/students, key in {args.out}/key (keep it private)",
+          file=sys.stdout)
+    return 0
+
+
+def _export_sets(args: argparse.Namespace) -> list:
+    sets = list(SETS.values()) if args.set == "all" else [get_set(args.set)]
+    for ps in sets:
+        if args.kind not in DRAWABLE:
+            raise FourbarError(f"--kind: unknown class {args.kind!r} (choose from "
+                               f"{', '.join(DRAWABLE)})")
+        if args.kind not in ps.kinds:
+            raise FourbarError(f"--kind {args.kind}: set {ps.name!r} needs one of "
+                               f"{', '.join(ps.kinds)}")
+    return sets
+
+
+def _export(args: argparse.Namespace) -> int:
+    """``--export``: an LMS-graded pool (Moodle XML) or PrairieLearn questions."""
+    if args.out is None:
+        args.parser.error("the argument --out is required")
+    if args.roster is not None or args.count is not None:
+        raise FourbarError("--export: takes no --roster or --count (the LMS hands out the "
+                           "variants)")
+    sets = _export_sets(args)
+    if args.export == "prairielearn":
+        from fourbar.assign.prairielearn import export_files, write_export
+
+        write_export(export_files(sets, args.kind), args.out, args.force)
+        print(f"PrairieLearn questions for {', '.join(ps.name for ps in sets)} ({args.kind}) "
+              f"in {args.out}: see {args.out}/README-fourbar.md", file=sys.stdout)
+        return 0
+    from fourbar.assign.moodle import write_pool
+
+    if len(sets) != 1:
+        raise FourbarError("--export moodle-pool: give one --set (one file per set)")
+    if args.seed is None and args.seed_file is None:
+        raise FourbarError(f"--export moodle-pool: a secret seed is required; {HOW_TO_SEED}")
+    seed = read_seed_file(args.seed_file) if args.seed_file is not None else check_seed(
+        args.seed)
+    try:
+        n = int(args.variants)
+    except ValueError:
+        raise FourbarError(f"--variants: {args.variants!r} is not a whole number") from None
+    write_pool(sets[0], args.kind, seed, n, args.out, args.force)
+    print(f"Moodle pool: {n} variants of each of the {len(sets[0].questions)} questions of "
+          f"{sets[0].name} ({args.kind}) in {args.out} (private: it holds the answers)",
           file=sys.stdout)
     return 0

@@ -250,3 +250,26 @@ def test_cli_bad_input_one_line_exit_2(tmp_path, extra):
     assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
     assert not (tmp_path / "pool.xml").exists()
     assert (tmp_path / "other.xml").read_text() == "<quiz/>\n"
+
+
+def test_per_student_export_declares_units_and_wraps_angles_at_the_seam():
+    """key/moodle.xml (one quiz per student): units, typing rule, and for an angle whose
+    tolerance reaches across 0°/360° the neighbour answer, as `fourbar grade` accepts it."""
+    from fourbar.assign.render import MOODLE_HEAD, MOODLE_TAIL, moodle_student
+    from fourbar.assign.sets import answers_of
+
+    ps = SETS["velocity"]
+    _params, w = draw_variant(ps, "crank-rocker", SEED, "s1", set())
+    answers, tols = answers_of(ps, w)
+    answers = dict(answers, theta4=359.98)
+    xml = MOODLE_HEAD + moodle_student(ps, {"id": "s1"}, w, answers, tols) + MOODLE_TAIL
+    assert "one quiz per student" in xml
+    qs = moodle_import(xml.encode())
+    assert {q.category for q in qs} == {"$course$/fourbar/velocity/s1"}
+    th = next(q for q in qs if q.name.endswith("theta4"))
+    assert [float(a) for a, _f, _t in th.answers] == [359.98, 359.98 - 360.0]
+    for typed in ("359.99", "0.01 deg", "359.95°"):
+        assert moodle_grade(th, typed) == 1.0, typed
+    assert moodle_grade(th, "0.04") == 0.0 and moodle_grade(th, "359.92") == 0.0
+    assert "as in the figure on your sheet" in th.text and "minus key" in th.text
+    assert list(th.units) == ["°", "deg", "degrees"]

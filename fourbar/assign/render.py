@@ -111,12 +111,20 @@ def key_doc(ps: ProblemSet, entries: list[tuple[dict, Work, dict, dict]]) -> Doc
     return d
 
 
-MOODLE_HEAD = f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- {KEY_MARKER} -->\n<quiz>\n'
+MOODLE_HEAD = (f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- {KEY_MARKER} -->\n'
+               "<!-- One category per student: Moodle cannot give a category to one student "
+               "only, so use it for one quiz per student, or use the pool (the moodle-pool export "
+               "of fourbar assignment) for a class quiz. -->\n<quiz>\n")
 MOODLE_TAIL = "</quiz>\n"
 
 
 def moodle_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict) -> str:
-    """One student's Moodle category and numerical questions."""
+    """One student's Moodle category and numerical questions (units declared, the way to type
+    the answer stated, an angle's neighbour across 0°/360° accepted when the tolerance reaches
+    it). Moodle cannot give this category to this student alone: it serves one quiz per
+    student; a class quiz uses the pool (:mod:`fourbar.assign.moodle`)."""
+    from fourbar.assign.moodle import how_to_type, unit_names  # moodle imports this module
+
     e = html.escape
     sid = row["id"]
     g = givens(w.params)
@@ -127,10 +135,19 @@ def moodle_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict
         "</text></category>",
         "  </question>",
     ]
-    context = "".join(f"<p>{e(t)}</p>" for t in given_lines(ps, w))
+    # no figure here: the student's figure is on their sheet
+    context = "".join(f"<p>{e(t.replace('as in the figure', 'as in the figure on your sheet'))}"
+                      "</p>" for t in given_lines(ps, w))
     for q in ps.questions:
         unit = f" [{q.unit}]" if q.unit else ""
-        text = f"{context}<p>{e(q.prompt.format(**g))}{e(unit)}</p>"
+        text = (f"{context}<p>{e(q.prompt.format(**g))}{e(unit)}</p>"
+                f"<p>{e(how_to_type(q))}</p>")
+        a, t = answers[q.name], tols[q.name]
+        keys = [a]
+        if q.angle and a - t < 0.0:
+            keys.append(a + 360.0)
+        elif q.angle and a + t >= 360.0:
+            keys.append(a - 360.0)
         out += [
             '  <question type="numerical">',
             f"    <name><text>{e(sid)} {e(ps.name)} {e(q.name)}</text></name>",
@@ -138,11 +155,24 @@ def moodle_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict
             "    <defaultgrade>1</defaultgrade>",
             "    <penalty>0</penalty>",
             "    <hidden>0</hidden>",
-            f'    <answer fraction="100" format="moodle_auto_format">'
-            f"<text>{number(answers[q.name])}</text>",
-            f"      <tolerance>{number(tols[q.name])}</tolerance>",
-            "      <feedback><text></text></feedback>",
-            "    </answer>",
+        ]
+        for k in keys:
+            out += [
+                f'    <answer fraction="100" format="moodle_auto_format">'
+                f"<text>{number(k)}</text>",
+                f"      <tolerance>{number(t)}</tolerance>",
+                "      <feedback><text></text></feedback>",
+                "    </answer>",
+            ]
+        names = unit_names(q)
+        if names:
+            out += ["    <units>", *(f"      <unit><multiplier>1</multiplier><unit_name>{e(n)}"
+                                     "</unit_name></unit>" for n in names), "    </units>"]
+        out += [
+            "    <unitgradingtype>0</unitgradingtype>",
+            "    <unitpenalty>0</unitpenalty>",
+            f"    <showunits>{0 if names else 3}</showunits>",
+            "    <unitsleft>0</unitsleft>",
             "  </question>",
         ]
     return "\n".join(out) + "\n"

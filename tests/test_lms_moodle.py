@@ -267,7 +267,7 @@ def test_per_student_export_declares_units_and_wraps_angles_at_the_seam():
     qs = moodle_import(xml.encode())
     assert {q.category for q in qs} == {"$course$/fourbar/velocity/s1"}
     th = next(q for q in qs if q.name.endswith("theta4"))
-    assert [float(a) for a, _f, _t in th.answers] == [359.98, 359.98 - 360.0]
+    assert [float(a) for a, _f, _t in th.answers] == pytest.approx([359.98, -0.02], abs=1e-9)
     for typed in ("359.99", "0.01 deg", "359.95°"):
         assert moodle_grade(th, typed) == 1.0, typed
     assert moodle_grade(th, "0.04") == 0.0 and moodle_grade(th, "359.92") == 0.0

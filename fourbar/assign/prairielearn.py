@@ -152,8 +152,9 @@ Written by `fourbar assignment --export prairielearn` (fourbar {version}).
    `questions/fourbar/<set>-<class>/` with `info.json`, `question.html` and `server.py`.
 2. Copy `serverFilesCourse/fourbar/` into your course's `serverFilesCourse/`. PrairieLearn puts
    `serverFilesCourse` on the Python path of every `server.py`, so `import fourbar` works in the
-   default Python image (fourbar needs only numpy, which it has). A course that grades in its
-   own image can instead `pip install fourbar=={version}` there and skip this folder.
+   default Python image (fourbar needs only numpy, which it has). A course whose questions
+   run in its own image can instead install fourbar {version} there (pip install of the
+   book's wheel or of the source) and skip this folder.
 3. Sync the course (Course > Sync) and add the questions to an assessment:
    `{{"id": "fourbar/velocity-crank-rocker"}}` in the zone's `questions` list.
 

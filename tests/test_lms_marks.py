@@ -193,3 +193,30 @@ def test_marks_refuse_a_shared_or_empty_id(tmp_path):
     r = _cli(["grade", "--key", "hw/key/answers.json", "subs.csv", "--marks", "m.csv",
               "--id-column", "email", "--map-to", "email"], tmp_path)
     assert r.returncode == 2 and "shared" in r.stderr and not (tmp_path / "m.csv").exists()
+
+
+def test_canvas_marks_joined_with_the_courses_own_export(graded):
+    """--canvas-export: each row carries the Canvas ID, name and section of the course's own
+    gradebook export (Canvas's importer needs them in that order), matched on SIS User ID."""
+    d, users, n = graded
+    with open(d / "canvas-export.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow([*CANVAS_COLUMNS, "Quiz 1 (55)"])
+        w.writerow(["    Points Possible", "", "", "", "", "10"])
+        for u in reversed(users):
+            w.writerow([f"Name {u['id']}", u["id"], u["sis_user_id"], u["sis_login_id"],
+                        "Sec A", "7"])
+    text = _marks(d, "canvas-joined.csv", "--lms", "canvas", "--canvas-export",
+                  "canvas-export.csv")
+    rows = list(csv.DictReader(io.StringIO(text)))[1:]
+    assert [r["ID"] for r in rows] == ["100", "101", "102", "103"]
+    assert rows[0]["Student"] == "Name 100" and rows[0]["Section"] == "Sec A"
+    assert canvas_grade_import(text, users, "fourbar velocity") == {
+        100: float(n), 101: 0.0, 102: 1.0}
+    # a student of the key missing from the export: refused, one line, nothing written
+    lines = (d / "canvas-export.csv").read_text().splitlines()
+    (d / "short.csv").write_text("\n".join(lines[:-1]) + "\n")
+    r = _cli(["grade", "--key", "hw/key/answers.json", "subs.csv", "--marks", "x.csv",
+              "--lms", "canvas", "--canvas-export", "short.csv"], d)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert not (d / "x.csv").exists()

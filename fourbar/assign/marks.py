@@ -22,7 +22,14 @@ import io
 from pathlib import Path
 
 from fourbar.assign.render import display_name
-from fourbar.assign.safety import MAX_KEY_BYTES, csv_cell, load_json, printable, read_bounded
+from fourbar.assign.safety import (
+    MAX_CSV_BYTES,
+    MAX_KEY_BYTES,
+    csv_cell,
+    load_json,
+    printable,
+    read_bounded,
+)
 from fourbar.errors import FourbarError
 
 #: ``--map-to`` choices: the header written for each, per LMS (Moodle's own names in its
@@ -73,11 +80,40 @@ def _score(r: dict) -> int | str:
     return r["score"] if r["submitted"] else ""
 
 
+def canvas_people(path: str | Path) -> dict[str, dict[str, dict[str, str]]]:
+    """The first five columns of a Canvas gradebook export (Grades > Export), by the value of
+    each SIS column: ``{"SIS User ID": {value: row}, "SIS Login ID": {...}}``; its
+    ``Points Possible`` and empty rows are skipped."""
+    raw = read_bounded(Path(path), "--canvas-export", MAX_CSV_BYTES)
+    try:
+        text = raw.decode("utf-8-sig")
+        rows = list(csv.reader(io.StringIO(text, newline=""), strict=True))
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise FourbarError(f"--canvas-export {path}: not a UTF-8 CSV file ({exc})") from None
+    head = [h.strip() for h in rows[0]] if rows else []
+    if tuple(head[:5]) != CANVAS_COLUMNS:
+        raise FourbarError(f"--canvas-export {path}: not a Canvas gradebook export (its first "
+                           f"columns must be {', '.join(CANVAS_COLUMNS)})")
+    out: dict[str, dict[str, dict[str, str]]] = {c: {} for c in CANVAS_FIELDS.values()}
+    for r in rows[1:]:
+        cells = dict(zip(CANVAS_COLUMNS, [*r[:5], "", "", "", "", ""][:5], strict=True))
+        if not any(cells.values()) or "Points Possible" in cells["Student"]:
+            continue
+        for c in out:
+            if cells[c].strip():
+                out[c][cells[c].strip()] = cells
+    return out
+
+
 def marks_csv(results: list[dict], roster: dict[str, dict[str, str]], lms: str = "moodle",
-              id_column: str = "id", map_to: str | None = None, item: str = "fourbar") -> str:
+              id_column: str = "id", map_to: str | None = None, item: str = "fourbar",
+              people: dict[str, dict[str, dict[str, str]]] | None = None) -> str:
     """The marks file for ``lms`` (``moodle`` or ``canvas``) from :func:`grading.grade`'s
     ``results``: the id (``id_column`` of the roster) under the header of ``map_to``, the
-    score under ``item``; an empty score for a student with no submission."""
+    score under ``item``; an empty score for a student with no submission. For Canvas,
+    ``people`` (:func:`canvas_people` of the course's own gradebook export) fills in the
+    student's Canvas ``ID``, name and section, matched on the ``map_to`` column; a student
+    missing from it is refused."""
     map_to = map_to or DEFAULT_MAP.get(lms, "")
     fields = {"moodle": MOODLE_FIELDS, "canvas": CANVAS_FIELDS}.get(lms)
     if fields is None:
@@ -101,7 +137,15 @@ def marks_csv(results: list[dict], roster: dict[str, dict[str, str]], lms: str =
     for r, v in zip(results, ids, strict=True):
         cells = roster.get(r["id"], {})
         row = {c: "" for c in CANVAS_COLUMNS}
-        row["Student"] = csv_cell(display_name({k: x for k, x in cells.items() if k != "id"}))
-        row[fields[map_to]] = csv_cell(v)
+        row["Student"] = display_name({k: x for k, x in cells.items() if k != "id"})
+        row[fields[map_to]] = v
+        if people is not None:
+            found = people[fields[map_to]].get(v)
+            if found is None:
+                raise FourbarError(f"--canvas-export: no student with {fields[map_to]} "
+                                   f"{printable(v)!r} (student {printable(r['id'])!r} of the "
+                                   "key); Canvas would not import the file")
+            row = dict(found)
+        row = {c: csv_cell(x) for c, x in row.items()}
         wr.writerow([*(row[c] for c in CANVAS_COLUMNS), _score(r)])
     return buf.getvalue()

@@ -9,7 +9,7 @@ import tempfile
 from pathlib import Path
 
 from fourbar.assign.grading import grade, load_key, scores_csv, table_text
-from fourbar.assign.marks import marks_csv, roster_columns
+from fourbar.assign.marks import canvas_people, marks_csv, roster_columns
 from fourbar.assign.roster import read_table
 from fourbar.assign.safety import MANIFEST, is_key_file, printable, read_head
 from fourbar.commands._common import dump
@@ -59,6 +59,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--map-to", metavar="FIELD",
                    help="the LMS user field the id equals: idnumber (default), username, email "
                    "for Moodle; sis-user-id (default), sis-login-id for Canvas")
+    p.add_argument("--canvas-export", metavar="CSV",
+                   help="with --lms canvas: the course's own gradebook export (Grades > Export), "
+                   "to fill in each student's Canvas ID, name and section (recommended)")
     p.add_argument("--item", default=None, metavar="NAME",
                    help="the grade column's name (default 'fourbar SET')")
     p.set_defaults(func=run)
@@ -149,8 +152,11 @@ def run(args: argparse.Namespace) -> int:
     if args.marks:
         sets = sorted({e.set for e in key})
         item = args.item if args.item is not None else f"fourbar {' '.join(sets)}".strip()
+        if args.canvas_export and args.lms != "canvas":
+            raise FourbarError("--canvas-export: only with --lms canvas")
+        people = canvas_people(args.canvas_export) if args.canvas_export else None
         marks = marks_csv(results, roster_columns(args.key), args.lms, args.id_column,
-                          args.map_to, item)
+                          args.map_to, item, people)
         if args.csv and (Path(args.marks).absolute() == Path(args.csv).absolute()
                          or _same_file(Path(args.marks), Path(args.csv))):
             raise FourbarError("--marks: give a file other than --csv")

@@ -132,10 +132,10 @@ def test_probe_typical_student_answers(imported):
     assert "minus key" in mq.text and "decimal comma" in mq.text
 
 
-def _circle_theta4(a, theta1: float, mode: str) -> float:
-    """theta4 from the printed givens by intersecting two circles (an independent solution):
-    P12 = a1 (cos t1, sin t1), P34 = (a4, 0), P23 at distance a2 and a3 from them, on the
-    side where P12 -> P23 -> P34 turns clockwise for mode minus."""
+def _circle_pose(a, theta1: float, mode: str):
+    """The joints from the printed givens by intersecting two circles (an independent
+    solution): P12 = a1 (cos t1, sin t1), P34 = (a4, 0), P23 at distance a2 and a3 from them,
+    on the side where P12 -> P23 -> P34 turns clockwise for mode minus. Returns (P12, P23)."""
     a1, a2, a3, a4 = a
     bx, by = a1 * math.cos(math.radians(theta1)), a1 * math.sin(math.radians(theta1))
     dx, dy = a4 - bx, -by
@@ -147,8 +147,20 @@ def _circle_theta4(a, theta1: float, mode: str) -> float:
         cy = by + along * dy / d + s * h * dx / d
         turn = (cx - bx) * (0 - cy) - (cy - by) * (a4 - cx)  # cross(P23 - P12, P34 - P23)
         if (turn < 0) == (mode == "minus"):
-            return math.degrees(math.atan2(cy, cx - a4)) % 360.0
+            return (bx, by), (cx, cy)
     raise AssertionError
+
+
+def _circle_theta4(a, theta1: float, mode: str) -> float:
+    _b, (cx, cy) = _circle_pose(a, theta1, mode)
+    return math.degrees(math.atan2(cy, cx - a[3])) % 360.0
+
+
+def _meet(p, q, r, s):
+    """The intersection of the lines pq and rs."""
+    d = (q[0] - p[0]) * (s[1] - r[1]) - (q[1] - p[1]) * (s[0] - r[0])
+    t = ((r[0] - p[0]) * (s[1] - r[1]) - (r[1] - p[1]) * (s[0] - r[0])) / d
+    return p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])
 
 
 def _givens(text: str):
@@ -168,6 +180,18 @@ def test_pool_keys_match_an_independent_solution_of_the_printed_givens(imported)
             h = 1e-4
             d = (_circle_theta4(a, t1 + h, mode) - _circle_theta4(a, t1 - h, mode)) / (2 * h)
             assert key == pytest.approx(d, rel=1e-6, abs=1e-8)
+
+
+def test_instant_centres_keys_match_line_intersections_of_the_printed_givens(imported):
+    xml, _ps = imported["instant-centres"]
+    for mq in _parsed(xml):
+        a, t1, mode = _givens(mq.text)
+        b, c = _circle_pose(a, t1, mode)
+        o, d = (0.0, 0.0), (a[3], 0.0)
+        p13, p24 = _meet(o, d, b, c), _meet(o, b, d, c)  # Aronhold-Kennedy
+        want = {"P13_x": p13[0], "P24_x": p24[0], "P24_y": p24[1],
+                "ratio41": p13[0] / (p13[0] - a[3])}[mq.name.split()[1]]
+        assert float(mq.answers[0][0]) == pytest.approx(want, rel=1e-8, abs=1e-8)
 
 
 def test_angles_posed_so_that_one_number_in_range_is_right():

@@ -31,6 +31,7 @@ import base64
 import html
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -104,6 +105,14 @@ def self_test(q: Question, answer: float, tol: float) -> dict:
     return {"accept": number(answer), "refuse": [number(x) for x in wrong]}
 
 
+def lms_given_lines(ps: ProblemSet, w: Work) -> list[str]:
+    """The givens as the sheets state them (:func:`~fourbar.assign.render.given_lines`), less
+    the sheets' remark on the pose a figure shows when no input angle is given: an exported
+    question's figure is drawn at the pose its caption names."""
+    return [re.sub(r"; the figure shows one pose, θ₁ = [^°]*°", "", t)
+            for t in given_lines(ps, w)]
+
+
 def _e(text: str) -> str:
     return html.escape(text, quote=True)
 
@@ -114,7 +123,7 @@ def question_xml(ps: ProblemSet, kind: str, q: Question, i: int, w: Work, answer
     svg, caption = figure
     fname = f"{ps.name}-{i:04d}.svg"
     g = givens(w.params)
-    body = "".join(f"<p>{_e(t)}</p>" for t in given_lines(ps, w))
+    body = "".join(f"<p>{_e(t)}</p>" for t in lms_given_lines(ps, w))
     body += (f'<p><img src="@@PLUGINFILE@@/{fname}" alt="{_e(FIGURE_ALT)}" '
              'style="max-width:100%"></p>'
              f"<p><em>{_e(caption)}</em></p>"

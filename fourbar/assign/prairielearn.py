@@ -34,9 +34,8 @@ from pathlib import Path
 
 import fourbar
 from fourbar.assign.figure import sheet_figure
-from fourbar.assign.moodle import how_to_type, self_test
+from fourbar.assign.moodle import how_to_type, lms_given_lines, self_test
 from fourbar.assign.pool import seeded_variant
-from fourbar.assign.render import given_lines
 from fourbar.assign.safety import check_not_published
 from fourbar.assign.sets import ProblemSet, get_set, givens
 from fourbar.errors import FourbarError
@@ -123,7 +122,7 @@ def pl_generate(data: dict, set_name: str, kind: str) -> None:
     p = data.setdefault("params", {})
     p["fourbar"] = {"set": ps.name, "kind": kind, **{k: params[k] for k in (
         "links", "theta1", "mode", "omega1", "alpha1")}}
-    p["givens"] = given_lines(ps, w)
+    p["givens"] = lms_given_lines(ps, w)
     p["figure"] = svg
     p["caption"] = caption
     p["prompt"] = {q.name: q.prompt.format(**g) + (f" [{q.unit}]" if q.unit else "")

@@ -74,8 +74,10 @@ def question_html(ps: ProblemSet, kind: str) -> str:
            "</pl-question-panel>"]
     for n, q in enumerate(ps.questions, 1):
         suffix = f' suffix="{e(q.unit)}"' if q.unit else ""
-        out += [f"<p>{n}. {{{{params.prompt.{q.name}}}}}</p>",
-                f"<p><small>{e(how_to_type(q, 'prairielearn'))}</small></p>",
+        # the prompt in the question panel only; the input renders in every panel
+        out += [f"<pl-question-panel><p>{n}. {{{{params.prompt.{q.name}}}}}</p>",
+                f"<p><small>{e(how_to_type(q, 'prairielearn'))}</small></p>"
+                "</pl-question-panel>",
                 f'<pl-number-input answers-name="{q.name}" comparison="relabs" rtol="0" '
                 f'atol="{{{{params.atol.{q.name}}}}}" label="{e(q.name)} ="{suffix} '
                 'allow-complex="false" allow-fractions="false"></pl-number-input>']

@@ -23,8 +23,6 @@ from fourbar.linkage import (
 
 __version__ = "0.1.0"
 
-#: The public API. Numeric kernels on plain arrays are in :mod:`fourbar.kinematics` (its
-#: docstring names the one home of each concept); everything else is internal.
 __all__ = [
     "FLAG_DOC",
     "GRASHOF_CLASSES",
@@ -45,3 +43,5 @@ __all__ = [
     "solve",
     "sweep",
 ]
+"""The public API. Numeric kernels on plain arrays are in :mod:`fourbar.kinematics` (its
+docstring names the one home of each concept); everything else is internal."""

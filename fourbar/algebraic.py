@@ -76,8 +76,6 @@ def _f(*names: str) -> Factors:
     return Factors(names)
 
 
-#: (i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
-#: six were checked against loop closure (tests).
 IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]] = {
     (1, 4): (5, (_f("A"), _f("B"), _f("C"), LinkPair(-1, 1, 3), _f("D"))),
     (1, 2): (6, (_f("A1", "B1"), _f("A2", "B2"), _f("C1", "D2"), LinkPair(+1, 2, 4),
@@ -89,17 +87,19 @@ IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]]
     (3, 4): (10, (_f("A2", "C1"), _f("B1", "D1"), _f("A1", "C2"), LinkPair(-1, 2, 4),
                   _f("B2", "D2"))),
 }
+"""(i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
+six were checked against loop closure (tests)."""
 
-#: (i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
-#: labels made from :data:`IO_TERMS`, for display only.
 IO_EQUATIONS: dict[tuple[int, int], tuple[int, tuple[str, str, str, str, str]]] = {
     pair: (eq, tuple(t.label for t in terms))  # type: ignore[misc]
     for pair, (eq, terms) in IO_TERMS.items()
 }
+"""(i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
+labels made from :data:`IO_TERMS`, for display only."""
 
-#: Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
-#: (40, 42-46) for each pairing.
 VELOCITY_EQUATION = {(1, 4): 12, (1, 2): 16, (1, 3): 17, (2, 3): 18, (2, 4): 19, (3, 4): 20}
+"""Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
+(40, 42-46) for each pairing."""
 ACCELERATION_EQUATION = {(1, 4): 40, (1, 2): 42, (1, 3): 43, (2, 3): 44, (2, 4): 45, (3, 4): 46}
 
 

@@ -32,9 +32,9 @@ examples:
 """
 
 
-#: What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
-#: -1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line).
 NEGATIVE_NUMBER = re.compile(r"^-[\d_.]+([eE][-+]?[\d_]+)?$|^-(inf|infinity|nan)$", re.I)
+"""What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
+-1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line)."""
 
 
 class OneLineParser(argparse.ArgumentParser):

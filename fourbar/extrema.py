@@ -340,9 +340,9 @@ class _Freudenstein:
         return np.sort(np.angle(roots[keep]))
 
 
-#: How far from the unit circle a root z of the resultant may lie and still be a candidate:
-#: clustered roots (a double root split by rounding) sit up to about 1e-2 off the circle.
 UNIT_CIRCLE_TOL = 2e-2
+"""How far from the unit circle a root z of the resultant may lie and still be a candidate:
+clustered roots (a double root split by rounding) sit up to about 1e-2 off the circle."""
 
 
 @dataclass(frozen=True)
@@ -469,9 +469,9 @@ class _Branch:
         return t1, np.arctan2(km1 * dy + g * dx, km1 * dx - g * dy)
 
 
-#: How far inside [-1, 1] a cosine bound of theta1 must be to make the input a rocker (a
-#: change-point linkage's bound is 1 or -1 up to rounding, and its input turns fully).
 _BOUND_TOL = 1e-12
+"""How far inside [-1, 1] a cosine bound of theta1 must be to make the input a rocker (a
+change-point linkage's bound is 1 or -1 up to rounding, and its input turns fully)."""
 
 
 def _segments(lk: Linkage, sigma: int) -> list[_Segment]:
@@ -719,9 +719,9 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
     return out
 
 
-#: On a change-point linkage, roots within this many radians of theta1 = 0 or 180 deg are the
-#: flat pose itself seen through rounding (every joint rate vanishes there).
 FLAT_TOL = 1e-6
+"""On a change-point linkage, roots within this many radians of theta1 = 0 or 180 deg are the
+flat pose itself seen through rounding (every joint rate vanishes there)."""
 
 
 def _regular(lk: Linkage, roots: list[tuple[float, float]], what: str,

@@ -14,14 +14,14 @@ import numpy as np
 
 from fourbar.errors import FourbarError
 
-#: Relative tolerance, scaled by the sum of the link lengths, under which two length sums
-#: (Grashof) or a triangle's height (toggle poses) count as equal / zero.
 REL_TOL = 1e-12
+"""Relative tolerance, scaled by the sum of the link lengths, under which two length sums
+(Grashof) or a triangle's height (toggle poses) count as equal / zero."""
 
-#: The shortest link may be no shorter than this fraction of the sum of the lengths. Angles and
-#: rates depend only on the ratios of the lengths, so the kernels work on lengths scaled to a
-#: sum of 1 (:attr:`Linkage.unit`): any overall size from 1e-300 to 1e300 gives the same angles.
 MIN_RELATIVE_LENGTH = 1e-12
+"""The shortest link may be no shorter than this fraction of the sum of the lengths. Angles and
+rates depend only on the ratios of the lengths, so the kernels work on lengths scaled to a
+sum of 1 (:attr:`Linkage.unit`): any overall size from 1e-300 to 1e300 gives the same angles."""
 
 GRASHOF_CLASSES = (
     "crank-rocker",

@@ -44,8 +44,8 @@ from fourbar.assign.variants import draw_variant, variant_candidates
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
 
-#: From this class size on, variants are drawn and rendered by several processes.
 PARALLEL_FROM = 2000
+"""From this class size on, variants are drawn and rendered by several processes."""
 
 KEY_FILES = ("answers.json", "solutions.md", "solutions.html", "moodle.xml", "gradebook.csv",
              "submissions-template.csv")
@@ -359,9 +359,9 @@ def _renameat2_exchange(a: Path, b: Path) -> None:
         raise OSError(e, os.strerror(e))
 
 
-#: How two directories are exchanged (tests replace it to exercise the fallback).
 exchange: Callable[[Path, Path], None] | None = _renameat2_exchange if sys.platform.startswith(
     "linux") else None
+"""How two directories are exchanged (tests replace it to exercise the fallback)."""
 
 
 def _swap_into_place(tmp: Path, target: Path) -> None:

@@ -28,9 +28,9 @@ from fourbar.assign.variants import regular_poses
 from fourbar.assign.work import Work, fmt_len
 from fourbar.errors import FourbarError
 
-#: A figure's pose is accepted when every measurable value is this many tolerances away from
-#: every answer (twice the tenfold the sheets promise, to spare a careful measurer nothing).
 MARGIN = 20.0
+"""A figure's pose is accepted when every measurable value is this many tolerances away from
+every answer (twice the tenfold the sheets promise, to spare a careful measurer nothing)."""
 
 WIDTH = 331.0  # px (4.6 in at 72 dpi)
 PAD = 36.0

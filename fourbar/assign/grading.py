@@ -38,12 +38,12 @@ class KeyEntry:
     tolerances: dict[str, float]
 
 
-#: A key's answers and tolerances must be below this in size (anything larger is not a
-#: kinematic answer but a corrupt or crafted key).
 MAX_KEY_VALUE = 1e9
-#: A submitted number beyond this size is wrong, whatever the arithmetic says (no answer of a
-#: set is that large, and an angle of 1e300 degrees has no meaningful remainder mod 360).
+"""A key's answers and tolerances must be below this in size (anything larger is not a
+kinematic answer but a corrupt or crafted key)."""
 MAX_ANGLE = 1e6
+"""A submitted number beyond this size is wrong, whatever the arithmetic says (no answer of a
+set is that large, and an angle of 1e300 degrees has no meaningful remainder mod 360)."""
 MAX_VALUE = 1e12
 
 

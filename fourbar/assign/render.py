@@ -12,8 +12,8 @@ from fourbar.assign.safety import KEY_MARKER, csv_cell
 from fourbar.assign.sets import ProblemSet, givens
 from fourbar.assign.work import Work, fmt
 
-#: Below this size a key value is zero (rounding residue of an exact zero, e.g. 7.3e-17).
 ZERO = 1e-12
+"""Below this size a key value is zero (rounding residue of an exact zero, e.g. 7.3e-17)."""
 
 
 def number(x: float) -> str:

@@ -21,20 +21,20 @@ from pathlib import Path
 
 from fourbar.errors import FourbarError
 
-#: First characters of every seed file the tool writes (``fourbar assignment --new-secret``).
 SEED_PREFIX = "fourbar-secret-v1-"
-#: Written into every private file of an assignment (the key and the manifest), so a site
-#: build can refuse to publish it (:func:`find_key_files`).
+"""First characters of every seed file the tool writes (``fourbar assignment --new-secret``)."""
 KEY_MARKER = "fourbar-private-key: do not publish"
-#: The manifest of an output directory: the files ``fourbar assignment`` wrote there.
+"""Written into every private file of an assignment (the key and the manifest), so a site
+build can refuse to publish it (:func:`find_key_files`)."""
 MANIFEST = ".fourbar-manifest.json"
+"""The manifest of an output directory: the files ``fourbar assignment`` wrote there."""
 SECRET_BITS = 256
 MIN_SEED_BITS = 128
 HOW_TO_SEED = ("make one with: fourbar assignment --new-secret FILE, then pass "
                "--seed-file FILE")
 
-#: Upper bounds on what is read (bytes).
 MAX_SEED_BYTES = 4096
+"""Upper bounds on what is read (bytes)."""
 MAX_CSV_BYTES = 64 * 1024 * 1024
 MAX_KEY_BYTES = 512 * 1024 * 1024
 MAX_INT_DIGITS = 18
@@ -222,8 +222,8 @@ def read_head(path: str | Path, n: int = 4096) -> bytes | None:
 
 # -- cells, ids and terminal text ---------------------------------------------------------------
 
-#: A cell starting with one of these is a formula to a spreadsheet (OWASP's CSV injection list).
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
+"""A cell starting with one of these is a formula to a spreadsheet (OWASP's CSV injection list)."""
 _NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
 
 

@@ -68,8 +68,8 @@ class ProblemSet:
     kinds: tuple[str, ...] = DRAWABLE
     given: tuple[str, ...] = ("links", "theta1", "mode")
     accept: Callable[[Work], bool] = field(default=lambda w: True)
-    #: Which givens make two variants the same problem (mirror images count as the same).
     unique_on: str = "pose"
+    """Which givens make two variants the same problem (mirror images count as the same)."""
 
     def question(self, name: str) -> Question:
         for q in self.questions:

@@ -8,10 +8,10 @@ import math
 import re
 import sys
 
-#: A number as a person types it: ASCII digits, optional sign, point and exponent. Python's
-#: float() also takes "1_000" and non-ASCII digits; the command line takes neither (nor "-1_0").
 NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)",
                     re.ASCII | re.IGNORECASE)
+"""A number as a person types it: ASCII digits, optional sign, point and exponent. Python's
+float() also takes "1_000" and non-ASCII digits; the command line takes neither (nor "-1_0")."""
 
 
 def _shown(text: str, limit: int = 40) -> str:

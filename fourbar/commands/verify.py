@@ -57,5 +57,5 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-#: The mark printed before each item, per verdict.
 MARKS = {"verified": "ok ", "erratum": "ERR", "transcription": "TXT", "quoted": "QUO"}
+"""The mark printed before each item, per verdict."""

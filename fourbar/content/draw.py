@@ -151,8 +151,8 @@ def centre_label(name: str) -> str:
     return "P" + _sub(name[1:])
 
 
-#: Label size (points) of the instant centres: about 14 px at the page's width.
 LABEL_SIZE = 11.5
+"""Label size (points) of the instant centres: about 14 px at the page's width."""
 
 
 def centres(

@@ -46,8 +46,8 @@ from fourbar.linkage import REL_TOL
 
 FORMAT = "fourbar-explorer/1"
 RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
-#: Decimals kept in the JSON: angles, coordinates, line coefficients, ratios.
 DIGITS = {"angle": 6, "xy": 4, "line": 6, "ratio": 7}
+"""Decimals kept in the JSON: angles, coordinates, line coefficients, ratios."""
 
 
 def _key(i: int, j: int) -> str:

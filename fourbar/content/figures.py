@@ -30,15 +30,15 @@ from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous, ratios_fr
 from fourbar.kinematics.circuits import follow_circuit
 from fourbar.kinematics.position import MODES
 
-#: The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4.
 PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
-#: Table I's input angle (degrees) and assembly mode.
+"""The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4."""
 TABLE_I_THETA1 = 45.0
+"""Table I's input angle (degrees) and assembly mode."""
 TABLE_I_MODE = "minus"
-#: Table IV's constant input rate θ̇₁ (rad/s).
 OMEGA1 = 10.0
-#: The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ.
+"""Table IV's constant input rate θ̇₁ (rad/s)."""
 SIX_RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
+"""The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ."""
 
 
 @dataclass(frozen=True)
@@ -901,15 +901,15 @@ def circuit() -> Figure:
 # Drawings for the learner (issue 15): ratios as signed distances, a cycle of acceleration
 # --------------------------------------------------------------------------------------------
 
-#: The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
-#: ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
-#: (Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres).
 _KENNEDY_READING = (
     ("P13-P14-P34", (4, 1), 1.0),
     ("P24-P12-P14", (1, 2), -1.0),
     ("P13-P12-P23", (3, 2), -1.0),
     ("P24-P23-P34", (4, 3), 1.0),
 )
+"""The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
+ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
+(Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres)."""
 
 
 def _d(p: str, q: str) -> str:
@@ -1089,8 +1089,6 @@ def two_assembly_modes() -> Figure:
     return _finish(fig, name, None, "The two assembly modes", alt, cap)
 
 
-#: One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
-#: class printed is the package's (Linkage.grashof), the examples are only inputs.
 GRASHOF_EXAMPLES = (
     (2.0, 5.0, 4.0, 6.0),
     (5.0, 6.0, 8.0, 2.0),
@@ -1099,6 +1097,8 @@ GRASHOF_EXAMPLES = (
     (7.0, 13.0, 8.0, 16.0),
     (2.0, 4.0, 3.0, 5.0),
 )
+"""One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
+class printed is the package's (Linkage.grashof), the examples are only inputs."""
 
 
 def _interval_text(iv: tuple[float, float]) -> str:
@@ -1257,7 +1257,6 @@ def toggle_poses() -> Figure:
     return _finish(fig, name, None, "Toggle and dead-centre poses", alt, cap)
 
 
-#: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
     fig2_instant_centres,
@@ -1273,10 +1272,9 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
     centrodes,
     circuit,
 )
+"""Every figure, in book order: (function, name)."""
 
 
-#: The drawings added for the learner (kept apart from the tuple above so that additions to
-#: either merge cleanly).
 FIGURES = FIGURES + (
     kennedy_number_lines,
     rate_and_acceleration,
@@ -1284,6 +1282,8 @@ FIGURES = FIGURES + (
     six_grashof_classes,
     toggle_poses,
 )
+"""The drawings added for the learner (kept apart from the tuple above so that additions to
+either merge cleanly)."""
 
 
 def all_figures() -> list[Figure]:

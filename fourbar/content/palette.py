@@ -5,12 +5,12 @@ Each text colour is at least 4.5:1 against the figures' white panel, also throug
 palette's inverting filter (tests/test_svg_readability.py measures it).
 """
 
-#: Text and outlines.
 INK = "#2f3338"
-#: Muted ink for grids and construction lines only (never text).
+"""Text and outlines."""
 MUTED = "#8d929a"
-#: Series colours, deep enough for text: >= 4.79:1 on the panel and >= 5.18:1 inverted.
+"""Muted ink for grids and construction lines only (never text)."""
 BLUE = "#2b6cb0"
+"""Series colours, deep enough for text: >= 4.79:1 on the panel and >= 5.18:1 inverted."""
 ORANGE = "#b35a12"
 GREEN = "#2e7d42"
 RED = "#c0334a"

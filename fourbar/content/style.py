@@ -34,8 +34,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.figure import Figure as MplFigure  # noqa: E402
 
-#: The panel every figure is drawn on (opaque, so text contrast is the figure's own).
 PANEL = "#ffffff"
+"""The panel every figure is drawn on (opaque, so text contrast is the figure's own)."""
 # ink 12.7:1 on the panel (8.5:1 inverted); series colours >= 4.79:1 (5.18:1 inverted)
 from fourbar.content.palette import (  # noqa: E402 - the one palette, shared with the sheets
     BLUE,
@@ -49,30 +49,30 @@ from fourbar.content.palette import (  # noqa: E402 - the one palette, shared wi
     TEAL,
 )
 
-#: Kept for callers of the old names (the SVG no longer uses CSS custom properties).
 INK_FALLBACK = INK
+"""Kept for callers of the old names (the SVG no longer uses CSS custom properties)."""
 MUTED_FALLBACK = MUTED
 
-#: Width (CSS px) of the book's content column at a 1280 px window, less the figure card's
-#: padding (Material: 61rem grid - two 12.1rem sidebars - 2 x 1.2rem margins, 1rem = 20 px,
-#: minus the card's 0.6rem padding and border); measured in Chromium as the <img> width.
 COLUMN_PX = 662.0
-#: The widest figure (inches) shown unscaled in that column (1 in = 96 px).
+"""Width (CSS px) of the book's content column at a 1280 px window, less the figure card's
+padding (Material: 61rem grid - two 12.1rem sidebars - 2 x 1.2rem margins, 1rem = 20 px,
+minus the card's 0.6rem padding and border); measured in Chromium as the <img> width."""
 MAX_WIDTH_IN = COLUMN_PX / 96.0
-#: The smallest font (points) of any figure text: 8.25 pt = 11 px at natural size.
+"""The widest figure (inches) shown unscaled in that column (1 in = 96 px)."""
 MIN_FONT_PT = 9.0
+"""The smallest font (points) of any figure text: 8.25 pt = 11 px at natural size."""
 
-#: One colour per assembly mode, used by every figure.
 MODE_COLOURS = {"minus": BLUE, "plus": ORANGE}
-#: The links a1 (input), a2 (coupler), a3 (output); the ground a4 is drawn in ink.
+"""One colour per assembly mode, used by every figure."""
 LINK_COLOURS = {1: BLUE, 2: GREEN, 3: ORANGE}
-#: The four Aronhold-Kennedy lines (keys as in fourbar.kinematics.centres.KENNEDY_LINES).
+"""The links a1 (input), a2 (coupler), a3 (output); the ground a4 is drawn in ink."""
 KENNEDY_COLOURS = {
     "P13-P14-P34": PURPLE,
     "P24-P12-P14": TEAL,
     "P13-P12-P23": GOLD,
     "P24-P23-P34": RED,
 }
+"""The four Aronhold-Kennedy lines (keys as in fourbar.kinematics.centres.KENNEDY_LINES)."""
 COLLINEATION_COLOUR = RED
 
 RC = {

@@ -30,20 +30,20 @@ from numpy.typing import NDArray
 
 from fourbar.kinematics.position import points_from_angles
 
-#: A homogeneous point whose W, relative to the lines that meet there, is below this is at
-#: infinity (the two lines are parallel to within about 1e-12 rad).
 PARALLEL_TOL = 1e-12
+"""A homogeneous point whose W, relative to the lines that meet there, is below this is at
+infinity (the two lines are parallel to within about 1e-12 rad)."""
 
 ICV_NAMES = ("P12", "P13", "P14", "P23", "P24", "P34")
 
-#: The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
-#: ratio (i, j) = theta_i'/theta_j' each gives.
 KENNEDY_LINES = {
     "P13-P14-P34": (("P13", "P14", "P34"), (4, 1)),
     "P24-P12-P14": (("P24", "P12", "P14"), (1, 2)),
     "P13-P12-P23": (("P13", "P12", "P23"), (3, 2)),
     "P24-P23-P34": (("P24", "P23", "P34"), (4, 3)),
 }
+"""The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
+ratio (i, j) = theta_i'/theta_j' each gives."""
 
 
 def _cross(p: NDArray, q: NDArray) -> NDArray:

@@ -45,12 +45,12 @@ def mode_name(sigma: int) -> str:
     return "minus" if sigma < 0 else "plus"
 
 
-#: Relative tolerance (of the linkage's size) on a triangle's *excess*, the sum of its two
-#: shorter sides minus the longest: at or below it the triangle is flat (a toggle, exactly), and
-#: below minus it the chain cannot close. It is first order in the lengths (64 units in the last
-#: place of the size), so the decision is the same at every size and for every shape: a tall
-#: triangle on a short base (a kite, a rhombus) is never mistaken for a flat one.
 FLAT_TOL = 64 * 2.0**-52
+"""Relative tolerance (of the linkage's size) on a triangle's *excess*, the sum of its two
+shorter sides minus the longest: at or below it the triangle is flat (a toggle, exactly), and
+below minus it the chain cannot close. It is first order in the lengths (64 units in the last
+place of the size), so the decision is the same at every size and for every shape: a tall
+triangle on a short base (a kite, a rhombus) is never mistaken for a flat one."""
 
 
 def triangle_excess(d2, r1: float, r2, scale: float = 1.0):
@@ -72,10 +72,10 @@ def triangle_excess(d2, r1: float, r2, scale: float = 1.0):
     return f1, f2, flat, out
 
 
-#: Squared diagonal (relative to the size squared) below which the diagonal is recomputed
-#: without cancellation (:func:`_p_plus_qc`): a tall triangle on a short base amplifies the
-#: base's rounding by height / base.
 SHORT_BASE = 1e-4
+"""Squared diagonal (relative to the size squared) below which the diagonal is recomputed
+without cancellation (:func:`_p_plus_qc`): a tall triangle on a short base amplifies the
+base's rounding by height / base."""
 
 
 def _p_plus_qc(p: float, q: float, c, s):

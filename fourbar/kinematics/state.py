@@ -27,11 +27,11 @@ from fourbar.kinematics.position import (
 from fourbar.kinematics.rates import basis, basis_one, derivatives, rates_from_points
 from fourbar.linkage import Linkage, _check_joint
 
-#: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
 SWEEP_BLOCK = 8192
+"""Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2)."""
 
-#: Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'.
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
+"""Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'."""
 
 
 FLAG_DOC = {
@@ -47,9 +47,9 @@ FLAG_DOC = {
 }
 
 
-#: Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
-#: centripetal terms (rate squared times length) would overflow a float.
 MAX_RATE = 1e100
+"""Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
+centripetal terms (rate squared times length) would overflow a float."""
 _MAX_ACC = MAX_RATE**2
 
 
@@ -100,9 +100,9 @@ class State:
     ratios: dict[tuple[int, int], float]
     icv: dict[str, tuple[float, float] | None]
     flags: list[str] = field(default_factory=list)
-    #: the six centres as homogeneous points on unit lengths, and the size they scale by:
-    #: what :attr:`kennedy` and :attr:`collineation` are computed from, on first use
     _hom: dict | None = field(default=None, repr=False, compare=False)
+    """the six centres as homogeneous points on unit lengths, and the size they scale by:
+    what :attr:`kennedy` and :attr:`collineation` are computed from, on first use"""
     _size: float = field(default=1.0, repr=False, compare=False)
 
     @cached_property
@@ -143,9 +143,9 @@ def _scaled_axis(axis: dict | None, size: float) -> dict | None:
             "direction": axis["direction"]}
 
 
-#: |sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
-#: 0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size.
 REST_TOL = 8 * 2.0**-52
+"""|sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
+0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size."""
 
 _DEG = 180.0 / math.pi
 _PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
@@ -311,9 +311,9 @@ def analyze(
     )
 
 
-#: Sweeps of at most this many angles take the single-configuration path angle by angle
-#: (below it numpy's per-call overhead costs more than the arithmetic).
 SMALL_SWEEP = 32
+"""Sweeps of at most this many angles take the single-configuration path angle by angle
+(below it numpy's per-call overhead costs more than the arithmetic)."""
 
 
 def _small_sweep(a, t, driver, sigma, w, al, degrees_out):

@@ -118,13 +118,13 @@ def _unit_pos_x(p, q, M):
     return (dx, dy)
 
 
-#: The four Aronhold-Kennedy lines, as (two points defining it, the three ICVs on it).
 AK_LINES = {
     "x0": (("P14", "P34"), ("P13", "P14", "P34")),
     "a1": (("P14", "P12"), ("P12", "P14", "P24")),
     "a2": (("P12", "P23"), ("P12", "P13", "P23")),
     "a3": (("P34", "P23"), ("P23", "P24", "P34")),
 }
+"""The four Aronhold-Kennedy lines, as (two points defining it, the three ICVs on it)."""
 
 
 def pose(a, theta1_deg, mode: str = "minus", omega1=1.0, alpha1=0.0,

@@ -22,7 +22,6 @@ def _e(lhs: str, rhs: str, latex: str, note: str = "") -> dict[str, str]:
     return {"lhs": lhs, "rhs": rhs, "latex": latex, "note": note}
 
 
-#: The printed equations, keyed by id (``"coef"``: the A..D2 definitions under Eq. 5).
 EQUATIONS: dict[str, dict[str, str]] = {
     "eq1": _e("k1 + k2*cos(th4) - k3*cos(th1)", "cos(th4 - th1)",
               r"k_1 + k_2 \cos \theta_4 - k_3 \cos \theta_1 = "
@@ -183,21 +182,21 @@ EQUATIONS: dict[str, dict[str, str]] = {
                r"A_1C_2)\dot{v}_4^2 + (4A_2C_1v_3v_4 + 8a_2a_4)\dot{v}_3\dot{v}_4",
                "Printed without '= 0'."),
 }
+"""The printed equations, keyed by id (``"coef"``: the A..D2 definitions under Eq. 5)."""
 
-#: Table I: the example configuration (lengths, degrees, directed distances).
 TABLE1: dict[str, float] = {
     "a1": 5, "a2": 6, "a3": 8, "a4": 2,
     "theta1": 45.0, "theta2": 308.0304, "theta3": 207.5141, "theta4": 20.5445,
     "d_P13P14": -32.4571, "d_P13P12": -29.1205, "d_P24P12": 6.6954, "d_P24P23": 11.4161,
 }
+"""Table I: the example configuration (lengths, degrees, directed distances)."""
 
-#: Table II: the two conditions (the same strings as Eqs. 34 and 38).
 TABLE2: dict[str, str] = {"condition1": "eq34", "condition2": "eq38"}
+"""Table II: the two conditions (the same strings as Eqs. 34 and 38)."""
 
-#: Eq. (23): a = (7, 13, 8, 16), theta1 = 60 deg, theta4 = 87.4498 deg, ratio 0.6974.
 EQ23: dict[str, Any] = {"a": (7, 13, 8, 16), "theta1": 60.0, "theta4": 87.4498, "value": 0.6974}
+"""Eq. (23): a = (7, 13, 8, 16), theta1 = 60 deg, theta4 = 87.4498 deg, ratio 0.6974."""
 
-#: Eq. (29): formula, printed value, and the ratio it is said to equal (Table I config).
 EQ29: list[dict[str, Any]] = [
     {"formula": "d_P13P14/(d_P13P14 + d_P14P34)", "value": 1.0657, "ratio": (4, 1),
      "lhs": "th4/thd1"},
@@ -208,33 +207,34 @@ EQ29: list[dict[str, Any]] = [
     {"formula": "d_P24P23/(d_P24P23 + d_P23P34)", "value": 3.3419, "ratio": (4, 3),
      "lhs": "thd4/thd3"},
 ]
+"""Eq. (29): formula, printed value, and the ratio it is said to equal (Table I config)."""
 
-#: Eq. (30): the six angular-velocity ratios at the Table I configuration, (num, den) -> value.
 EQ30: dict[tuple[int, int], float] = {
     (4, 1): 1.0657, (3, 2): -1.2595, (1, 2): -3.9492, (4, 2): -4.2085, (3, 1): 0.3189,
     (4, 3): 3.3419,
 }
+"""Eq. (30): the six angular-velocity ratios at the Table I configuration, (num, den) -> value."""
 
-#: Eq. (32)'s claims.
 EQ32: dict[str, int] = {"degree": 6, "roots": 6, "real_roots": 2, "complex_pairs": 2}
+"""Eq. (32)'s claims."""
 
-#: Eq. (39), Freudenstein's maximum output accelerations (cited by the paper).
 EQ39: dict[str, str] = {
     "crank-rocker": "thd1**2*a1*(a1 + a2)/(a2*a3)",
     "drag-link": "thd1**2*a4*(a2 + a4)/(a2*a3)",
     "latex": r"\ddot{\theta}_{4_{\max}} = \frac{\dot{\theta}_1^2 a_1}{a_2 a_3} (a_1 + a_2) "
              r"\text{ and } \frac{\dot{\theta}_1^2 a_4}{a_2 a_3} (a_2 + a_4)",
 }
+"""Eq. (39), Freudenstein's maximum output accelerations (cited by the paper)."""
 
-#: Table III (Table I lengths): the four critical input angles (deg), P13 and thetadot4/thetadot1.
 TABLE3: list[dict[str, float]] = [
     {"theta1": -154.3136, "P13": -4.6987, "ratio": 0.7014},
     {"theta1": -11.7026, "P13": 4.6987, "ratio": 1.7411},
     {"theta1": 54.9004, "P13": float("inf"), "ratio": 1.0},
     {"theta1": -71.7900, "P13": float("inf"), "ratio": 1.0},
 ]
+"""Table III (Table I lengths): the four critical input angles (deg), P13 and thetadot4/thetadot1.
+"""
 
-#: Table IV (Table I lengths, thetadot1 = 10 rad/s constant): extreme output accelerations.
 TABLE4: dict[str, Any] = {
     "thetadot1": 10.0,
     "rows": [
@@ -242,3 +242,4 @@ TABLE4: dict[str, Any] = {
         {"theta1": -39.4289, "thetadot4": 14.3701, "thetaddot4": -92.5833},
     ],
 }
+"""Table IV (Table I lengths, thetadot1 = 10 rad/s constant): extreme output accelerations."""

@@ -412,11 +412,11 @@ def _equation_items(ck: _Checker) -> list[dict[str, Any]]:
     return items
 
 
-#: The Aronhold-Kennedy ratios whose printed text speaks of "absolute values" of distances.
 AK_ABS = {"eq21": 1, "eq24": 2, "eq25": 3, "eq26": 4}
+"""The Aronhold-Kennedy ratios whose printed text speaks of "absolute values" of distances."""
 
-#: The verdicts of the report (see the module docstring).
 VERDICTS = ("verified", "erratum", "transcription", "quoted")
+"""The verdicts of the report (see the module docstring)."""
 
 
 def _names(*exprs) -> set[str]:
@@ -674,8 +674,8 @@ def _eq39_item(t4: dict) -> dict[str, Any]:
             "note": "Freudenstein's formula, quoted; the paper says his conditions are incorrect."}
 
 
-#: A crank-rocker for Eq. (39), and one built to satisfy (a1 + a2)^2 + a3^2 = a4^2.
 EQ39_CRANK_ROCKER = (2, 7, 6, 8)
+"""A crank-rocker for Eq. (39), and one built to satisfy (a1 + a2)^2 + a3^2 = a4^2."""
 EQ39_EXACT = (1, 7, 6, 10)
 
 
@@ -714,9 +714,9 @@ def _build() -> list[dict[str, Any]]:
     return sorted(items, key=_order)
 
 
-#: Keys of every report item (``status`` is the legacy two-valued form of ``verdict``).
 ITEM_KEYS = frozenset({"id", "kind", "verdict", "status", "severity", "printed", "correct",
                        "evidence", "note", "label", "title"})
+"""Keys of every report item (``status`` is the legacy two-valued form of ``verdict``)."""
 
 
 def _valid_report(data: Any) -> bool:

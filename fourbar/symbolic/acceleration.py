@@ -10,9 +10,9 @@ from fourbar.symbolic.record import Derived
 from fourbar.symbolic.symbols import VD, VDD, V, t
 from fourbar.symbolic.velocity import rate_relation
 
-#: Equation number of the second time derivative of each IO equation.
 ACCEL_NUMBER: dict[tuple[int, int], int] = {(1, 4): 40, (1, 2): 42, (1, 3): 43, (2, 3): 44,
                                             (2, 4): 45, (3, 4): 46}
+"""Equation number of the second time derivative of each IO equation."""
 
 
 def time_derivative(expr: sp.Expr, pair: tuple[int, int]) -> sp.Expr:

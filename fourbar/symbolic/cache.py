@@ -25,10 +25,10 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-#: Version of the envelope format; entries of another format are recomputed.
 FORMAT = 2
-#: Entries larger than this are refused unread (bounded reads).
+"""Version of the envelope format; entries of another format are recomputed."""
 MAX_BYTES = 64 * 1024 * 1024
+"""Entries larger than this are refused unread (bounded reads)."""
 
 
 def _private(d: Path) -> bool:

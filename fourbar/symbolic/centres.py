@@ -24,10 +24,6 @@ from fourbar.symbolic.symbols import (
     half_angle,
 )
 
-#: For each Aronhold-Kennedy ratio: equation number, (numerator, denominator) joint indices of
-#: thetadot, the ICV whose relative velocity vanishes, the rotations (rate index, sign, pivot)
-#: whose sum is the velocity of that ICV in the relative motion, and the three ICVs X, Y, Z
-#: used by the printed form d_XY / (d_XY + d_YZ).
 AK_LINES: dict[str, dict] = {
     "eq21": {"number": 21, "ratio": (4, 1), "icv": "P13",
              # link 1 about P14 (thetadot1) minus link 3 about P34 (thetadot4)
@@ -42,6 +38,10 @@ AK_LINES: dict[str, dict] = {
              # link 2 w.r.t. ground: link 3 about P34, then link 2 w.r.t. link 3 about P23
              "chain": [(4, 1, "P34"), (3, -1, "P23")], "xyz": ("P24", "P23", "P34")},
 }
+"""For each Aronhold-Kennedy ratio: equation number, (numerator, denominator) joint indices of
+thetadot, the ICV whose relative velocity vanishes, the rotations (rate index, sign, pivot)
+whose sum is the velocity of that ICV in the relative motion, and the three ICVs X, Y, Z
+used by the printed form d_XY / (d_XY + d_YZ)."""
 
 
 def aronhold_kennedy(eq_id: str) -> Derived:

@@ -38,9 +38,9 @@ from fourbar.symbolic.symbols import (
     th4,
 )
 
-#: IO equation number for each pair (i, j) of joint angles.
 IO_NUMBER: dict[tuple[int, int], int] = {(1, 4): 5, (1, 2): 6, (1, 3): 7, (2, 3): 8, (2, 4): 9,
                                          (3, 4): 10}
+"""IO equation number for each pair (i, j) of joint angles."""
 
 
 def exact_configuration() -> tuple[dict[sp.Symbol, sp.Rational], dict[sp.Symbol, sp.Rational]]:

@@ -11,9 +11,9 @@ from sympy.printing.latex import LatexPrinter
 
 from fourbar.symbolic.symbols import LATEX_NAMES, VD, VDD, pm
 
-#: Widest line of a display, in rendered characters (see :func:`width`); longer sums are
-#: broken into ``aligned`` lines at top-level + and - (issue 14).
 MAX_WIDTH = 60
+"""Widest line of a display, in rendered characters (see :func:`width`); longer sums are
+broken into ``aligned`` lines at top-level + and - (issue 14)."""
 
 
 def tex(expr: sp.Expr) -> str:
@@ -100,10 +100,10 @@ def equation(lhs: sp.Expr, rhs: sp.Expr) -> str:
     return f"{ptex(lhs)} = {ptex(rhs)}"
 
 
-#: Glyph widths (in em-ish characters) of TeX control words that are not one glyph wide.
 _WORD_WIDTH = {"cos": 3.0, "sin": 3.0, "tan": 3.0, "quad": 1.0, "qquad": 2.0, ",": 0.2,
                ";": 0.3, "!": 0.0, "left": 0.0, "right": 0.0, "pm": 2.0, "partial": 1.0,
                "displaystyle": 0.0}
+"""Glyph widths (in em-ish characters) of TeX control words that are not one glyph wide."""
 
 
 def _group(t: str, i: int) -> tuple[str, int]:

@@ -23,13 +23,12 @@ A, B, C, D = PRODUCT_SYMBOLS = sp.symbols("A B C D")
 t = sp.Symbol("t", real=True)
 pm = sp.Symbol("pm")  # the +- of a quadratic's two roots (pm = +1 or -1)
 ICV_NAMES = ("P12", "P13", "P14", "P23", "P24", "P34")
-#: Directed distances d_XY between instant centres (Y minus X along their Aronhold-Kennedy line).
 DIST: dict[tuple[str, str], sp.Symbol] = {
     (x, y): sp.Symbol(f"d_{x}{y}", real=True) for x in ICV_NAMES for y in ICV_NAMES if x != y
 }
+"""Directed distances d_XY between instant centres (Y minus X along their Aronhold-Kennedy line)."""
 P13 = sp.Symbol("P13", real=True)  # x-coordinate of the instant centre P13 (Eqs. 22, 31)
 
-#: The linear factors of Eq. (5) in terms of the link lengths.
 FACTORS: dict[sp.Symbol, sp.Expr] = {
     A1: a1 - a2 - a3 + a4,
     A2: a1 + a2 - a3 + a4,
@@ -40,8 +39,9 @@ FACTORS: dict[sp.Symbol, sp.Expr] = {
     D1: a1 + a2 - a3 - a4,
     D2: a1 - a2 - a3 - a4,
 }
-#: The products A = A1 A2, ..., D = D1 D2 of Eq. (5).
+"""The linear factors of Eq. (5) in terms of the link lengths."""
 PRODUCTS: dict[sp.Symbol, sp.Expr] = {A: A1 * A2, B: B1 * B2, C: C1 * C2, D: D1 * D2}
+"""The products A = A1 A2, ..., D = D1 D2 of Eq. (5)."""
 
 
 def _latex_names() -> dict[sp.Symbol, str]:
@@ -69,12 +69,12 @@ def _latex_names() -> dict[sp.Symbol, str]:
     return names
 
 
-#: LaTeX for every symbol above (the paper's notation).
 LATEX_NAMES: dict[sp.Symbol, str] = _latex_names()
+"""LaTeX for every symbol above (the paper's notation)."""
 
-#: Namespace for :func:`sympy.sympify` of the strings stored in the cache and in
-#: :mod:`fourbar.paper.printed`.
 NAMESPACE: dict[str, sp.Basic] = {s.name: s for s in LATEX_NAMES}
+"""Namespace for :func:`sympy.sympify` of the strings stored in the cache and in
+:mod:`fourbar.paper.printed`."""
 NAMESPACE["t"] = t
 
 

@@ -14,11 +14,11 @@ from fourbar.symbolic.position import io_factored
 from fourbar.symbolic.record import Derived
 from fourbar.symbolic.symbols import LATEX_NAMES, THD, VD, V, t
 
-#: Equation number of the velocity-parameter ratio vdot_j / vdot_i for each pair (i, j).
 RATIO_NUMBER: dict[tuple[int, int], int] = {(1, 4): 12, (1, 2): 16, (1, 3): 17, (2, 3): 18,
                                             (2, 4): 19, (3, 4): 20}
-#: Equation number of the angular-velocity ratio thetadot_j / thetadot_i.
+"""Equation number of the velocity-parameter ratio vdot_j / vdot_i for each pair (i, j)."""
 THETA_RATIO_NUMBER: dict[tuple[int, int], int] = {(1, 4): 15, (1, 3): 27, (2, 4): 28}
+"""Equation number of the angular-velocity ratio thetadot_j / thetadot_i."""
 
 
 def half_gradient(pair: tuple[int, int]) -> tuple[sp.Expr, sp.Expr]:

@@ -18,13 +18,13 @@ from typing import Any
 from fourbar import Linkage, analyze
 from fourbar.kinematics.circuits import follow_circuit
 
-#: The paper's example linkage (a1, a2, a3, a4), the one Tables I, III and IV use.
 EXAMPLE = (5.0, 6.0, 8.0, 2.0)
-#: The six linkages of the Grashof table, by tag.
+"""The paper's example linkage (a1, a2, a3, a4), the one Tables I, III and IV use."""
 GRASHOF_TABLE = {
     "2768": (2, 7, 6, 8), "5682": (5, 6, 8, 2), "6728": (6, 7, 2, 8),
     "6278": (6, 2, 7, 8), "713816": (7, 13, 8, 16), "3564": (3, 5, 6, 4),
 }
+"""The six linkages of the Grashof table, by tag."""
 
 
 def grashof_sums(lk: Linkage) -> tuple[float, float]:

@@ -17,8 +17,6 @@ from typing import Any
 
 from fourbar import Linkage, analyze, solve
 
-#: The six IO equations as the page's table prints them: (i, j) -> (P, Q, R, (sign, p, q), T),
-#: each of P, Q, R, T a product of two factor names, the cross term sign * 8 a_p a_q.
 IO_TABLE = {
     5: ((1, 4), ("A1", "A2"), ("B1", "B2"), ("C1", "C2"), (-1, 1, 3), ("D1", "D2")),
     6: ((1, 2), ("A1", "B1"), ("A2", "B2"), ("C1", "D2"), (1, 2, 4), ("C2", "D1")),
@@ -27,8 +25,10 @@ IO_TABLE = {
     9: ((2, 4), ("A1", "C1"), ("B1", "D2"), ("A2", "C2"), (0, 1, 1), ("B2", "D1")),
     10: ((3, 4), ("A2", "C1"), ("B1", "D1"), ("A1", "C2"), (-1, 2, 4), ("B2", "D2")),
 }
-#: The residual bound the page prints, as a power of ten of the largest term.
+"""The six IO equations as the page's table prints them: (i, j) -> (P, Q, R, (sign, p, q), T),
+each of P, Q, R, T a product of two factor names, the cross term sign * 8 a_p a_q."""
 BOUND_EXPONENT = -12
+"""The residual bound the page prints, as a power of ten of the largest term."""
 
 
 def io_terms(lk: Linkage, eq: int, v: dict[int, float]) -> list[float]:

@@ -20,8 +20,8 @@ from fourbar import Linkage, analyze
 from fourbar.content.book.lecture05 import ratio_extreme
 from fourbar.paper.printed import EQ29, EQ30, TABLE1
 
-#: The paper's linkage and the Table I pose.
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
+"""The paper's linkage and the Table I pose."""
 TABLE1_THETA1 = 45.0
 
 

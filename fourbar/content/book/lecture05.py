@@ -20,8 +20,8 @@ from fourbar.extrema import extrema
 from fourbar.paper.printed import EQ32, TABLE3
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
-#: Table IV's input speed (rad/s); the positions of all extremes do not depend on it.
 OMEGA1 = 10.0
+"""Table IV's input speed (rad/s); the positions of all extremes do not depend on it."""
 
 
 @functools.cache

@@ -22,8 +22,8 @@ from fourbar.paper.printed import TABLE4
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0
-#: Exercise 6.1's input acceleration (rad/s^2).
 ALPHA1 = 5.0
+"""Exercise 6.1's input acceleration (rad/s^2)."""
 
 
 def vdot(omega: float, v: float) -> float:

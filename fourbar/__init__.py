@@ -3,6 +3,8 @@
 The package behind the course textbook on Hayes et al. (2021), *Algebraic Differential
 Kinematics of Planar 4R Linkages*. Degrees at every interface a person sees, radians inside.
 
+Examples
+--------
 >>> from fourbar import Linkage, analyze
 >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
 >>> round(st.theta[4], 4), round(st.ratios[4, 1], 4)

@@ -31,6 +31,8 @@ GRASHOF_CLASSES = (
     "triple-rocker",
     "change-point",
 )
+"""The six Grashof classes, as [`grashof_class`][fourbar.linkage.grashof_class] and
+[`Linkage.grashof`][fourbar.linkage.Linkage.grashof] name them (the notation page's table)."""
 
 # For a joint angle theta_j the diagonal opposite it has d^2 = p^2 + q^2 + 2 sgn p q cos(theta_j),
 # where p, q are the links meeting at the joint, and it must close with the other two links.
@@ -64,6 +66,8 @@ def grashof_class(a: tuple[float, float, float, float]) -> str:
     output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a non-Grashof
     triple-rocker; equality (within :data:`REL_TOL` of the sum) is a change-point linkage.
 
+    Examples
+    --------
     >>> grashof_class((5, 6, 8, 2))
     'drag-link'
     """
@@ -93,6 +97,8 @@ def io_factors(a: tuple[float, float, float, float]) -> dict[str, float]:
     """The one home of the factors A1..D2 and products A, B, C, D of the algebraic IO
     equations (Eq. 5) of link lengths ``a``.
 
+    Examples
+    --------
     >>> io_factors((5.0, 6.0, 8.0, 2.0))["A"]   # A = A1 A2 = (a1 - a2 - a3 + a4)(a1 + a2 - a3 + a4)
     -35.0
     """

@@ -2,6 +2,8 @@
 variants drawn with a keyed hash of a private seed and the student id, sheets, solution keys,
 LMS exports and grading.
 
+Examples
+--------
 >>> from fourbar.assign import exercise, SETS
 >>> list(SETS)
 ['velocity', 'instant-centres', 'extreme-ratios', 'acceleration']

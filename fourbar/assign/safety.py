@@ -329,6 +329,8 @@ def key_files_among(paths: Iterable[str | Path]) -> list[Path]:
     """The private files of ``fourbar assignment`` among ``paths`` (sorted): what a site
     build's ``on_files`` hook checks on every file it would publish.
 
+    Examples
+    --------
     >>> key_files_among([])
     []
     """
@@ -339,6 +341,8 @@ def find_key_files(root: str | Path) -> list[Path]:
     """Every private file of ``fourbar assignment`` under ``root`` (sorted): a site build
     calls this on its sources and fails if the list is not empty.
 
+    Examples
+    --------
     >>> find_key_files("/nonexistent")
     []
     """

@@ -92,6 +92,8 @@ def _f(x: float, nd: int = 4) -> str:
     """A number as printed in captions: rounded to ``nd`` decimals, trailing zeros dropped
     (45.0000 -> "45", -71.7900 -> "−71.79"), no negative zero, Unicode minus.
 
+    Examples
+    --------
     >>> _f(45.0), _f(-71.79), _f(32.457119), _f(-0.00001), _f(1.00003)
     ('45', '−71.79', '32.4571', '0', '1')
     """

@@ -340,6 +340,8 @@ def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma
 def half_angle(theta_deg: ArrayLike) -> NDArray:
     """v = tan(theta/2) of an angle in degrees, exactly infinite at theta = 180 deg (Eq. 5).
 
+    Examples
+    --------
     >>> half_angle([0.0, 90.0, 180.0, 270.0]).tolist()
     [0.0, 1.0, inf, -1.0]
     """

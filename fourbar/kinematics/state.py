@@ -45,6 +45,7 @@ FLAG_DOC = {
     "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is "
     "instantaneously translating",
 }
+"""What each flag of `State.flags` means, as `fourbar analyze` prints it under its table."""
 
 
 MAX_RATE = 1e100

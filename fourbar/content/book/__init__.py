@@ -14,6 +14,8 @@ Contract (issue 10, "lectures name their numbers")
   site's evaluator the page's names are added to the base names (``Linkage``, ``analyze``, ...)
   and shadow them; a short expression over names stays allowed (``-x``, ``x.attr``, ``x[1]``).
 
+Examples
+--------
 >>> page_values("01-the-planar-4r")["example_grashof"]
 'drag-link'
 >>> dict(page_values("99-no-such-page"))
@@ -42,6 +44,8 @@ def module_name(stem: str) -> str | None:
     ``stem`` is a page's file stem (``"03-velocity"``); a path such as
     ``"lectures/03-velocity.md"`` is reduced to its stem first.
 
+    Examples
+    --------
     >>> module_name("lectures/03-velocity.md"), module_name("index"), module_name("print")
     ('fourbar.content.book.lecture03', 'fourbar.content.book.overview', None)
     """

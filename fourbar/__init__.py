@@ -45,5 +45,5 @@ __all__ = [
     "solve",
     "sweep",
 ]
-"""The public API. Numeric kernels on plain arrays are in :mod:`fourbar.kinematics` (its
+"""The public API. Numeric kernels on plain arrays are in `fourbar.kinematics` (its
 docstring names the one home of each concept); everything else is internal."""

@@ -7,10 +7,11 @@ Every IO equation has the same biquadratic shape in its two parameters (v_i, v_j
     P v_i^2 v_j^2 + Q v_i^2 + R v_j^2 + S v_i v_j + T = 0,
 
 with (P, Q, R, S, T) products of the factors A1..D2 of Eq. (5) permuted per pairing
-(:data:`IO_TERMS`). One set of functions serves all six pairings.
+([`IO_TERMS`][fourbar.algebraic.IO_TERMS]). One set of functions serves all six pairings.
 
 Because v = tan(theta/2) is infinite at theta = 180 deg, the angle-level functions
-(:func:`theta_dot_ratio`, :func:`theta_ddot`) use the same equation multiplied through by
+([`theta_dot_ratio`][fourbar.algebraic.theta_dot_ratio],
+[`theta_ddot`][fourbar.algebraic.theta_ddot]) use the same equation multiplied through by
 cos^2(theta_i/2) cos^2(theta_j/2), which is a trigonometric polynomial that stays exact there.
 """
 
@@ -95,7 +96,7 @@ IO_EQUATIONS: dict[tuple[int, int], tuple[int, tuple[str, str, str, str, str]]] 
     for pair, (eq, terms) in IO_TERMS.items()
 }
 """(i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
-labels made from :data:`IO_TERMS`, for display only."""
+labels made from [`IO_TERMS`][fourbar.algebraic.IO_TERMS], for display only."""
 
 VELOCITY_EQUATION = {(1, 4): 12, (1, 2): 16, (1, 3): 17, (2, 3): 18, (2, 4): 19, (3, 4): 20}
 """Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
@@ -110,7 +111,8 @@ def _pair(i: int, j: int) -> tuple[int, int]:
 
 
 def io_coefficients(linkage: Linkage, i: int, j: int) -> tuple[float, float, float, float, float]:
-    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10), from :data:`IO_TERMS`."""
+    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10), from
+    [`IO_TERMS`][fourbar.algebraic.IO_TERMS]."""
     _, terms = IO_TERMS[_pair(i, j)]
     return tuple(t.value(linkage) for t in terms)  # type: ignore[return-value]
 

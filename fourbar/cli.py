@@ -1,4 +1,4 @@
-"""The ``fourbar`` command line. Subcommands live one per module in :mod:`fourbar.commands`;
+"""The ``fourbar`` command line. Subcommands live one per module in `fourbar.commands`;
 each defines ``register(subparsers)``. Bad input of any kind ends in one line on stderr and exit
 status 2, never a traceback."""
 

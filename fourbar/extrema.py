@@ -30,8 +30,8 @@ Each candidate is polished by secant steps on g along its branch and kept only w
 sign across it (an extremum, not a tangency) by more than its rounding level; candidates closer
 than 1e-6 rad are one root, or none if g does not change sign across them. The branch is
 evaluated by a private form of the kernel's circle intersection that keeps its accuracy at
-toggles and flat poses (:class:`_Branch`). Orders of theta4 derivatives beyond the paper's two
-(the jerk and on) come from :func:`output_derivatives`.
+toggles and flat poses (`_Branch`). Orders of theta4 derivatives beyond the paper's two
+(the jerk and on) come from [`output_derivatives`][fourbar.extrema.output_derivatives].
 
 Special linkages (parallelograms, kites, rhombi) have branches on which the ratio is identically
 constant (1 on a parallelogram branch, 0 on a kite's folded branch); these are reported as
@@ -181,7 +181,8 @@ class ModeExtrema(_Record):
 
 @dataclass(frozen=True)
 class Extrema(_Record):
-    """What :func:`extrema` returns: per assembly mode, the extremes (Tables II-IV)."""
+    """What [`extrema`][fourbar.extrema.extrema] returns: per assembly mode, the extremes (Tables
+    II-IV)."""
 
     linkage: Linkage
     omega1: float
@@ -560,7 +561,7 @@ def _series_roots(c: np.ndarray, a: float, b: float) -> list[float]:
 
 def special(linkage: Linkage) -> str | None:
     """``"rhombus"``, ``"parallelogram"`` (a1 = a3, a2 = a4), ``"kite"`` (a1 = a2 and a3 = a4,
-    or a1 = a4 and a2 = a3) or None; lengths equal to :data:`~fourbar.linkage.REL_TOL` of the
+    or a1 = a4 and a2 = a3) or None; lengths equal to [`REL_TOL`][fourbar.linkage.REL_TOL] of the
     size, the tolerance of the change-point class to which all of them belong."""
     a1, a2, a3, a4 = linkage.a
     tol = REL_TOL * linkage.scale
@@ -865,8 +866,9 @@ def _check_omega(omega1: object) -> float:
 
 def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1',
-    in both assembly modes (:func:`ratio_extrema`, :func:`unit_ratio_poses`,
-    :func:`alpha4_extrema`).
+    in both assembly modes ([`ratio_extrema`][fourbar.extrema.ratio_extrema],
+    [`unit_ratio_poses`][fourbar.extrema.unit_ratio_poses],
+    [`alpha4_extrema`][fourbar.extrema.alpha4_extrema]).
 
     Parameters
     ----------
@@ -877,12 +879,13 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     Returns
     -------
     Extrema
-        Typed: ``.modes`` (one :class:`ModeExtrema` per mode, also ``.mode("minus")``) with
-        ``.ratio_extrema``, ``.unit_ratio``, ``.alpha4_extrema``, ``.constant_ratio`` and
-        ``.notes``; ``.special`` names a parallelogram, kite or rhombus. ``.to_dict()`` is the
-        JSON shape ``{"linkage", "omega1", "modes": [{"mode", "ratio_extrema", "unit_ratio",
-        "alpha4_extrema", "notes", "constant_ratio"}, ...], "special"}``, and ``ex["modes"]``
-        style reads still work. Angles in degrees in (-180, 180].
+        Typed: ``.modes`` (one [`ModeExtrema`][fourbar.extrema.ModeExtrema] per mode, also
+        ``.mode("minus")``) with ``.ratio_extrema``, ``.unit_ratio``, ``.alpha4_extrema``,
+        ``.constant_ratio`` and ``.notes``; ``.special`` names a parallelogram, kite or rhombus.
+        ``.to_dict()`` is the JSON shape ``{"linkage", "omega1", "modes": [{"mode",
+        "ratio_extrema", "unit_ratio", "alpha4_extrema", "notes", "constant_ratio"}, ...],
+        "special"}``, and ``ex["modes"]`` style reads still work. Angles in degrees in
+        (-180, 180].
 
     Examples
     --------

@@ -21,7 +21,8 @@ REL_TOL = 1e-12
 MIN_RELATIVE_LENGTH = 1e-12
 """The shortest link may be no shorter than this fraction of the sum of the lengths. Angles and
 rates depend only on the ratios of the lengths, so the kernels work on lengths scaled to a
-sum of 1 (:attr:`Linkage.unit`): any overall size from 1e-300 to 1e300 gives the same angles."""
+sum of 1 ([`Linkage.unit`][fourbar.linkage.Linkage.unit]): any overall size from 1e-300 to 1e300
+gives the same angles."""
 
 GRASHOF_CLASSES = (
     "crank-rocker",
@@ -59,12 +60,13 @@ def _as_length(name: str, value: object) -> float:
 
 def grashof_class(a: tuple[float, float, float, float]) -> str:
     """The one home of the Grashof class of link lengths ``a = (a1, a2, a3, a4)``: one of
-    :data:`GRASHOF_CLASSES`.
+    [`GRASHOF_CLASSES`][fourbar.linkage.GRASHOF_CLASSES].
 
     With ``s`` the shortest and ``l`` the longest link and ``p, q`` the others: ``s + l < p + q``
     is Grashof, and the shortest link names the class (input: crank-rocker, ground: drag-link,
     output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a non-Grashof
-    triple-rocker; equality (within :data:`REL_TOL` of the sum) is a change-point linkage.
+    triple-rocker; equality (within [`REL_TOL`][fourbar.linkage.REL_TOL] of the sum) is a
+    change-point linkage.
 
     Examples
     --------
@@ -176,20 +178,20 @@ class Linkage:
 
     @cached_property
     def unit(self) -> tuple[float, float, float, float]:
-        """The lengths divided by :attr:`scale` (sum 1): what the numeric kernels work on, so
-        that no product of lengths can overflow or underflow."""
+        """The lengths divided by [`scale`][fourbar.linkage.Linkage.scale] (sum 1): what the numeric
+        kernels work on, so that no product of lengths can overflow or underflow."""
         s = self.scale
         return (self.a1 / s, self.a2 / s, self.a3 / s, self.a4 / s)
 
     @cached_property
     def grashof(self) -> str:
-        """Grashof class: one of :data:`GRASHOF_CLASSES`.
+        """Grashof class: one of [`GRASHOF_CLASSES`][fourbar.linkage.GRASHOF_CLASSES].
 
         With ``s`` the shortest and ``l`` the longest link and ``p, q`` the others:
         ``s + l < p + q`` is Grashof, and the shortest link names the class (input: crank-rocker,
         ground: drag-link, output: rocker-crank, coupler: double-rocker); ``s + l > p + q`` is a
-        non-Grashof triple-rocker; equality (within :data:`REL_TOL`) is a change-point linkage,
-        which can fold into a flat pose where both assembly modes meet.
+        non-Grashof triple-rocker; equality (within [`REL_TOL`][fourbar.linkage.REL_TOL]) is a
+        change-point linkage, which can fold into a flat pose where both assembly modes meet.
         """
         return grashof_class(self.a)
 

@@ -23,6 +23,7 @@ downloads = importlib.import_module("fourbar_site.downloads")
 
 PAGES = sorted([*(ROOT / "lectures").glob("*.md"), *(ROOT / "docs").rglob("*.md")])
 ANCHOR = re.compile(r'\bid="(fourbar[\w.]*)"')
+ROLE = re.compile(r":(?:func|attr|data|class|mod|meth|exc|obj):`")
 
 
 def names_used(code: str) -> set[str]:
@@ -141,10 +142,41 @@ def test_api_page_documents_every_name_the_book_uses(built_site: BuiltSite) -> N
 @pytest.mark.slow
 def test_api_page_prints_no_sphinx_role(built_site: BuiltSite) -> None:
     """Roles such as :func:`solve` are reStructuredText; mkdocstrings prints them raw. The
-    docstrings use Markdown cross-references instead (``[`solve`][fourbar...solve]``)."""
+    docstrings use Markdown cross-references instead (``[`solve`][fourbar...solve]``), and a
+    cross-reference whose target the page does not document is printed raw too (autorefs only
+    warns of it in some contexts), so none may be left over either."""
     html = (built_site.path / "reference" / "api" / "index.html").read_text(encoding="utf-8")
     text = re.sub(r"<[^>]+>", "", html)
     roles = sorted(set(re.findall(r":(?:func|attr|data|class|mod|meth|exc|obj):`?[\w.~]+", text)))
-    if roles:
-        pytest.xfail(f"{len(roles)} Sphinx roles still in docstrings (the docstring fix list "
-                     f"of issue 18), e.g. {roles[:3]}")
+    assert roles == [], f"{len(roles)} Sphinx roles in docstrings, e.g. {roles[:3]}"
+    unresolved = sorted(set(re.findall(r"\]\[(fourbar[\w.]*)\]", text)))
+    assert unresolved == [], f"cross-references to undocumented names: {unresolved}"
+    assert html.count("autorefs-internal") > 50  # the references became links
+
+
+def test_docstrings_use_no_sphinx_role_nor_attribute_comment() -> None:
+    """The source form of the same rule, for every module (also those the page leaves out):
+    no Sphinx role in a docstring and no ``#:`` attribute comment, which griffe does not read
+    (an attribute's docstring is the string literal after it)."""
+    import griffe
+
+    pkg = griffe.load("fourbar", search_paths=[str(ROOT)])
+    found: list[str] = []
+
+    def walk(obj) -> None:
+        if obj.is_alias:
+            return
+        doc = obj.docstring
+        if doc is not None and ROLE.search(doc.value):
+            found.append(obj.path)
+        if doc is not None and ">>>" in doc.value and not re.search(
+                r"^Examples\n-+\s*$", doc.value.split(">>>")[0], re.M):
+            found.append(f"{obj.path} (a >>> example outside an Examples section)")
+        for member in obj.members.values():
+            walk(member)
+
+    walk(pkg)
+    comments = [f"{p.relative_to(ROOT)}:{n}" for p in sorted((ROOT / "fourbar").rglob("*.py"))
+                for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+                if line.lstrip().startswith("#:")]
+    assert found == [] and comments == [], (found, comments)

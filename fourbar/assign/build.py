@@ -11,7 +11,7 @@ temporary directory next to the target, which then takes the target's place:
   and a recovery of the previous output by the next run if the process died in between.
 
 Files in the target that the tool did not write (those not in its manifest
-:data:`~fourbar.assign.safety.MANIFEST`) are carried over; only the tool's own files are
+`MANIFEST`) are carried over; only the tool's own files are
 replaced. Leftover temporary trees of a killed run are removed (and said so) by the next run.
 """
 
@@ -153,8 +153,8 @@ def generate(ps: ProblemSet, table: Table, seed: str, kind: str, out: str | Path
         out/.fourbar-manifest.json           the files above (``--force`` replaces only these)
 
     ``figures(ps, w, answers) -> (svg, caption)`` draws a sheet's figure (default
-    :func:`~fourbar.assign.figure.sheet_figure`). ``workers`` processes draw and render
-    (default :func:`default_workers`; the output is the same bytes for any number).
+    `sheet_figure`). ``workers`` processes draw and render
+    (default `default_workers`; the output is the same bytes for any number).
     Returns ``{"students", "set", "kind", "out"}``.
     """
     check_seed(seed)

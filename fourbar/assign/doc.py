@@ -28,7 +28,7 @@ def md_text(s: str) -> str:
 
 
 class Doc:
-    """Blocks appended in order; :meth:`markdown` and :meth:`html` render them."""
+    """Blocks appended in order; `markdown` and `html` render them."""
 
     def __init__(self, title: str):
         self.title = title

@@ -4,8 +4,8 @@ A figure to scale at the student's own pose would give the answers away: from th
 coordinates one reads theta4, intersects lines for the instant centres and gets the ratios. So
 a sheet's figure shows the student's linkage (their link lengths and assembly mode) at another
 input angle, chosen so that every answer measured from it, for any question of the set, is more
-than :data:`MARGIN` times that question's tolerance away from the student's answer; the joints
-are then rounded to whole pixels. The sheet says so under the figure (:func:`caption`).
+than `MARGIN` times that question's tolerance away from the student's answer; the joints
+are then rounded to whole pixels. The sheet says so under the figure (`caption`).
 
 The SVG is written directly (no plotting library): four lines, two joints, two ground pivots,
 the input angle's arc and text labels. The same variant gives the same bytes.
@@ -88,7 +88,7 @@ def _candidates(w: Work) -> np.ndarray:
 
 
 class _Drawn:
-    """One pose of a sweep, with as much of a :class:`Work` as a question's answer reads
+    """One pose of a sweep, with as much of a `Work` as a question's answer reads
     (``theta1``, ``params``, ``linkage``, ``state.theta/ratios/omega/alpha/icv``, ``points``)."""
 
     def __init__(self, w: Work, sw, icv: dict[str, np.ndarray], i: int):
@@ -109,10 +109,11 @@ class _Drawn:
 
 def figure_pose(ps: ProblemSet, w: Work, answers: dict[str, float]) -> _Drawn | None:
     """The pose to draw for variant ``w``: the same links and mode at the first input angle of
-    :func:`_candidates` that is regular (:func:`~fourbar.assign.variants.regular_poses`) and
-    farther than :data:`MARGIN` tolerances from every answer (:func:`leak_margin`); ``None``
-    if there is none (then a schematic is drawn). One vectorized :func:`fourbar.sweep` over
-    the candidates, not an analysis per candidate."""
+    `_candidates` that is regular (`regular_poses`) and
+    farther than `MARGIN` tolerances from every answer (`leak_margin`); ``None``
+    if there is none (then a schematic is drawn). One vectorized
+    [`fourbar.sweep`][fourbar.kinematics.state.sweep] over the candidates, not an analysis per
+    candidate."""
     t = _candidates(w)
     for part in (t[:24], t[24:]):  # the first few almost always hold one: sweep them first
         if len(part):
@@ -285,7 +286,7 @@ def caption(theta1: float | None, whose: str = "your") -> str:
 
 def sheet_figures(ps: ProblemSet, works: Iterable[tuple[Work, dict[str, float]]]
                   ) -> Iterator[tuple[str, str]]:
-    """:func:`sheet_figure` for many variants."""
+    """`sheet_figure` for many variants."""
     for w, answers in works:
         yield sheet_figure(ps, w, answers)
 
@@ -293,11 +294,11 @@ def sheet_figures(ps: ProblemSet, works: Iterable[tuple[Work, dict[str, float]]]
 def linkage_svg(w: Work, caption_angle: bool = True) -> str:
     """The SVG of the variant's own pose, to scale (to whole pixels): for a figure whose pose
     is itself given (never a sheet that asks for an answer at that pose; see
-    :func:`sheet_figure`)."""
+    `sheet_figure`)."""
     return _svg(_points(w), _lengths(w), w.theta1 if caption_angle else w.theta1)
 
 
 def linkage_svgs(works: list[Work], caption_angle: bool = True) -> Iterator[str]:
-    """:func:`linkage_svg` for many variants."""
+    """`linkage_svg` for many variants."""
     for w in works:
         yield linkage_svg(w, caption_angle)

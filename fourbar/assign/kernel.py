@@ -1,15 +1,19 @@
-"""The kernel functions the assignments use beyond the public API (:mod:`fourbar`), in one
-place: every other module of :mod:`fourbar.assign` imports only :mod:`fourbar`, its errors and
-this module, so a change of the kinematics' layout touches this file alone.
+"""The kernel functions the assignments use beyond the public API ([`fourbar`][fourbar]), in one
+place: every other module of [`fourbar.assign`][fourbar.assign] imports only [`fourbar`][fourbar],
+its errors and this module, so a change of the kinematics' layout touches this file alone.
 
-* :func:`angles` - joint angles (radians) from the driver's angle, vectorized (Eqs. 5-7);
-* :func:`mode_sign` - the sign sigma of an assembly-mode name;
-* :func:`basis` - the velocity basis m, theta_i'/theta_j' = m_i/m_j (Eq. 14);
-* :func:`icv` - the six instant centres as points, vectorized (Aronhold-Kennedy, Eq. 21);
-* :func:`ratio_extrema` - the extremes of theta4'/theta1' over a turn (Eq. 32).
+* [`angles`][fourbar.kinematics.position.angles] - joint angles (radians) from the driver's angle,
+  vectorized (Eqs. 5-7);
+* [`mode_sign`][fourbar.kinematics.position.mode_sign] - the sign sigma of an assembly-mode name;
+* [`basis`][fourbar.kinematics.rates.basis] - the velocity basis m, theta_i'/theta_j' = m_i/m_j (Eq.
+  14);
+* `icv` - the six instant centres as points, vectorized (Aronhold-Kennedy, Eq. 21);
+* [`ratio_extrema`][fourbar.extrema.ratio_extrema] - the extremes of theta4'/theta1' over a turn
+  (Eq. 32).
 
-All take lengths scaled to unit sum (:attr:`fourbar.Linkage.unit`) where they take lengths,
-except :func:`ratio_extrema`, which takes a :class:`fourbar.Linkage`.
+All take lengths scaled to unit sum ([`fourbar.Linkage.unit`][fourbar.linkage.Linkage.unit]) where
+they take lengths, except [`ratio_extrema`][fourbar.extrema.ratio_extrema], which takes a
+[`fourbar.Linkage`][fourbar.linkage.Linkage].
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ ZERO = 1e-12
 
 def number(x: float) -> str:
     """A key value in an export: ten significant digits, no exponent for ordinary sizes, and
-    exact zeros (|x| < :data:`ZERO`) as ``0``."""
+    exact zeros (|x| < `ZERO`) as ``0``."""
     return "0" if abs(x) < ZERO else f"{x:.10g}"
 
 
@@ -155,7 +155,7 @@ def moodle_xml(ps: ProblemSet, entries: list[tuple[dict, Work, dict, dict]]) -> 
 
 
 def csv_line(cells: list) -> str:
-    """One CSV line; free-text cells neutralised for spreadsheets (:func:`csv_cell`)."""
+    """One CSV line; free-text cells neutralised for spreadsheets (`csv_cell`)."""
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerow([csv_cell(c) for c in cells])
     return buf.getvalue()
@@ -180,7 +180,7 @@ def gradebook_row(ps: ProblemSet, columns: list[str], row: dict, answers: dict,
 
 
 class _Num(float):
-    """A float that prints as :func:`number` (a numeric cell, never neutralised)."""
+    """A float that prints as `number` (a numeric cell, never neutralised)."""
 
     def __str__(self) -> str:
         return number(self)

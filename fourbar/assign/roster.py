@@ -2,8 +2,8 @@
 
 Other columns (``name``, ``email``, ...) are kept as they are; names may hold commas, quotes and
 any Unicode (quoted as CSV allows). A missing, empty or undecodable file, a missing ``id``
-column, an empty or duplicate id or a malformed row raises :class:`FourbarError` with one line
-that names the file and the row.
+column, an empty or duplicate id or a malformed row raises
+[`FourbarError`][fourbar.errors.FourbarError] with one line that names the file and the row.
 """
 
 from __future__ import annotations
@@ -32,9 +32,9 @@ class Table:
 def read_table(path: str | Path, what: str = "roster", strict_ids: bool | None = None) -> Table:
     """Read a UTF-8 CSV file (a byte-order mark is allowed) with an ``id`` column.
 
-    The file must be a regular file of at most :data:`~fourbar.assign.safety.MAX_CSV_BYTES`.
+    The file must be a regular file of at most `MAX_CSV_BYTES`.
     With ``strict_ids`` (the default for a roster) every id must pass
-    :func:`~fourbar.assign.safety.check_id`, since it goes into file names, XML and CSV.
+    `check_id`, since it goes into file names, XML and CSV.
     """
     name = str(path)
     if strict_ids is None:

@@ -1,10 +1,10 @@
 """Keeping an assignment's secrets: strong seeds, bounded reads, safe cells and ids, and
 finding key files where a site would publish them.
 
-Every file the tool reads goes through :func:`read_bounded` (a regular file, opened without
-blocking, at most a fixed number of bytes), every JSON file through :func:`load_json` (no huge
-integers, no deep nesting), every CSV cell written through :func:`csv_cell`, every id through
-:func:`check_id`, and everything printed to a terminal through :func:`printable`.
+Every file the tool reads goes through `read_bounded` (a regular file, opened without
+blocking, at most a fixed number of bytes), every JSON file through `load_json` (no huge
+integers, no deep nesting), every CSV cell written through `csv_cell`, every id through
+`check_id`, and everything printed to a terminal through `printable`.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ SEED_PREFIX = "fourbar-secret-v1-"
 """First characters of every seed file the tool writes (``fourbar assignment --new-secret``)."""
 KEY_MARKER = "fourbar-private-key: do not publish"
 """Written into every private file of an assignment (the key and the manifest), so a site
-build can refuse to publish it (:func:`find_key_files`)."""
+build can refuse to publish it (`find_key_files`)."""
 MANIFEST = ".fourbar-manifest.json"
 """The manifest of an output directory: the files ``fourbar assignment`` wrote there."""
 SECRET_BITS = 256
@@ -46,7 +46,7 @@ MAX_INT_DIGITS = 18
 def seed_bits(seed: str) -> float:
     """A conservative estimate of a seed's entropy in bits.
 
-    A seed made by :func:`new_secret` counts its random hex digits (4 bits each). Any other
+    A seed made by `new_secret` counts its random hex digits (4 bits each). Any other
     text counts ``log2`` of the pool of the character classes it uses (lower, upper, digits,
     other), per character, but only as many characters as the seed has distinct ones times two
     (so ``aaaa...`` or ``abab...`` scores low); words, dates and counters are not detected,
@@ -67,7 +67,7 @@ def seed_bits(seed: str) -> float:
 
 
 def check_seed(seed: str, where: str = "--seed") -> str:
-    """The seed if it is strong enough (at least :data:`MIN_SEED_BITS` by :func:`seed_bits`,
+    """The seed if it is strong enough (at least `MIN_SEED_BITS` by `seed_bits`,
     20 characters, no white space: a phrase of words is guessable however long it is), else
     FourbarError saying how to make one."""
     if len(seed) < 20 or seed_bits(seed) < MIN_SEED_BITS or any(c.isspace() for c in seed):
@@ -77,7 +77,7 @@ def check_seed(seed: str, where: str = "--seed") -> str:
 
 
 def new_secret(path: str | Path) -> str:
-    """Write a new seed of :data:`SECRET_BITS` random bits to ``path``: created with mode 0600
+    """Write a new seed of `SECRET_BITS` random bits to ``path``: created with mode 0600
     and ``O_EXCL`` (never overwriting), written and synced before its name appears."""
     p = Path(path)
     seed = SEED_PREFIX + secrets.token_hex(SECRET_BITS // 8)
@@ -112,7 +112,7 @@ def new_secret(path: str | Path) -> str:
 
 
 def read_seed_file(path: str | Path) -> str:
-    """The seed on the first line of ``path`` (a bounded read), checked by :func:`check_seed`."""
+    """The seed on the first line of ``path`` (a bounded read), checked by `check_seed`."""
     raw = read_bounded(path, "--seed-file", MAX_SEED_BYTES)
     try:
         text = raw.decode("utf-8")
@@ -186,7 +186,7 @@ def _constant(text: str) -> float:
 
 
 def load_json(raw: bytes, what: str, name: str) -> object:
-    """Parse JSON text: UTF-8, no integer over :data:`MAX_INT_DIGITS` digits, no NaN or
+    """Parse JSON text: UTF-8, no integer over `MAX_INT_DIGITS` digits, no NaN or
     infinity, no overflowing float, no nesting deeper than the parser's recursion limit (a
     RecursionError is caught); FourbarError otherwise. The caller checks the shape."""
     try:
@@ -313,7 +313,7 @@ def check_not_published(out: str | Path, what: str = "--out") -> None:
 
 def is_key_file(path: Path) -> bool:
     """True for a private file of ``fourbar assignment`` (a key, a manifest, a seed file): it
-    carries :data:`KEY_MARKER` or :data:`SEED_PREFIX` in its first 4 KiB."""
+    carries `KEY_MARKER` or `SEED_PREFIX` in its first 4 KiB."""
     head = read_head(path)
     if head is None:
         return False

@@ -1,12 +1,13 @@
 """The problem sets, defined once as data: one per lecture of the velocity, instant-centre,
 extreme-ratio and acceleration chapters.
 
-Each :class:`ProblemSet` has the book's default variant (the lecture's worked exercise), the
-Grashof classes it can be drawn for, and its questions: a name (the key in ``answers.json`` and
-the column of a submission), a prompt template filled with the variant's givens, the function
-that computes the answer with :mod:`fourbar`, the unit and the tolerance. ``steps`` writes the
-worked solution of any variant. The lectures render their exercise from the same definition with
-:func:`exercise`; ``fourbar assignment`` draws a variant per student from it.
+Each [`ProblemSet`][fourbar.assign.sets.ProblemSet] has the book's default variant (the lecture's
+worked exercise), the Grashof classes it can be drawn for, and its questions: a name (the key in
+``answers.json`` and the column of a submission), a prompt template filled with the variant's
+givens, the function that computes the answer with [`fourbar`][fourbar], the unit and the tolerance.
+``steps`` writes the worked solution of any variant. The lectures render their exercise from the
+same definition with [`exercise`][fourbar.assign.sets.exercise]; ``fourbar assignment`` draws a
+variant per student from it.
 
 Text is plain Unicode (θ₁, θ₄′, θ₄″) so a prompt reads the same in Markdown, HTML and Moodle.
 """
@@ -357,7 +358,7 @@ def answers_of(ps: ProblemSet, w: Work) -> tuple[dict[str, float], dict[str, flo
 
 
 def solve_variant(ps: ProblemSet, params: dict) -> tuple[Work, dict[str, float], dict[str, float]]:
-    """Solve one variant: its :class:`Work`, answers and absolute tolerances."""
+    """Solve one variant: its `Work`, answers and absolute tolerances."""
     w = Work(params)
     return (w, *answers_of(ps, w))
 

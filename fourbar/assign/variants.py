@@ -7,10 +7,11 @@ student always gets the same variant.
 
 Values are those an exam would use: link lengths in steps of 0.5 between 1 and 12, a whole-degree
 input angle at least 5° inside the range of motion, an integer input rate. A draw is rejected and
-redrawn when the pose is near a singularity (any flag of :func:`fourbar.analyze`, a transmission
-angle within 20° of 0° or 180°, a1 or a3 within 10° of the coupler's line or of each other's
-direction, a velocity ratio above 8), when the set's own test fails, or when another student has
-the same problem already (a mirror image counts as the same problem).
+redrawn when the pose is near a singularity (any flag of
+[`fourbar.analyze`][fourbar.kinematics.state.analyze], a transmission angle within 20° of 0° or
+180°, a1 or a3 within 10° of the coupler's line or of each other's direction, a velocity ratio above
+8), when the set's own test fails, or when another student has the same problem already (a mirror
+image counts as the same problem).
 """
 
 from __future__ import annotations
@@ -73,8 +74,8 @@ class KeyedStream:
 
 
 def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
-    """Grashof class of lengths ``a`` (:attr:`fourbar.Linkage.grashof`) and the sampler's
-    margin |s + l - p - q| (how far the lengths are from a change point)."""
+    """Grashof class of lengths ``a`` ([`fourbar.Linkage.grashof`][fourbar.linkage.Linkage.grashof])
+    and the sampler's margin |s + l - p - q| (how far the lengths are from a change point)."""
     s, l = min(a), max(a)
     return Linkage(*a).grashof, abs((s + l) - (sum(a) - s - l))
 
@@ -83,8 +84,9 @@ def grashof_of(a: tuple[float, ...]) -> tuple[str, float]:
 def link_tables() -> dict[str, tuple[tuple[float, float, float, float], ...]]:
     """Every nice length tuple (steps of LENGTH_STEP in [LENGTH_MIN, LENGTH_MAX], longest at
     most MAX_RATIO_LONGEST_SHORTEST times the shortest and 1 shorter than the other three
-    together, at least 1 from a change point), by Grashof class (:attr:`Linkage.grashof`), in
-    a fixed order. Built once per process."""
+    together, at least 1 from a change point), by Grashof class
+    ([`Linkage.grashof`][fourbar.linkage.Linkage.grashof]), in a fixed order. Built once per
+    process."""
     vals = LENGTH_MIN + LENGTH_STEP * np.arange(_N_LENGTHS)
     grid = np.stack(np.meshgrid(vals, vals, vals, vals, indexing="ij"), -1).reshape(-1, 4)
     lo, hi, total = grid.min(1), grid.max(1), grid.sum(1)
@@ -98,7 +100,7 @@ def link_tables() -> dict[str, tuple[tuple[float, float, float, float], ...]]:
 
 
 def draw_links(stream: KeyedStream, kind: str) -> tuple[float, float, float, float]:
-    """Four nice lengths of Grashof class ``kind``, uniformly from :func:`link_tables`."""
+    """Four nice lengths of Grashof class ``kind``, uniformly from `link_tables`."""
     table = link_tables().get(kind)
     if not table:
         raise FourbarError(f"--kind {kind}: no linkage of that class found")
@@ -130,7 +132,8 @@ def regular_poses(th: np.ndarray, m: np.ndarray) -> np.ndarray:
 
 def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
     """Away from every singular pose (see the module docstring), from the position and
-    velocity kernels alone: the cheap test run on every draw, before :func:`fourbar.analyze`."""
+    velocity kernels alone: the cheap test run on every draw, before
+    [`fourbar.analyze`][fourbar.kinematics.state.analyze]."""
     try:
         th = angles(lk.unit, np.radians([theta1]), 1, mode_sign(mode))
     except FourbarError:
@@ -139,8 +142,9 @@ def pose_prefilter(lk: Linkage, theta1: float, mode: str) -> bool:
 
 
 def pose_ok(w: Work, prefiltered: bool = False) -> bool:
-    """The full test on the analysed pose: no flag of :func:`fourbar.analyze` and the
-    pre-filter's conditions (not run again if ``prefiltered``)."""
+    """The full test on the analysed pose: no flag of
+    [`fourbar.analyze`][fourbar.kinematics.state.analyze] and the pre-filter's conditions (not run
+    again if ``prefiltered``)."""
     st = w.state
     if st.flags or not (prefiltered or pose_prefilter(w.linkage, w.theta1, w.mode)):
         return False
@@ -192,7 +196,7 @@ def _attempts(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set | froze
 
 
 def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> tuple[dict, Work]:
-    """The variant of student ``sid``: parameters and their solved :class:`Work`.
+    """The variant of student ``sid``: parameters and their solved `Work`.
 
     ``taken`` holds the problem keys already handed out; the new key is added to it.
     """
@@ -207,6 +211,6 @@ def draw_variant(ps: ProblemSet, kind: str, seed: str, sid: str, taken: set) -> 
 def variant_candidates(ps: ProblemSet, kind: str, seed: str, sid: str, k: int = 3
                        ) -> list[tuple[dict, tuple, Work]]:
     """The first ``k`` acceptable variants of ``sid`` whatever is taken: the first of them not
-    yet taken is exactly what :func:`draw_variant` returns (so they can be drawn in parallel
-    and the collisions settled in order); if all are taken, call :func:`draw_variant`."""
+    yet taken is exactly what `draw_variant` returns (so they can be drawn in parallel
+    and the collisions settled in order); if all are taken, call `draw_variant`."""
     return list(itertools.islice(_attempts(ps, kind, seed, sid, frozenset()), k))

@@ -1,9 +1,10 @@
 """One problem instance (a *variant*): the given values and everything computed from them once.
 
-A :class:`Work` holds a variant's parameters (``links``, ``theta1``, ``mode``, ``omega1``,
-``alpha1``), the :class:`~fourbar.Linkage`, the analysed :class:`~fourbar.State` at the given
-pose and, computed only when a question asks for it, the extreme velocity ratios of the variant's
-assembly mode. Question answers and worked steps read from it, so a variant is solved once.
+A `Work` holds a variant's parameters (``links``, ``theta1``, ``mode``, ``omega1``,
+``alpha1``), the [`Linkage`][fourbar.linkage.Linkage], the analysed
+[`State`][fourbar.kinematics.state.State] at the given pose and, computed only when a question asks
+for it, the extreme velocity ratios of the variant's assembly mode. Question answers and worked
+steps read from it, so a variant is solved once.
 """
 
 from __future__ import annotations
@@ -41,14 +42,16 @@ class Work:
 
     @cached_property
     def state(self):
-        """The analysed pose (:func:`fourbar.analyze`) at theta1 with the given rates."""
+        """The analysed pose ([`fourbar.analyze`][fourbar.kinematics.state.analyze]) at theta1 with
+        the given rates."""
         return analyze(self.linkage, self.theta1, 1, self.mode, self.omega1, self.alpha1)
 
     @cached_property
     def m(self) -> tuple[float, float, float]:
         """(n1, n2, n3) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2): the velocity basis
         (theta1', theta2', theta3', theta4') ~ (n1, n2 - n1, n3 - n2, n3) (Eq. 14), from the
-        kernel :func:`fourbar.kinematics.rates.basis` on the given lengths."""
+        kernel [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis] on the given
+        lengths."""
         th = np.radians([self.state.theta[i] for i in (1, 2, 3, 4)])
         m = basis(self.linkage.a, th)
         return (float(m[0]), float(m[0] + m[1]), float(m[3]))
@@ -70,6 +73,6 @@ class Work:
     @cached_property
     def points(self) -> dict[str, tuple[float, float]]:
         """Joint positions P14, P12 (B), P23 (C), P34 of the given pose: the primary instant
-        centres of :func:`fourbar.analyze`."""
+        centres of [`fourbar.analyze`][fourbar.kinematics.state.analyze]."""
         icv = self.state.icv
         return {k: (float(icv[k][0]), float(icv[k][1])) for k in ("P14", "P12", "P23", "P34")}

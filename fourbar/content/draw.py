@@ -1,8 +1,9 @@
 """Drawing primitives shared by the figures: a configuration of the chain, its instant centres,
 lines through homogeneous points clipped to the view, angle arcs and right-angle marks.
 
-Geometry comes from the package (:func:`fourbar.analyze` and
-:func:`fourbar.kinematics.centres.icv_homogeneous`); this module only draws it.
+Geometry comes from the package ([`fourbar.analyze`][fourbar.kinematics.state.analyze] and
+[`fourbar.kinematics.centres.icv_homogeneous`][fourbar.kinematics.centres.icv_homogeneous]); this
+module only draws it.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ class Config:
     Attributes
     ----------
     theta : dict[int, float]
-        theta1..theta4 in degrees (from :func:`fourbar.analyze`).
+        theta1..theta4 in degrees (from [`fourbar.analyze`][fourbar.kinematics.state.analyze]).
     ratios : dict[tuple[int, int], float]
         The twelve velocity ratios.
     hom : dict[str, ndarray]
@@ -166,7 +167,7 @@ def centres(
     """Mark and label the instant centres (filled: secondary P13, P24; open: the R-pairs).
 
     Labels get ``offsets[name]`` (points) if given, else a provisional place; pass the
-    returned labels to :func:`place_labels` once everything else is drawn."""
+    returned labels to `place_labels` once everything else is drawn."""
     offsets = offsets or {}
     labels = []
     for name in names:

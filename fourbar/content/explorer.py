@@ -23,9 +23,10 @@ Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's u
 
 P14 = (0, 0) and P34 = (a4, 0) are fixed, so the six instant centres are P14, P34, P12, P23
 (the R-pairs) and P13, P24. Samples are uniform in theta1 over each range, with the extreme
-and unit-ratio poses of :func:`fourbar.extrema.extrema` inserted exactly (so the explorer can
-jump to them). Ratios follow :func:`fourbar.analyze`'s contract: ``"inf"``/``"-inf"`` where
-the denominator rate vanishes, ``"nan"`` where both do.
+and unit-ratio poses of [`fourbar.extrema.extrema`][fourbar.extrema.extrema] inserted exactly (so
+the explorer can jump to them). Ratios follow
+[`fourbar.analyze`][fourbar.kinematics.state.analyze]'s contract: ``"inf"``/``"-inf"`` where the
+denominator rate vanishes, ``"nan"`` where both do.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """The book's figures, drawn by matplotlib from the package: the paper's eight (Figs. 1-8) and
 the course's own (velocity ratios, IO curves, the path of P13, the centrodes).
 
-Every function returns a :class:`Figure` (deterministic SVG text, alt text, caption); every
-number a caption or label shows is computed here by :mod:`fourbar`, never typed.
+Every function returns a [`Figure`][fourbar.content.figures.Figure] (deterministic SVG text, alt
+text, caption); every number a caption or label shows is computed here by [`fourbar`][fourbar],
+never typed.
 
 Examples
 --------
@@ -551,7 +552,7 @@ def fig7_drag_link_parallel() -> Figure:
 @_styled
 def fig8_output_acceleration() -> Figure:
     """Fig. 8: θ̈₄ against theta1 at constant θ̇₁ = 10 rad/s, both modes, with the
-    extremes from :func:`fourbar.extrema.extrema` (Table IV) marked."""
+    extremes from [`fourbar.extrema.extrema`][fourbar.extrema.extrema] (Table IV) marked."""
     name = "fig8-output-acceleration"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 721)
@@ -656,7 +657,8 @@ def velocity_ratios() -> Figure:
 @_styled
 def io_curves() -> Figure:
     """The six v_i-v_j input-output equations (Eqs. 5-10) as plane algebraic curves: the zero
-    set of :func:`fourbar.algebraic.io_residual`, with each mode's sweep drawn over it."""
+    set of [`fourbar.algebraic.io_residual`][fourbar.algebraic.io_residual], with each mode's sweep
+    drawn over it."""
     name = "io-curves"
     lk = _paper()
     lim = 5.0
@@ -835,8 +837,9 @@ def centrodes() -> Figure:
 @_styled
 def circuit() -> Figure:
     """One circuit of the triple-rocker (7, 13, 8, 16), traced by
-    :func:`fourbar.kinematics.circuits.follow_circuit`: the motion passes the input's dead
-    centres, where the input's assembly mode changes (issue 11, item 4)."""
+    [`fourbar.kinematics.circuits.follow_circuit`][fourbar.kinematics.circuits.follow_circuit]: the
+    motion passes the input's dead centres, where the input's assembly mode changes (issue 11, item
+    4)."""
     name = "circuit"
     lk = Linkage(7.0, 13.0, 8.0, 16.0)
     path = follow_circuit(lk, 60.0, step=0.5)
@@ -981,8 +984,9 @@ def kennedy_number_lines() -> Figure:
 @_styled
 def rate_and_acceleration() -> Figure:
     """A cycle of the output at constant input speed: theta4-dot and theta4-ddot against
-    theta1 (mode minus), with the extremes of each from :func:`fourbar.extrema.extrema`
-    (Table III's ratio extremes times theta1-dot, Table IV's acceleration extremes)."""
+    theta1 (mode minus), with the extremes of each from
+    [`fourbar.extrema.extrema`][fourbar.extrema.extrema] (Table III's ratio extremes times
+    theta1-dot, Table IV's acceleration extremes)."""
     name = "rate-and-acceleration"
     lk = _paper()
     m = _table_iii(lk, TABLE_I_MODE)
@@ -1136,7 +1140,7 @@ def _containing(rom: list[tuple[float, float]] | None, angle: float):
 def six_grashof_classes() -> Figure:
     """The six Grashof classes, one example each, drawn at a pose with the ranges of motion
     of the input (theta1 at P14) and the output (theta4 at P34) shaded, from
-    :meth:`fourbar.Linkage.range_of_motion`."""
+    [`fourbar.Linkage.range_of_motion`][fourbar.linkage.Linkage.range_of_motion]."""
     from matplotlib.patches import Wedge
 
     name = "six-grashof-classes"
@@ -1187,7 +1191,8 @@ def six_grashof_classes() -> Figure:
 
 def _roots_of_ratio(lk: Linkage, i: int, j: int, mode: str) -> list[float]:
     """Input angles (degrees) where theta_i-dot/theta_j-dot = 0 in one mode: sign changes
-    of the sweep's ratio, refined by bisection on :func:`fourbar.analyze`."""
+    of the sweep's ratio, refined by bisection on
+    [`fourbar.analyze`][fourbar.kinematics.state.analyze]."""
     t = np.linspace(-180.0, 180.0, 721)
     r = sweep(lk, t, mode=mode).ratio(i, j)
     out = []

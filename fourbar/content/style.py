@@ -9,9 +9,9 @@ with ``<img>`` on a grey card in the light palette, and in the dark palette eith
 of at least 4.5:1 against the panel in both cases (tests/test_svg_readability.py computes it
 from the SVG). Muted ink (grids, construction lines) carries no text.
 
-Size. The book's column is about :data:`COLUMN_PX` CSS pixels wide at a 1280 px window; a
-figure no wider than :data:`MAX_WIDTH_IN` is shown at its natural size (1 pt = 4/3 px), so
-every font of at least :data:`MIN_FONT_PT` renders at 11 px or more.
+Size. The book's column is about `COLUMN_PX` CSS pixels wide at a 1280 px window; a
+figure no wider than `MAX_WIDTH_IN` is shown at its natural size (1 pt = 4/3 px), so
+every font of at least `MIN_FONT_PT` renders at 11 px or more.
 
 Determinism. SVG text is drawn as paths (``svg.fonttype = "path"``: no dependence on the
 reader's fonts, so it renders the same offline everywhere), ``svg.hashsalt`` is fixed per
@@ -126,7 +126,7 @@ def figure_style(name: str) -> Iterator[None]:
 
 @contextmanager
 def base_style() -> Iterator[None]:
-    """The figures' rcParams (for drawing; :func:`svg_text` adds the per-figure salt)."""
+    """The figures' rcParams (for drawing; `svg_text` adds the per-figure salt)."""
     with plt.rc_context(RC):
         yield
 

@@ -1,28 +1,25 @@
 """The kernel API: numeric kinematics on plain floats and numpy arrays, one function per idea.
 
 Other layers (content, assignments, the site, extrema) call these names and no private ones;
-lengths are passed as a tuple ``a = (a1, a2, a3, a4)`` (use :attr:`fourbar.Linkage.unit`, lengths
-of sum 1, so that no product of lengths overflows), angles in radians.
+lengths are passed as a tuple ``a = (a1, a2, a3, a4)`` (use
+[`fourbar.Linkage.unit`][fourbar.linkage.Linkage.unit], lengths of sum 1, so that no product of
+lengths overflows), angles in radians.
 
-=============================  =================================================================
-concept                        its one home
-=============================  =================================================================
-joint points from the driver   :func:`joint_points` (arrays), :func:`pose_one` (one pose)
-joint points from the angles   :func:`points_from_angles`
-all four angles                :func:`angles` (arrays), :func:`pose_one` (one pose)
-toggle / flat triangle         :func:`triangle_excess` (exact, scale-free: :data:`FLAT_TOL`)
-velocity basis m               :func:`basis` (arrays), :func:`basis_one` (one pose)
-rates, accelerations, jerk     :func:`derivatives` (any order, one pose), :func:`rates` (arrays)
-instant centres                :func:`icv_homogeneous` (arrays), :func:`icv_one` (one pose)
-Aronhold-Kennedy lines         :data:`KENNEDY_LINES`; d_XY :func:`signed_distance`,
-                               :func:`kennedy_distances`; ratios :func:`ratios_from_centres`
-collineation axis              :func:`collineation_axis`
-Grashof class, k1..k5, A1..D2  :func:`fourbar.linkage.grashof_class`,
-                               :func:`fourbar.linkage.freudenstein_k`,
-                               :func:`fourbar.linkage.io_factors`
-=============================  =================================================================
+| concept | its one home |
+|---|---|
+| joint points from the driver | `joint_points` (arrays), `pose_one` (one pose) |
+| joint points from the angles | `points_from_angles` |
+| all four angles | `angles` (arrays), `pose_one` (one pose) |
+| toggle / flat triangle | `triangle_excess` (exact, scale-free: `FLAT_TOL`) |
+| velocity basis m | `basis` (arrays), `basis_one` (one pose) |
+| rates, accelerations, jerk | `derivatives` (any order, one pose), `rates` (arrays) |
+| instant centres | `icv_homogeneous` (arrays), `icv_one` (one pose) |
+| Aronhold-Kennedy lines | `KENNEDY_LINES`; d_XY: `signed_distance`, `kennedy_distances` |
+| ratios from the centres | `ratios_from_centres` |
+| collineation axis | `collineation_axis` |
+| Grashof class, k1..k5, A1..D2 | `fourbar.linkage.grashof_class`, `freudenstein_k`, `io_factors` |
 
-The independent oracle in :mod:`fourbar.paper` and the closed-form baseline in
+The independent oracle in `fourbar.paper` and the closed-form baseline in
 ``scripts/bench.py`` deliberately do not use these: they are the checks.
 """
 

@@ -55,7 +55,8 @@ def _cross(p: NDArray, q: NDArray) -> NDArray:
 
 def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
     """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``, from
-    :func:`fourbar.kinematics.position.points_from_angles` (the one home of the joint points)."""
+    [`points_from_angles`][fourbar.kinematics.position.points_from_angles]
+    (the one home of the joint points)."""
     bx, by, cx, cy = points_from_angles(a, th)
     one = np.ones_like(bx)
     zero = np.zeros_like(bx)
@@ -73,10 +74,10 @@ def _cross3(p, q):
 
 
 def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float, float, float]]:
-    """:func:`icv_homogeneous` for one pose, in plain floats, from the joint points
-    ``pts = (bx, by, cx, cy)`` of P12 and P23: :func:`_meet`'s cross products written out with
-    the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the same values, bit for
-    bit, since x - 0 = x and 0 * y = 0)."""
+    """[`icv_homogeneous`][fourbar.kinematics.centres.icv_homogeneous] for one pose, in plain
+    floats, from the joint points ``pts = (bx, by, cx, cy)`` of P12 and P23: `_meet`'s cross
+    products written out with the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the
+    same values, bit for bit, since x - 0 = x and 0 * y = 0)."""
     bx, by, cx, cy = pts
     a4 = a[3]
     # P13: the coupler line P12 x P23 = (by - cy, cx - bx, bx cy - by cx) meets the ground line
@@ -98,7 +99,8 @@ def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float,
 
 
 def _line_direction_one(p, q) -> tuple[float, float]:
-    """:func:`line_direction` for one pair of homogeneous 3-tuples."""
+    """[`line_direction`][fourbar.kinematics.centres.line_direction] for one pair of homogeneous
+    3-tuples."""
     ln = _cross3(p, q)
     dx, dy = ln[1], -ln[0]
     if dx < 0 or (dx == 0 and dy < 0):
@@ -196,8 +198,9 @@ def kennedy_distances(
     """Signed distances d_XY between the three centres of each Aronhold-Kennedy line, for one
     pose (``th``: the four joint angles in radians). ``None`` where a centre is at infinity.
 
-    Keys are the line names of :data:`KENNEDY_LINES`; inner keys "XY" such as "P13P14".
-    The direction of each line is that of :func:`line_direction` through its two primary centres.
+    Keys are the line names of [`KENNEDY_LINES`][fourbar.kinematics.centres.KENNEDY_LINES]; inner
+    keys "XY" such as "P13P14". The direction of each line is that of
+    [`line_direction`][fourbar.kinematics.centres.line_direction] through its two primary centres.
     """
     c = icv_homogeneous(a, th) if c is None else c  # reuse the caller's centres
     out: dict[str, dict[str, float | None]] = {}

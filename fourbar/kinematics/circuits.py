@@ -1,19 +1,20 @@
 """Follow one circuit (branch) of a linkage's motion, through the dead centres of any driver.
 
 An *assembly mode* belongs to a pose and a driver: the orientation of the triangle of the
-three joints other than the driver's (:mod:`fourbar.kinematics.position`). A *circuit* belongs
-to a motion: the set of poses the linkage reaches without being taken apart, a closed curve
-in the space of joint angles. The two do not coincide. Where the driving joint reaches a dead
-centre (the end of its range, rate zero), the motion goes on (another joint keeps turning)
-while the driver reverses, and the pose passes from one of the driver's assembly modes to the
-other. A sweep of one driver in one mode therefore stops at the driver's dead centre; the
-circuit continues.
+three joints other than the driver's ([`fourbar.kinematics.position`][fourbar.kinematics.position]).
+A *circuit* belongs to a motion: the set of poses the linkage reaches without being taken apart, a
+closed curve in the space of joint angles. The two do not coincide. Where the driving joint reaches
+a dead centre (the end of its range, rate zero), the motion goes on (another joint keeps turning)
+while the driver reverses, and the pose passes from one of the driver's assembly modes to the other.
+A sweep of one driver in one mode therefore stops at the driver's dead centre; the circuit
+continues.
 
-:func:`follow_circuit` traces the circuit by continuation with the public :func:`solve` and
-:func:`analyze`: at every step it drives the allowed joint that turns fastest (so never a joint
-at its dead centre), advances that joint's angle by at most ``step`` degrees, and keeps of its two
-assembly modes the pose nearest the linear prediction. No joint moves more than ``step``
-degrees per step, which is the continuity the tests check against loop closure.
+[`follow_circuit`][fourbar.kinematics.circuits.follow_circuit] traces the circuit by continuation
+with the public [`solve`][fourbar.kinematics.position.solve] and
+[`analyze`][fourbar.kinematics.state.analyze]: at every step it drives the allowed joint that turns
+fastest (so never a joint at its dead centre), advances that joint's angle by at most ``step``
+degrees, and keeps of its two assembly modes the pose nearest the linear prediction. No joint moves
+more than ``step`` degrees per step, which is the continuity the tests check against loop closure.
 """
 
 from __future__ import annotations

@@ -59,9 +59,10 @@ def triangle_excess(d2, r1: float, r2, scale: float = 1.0):
 
     Returns ``(f1, f2, flat, out)``: ``f1 = (r1 + r2)^2 - d^2`` and ``f2 = d^2 - (r1 - r2)^2``
     (Heron's formula is 16 A^2 = f1 f2), and whether the triangle is flat (``|e| <=``
-    :data:`FLAT_TOL` ``* scale``) or cannot close (``e < -FLAT_TOL * scale``). The tests are on
-    f1 = e (2s - e) and f2 = e (2t + e) themselves (s = r1 + r2, t = |r1 - r2|), which are
-    monotonic in e, so no square root is taken and no area is compared with a fixed number.
+    [`FLAT_TOL`][fourbar.kinematics.position.FLAT_TOL] ``* scale``) or cannot close
+    (``e < -FLAT_TOL * scale``). The tests are on f1 = e (2s - e) and f2 = e (2t + e) themselves
+    (s = r1 + r2, t = |r1 - r2|), which are monotonic in e, so no square root is taken and no area
+    is compared with a fixed number.
     """
     s, t = r1 + r2, abs(r1 - r2)
     tol = FLAT_TOL * scale
@@ -74,7 +75,7 @@ def triangle_excess(d2, r1: float, r2, scale: float = 1.0):
 
 SHORT_BASE = 1e-4
 """Squared diagonal (relative to the size squared) below which the diagonal is recomputed
-without cancellation (:func:`_p_plus_qc`): a tall triangle on a short base amplifies the
+without cancellation (`_p_plus_qc`): a tall triangle on a short base amplifies the
 base's rounding by height / base."""
 
 
@@ -91,10 +92,11 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
     """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
     (+1: left of P->Q). Returns its x, y and whether the triangle is flat (a toggle).
 
-    With d^2 = |Q - P|^2 and Heron's 16 A^2 = f1 f2 (:func:`triangle_excess`), the apex is
-    X = P + k (Q - P) + g n with k = (r1^2 - r2^2 + d^2) / (2 d^2), g = sqrt(16 A^2) / (2 d^2)
-    and n the left normal of Q - P: one square root in all. A flat triangle (decided from the
-    sides, not the area) has g = 0 exactly; its apex still lies within FLAT_TOL of both circles.
+    With d^2 = |Q - P|^2 and Heron's 16 A^2 = f1 f2
+    ([`triangle_excess`][fourbar.kinematics.position.triangle_excess]), the apex is X = P + k (Q -
+    P) + g n with k = (r1^2 - r2^2 + d^2) / (2 d^2), g = sqrt(16 A^2) / (2 d^2) and n the left
+    normal of Q - P: one square root in all. A flat triangle (decided from the sides, not the area)
+    has g = 0 exactly; its apex still lies within FLAT_TOL of both circles.
     """
     dx = qx - px if dx is None else dx  # the caller's accurate base, if it has one
     dy = qy - py
@@ -136,7 +138,8 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None):
 
 
 def _points(a, th, driver: int, sigma: int):
-    """:func:`joint_points` and the two flatness decisions: ``(bx, by, cx, cy, toggle, fold)``.
+    """[`joint_points`][fourbar.kinematics.position.joint_points] and the two flatness decisions:
+    ``(bx, by, cx, cy, toggle, fold)``.
 
     ``toggle``: the triangle of the three joints other than the driver's is flat (the driver at
     a dead centre); ``fold``: the driver's own triangle (its two links and the diagonal opposite
@@ -189,8 +192,8 @@ def joint_points(
 ) -> tuple[NDArray, NDArray, NDArray, NDArray]:
     """Kernel: the moving joints P12 = (bx, by) and P23 = (cx, cy) from the driver's angle.
 
-    Raises :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion
-    (its ``index`` attribute is the position of the first such angle in ``th``, flattened).
+    Raises [`OutOfRangeError`][fourbar.errors.OutOfRangeError] if any angle is outside the range of
+    motion (its ``index`` attribute is the position of the first such angle in ``th``, flattened).
     """
     return _points(a, th, driver, sigma)[:4]
 
@@ -212,7 +215,7 @@ def points_from_angles(a: tuple[float, float, float, float], th):
 
 
 def _apex_one(px, py, r1, qx, qy, r2, side, scale, dx=None):
-    """:func:`_apex` for one triangle, in plain floats (the same arithmetic, no arrays)."""
+    """`_apex` for one triangle, in plain floats (the same arithmetic, no arrays)."""
     dx = qx - px if dx is None else dx
     dy = qy - py
     d2 = dx * dx + dy * dy
@@ -232,7 +235,8 @@ def _apex_one(px, py, r1, qx, qy, r2, side, scale, dx=None):
 
 
 def _excess_one(d2: float, r1: float, r2: float, scale: float):
-    """:func:`triangle_excess` for one triangle, in plain floats."""
+    """[`triangle_excess`][fourbar.kinematics.position.triangle_excess] for one triangle, in plain
+    floats."""
     s, t = r1 + r2, abs(r1 - r2)
     tol = FLAT_TOL * scale
     f1, f2 = s * s - d2, d2 - t * t
@@ -242,11 +246,12 @@ def _excess_one(d2: float, r1: float, r2: float, scale: float):
 
 
 def pose_one(a: tuple[float, float, float, float], th: float, driver: int, sigma: int):
-    """The single-configuration path of :func:`angles`: plain floats and :mod:`math`, the same
-    arithmetic as the array kernel (:func:`_points`, :func:`angles_from_points`).
+    """The single-configuration path of [`angles`][fourbar.kinematics.position.angles]: plain floats
+    and `math`, the same arithmetic as the array kernel (`_points`,
+    [`angles_from_points`][fourbar.kinematics.position.angles_from_points]).
 
     Returns ``([t1, t2, t3, t4], (bx, by, cx, cy), toggle, fold)``: joint angles in radians in
-    [0, 2 pi), the joint points, and the flatness decisions of :func:`_points`.
+    [0, 2 pi), the joint points, and the flatness decisions of `_points`.
     """
     a1, a2, a3, a4 = a
     scale = a1 + a2 + a3 + a4
@@ -331,8 +336,9 @@ def angles_from_points(
 def angles(a: tuple[float, float, float, float], th: NDArray, driver: int, sigma: int) -> NDArray:
     """Kernel: joint angles (radians, shape ``th.shape + (4,)``) from the driver's angle ``th``.
 
-    No validation beyond closure: the public :func:`solve` checks its inputs. Raises
-    :class:`~fourbar.errors.OutOfRangeError` if any angle is outside the range of motion.
+    No validation beyond closure: the public [`solve`][fourbar.kinematics.position.solve] checks its
+    inputs. Raises [`OutOfRangeError`][fourbar.errors.OutOfRangeError] if any angle is outside the
+    range of motion.
     """
     return angles_from_points(a, th, driver, *joint_points(a, th, driver, sigma))
 

@@ -13,8 +13,9 @@ the same system with a right-hand side, solved by Cramer's rule; its determinant
 vanishes exactly when the driving joint is at a dead centre.
 
 This module is the loop-closure route. The paper's algebraic route (Eqs. 11-20, 40-46) lives in
-:mod:`fourbar.algebraic` and the instant-centre route (Eqs. 21, 24-26) in
-:mod:`fourbar.kinematics.centres`; the tests hold the three against each other.
+[`fourbar.algebraic`][fourbar.algebraic] and the instant-centre route (Eqs. 21, 24-26) in
+[`fourbar.kinematics.centres`][fourbar.kinematics.centres]; the tests hold the three against each
+other.
 """
 
 from __future__ import annotations
@@ -57,7 +58,8 @@ def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
 
 
 def basis_one(a: tuple[float, float, float, float], th) -> list[float]:
-    """:func:`basis` for one pose (four floats, radians), in plain floats."""
+    """[`basis`][fourbar.kinematics.rates.basis] for one pose (four floats, radians), in plain
+    floats."""
     a1, a2, a3, a4 = a
     return [a2 * a3 * math.sin(th[2]), a3 * a4 * math.sin(th[3]), -a1 * a4 * math.sin(th[0]),
             a1 * a2 * math.sin(th[1])]
@@ -82,16 +84,22 @@ def derivatives(
 
     Parameters
     ----------
-    a : the link lengths
-    pts : (bx, by, cx, cy), the joint points P12 and P23 of the pose
-    m : the velocity basis of the pose (:func:`basis_one`)
-    driver : 1..4
-    given : the driver's derivatives (theta_d', theta_d'', ...); one output order each.
+    a : tuple of float
+        The link lengths.
+    pts : tuple of float
+        ``(bx, by, cx, cy)``, the joint points P12 and P23 of the pose.
+    m : list of float
+        The velocity basis of the pose ([`basis_one`][fourbar.kinematics.rates.basis_one]).
+    driver : int
+        1..4.
+    given : sequence of float
+        The driver's time derivatives (rate, acceleration, ...); one output order each.
 
     Returns
     -------
-    list of [theta1^(n), ..., theta4^(n)] for n = 1..len(given). At a dead centre (m_d = 0)
-    the division gives infinities: callers flag it first.
+    list
+        ``[theta1^(n), ..., theta4^(n)]`` for n = 1..len(given). At a dead centre (m_d = 0)
+        the division gives infinities: callers flag it first.
     """
     bx, by, cx, cy = pts
     d = driver - 1
@@ -167,15 +175,18 @@ def rates(
 
     Parameters
     ----------
-    a : link lengths (a1, a2, a3, a4)
-    th : ndarray (..., 4), joint angles in radians (from :func:`position.angles`)
-    driver : 1..4, the joint whose rate ``omega`` (rad/s) and acceleration ``alpha`` (rad/s^2)
+    a : tuple of float
+        Link lengths (a1, a2, a3, a4).
+    th : ndarray (..., 4)
+        Joint angles in radians (from [`angles`][fourbar.kinematics.position.angles]).
+    driver : int
+        1..4, the joint whose rate ``omega`` (rad/s) and acceleration ``alpha`` (rad/s^2)
         are given.
 
     Returns
     -------
     omega, alpha, m : ndarrays (..., 4)
-        Joint rates theta_i', theta_i'' and the velocity basis. Where m[driver] is 0 (the
+        Joint rates, joint accelerations and the velocity basis. Where m[driver] is 0 (the
         driver at a dead centre) omega and alpha are inf or nan: callers flag it.
     """
     a1, a2, a3, _ = a
@@ -198,8 +209,9 @@ def rates_from_points(
     alpha: NDArray | float,
     out: tuple[NDArray, NDArray, NDArray] | None = None,
 ) -> tuple[NDArray, NDArray, NDArray]:
-    """:func:`rates` from the joint points P12 = (bx, by), P23 = (cx, cy): the rows of J are
-    the links' vectors themselves (r1 = -y components, r2 = x components), so no trigonometry."""
+    """[`rates`][fourbar.kinematics.rates.rates] from the joint points P12 = (bx, by), P23 = (cx,
+    cy): the rows of J are the links' vectors themselves (r1 = -y components, r2 = x components), so
+    no trigonometry."""
     a4 = a[3]
     r1 = (-by, by - cy, cy)
     r2 = (bx, cx - bx, a4 - cx)
@@ -214,9 +226,9 @@ def rates_from_rows(
     alpha: NDArray | float,
     out: tuple[NDArray, NDArray, NDArray | None] | None = None,
 ) -> tuple[NDArray, NDArray, NDArray | None]:
-    """:func:`rates` from the two rows of J (d/dpsi of the loop's x and y):
-    r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos psi4).
-    Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given
+    """[`rates`][fourbar.kinematics.rates.rates] from the two rows of J (d/dpsi of the loop's x and
+    y): r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos
+    psi4). Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given
     (``m`` may be None there: the basis is then not computed)."""
     n = (
         r1[1] * r2[2] - r1[2] * r2[1],
@@ -261,7 +273,8 @@ def rates_from_rows(
 
 def _mul(u: NDArray | float, v: NDArray | float) -> NDArray | float:
     """u * v, or a scalar 0.0 when either is a float zero (no array pass). Callers pass
-    Python floats for scalars (0-d arrays are converted by :func:`fourbar.sweep`)."""
+    Python floats for scalars (0-d arrays are converted by
+    [`fourbar.sweep`][fourbar.kinematics.state.sweep])."""
     if (u.__class__ is float and u == 0.0) or (v.__class__ is float and v == 0.0):
         return 0.0
     return u * v

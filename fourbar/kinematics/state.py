@@ -1,5 +1,6 @@
-"""The public layer: one configuration (:func:`analyze`) or a vectorized sweep (:func:`sweep`),
-validated, with singular poses flagged rather than hidden."""
+"""The public layer: one configuration ([`analyze`][fourbar.kinematics.state.analyze]) or a
+vectorized sweep ([`sweep`][fourbar.kinematics.state.sweep]), validated, with singular poses flagged
+rather than hidden."""
 
 from __future__ import annotations
 
@@ -28,7 +29,8 @@ from fourbar.kinematics.rates import basis, basis_one, derivatives, rates_from_p
 from fourbar.linkage import Linkage, _check_joint
 
 SWEEP_BLOCK = 8192
-"""Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2)."""
+"""Angles per block of [`sweep`][fourbar.kinematics.state.sweep] (a few dozen float64 temporaries of
+this length fit in L2)."""
 
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
 """Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'."""
@@ -82,11 +84,12 @@ class State:
         The six instant centres; ``None`` for a centre at infinity.
     kennedy : dict[str, dict[str, float | None]]
         Signed distances d_XY along each Aronhold-Kennedy line (see
-        :func:`fourbar.kinematics.centres.kennedy_distances` for the direction convention).
+        [`kennedy_distances`][fourbar.kinematics.centres.kennedy_distances]
+        for the direction convention).
     collineation : dict | None
         The collineation axis through P13 and P24 (a point and a unit direction).
     flags : list[str]
-        Singular features of the pose; see :data:`FLAG_DOC`.
+        Singular features of the pose; see [`FLAG_DOC`][fourbar.kinematics.state.FLAG_DOC].
 
     ``v``, ``kennedy`` and ``collineation`` are computed on first use (most callers never
     read them, and one configuration is the call people wait for).
@@ -103,7 +106,8 @@ class State:
     flags: list[str] = field(default_factory=list)
     _hom: dict | None = field(default=None, repr=False, compare=False)
     """the six centres as homogeneous points on unit lengths, and the size they scale by:
-    what :attr:`kennedy` and :attr:`collineation` are computed from, on first use"""
+    what [`kennedy`][fourbar.kinematics.state.State.kennedy] and
+    [`collineation`][fourbar.kinematics.state.State.collineation] are computed from, on first use"""
     _size: float = field(default=1.0, repr=False, compare=False)
 
     @cached_property
@@ -153,7 +157,7 @@ _PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
 
 
 def _wrap360_one(x: float) -> float:
-    """:func:`wrap360` for one float."""
+    """[`wrap360`][fourbar.kinematics.position.wrap360] for one float."""
     if 0.0 <= x < 360.0:
         return x
     x %= 360.0
@@ -161,7 +165,7 @@ def _wrap360_one(x: float) -> float:
 
 
 def _half_angle_one(t: float) -> float:
-    """:func:`half_angle` for one angle in [0, 360) degrees."""
+    """[`half_angle`][fourbar.kinematics.position.half_angle] for one angle in [0, 360) degrees."""
     if t == 180.0:
         return math.inf
     if t == 90.0:
@@ -208,10 +212,11 @@ def analyze(
     """Positions, the twelve velocity ratios, instant centres, rates and accelerations of one
     configuration.
 
-    This is the single-configuration path: plain floats and :mod:`math` throughout
-    (:func:`~fourbar.kinematics.position.pose_one`, :func:`~fourbar.kinematics.rates.derivatives`,
-    :func:`~fourbar.kinematics.centres.icv_one`), the same arithmetic as the array kernels of
-    :func:`sweep`, with which it agrees to rounding.
+    This is the single-configuration path: plain floats and `math` throughout
+    ([`pose_one`][fourbar.kinematics.position.pose_one],
+    [`derivatives`][fourbar.kinematics.rates.derivatives],
+    [`icv_one`][fourbar.kinematics.centres.icv_one]), the same arithmetic as the array kernels of
+    [`sweep`][fourbar.kinematics.state.sweep], with which it agrees to rounding.
 
     Parameters
     ----------
@@ -221,7 +226,7 @@ def analyze(
     driver : {1, 2, 3, 4}
         Which joint drives (default the input, theta1).
     mode : {"minus", "plus"}
-        Assembly mode (see :mod:`fourbar.kinematics.position`).
+        Assembly mode (see [`fourbar.kinematics.position`][fourbar.kinematics.position]).
     omega, alpha : float
         The driver's rate theta_driver' (rad/s) and acceleration theta_driver'' (rad/s^2).
 
@@ -318,9 +323,9 @@ SMALL_SWEEP = 32
 
 
 def _small_sweep(a, t, driver, sigma, w, al, degrees_out):
-    """A short sweep by :func:`~fourbar.kinematics.position.pose_one` and
-    :func:`~fourbar.kinematics.rates.derivatives`, or None (the array path then decides) when
-    an angle is out of range, singular or at a toggle, or the rates are arrays."""
+    """A short sweep by [`pose_one`][fourbar.kinematics.position.pose_one] and
+    [`derivatives`][fourbar.kinematics.rates.derivatives], or None (the array path then decides)
+    when an angle is out of range, singular or at a toggle, or the rates are arrays."""
     if np.ndim(w) or np.ndim(al):
         return None
     w, al = float(w), float(al)
@@ -367,7 +372,8 @@ class Sweep:
 
     @cached_property
     def m(self) -> NDArray:
-        """The velocity basis (see :func:`fourbar.kinematics.rates.basis`)."""
+        """The velocity basis (see
+        [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis])."""
         return basis(self.linkage.unit, np.radians(self.theta) if self.degrees else self.theta)
 
     @property

@@ -1,2 +1,2 @@
-"""The paper as data (:mod:`fourbar.paper.printed`) and its verification
-(:mod:`fourbar.paper.verify`): printed vs derived vs computed."""
+"""The paper as data ([`fourbar.paper.printed`][fourbar.paper.printed]) and its verification
+([`fourbar.paper.verify`][fourbar.paper.verify]): printed vs derived vs computed."""

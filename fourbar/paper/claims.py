@@ -2,7 +2,7 @@
 
 ``eq32_roots()``: what is true of Eq. (32)'s critical values; ``by_verdict("transcription")``:
 the report's items with one verdict. Freudenstein's Eq. (39) is analysed in
-:mod:`fourbar.paper.freudenstein` (``eq39_analysis``).
+`fourbar.paper.freudenstein` (``eq39_analysis``).
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 the rate identities (13), (14), (41) by numerical differentiation of positions only, and the
 parallel-coupler conditions (33), (34), (36), (37) at poses found from the coupler's direction.
 
-Everything here uses loop-closure positions of :func:`fourbar.paper.geometry.pose` in mpmath
+Everything here uses loop-closure positions of `fourbar.paper.geometry.pose` in mpmath
 (30 digits); no rate formula, no sympy, no fourbar core.
 """
 

@@ -1,7 +1,7 @@
 """Human labels for the verification report's items, and plain-text math for its evidence.
 
 ``label("eq30.thd3_thd2")`` is ``"Eq. (30): thetadot3/thetadot2"``, never an internal key;
-:func:`plain` turns sympy's string syntax (``a1**2*a3``) into plain math (``a1^2 a3``).
+`plain` turns sympy's string syntax (``a1**2*a3``) into plain math (``a1^2 a3``).
 """
 
 from __future__ import annotations
@@ -43,7 +43,8 @@ def label(item_id: str, titles: dict[str, str] | None = None) -> str:
     item_id : str
         The item's id (``"eq18"``, ``"eq29.2"``, ``"eq30.thd3_thd2"``, ``"table1.d_P13P12"``).
     titles : dict, optional
-        {equation id: title} from :func:`fourbar.symbolic.equations`, used for whole equations.
+        {equation id: title} from [`fourbar.symbolic.equations`][fourbar.symbolic.equations], used
+        for whole equations.
     """
     titles = titles or {}
     if item_id == "coef":

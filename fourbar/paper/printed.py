@@ -1,10 +1,11 @@
 """The paper's equations and table cells exactly as printed (typos kept), transcribed as data.
 
 Source: Hayes, Rotzoll, Iraei, Nichol, Bucciol, "Algebraic Differential Kinematics of Planar 4R
-Linkages" (2021). Nothing here is trusted: :mod:`fourbar.paper.verify` checks every entry.
+Linkages" (2021). Nothing here is trusted: [`fourbar.paper.verify`][fourbar.paper.verify] checks
+every entry.
 
 Each equation entry has ``lhs`` and ``rhs`` as sympy-parsable strings in the names of
-:mod:`fourbar.symbolic.symbols` (``vd1`` = dotted v_1, ``thd1`` = dotted theta_1, ``th2abs`` =
+`fourbar.symbolic.symbols` (``vd1`` = dotted v_1, ``thd1`` = dotted theta_1, ``th2abs`` =
 the paper's theta'_2, ``pm`` = the +- sign, ``d_P13P14`` = directed distance, generic index
 ``v_i``/``vdot_i``/``thetadot_i``...), ``latex`` (the printed LaTeX) and ``note`` (what the
 transcription had to interpret). An equation printed as a bare expression has ``rhs = "0"``.

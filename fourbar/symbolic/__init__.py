@@ -9,16 +9,16 @@ Public API (cheap to import: sympy is imported only when a derivation has to run
     symbolic.ids()              # the ids, in equation order
     symbolic.cache_dir()        # where the cache lives
 
-Each record of :func:`equations` has ``id``, ``number``, ``title``, ``lhs``/``rhs`` (sympy
-strings in the names of :mod:`fourbar.symbolic.symbols`), ``latex``, ``steps`` (the
-derivation) and ``facts`` (extra results such as the degree of Eq. 32). Ids are ``"eqN"`` for
+Each record of [`equations`][fourbar.symbolic.equations] has ``id``, ``number``, ``title``,
+``lhs``/``rhs`` (sympy strings in the names of `fourbar.symbolic.symbols`), ``latex``, ``steps``
+(the derivation) and ``facts`` (extra results such as the degree of Eq. 32). Ids are ``"eqN"`` for
 the paper's Eq. (N) and ``"coef"`` for the definitions of A..D2 printed with Eq. (5).
 
-Every LaTeX string is printed from sympy expressions (:class:`fourbar.symbolic.render.
-PaperPrinter` and the polynomial printers of :mod:`fourbar.symbolic.render`); sums too wide
-for one line are broken into ``aligned`` lines at top-level terms. The disk cache lives in a
-private directory and each entry is checked by its content hash: a damaged entry is
-recomputed, with one line on stderr that says so (:mod:`fourbar.symbolic.cache`).
+Every LaTeX string is printed from sympy expressions (`PaperPrinter` and the polynomial
+printers of `fourbar.symbolic.render`); sums too wide for one line are broken into ``aligned``
+lines at top-level terms. The disk cache lives in a private directory and each entry is checked
+by its content hash: a damaged entry is recomputed, with one line on stderr that says so
+(`fourbar.symbolic.cache`).
 """
 
 from __future__ import annotations
@@ -43,7 +43,8 @@ _RECORD_KEYS = {"id", "number", "title", "lhs", "rhs", "latex", "steps", "facts"
 
 
 def _valid_equations(data: Any) -> bool:
-    """The shape of a cached :func:`equations` result (a damaged entry is recomputed)."""
+    """The shape of a cached [`equations`][fourbar.symbolic.equations] result (a damaged entry is
+    recomputed)."""
     return isinstance(data, dict) and bool(data) and all(
         isinstance(k, str) and isinstance(v, dict) and set(v) >= _RECORD_KEYS
         and v["id"] == k and isinstance(v["latex"], str) and isinstance(v["number"], int)

@@ -10,7 +10,7 @@ Each entry is an envelope ``{"format", "name", "key", "sha256", "payload"}``: on
 SHA-256 of the canonical JSON of the payload, the name and the key must match, and an optional
 ``validate`` callback must accept the payload. A damaged entry is reported with one line on
 stderr and ``None`` is returned, so the caller recomputes (and overwrites it). Writes are
-atomic (temporary file, then :func:`os.replace`). No sympy import here.
+atomic (temporary file, then `os.replace`). No sympy import here.
 """
 
 from __future__ import annotations

@@ -48,7 +48,7 @@ def aronhold_kennedy(eq_id: str) -> Derived:
     """One of Eqs. (21), (24)-(26) from the velocity composition along its line.
 
     A rotation at rate w about pivot P moves the point of the line at coordinate s with normal
-    velocity w (s - s_P). The ICV named in :data:`AK_LINES` has zero velocity in the relative
+    velocity w (s - s_P). The ICV named in `AK_LINES` has zero velocity in the relative
     motion, which fixes the ratio; it is then written in the directed distances d_XY, d_YZ of
     the printed form (s_X = 0, s_Y = d_XY, s_Z = d_XY + d_YZ)."""
     spec = AK_LINES[eq_id]

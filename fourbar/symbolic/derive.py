@@ -1,4 +1,5 @@
-"""Run every derivation (imports sympy): the cold path behind :mod:`fourbar.symbolic`."""
+"""Run every derivation (imports sympy): the cold path behind
+[`fourbar.symbolic`][fourbar.symbolic]."""
 
 from __future__ import annotations
 
@@ -21,5 +22,5 @@ def derive_all() -> list[Derived]:
 
 
 def derive_json() -> dict[str, dict[str, Any]]:
-    """:func:`derive_all` as a JSON-ready dict keyed by id."""
+    """`derive_all` as a JSON-ready dict keyed by id."""
     return {r.id: r.to_json() for r in derive_all()}

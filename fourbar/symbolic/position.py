@@ -261,7 +261,7 @@ def io_factored() -> dict[tuple[int, int], sp.Expr]:
 
 
 def io_equations() -> list[Derived]:
-    """Eqs. (5)-(10) as :class:`Derived` records."""
+    """Eqs. (5)-(10) as `Derived` records."""
     recs = []
     for pair, expr in sorted(io_factored().items(), key=lambda kv: IO_NUMBER[kv[0]]):
         n = IO_NUMBER[pair]

@@ -22,7 +22,7 @@ class Derived:
         Short description.
     lhs, rhs : sympy.Expr
         The derived equation in the paper's symbols (A1..D2 kept as symbols; see
-        :data:`fourbar.symbolic.symbols.FACTORS`).
+        `fourbar.symbolic.symbols.FACTORS`).
     latex : str
         Display LaTeX with ``\\tag{N}``.
     steps : list of str

@@ -1,6 +1,6 @@
 """Deterministic LaTeX rendering of the derived equations in the paper's notation.
 
-Polynomials are printed term by term in one fixed order (see :func:`monomial_key`), so the
+Polynomials are printed term by term in one fixed order (see `monomial_key`), so the
 same expression always gives the same bytes, whatever the hash seed.
 """
 
@@ -12,7 +12,7 @@ from sympy.printing.latex import LatexPrinter
 from fourbar.symbolic.symbols import LATEX_NAMES, VD, VDD, pm
 
 MAX_WIDTH = 60
-"""Widest line of a display, in rendered characters (see :func:`width`); longer sums are
+"""Widest line of a display, in rendered characters (see `width`); longer sums are
 broken into ``aligned`` lines at top-level + and - (issue 14)."""
 
 
@@ -24,7 +24,7 @@ def tex(expr: sp.Expr) -> str:
 class PaperPrinter(LatexPrinter):
     """sympy's LaTeX printer in the paper's notation and term order.
 
-    Sums built by :func:`add` keep their order, so ``1 + v_i^2`` is not turned into
+    Sums built by `add` keep their order, so ``1 + v_i^2`` is not turned into
     ``v_i^2 + 1``; other sums and products use sympy's order; ``cos theta`` of a bare symbol is
     printed without parentheses; a term carrying the symbol ``pm`` gets a leading ``\\pm``."""
 
@@ -82,7 +82,7 @@ class PaperPrinter(LatexPrinter):
 
 
 def ptex(expr: sp.Expr) -> str:
-    """LaTeX of ``expr`` by :class:`PaperPrinter`."""
+    """LaTeX of ``expr`` by `PaperPrinter`."""
     return PaperPrinter().doprint(expr)
 
 
@@ -96,7 +96,7 @@ def add(*terms: sp.Expr) -> sp.Expr:
 
 
 def equation(lhs: sp.Expr, rhs: sp.Expr) -> str:
-    """``lhs = rhs`` printed by :class:`PaperPrinter`."""
+    """``lhs = rhs`` printed by `PaperPrinter`."""
     return f"{ptex(lhs)} = {ptex(rhs)}"
 
 
@@ -259,7 +259,7 @@ def poly(expr: sp.Expr, gens: tuple[sp.Symbol, ...]) -> str:
 
 
 def poly_terms(expr: sp.Expr, gens: tuple[sp.Symbol, ...]) -> list[tuple[int, str]]:
-    """The (sign, LaTeX) terms of :func:`poly`."""
+    """The (sign, LaTeX) terms of `poly`."""
     p = sp.Poly(sp.expand(expr), *gens)
     terms = []
     for monom, coeff in sorted(p.terms(), key=lambda mc: monomial_key(mc[0], gens)):
@@ -277,13 +277,13 @@ def poly_terms(expr: sp.Expr, gens: tuple[sp.Symbol, ...]) -> list[tuple[int, st
 
 def grouped(expr: sp.Expr, outer: tuple[sp.Symbol, ...], inner: tuple[sp.Symbol, ...]) -> str:
     """A polynomial in the rates ``outer`` whose coefficients are polynomials in ``inner``:
-    each coefficient is printed with :func:`poly`, bracketed when it has several terms."""
+    each coefficient is printed with `poly`, bracketed when it has several terms."""
     return _join(grouped_terms(expr, outer, inner))
 
 
 def grouped_terms(expr: sp.Expr, outer: tuple[sp.Symbol, ...], inner: tuple[sp.Symbol, ...]
                   ) -> list[tuple[int, str]]:
-    """The (sign, LaTeX) terms of :func:`grouped`."""
+    """The (sign, LaTeX) terms of `grouped`."""
     p = sp.Poly(sp.expand(expr), *outer)
     terms = []
     for monom, coeff in sorted(p.terms(), key=lambda mc: monomial_key(mc[0], outer)):
@@ -304,7 +304,7 @@ def grouped_terms(expr: sp.Expr, outer: tuple[sp.Symbol, ...], inner: tuple[sp.S
 
 
 def leading_sign(expr: sp.Expr, gens: tuple[sp.Symbol, ...]) -> int:
-    """Sign of the numeric factor of the first term in :func:`poly` order."""
+    """Sign of the numeric factor of the first term in `poly` order."""
     p = sp.Poly(sp.expand(expr), *gens)
     monom, coeff = sorted(p.terms(), key=lambda mc: monomial_key(mc[0], gens))[0]
     return -1 if sp.sympify(coeff).as_coeff_Mul()[0] < 0 else 1

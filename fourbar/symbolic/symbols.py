@@ -2,7 +2,7 @@
 
 Plain ASCII names are used for the symbols (``a1``, ``v1``, ``vd1`` for the dotted v_1,
 ``vdd1`` for the double-dotted v_1, ``th1``/``thd1``/``thdd1`` for theta_1 and its
-derivatives); :data:`LATEX_NAMES` maps each to the paper's LaTeX.
+derivatives); `LATEX_NAMES` maps each to the paper's LaTeX.
 """
 
 from __future__ import annotations
@@ -73,8 +73,8 @@ LATEX_NAMES: dict[sp.Symbol, str] = _latex_names()
 """LaTeX for every symbol above (the paper's notation)."""
 
 NAMESPACE: dict[str, sp.Basic] = {s.name: s for s in LATEX_NAMES}
-"""Namespace for :func:`sympy.sympify` of the strings stored in the cache and in
-:mod:`fourbar.paper.printed`."""
+"""Namespace for `sympy.sympify` of the strings stored in the cache and in
+[`fourbar.paper.printed`][fourbar.paper.printed]."""
 NAMESPACE["t"] = t
 
 

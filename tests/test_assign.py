@@ -108,11 +108,12 @@ def test_centre_exercise_matches_table_I():
 
 def test_extreme_exercise_matches_table_III():
     ans = answers("extreme-ratios")
-    # Table III: (theta4'/theta1')_2 = 1.7411 at -11.7026 deg, _1 = 0.7014 at -154.3136 deg
+    # Table III: (thetadot4/thetadot1)_2 = 1.7411 at -11.7026 deg, _1 = 0.7014 at -154.3136 deg
+    # (driver angles in (-180, 180], as the table prints them and the notation page states)
     assert ans["ratio_max"] == pytest.approx(1.7411, abs=5e-5)
-    assert ans["theta1_max"] == pytest.approx(360 - 11.7026, abs=5e-5)
+    assert ans["theta1_max"] == pytest.approx(-11.7026, abs=5e-5)
     assert ans["ratio_min"] == pytest.approx(0.7014, abs=5e-5)
-    assert ans["theta1_min"] == pytest.approx(360 - 154.3136, abs=5e-5)
+    assert ans["theta1_min"] == pytest.approx(-154.3136, abs=5e-5)
 
 
 def test_acceleration_exercise_by_finite_differences():

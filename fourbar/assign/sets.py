@@ -9,7 +9,10 @@ givens, the function that computes the answer with [`fourbar`][fourbar], the uni
 same definition with [`exercise`][fourbar.assign.sets.exercise]; ``fourbar assignment`` draws a
 variant per student from it.
 
-Text is plain Unicode (θ₁, θ₄′, θ₄″) so a prompt reads the same in Markdown, HTML and Moodle.
+Text is plain Unicode in the book's notation (θ₁, θ̇₄ for a rate, θ̈₄ for an acceleration, φ₂
+for the absolute coupler angle; the notation page) so a prompt reads the same in Markdown, HTML
+and Moodle. Angles asked for are pose angles in [0°, 360°) and driver angles of extremes in
+(−180°, 180°], as the notation page states; any angle equal modulo 360° is accepted.
 """
 
 from __future__ import annotations
@@ -109,11 +112,12 @@ def _position_steps(w: Work) -> list[str]:
 
 
 def _basis_steps(w: Work) -> list[str]:
-    n1, n2, n3 = w.m
+    # the lecture's names m1, n2, m4 (Lecture 3, the notation page)
+    m1, n2, m4 = w.m
     return [
-        f"Velocity basis from the loop closure: n₁ = a₂a₃ sin θ₃ = {fmt(n1)}, "
-        f"n₂ = a₁a₃ sin(θ₄ − θ₁) = {fmt(n2)}, n₃ = a₁a₂ sin θ₂ = {fmt(n3)}; the joint rates "
-        f"(θ₁′, θ₂′, θ₃′, θ₄′) are proportional to (n₁, n₂ − n₁, n₃ − n₂, n₃).",
+        f"Velocity basis from the loop closure: m₁ = a₂a₃ sin θ₃ = {fmt(m1)}, "
+        f"n₂ = a₁a₃ sin(θ₄ − θ₁) = {fmt(n2)}, m₄ = a₁a₂ sin θ₂ = {fmt(m4)}; the joint rates "
+        f"(θ̇₁, θ̇₂, θ̇₃, θ̇₄) are proportional to (m₁, n₂ − m₁, m₄ − n₂, m₄).",
     ]
 
 
@@ -125,13 +129,12 @@ def _r(i: int) -> Callable[[Work], float]:
 
 
 def _velocity_steps(w: Work) -> list[str]:
-    n1, n2, n3 = w.m
     st = w.state
     return _position_steps(w) + _basis_steps(w) + [
-        f"θ₄′/θ₁′ = n₃/n₁ = a₁ sin θ₂ / (a₃ sin θ₃) = {fmt(st.ratios[4, 1])}.",
-        f"θ₃′/θ₁′ = (n₃ − n₂)/n₁ = {fmt(st.ratios[3, 1])}.",
-        f"θ₂′/θ₁′ = (n₂ − n₁)/n₁ = {fmt(st.ratios[2, 1])}.",
-        f"θ₄′ = (θ₄′/θ₁′) θ₁′ = {fmt(st.ratios[4, 1])} × {fmt_len(w.omega1)} = "
+        f"θ̇₄/θ̇₁ = m₄/m₁ = a₁ sin θ₂ / (a₃ sin θ₃) = {fmt(st.ratios[4, 1])}.",
+        f"θ̇₃/θ̇₁ = (m₄ − n₂)/m₁ = {fmt(st.ratios[3, 1])}.",
+        f"θ̇₂/θ̇₁ = (n₂ − m₁)/m₁ = {fmt(st.ratios[2, 1])}.",
+        f"θ̇₄ = (θ̇₄/θ̇₁) θ̇₁ = {fmt(st.ratios[4, 1])} × {fmt_len(w.omega1)} = "
         f"{fmt(st.omega[4])} rad/s.",
     ]
 
@@ -145,20 +148,20 @@ VELOCITY = ProblemSet(
     name="velocity",
     title="Velocity ratios",
     lecture="lectures/03-velocity.md",
-    intro="The input link a₁ turns at the constant rate θ₁′ = {omega1} rad/s.",
+    intro="The input link a₁ turns at the constant rate θ̇₁ = {omega1} rad/s.",
     default={"links": [5.0, 6.0, 8.0, 2.0], "theta1": 45.0, "mode": "minus", "omega1": 10.0,
              "alpha1": 0.0},
     given=("links", "theta1", "mode", "omega1"),
     questions=(
         Question("theta4", "The output angle θ₄ of a₃ at P₃₄, in [0°, 360°).",
                  lambda w: w.state.theta[4], "°", tol_abs=0.05, angle=True),
-        Question("ratio41", "The velocity ratio θ₄′/θ₁′ (signed).", _r(4),
+        Question("ratio41", "The velocity ratio θ̇₄/θ̇₁ (signed).", _r(4),
                  tol_abs=0.002, tol_rel=0.002),
-        Question("ratio31", "The velocity ratio θ₃′/θ₁′ of the output joint P₂₃ (signed).",
+        Question("ratio31", "The velocity ratio θ̇₃/θ̇₁ of the output joint P₂₃ (signed).",
                  _r(3), tol_abs=0.002, tol_rel=0.002),
-        Question("ratio21", "The velocity ratio θ₂′/θ₁′ of the coupler joint P₁₂ (signed).",
+        Question("ratio21", "The velocity ratio θ̇₂/θ̇₁ of the coupler joint P₁₂ (signed).",
                  _r(2), tol_abs=0.002, tol_rel=0.002),
-        Question("omega4", "The output rate θ₄′ when θ₁′ = {omega1} rad/s.",
+        Question("omega4", "The output rate θ̇₄ when θ̇₁ = {omega1} rad/s.",
                  lambda w: w.state.omega[4], "rad/s", tol_abs=0.01, tol_rel=0.002),
     ),
     steps=_velocity_steps,
@@ -185,7 +188,7 @@ def _centre_steps(w: Work) -> list[str]:
         f"P₁₂P₂₃ (the coupler): P₁₃ = ({fmt(x13)}, {fmt(y13)}).",
         "P₂₄ lies on the line P₁₄P₁₂ (link a₁) and on the line P₃₄P₂₃ (link a₃): "
         f"P₂₄ = ({fmt(x24)}, {fmt(y24)}).",
-        "P₁₃ moves with a₁ and with a₃: θ₁′ · x₁₃ = θ₄′ · (x₁₃ − a₄), so θ₄′/θ₁′ = "
+        "P₁₃ moves with a₁ and with a₃: θ̇₁ · x₁₃ = θ̇₄ · (x₁₃ − a₄), so θ̇₄/θ̇₁ = "
         f"x₁₃/(x₁₃ − a₄) = {fmt(x13)}/({fmt(x13)} − {fmt_len(a4)}) = {fmt(st.ratios[4, 1])} "
         "(Freudenstein's theorem, Eq. 21).",
     ]
@@ -212,7 +215,7 @@ CENTRES = ProblemSet(
                  "to the ground).", _icv("P24", 0), tol_abs=0.01, tol_rel=0.002),
         Question("P24_y", "The y-coordinate of P₂₄.", _icv("P24", 1), tol_abs=0.01,
                  tol_rel=0.002),
-        Question("ratio41", "The velocity ratio θ₄′/θ₁′ from the positions of P₁₃, P₁₄ and P₃₄.",
+        Question("ratio41", "The velocity ratio θ̇₄/θ̇₁ from the positions of P₁₃, P₁₄ and P₃₄.",
                  _r(4), tol_abs=0.002, tol_rel=0.002),
     ),
     steps=_centre_steps,
@@ -223,22 +226,32 @@ CENTRES = ProblemSet(
 # -- extreme ratios (lecture 5) -----------------------------------------------------------------
 
 
+def half_turn(deg: float) -> float:
+    """A driver angle in (-180, 180] degrees, the range of the text, Table III and
+    ``fourbar extrema`` (the notation page)."""
+    r = math.remainder(deg, 360.0)
+    return 180.0 if r == -180.0 else r + 0.0
+
+
 def _ext(which: str, key: str) -> Callable[[Work], float]:
+    if key == "theta1":
+        return lambda w: half_turn(w.extreme(which)["theta1"])
     return lambda w: w.extreme(which)[key]
 
 
 def _extreme_steps(w: Work) -> list[str]:
-    rows = "; ".join(f"θ₁ = {fmt(e['theta1'])}°: θ₄′/θ₁′ = {fmt(e['ratio'])}, "
-                     f"x₁₃ = {fmt(e['P13'])}" for e in w.ratio_extrema)
+    ordered = sorted(w.ratio_extrema, key=lambda e: half_turn(e["theta1"]))
+    rows = "; ".join(f"θ₁ = {fmt(half_turn(e['theta1']))}°: θ̇₄/θ̇₁ = {fmt(e['ratio'])}, "
+                     f"x₁₃ = {fmt(e['P13'])}" for e in ordered)
     hi, lo = w.extreme("max"), w.extreme("min")
     return [
-        "θ₄′/θ₁′ = x₁₃/(x₁₃ − a₄) with P₁₃ = (x₁₃, 0) on the ground line, so the ratio is "
+        "θ̇₄/θ̇₁ = x₁₃/(x₁₃ − a₄) with P₁₃ = (x₁₃, 0) on the ground line, so the ratio is "
         "extreme exactly where x₁₃ is: dx₁₃/dθ₁ = 0 along the motion (Eq. 32; there the "
         "collineation axis P₁₃P₂₄ is perpendicular to the coupler).",
         "Eliminating θ₄ with the IO equation (Eq. 5) leaves a polynomial in v₁ = tan(θ₁/2); its "
         f"real roots on the {w.mode} branch are: {rows}.",
-        f"Largest: θ₄′/θ₁′ = {fmt(hi['ratio'])} at θ₁ = {fmt(hi['theta1'])}°; smallest: "
-        f"{fmt(lo['ratio'])} at θ₁ = {fmt(lo['theta1'])}°.",
+        f"Largest: θ̇₄/θ̇₁ = {fmt(hi['ratio'])} at θ₁ = {fmt(half_turn(hi['theta1']))}°; "
+        f"smallest: {fmt(lo['ratio'])} at θ₁ = {fmt(half_turn(lo['theta1']))}°.",
     ]
 
 
@@ -266,13 +279,13 @@ EXTREMES = ProblemSet(
     kinds=FULL_TURN_INPUT,
     given=("links", "mode"),
     questions=(
-        Question("ratio_max", "The largest value of θ₄′/θ₁′ over a full turn of a₁.",
+        Question("ratio_max", "The largest value of θ̇₄/θ̇₁ over a full turn of a₁.",
                  _ext("max", "ratio"), tol_abs=0.002, tol_rel=0.002),
-        Question("theta1_max", "The input angle θ₁ at which it occurs, in [0°, 360°).",
+        Question("theta1_max", "The input angle θ₁ at which it occurs, in (−180°, 180°].",
                  _ext("max", "theta1"), "°", tol_abs=0.5, angle=True),
-        Question("ratio_min", "The smallest value of θ₄′/θ₁′ over a full turn of a₁.",
+        Question("ratio_min", "The smallest value of θ̇₄/θ̇₁ over a full turn of a₁.",
                  _ext("min", "ratio"), tol_abs=0.002, tol_rel=0.002),
-        Question("theta1_min", "The input angle θ₁ at which it occurs, in [0°, 360°).",
+        Question("theta1_min", "The input angle θ₁ at which it occurs, in (−180°, 180°].",
                  _ext("min", "theta1"), "°", tol_abs=0.5, angle=True),
     ),
     steps=_extreme_steps,
@@ -291,21 +304,23 @@ def _acceleration_steps(w: Work) -> list[str]:
     p2 = t1 + math.radians(st.theta[2])
     t4 = math.radians(st.theta[4])
     w1, w2, w4 = st.omega[1], st.omega[1] + st.omega[2], st.omega[4]
-    # right-hand side of the twice-differentiated loop a1 e^{i p1} + a2 e^{i p2} - a3 e^{i p4}
+    # right-hand side of the twice-differentiated loop a1 e^{i t1} + a2 e^{i p2} - a3 e^{i t4}
     rx = a1 * (w.alpha1 * math.sin(t1) + w1 * w1 * math.cos(t1)) + a2 * w2 * w2 * math.cos(p2) \
         - a3 * w4 * w4 * math.cos(t4)
     ry = -a1 * (w.alpha1 * math.cos(t1) - w1 * w1 * math.sin(t1)) + a2 * w2 * w2 * math.sin(p2) \
         - a3 * w4 * w4 * math.sin(t4)
     return _position_steps(w) + _basis_steps(w) + [
-        f"Rates: θ₂′ = {fmt(st.omega[2])}, θ₃′ = {fmt(st.omega[3])}, θ₄′ = {fmt(st.omega[4])} "
-        "rad/s; absolute rates of a₁, the coupler and a₃: "
-        f"ψ₁′ = {fmt(w1)}, ψ₂′ = θ₁′ + θ₂′ = {fmt(w2)}, ψ₄′ = θ₄′ = {fmt(w4)} rad/s.",
-        "Differentiating the loop a₁e^{iψ₁} + a₂e^{iψ₂} − a₃e^{iψ₄} = a₄ twice gives two "
-        "linear equations for ψ₂″ and ψ₄″: −a₂ sin ψ₂ ψ₂″ + a₃ sin ψ₄ ψ₄″ = "
-        f"{fmt(rx)}, a₂ cos ψ₂ ψ₂″ − a₃ cos ψ₄ ψ₄″ = {fmt(ry)} (θ₁″ = {fmt_len(w.alpha1)} rad/s²).",
-        f"Solving: θ₄″ = ψ₄″ = {fmt(st.alpha[4])} rad/s², ψ₂″ = {fmt(w.alpha1 + st.alpha[2])} "
-        f"rad/s², so θ₂″ = ψ₂″ − θ₁″ = {fmt(st.alpha[2])} rad/s² and "
-        f"θ₃″ = ψ₄″ − ψ₂″ = {fmt(st.alpha[3])} rad/s².",
+        f"Rates: θ̇₂ = {fmt(st.omega[2])}, θ̇₃ = {fmt(st.omega[3])}, θ̇₄ = {fmt(st.omega[4])} "
+        "rad/s; the absolute angular velocities of a₁, the coupler and a₃ (Lecture 4): "
+        f"ω₁ = θ̇₁ = {fmt(w1)}, ω₂ = φ̇₂ = θ̇₁ + θ̇₂ = {fmt(w2)}, ω₃ = θ̇₄ = {fmt(w4)} rad/s, "
+        "with φ₂ = θ₁ + θ₂ the absolute coupler angle.",
+        "Differentiating the loop a₁e^{iθ₁} + a₂e^{iφ₂} − a₃e^{iθ₄} = a₄ twice gives two "
+        "linear equations for φ̈₂ and θ̈₄: −a₂ sin φ₂ · φ̈₂ + a₃ sin θ₄ · θ̈₄ = "
+        f"{fmt(rx)}, a₂ cos φ₂ · φ̈₂ − a₃ cos θ₄ · θ̈₄ = {fmt(ry)} "
+        f"(θ̈₁ = {fmt_len(w.alpha1)} rad/s²).",
+        f"Solving: θ̈₄ = {fmt(st.alpha[4])} rad/s², φ̈₂ = {fmt(w.alpha1 + st.alpha[2])} "
+        f"rad/s², so θ̈₂ = φ̈₂ − θ̈₁ = {fmt(st.alpha[2])} rad/s² and "
+        f"θ̈₃ = θ̈₄ − φ̈₂ = {fmt(st.alpha[3])} rad/s².",
     ]
 
 
@@ -318,17 +333,17 @@ ACCELERATION = ProblemSet(
     name="acceleration",
     title="Angular accelerations",
     lecture="lectures/06-acceleration.md",
-    intro="At this instant the input link a₁ turns at θ₁′ = {omega1} rad/s with angular "
-    "acceleration θ₁″ = {alpha1} rad/s².",
+    intro="At this instant the input link a₁ turns at θ̇₁ = {omega1} rad/s with angular "
+    "acceleration θ̈₁ = {alpha1} rad/s².",
     default={"links": [5.0, 6.0, 8.0, 2.0], "theta1": 45.0, "mode": "minus", "omega1": 10.0,
              "alpha1": 0.0},
     given=("links", "theta1", "mode", "omega1", "alpha1"),
     questions=(
-        Question("omega4", "The output rate θ₄′.", lambda w: w.state.omega[4], "rad/s",
+        Question("omega4", "The output rate θ̇₄.", lambda w: w.state.omega[4], "rad/s",
                  tol_abs=0.01, tol_rel=0.002),
-        Question("alpha4", "The output angular acceleration θ₄″.", lambda w: w.state.alpha[4],
+        Question("alpha4", "The output angular acceleration θ̈₄.", lambda w: w.state.alpha[4],
                  "rad/s²", tol_abs=0.05, tol_rel=0.003),
-        Question("alpha2", "The coupler joint's angular acceleration θ₂″ (at P₁₂, relative "
+        Question("alpha2", "The coupler joint's angular acceleration θ̈₂ (at P₁₂, relative "
                  "to a₁).", lambda w: w.state.alpha[2], "rad/s²", tol_abs=0.05, tol_rel=0.003),
     ),
     steps=_acceleration_steps,

@@ -133,7 +133,7 @@ def _partials(c: tuple, vi: NDArray, vj: NDArray) -> tuple[NDArray, NDArray]:
 def vdot_ratio(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -> NDArray:
     """v_j'/v_i' by implicit differentiation of the IO equation (Eqs. 12, 16-20).
 
-    E.g. for (1, 4), Eq. (12): v4'/v1' = -((A v4^2 + B) v1 - 4 a1 a3 v4) / ((A v1^2 + C) v4 -
+    E.g. for (1, 4), Eq. (12): vdot4/vdot1 = -((A v4^2 + B) v1 - 4 a1 a3 v4) / ((A v1^2 + C) v4 -
     4 a1 a3 v1).
     """
     c = io_coefficients(linkage, i, j)
@@ -143,13 +143,13 @@ def vdot_ratio(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -
 
 
 def vdot(theta_dot: ArrayLike, v: ArrayLike) -> NDArray:
-    """v' = theta' (1 + v^2) / 2 (Eq. 13)."""
+    """vdot = thetadot (1 + v^2) / 2 (Eq. 13)."""
     v = np.asarray(v, float)
     return np.asarray(theta_dot, float) * (1.0 + v * v) / 2.0
 
 
 def theta_dot_from_v(vd: ArrayLike, v: ArrayLike) -> NDArray:
-    """theta' = 2 v' / (1 + v^2) (Eq. 14)."""
+    """thetadot = 2 vdot / (1 + v^2) (Eq. 14)."""
     v = np.asarray(v, float)
     return 2.0 * np.asarray(vd, float) / (1.0 + v * v)
 
@@ -166,8 +166,8 @@ def vddot(
 ) -> NDArray:
     """v_j'' from the second time derivative of the IO equation (Eqs. 40, 42-46).
 
-    Eq. (40), for (1, 4): ((A v4^2+B) v1 - 4a1a3 v4) v1'' + ((A v1^2+C) v4 - 4a1a3 v1) v4''
-    + (A v4^2+B) v1'^2 + (A v1^2+C) v4'^2 + (4 A v1 v4 - 8 a1a3) v1' v4' = 0.
+    Eq. (40), for (1, 4): ((A v4^2+B) v1 - 4a1a3 v4) vddot1 + ((A v1^2+C) v4 - 4a1a3 v1) vddot4
+    + (A v4^2+B) vdot1^2 + (A v1^2+C) vdot4^2 + (4 A v1 v4 - 8 a1a3) vdot1 vdot4 = 0.
     """
     c = io_coefficients(linkage, i, j)
     P, Q, R, S, _ = c
@@ -179,7 +179,7 @@ def vddot(
 
 
 def theta_ddot_from_v(vdd: ArrayLike, v: ArrayLike, theta_dot: ArrayLike) -> NDArray:
-    """theta'' = 2 v'' / (1 + v^2) - theta'^2 v (Eq. 41)."""
+    """thetaddot = 2 vddot / (1 + v^2) - thetadot^2 v (Eq. 41)."""
     v = np.asarray(v, float)
     return 2.0 * np.asarray(vdd, float) / (1.0 + v * v) - np.asarray(theta_dot, float) ** 2 * v
 

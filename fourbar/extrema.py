@@ -1,12 +1,12 @@
 """Extremes, found as roots of polynomials rather than by scanning a grid: the extreme velocity
-ratios theta4'/theta1' (Eq. 32, Table III), the poses where the ratio is 1 because the coupler
-is parallel to the ground (Table II, Eqs. 33-38), and the extremes of theta4'' at constant
-theta1' (Table IV).
+ratios thetadot4/thetadot1 (Eq. 32, Table III), the poses where the ratio is 1 because the coupler
+is parallel to the ground (Table II, Eqs. 33-38), and the extremes of thetaddot4 at constant
+thetadot1 (Table IV).
 
 Method. Along the motion the angles obey Freudenstein's equation (Eq. 1), written here as
 F(t1, t4) = K + 2 a3 a4 cos t4 - 2 a1 a4 cos t1 - 2 a1 a3 cos(t4 - t1) = 0. Each condition is a
 trigonometric polynomial g(t1, t4) of degree (p, q) (the numerator of dP13/dt1, of P13's
-denominator, or of theta4''' once cleared of F4 = dF/dt4). Two sources of candidate roots:
+denominator, or of thetadddot4 once cleared of F4 = dF/dt4). Two sources of candidate roots:
 
 1. The paper's elimination: substituting v = tan(t/2) turns both into polynomials; eliminating
    v4 leaves one polynomial in v1, the resultant
@@ -39,7 +39,7 @@ such, with no extremes. Change-point poses themselves (flat, where the branches 
 left out with a note.
 
 Known limit: when a link is shorter than about 1e-8 of the linkage's size, the ratio and
-theta4'' vary at that relative level and double precision cannot place all their extremes (a
+thetaddot4 vary at that relative level and double precision cannot place all their extremes (a
 note says so).
 """
 
@@ -99,7 +99,7 @@ class _Record:
 
 @dataclass(frozen=True)
 class RatioExtremum(_Record):
-    """An extreme of theta4'/theta1' (Eq. 32): theta1 in degrees, P13's x-coordinate (None at
+    """An extreme of thetadot4/thetadot1 (Eq. 32): theta1 in degrees, P13's x-coordinate (None at
     infinity), kind "max" or "min"."""
 
     theta1: float
@@ -111,7 +111,8 @@ class RatioExtremum(_Record):
 
 @dataclass(frozen=True)
 class UnitRatio(_Record):
-    """A pose with the coupler parallel to the ground, theta4'/theta1' = 1 (Table II), degrees."""
+    """A pose with the coupler parallel to the ground, thetadot4/thetadot1 = 1 (Table II),
+    degrees."""
 
     theta1: float
     theta4: float
@@ -120,8 +121,8 @@ class UnitRatio(_Record):
 
 @dataclass(frozen=True)
 class Alpha4Extremum(_Record):
-    """An extreme of theta4'' at constant theta1' (Table IV): theta1 in degrees, omega4 in rad/s,
-    alpha4 in rad/s^2, kind "max" or "min"."""
+    """An extreme of thetaddot4 at constant thetadot1 (Table IV): theta1 in degrees, omega4 in
+    rad/s, alpha4 in rad/s^2, kind "max" or "min"."""
 
     theta1: float
     omega4: float
@@ -133,7 +134,7 @@ class Alpha4Extremum(_Record):
 @dataclass(frozen=True)
 class ConstantRatio(_Record):
     """A stretch theta1_from < theta1 < theta1_to (degrees) of one mode on which the mode runs
-    on a special branch where theta4'/theta1' is identically ``ratio``."""
+    on a special branch where thetadot4/thetadot1 is identically ``ratio``."""
 
     theta1_from: float
     theta1_to: float
@@ -205,7 +206,7 @@ class Extrema(_Record):
 
 
 def _series_sincos(x: list[float]) -> tuple[list[float], list[float]]:
-    """Taylor coefficients of sin and cos of a truncated series x (from s' = c x', c' = -s x')."""
+    """Taylor coefficients of sin and cos of a truncated series x (from ds = c dx, dc = -s dx)."""
     s, c = [math.sin(x[0])], [math.cos(x[0])]
     for k in range(1, len(x)):
         s.append(sum(j * x[j] * c[k - j] for j in range(1, k + 1)) / k)
@@ -277,7 +278,7 @@ class _Freudenstein:
         return self.p13_parts(t1, t4)[1]
 
     def g_jerk(self, t1, t4):
-        """theta4''' times -F4^5 (zero at the extremes of theta4''), degree (5, 5)."""
+        """thetadddot4 times -F4^5 (zero at the extremes of thetaddot4), degree (5, 5)."""
         f = self.partials(t1, t4)
         f1, f4 = f["1"], f["4"]
         # theta4''' F4^4 with d1 = -F1/F4 and d2 = -N/F4^3, N = F11 F4^2 - 2 F14 F1 F4 + F44 F1^2
@@ -795,7 +796,7 @@ def _solve_mode(linkage: Linkage, sigma: int, omega1: float,
 
 def output_derivatives(linkage: Linkage, theta1: float, mode: object = "minus",
                        omega1: float = 1.0, order: int = 3) -> tuple[float, ...]:
-    """Time derivatives of theta4 up to ``order`` at constant theta1' = omega1 (rad/s): order 1
+    """Time derivatives of theta4 up to ``order`` at constant thetadot1 = omega1 (rad/s): order 1
     is omega4 (Eq. 15), 2 is alpha4 (Eq. 39), 3 the output jerk, and so on.
 
     Implicit differentiation of Freudenstein's equation (Eq. 1) carried to any order by
@@ -823,7 +824,7 @@ def output_derivatives(linkage: Linkage, theta1: float, mode: object = "minus",
 
 
 def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
-    """Extremes of theta4'/theta1' in one assembly mode: the roots of dP13/dtheta1 (Eq. 32).
+    """Extremes of thetadot4/thetadot1 in one assembly mode: the roots of dP13/dtheta1 (Eq. 32).
 
     Returns ``[{"theta1", "ratio", "P13", "kind"}]`` sorted by theta1 (degrees in (-180, 180]);
     ``P13`` is the x-coordinate of the centre on the ground line, ``kind`` "max" or "min".
@@ -836,7 +837,7 @@ def ratio_extrema(linkage: Linkage, mode: object = "minus", notes: list | None =
 
 def unit_ratio_poses(linkage: Linkage, mode: object = "minus", notes: list | None = None) -> list:
     """Poses where the coupler is parallel to the ground line, so P13 is at infinity and
-    theta4'/theta1' = 1 (Table II, Eqs. 33-38): ``[{"theta1", "theta4"}]`` in degrees."""
+    thetadot4/thetadot1 = 1 (Table II, Eqs. 33-38): ``[{"theta1", "theta4"}]`` in degrees."""
     r = _solve_mode(linkage, mode_sign(mode), 1.0, (UNIT,))
     if notes is not None:
         notes += r.notes
@@ -846,7 +847,8 @@ def unit_ratio_poses(linkage: Linkage, mode: object = "minus", notes: list | Non
 def alpha4_extrema(
     linkage: Linkage, mode: object = "minus", omega1: float = 1.0, notes: list | None = None
 ) -> list:
-    """Extremes of theta4'' at constant theta1' = omega1 (Table IV): the roots of theta4''' = 0.
+    """Extremes of thetaddot4 at constant thetadot1 = omega1 (Table IV): the roots of thetadddot4
+    = 0.
 
     Returns ``[{"theta1", "omega4", "alpha4", "kind"}]`` (degrees, rad/s, rad/s^2).
     """
@@ -865,7 +867,7 @@ def _check_omega(omega1: object) -> float:
 
 
 def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
-    """Extreme velocity ratios, unit-ratio poses and extremes of theta4'' at constant theta1',
+    """Extreme velocity ratios, unit-ratio poses and extremes of thetaddot4 at constant thetadot1,
     in both assembly modes ([`ratio_extrema`][fourbar.extrema.ratio_extrema],
     [`unit_ratio_poses`][fourbar.extrema.unit_ratio_poses],
     [`alpha4_extrema`][fourbar.extrema.alpha4_extrema]).
@@ -874,7 +876,7 @@ def extrema(linkage: Linkage, omega1: float = 1.0) -> Extrema:
     ----------
     linkage : Linkage
     omega1 : float
-        The constant input rate theta1' in rad/s (scales omega4 by omega1, alpha4 by omega1^2).
+        The constant input rate thetadot1 in rad/s (scales omega4 by omega1, alpha4 by omega1^2).
 
     Returns
     -------

@@ -47,7 +47,7 @@ NAMES = {"P14": "P₁₄", "P12": "P₁₂", "P23": "P₂₃", "P34": "P₃₄"}
 def _measurable(ps: ProblemSet, q: Question, wf: Work) -> list[float]:
     """What a drawing of the pose ``wf`` lets one measure that could stand in for the answer
     to ``q``: the same question asked of the drawn pose (when the set's answers depend on the
-    pose), the drawn links' angles for an angle, and for a ratio theta4'/theta1' of the drawn
+    pose), the drawn links' angles for an angle, and for a ratio thetadot4/thetadot1 of the drawn
     pose (which the instant centre P13 of the drawing gives, Eq. 21)."""
     st = wf.state
     vals = [q.answer(wf)] if "theta1" in ps.given else []

@@ -8,7 +8,7 @@ its errors and this module, so a change of the kinematics' layout touches this f
 * [`basis`][fourbar.kinematics.rates.basis] - the velocity basis m, theta_i'/theta_j' = m_i/m_j (Eq.
   14);
 * `icv` - the six instant centres as points, vectorized (Aronhold-Kennedy, Eq. 21);
-* [`ratio_extrema`][fourbar.extrema.ratio_extrema] - the extremes of theta4'/theta1' over a turn
+* [`ratio_extrema`][fourbar.extrema.ratio_extrema] - the extremes of thetadot4/thetadot1 over a turn
   (Eq. 32).
 
 All take lengths scaled to unit sum ([`fourbar.Linkage.unit`][fourbar.linkage.Linkage.unit]) where

@@ -49,7 +49,7 @@ class Work:
     @cached_property
     def m(self) -> tuple[float, float, float]:
         """(n1, n2, n3) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2): the velocity basis
-        (theta1', theta2', theta3', theta4') ~ (n1, n2 - n1, n3 - n2, n3) (Eq. 14), from the
+        (thetadot1, thetadot2, thetadot3, thetadot4) ~ (n1, n2 - n1, n3 - n2, n3) (Eq. 14), from the
         kernel [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis] on the given
         lengths."""
         th = np.radians([self.state.theta[i] for i in (1, 2, 3, 4)])
@@ -58,7 +58,7 @@ class Work:
 
     @cached_property
     def ratio_extrema(self) -> list[dict]:
-        """Extremes of theta4'/theta1' over a full turn of a1 in this variant's mode (Eq. 32):
+        """Extremes of thetadot4/thetadot1 over a full turn of a1 in this variant's mode (Eq. 32):
         ``[{"theta1": deg in [0, 360), "ratio": r, "P13": x}]`` sorted by theta1."""
         out = [{"theta1": e["theta1"] % 360.0, "ratio": e["ratio"],
                 "P13": e["P13"] if e["P13"] is not None else math.inf}
@@ -66,7 +66,7 @@ class Work:
         return sorted(out, key=lambda e: e["theta1"])
 
     def extreme(self, which: str) -> dict:
-        """The global maximum (``which="max"``) or minimum of theta4'/theta1'."""
+        """The global maximum (``which="max"``) or minimum of thetadot4/thetadot1."""
         pick = max if which == "max" else min
         return pick(self.ratio_extrema, key=lambda e: e["ratio"])
 

@@ -11,14 +11,15 @@ X along it. This reproduces the signs of the paper's Table I.
 
 The ratios, derived by equating the velocity of the shared centre as a point of both bodies:
 
-* line P13-P14-P34 (bodies 1, 3, ground):  theta4'/theta1' = d_P13P14 / d_P13P34   (Eq. 21)
-* line P12-P14-P24 (bodies 1, 2, ground):  theta1'/theta2' = d_P24P12 / d_P14P24   (Eq. 24*)
-* line P12-P13-P23 (bodies 1, 3, coupler): theta3'/theta2' = d_P12P13 / d_P13P23   (Eq. 25*)
-* line P23-P24-P34 (bodies 2, 3, ground):  theta4'/theta3' = d_P24P23 / d_P24P34   (Eq. 26)
+* line P13-P14-P34 (bodies 1, 3, ground):  thetadot4/thetadot1 = d_P13P14 / d_P13P34   (Eq. 21)
+* line P12-P14-P24 (bodies 1, 2, ground):  thetadot1/thetadot2 = d_P24P12 / d_P14P24   (Eq. 24*)
+* line P12-P13-P23 (bodies 1, 3, coupler): thetadot3/thetadot2 = d_P12P13 / d_P13P23   (Eq. 25*)
+* line P23-P24-P34 (bodies 2, 3, ground):  thetadot4/thetadot3 = d_P24P23 / d_P24P34   (Eq. 26)
 
 (*) The paper prints Eqs. (24) and (25) without the minus sign that these forms carry: with
-d_P14P24 = d_P14P12 + d_P12P24, Eq. (24) reads theta1'/theta2' = -d_P24P12/(d_P24P12 + d_P12P14),
-and Eq. (25) reads theta3'/theta2' = -d_P13P12/(d_P13P12 + d_P12P23). See the verification page.
+d_P14P24 = d_P14P12 + d_P12P24, Eq. (24) reads thetadot1/thetadot2 = -d_P24P12/(d_P24P12 +
+d_P12P14), and Eq. (25) reads thetadot3/thetadot2 = -d_P13P12/(d_P13P12 + d_P12P23). See the
+verification page.
 """
 
 from __future__ import annotations
@@ -173,8 +174,8 @@ def ratios_from_centres(a: tuple[float, float, float, float], th: NDArray) -> di
     """The four velocity ratios of the generalised theorem 1 (Eqs. 21, 24-26, corrected signs),
     from the positions of the instant centres alone.
 
-    Returns ``{(4, 1): theta4'/theta1', (1, 2): theta1'/theta2', (3, 2): theta3'/theta2',
-    (4, 3): theta4'/theta3'}``.
+    Returns ``{(4, 1): thetadot4/thetadot1, (1, 2): thetadot1/thetadot2,
+    (3, 2): thetadot3/thetadot2, (4, 3): thetadot4/thetadot3}``.
     """
     c = icv_homogeneous(a, th)
     out = {}

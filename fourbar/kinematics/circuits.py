@@ -161,7 +161,7 @@ def _mode_of(lk: Linkage, pose: NDArray, driver: int) -> str:
 
 
 def _tangent(lk: Linkage, pose: NDArray, driver: int) -> NDArray:
-    """Joint rates (theta1' .. theta4') for a unit rate of ``driver``, at ``pose``."""
+    """Joint rates (thetadot1 .. thetadot4) for a unit rate of ``driver``, at ``pose``."""
     st = analyze(lk, float(pose[driver - 1]), driver=driver, mode=_mode_of(lk, pose, driver))
     return np.array([st.omega[i] for i in range(1, 5)], dtype=float)
 

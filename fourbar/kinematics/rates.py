@@ -2,12 +2,12 @@
 
 With absolute link angles psi1 = theta1, psi2 = theta1 + theta2 (coupler), psi4 = theta4, the
 chain closes when a1 e^{i psi1} + a2 e^{i psi2} - a3 e^{i psi4} = a4. Its time derivative is a
-linear system J psi' = 0 with two real rows; the driver's rate adds a third row e_d. The null
+linear system J psidot = 0 with two real rows; the driver's rate adds a third row e_d. The null
 vector of J is the cross product of its rows,
 
     n = (a2 a3 sin(theta3), a1 a3 sin(theta4 - theta1), a1 a2 sin(theta2)),
 
-so the joint rates (theta1', ..., theta4') are proportional to the *velocity basis*
+so the joint rates (thetadot1, ..., thetadot4) are proportional to the *velocity basis*
 m = (n1, n2 - n1, n3 - n2, n3). Every velocity ratio is m_i / m_j. The second derivative is
 the same system with a right-hand side, solved by Cramer's rule; its determinant is m_d, which
 vanishes exactly when the driving joint is at a dead centre.

@@ -101,7 +101,8 @@ def freudenstein() -> tuple[Derived, Derived]:
 
 
 def freudenstein_coupler() -> tuple[Derived, Derived]:
-    """Eqs. (3) and (4): the theta1 - theta2' equation, theta2' the absolute coupler angle."""
+    """Eqs. (3) and (4): the theta1 - phi2 equation, phi2 = theta1 + theta2 the absolute coupler
+    angle (the paper's theta'_2)."""
     c1, s1, cp, spp = sp.symbols("c1 s1 cp sp")
     # a3 e^{i th4} = a1 e^{i th1} + a2 e^{i th2'} - a4  ->  |.|^2 = a3^2
     e = ((a1 * c1 + a2 * cp - a4) ** 2 + (a1 * s1 + a2 * spp) ** 2 - a3**2) / (2 * a1 * a2)

@@ -50,10 +50,12 @@ def template_residual(pqrs: tuple[float, float, float, float], v: tuple[float, f
 
 @functools.cache
 def jerk_clearing_power() -> int:
-    """The power of F_4 that clears every denominator of f''' (Section 6.5), found by sympy.
+    """The power of F_4 that clears every denominator of d^3f/dtheta1^3 (Section 6.5), found by
+    sympy.
 
-    With theta4 = f(theta1) on F(theta1, theta4) = 0, f' = -F_1/F_4 and f'' carries F_4^3 in
-    its denominator; f''' is then a single fraction whose denominator is F_4^5 (not F_4^4)."""
+    With theta4 = f(theta1) on F(theta1, theta4) = 0, df/dtheta1 = -F_1/F_4 and d^2f/dtheta1^2
+    carries F_4^3 in its denominator; d^3f/dtheta1^3 is then a single fraction whose denominator
+    is F_4^5 (not F_4^4)."""
     t1, t4 = sp.symbols("theta1 theta4")
     F = sp.Function("F")(t1, t4)
     fp = -sp.diff(F, t1) / sp.diff(F, t4)
@@ -138,7 +140,8 @@ def values() -> dict[str, Any]:
 
 
 def _exercise61(lk: Linkage) -> dict[str, Any]:
-    """Exercise 6.1: an accelerating input, thetaddot4 = f'' thetadot1^2 + f' thetaddot1."""
+    """Exercise 6.1: an accelerating input,
+    thetaddot4 = (d^2f/dtheta1^2) thetadot1^2 + (df/dtheta1) thetaddot1."""
     steady = analyze(lk, 45.0, omega=OMEGA1)
     ratio = analyze(lk, 45.0).ratios[4, 1]
     return {

@@ -23,6 +23,9 @@ conventions:
   modes     minus / plus: the three joints other than the driver's, taken in the order
             P14 -> P12 -> P23 -> P34, turn clockwise (minus, the paper's examples) or
             counter-clockwise (plus)
+  rates     a dot is a time derivative: θ̇i is the rate of joint i (rad/s), θ̈i its
+            angular acceleration (rad/s^2); the velocity ratio i/j is θ̇i/θ̇j
+  ranges    pose angles in [0, 360); driver angles of extremes (extrema) in (-180, 180]
 
 examples:
   fourbar analyze 5 6 8 2 --theta1 45            Table I of the paper

@@ -48,10 +48,10 @@ class Work:
 
     @cached_property
     def m(self) -> tuple[float, float, float]:
-        """(n1, n2, n3) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2): the velocity basis
-        (thetadot1, thetadot2, thetadot3, thetadot4) ~ (n1, n2 - n1, n3 - n2, n3) (Eq. 14), from the
-        kernel [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis] on the given
-        lengths."""
+        """(m1, n2, m4) = (a2 a3 sin t3, a1 a3 sin(t4 - t1), a1 a2 sin t2), Lecture 3's names:
+        the velocity basis (thetadot1, thetadot2, thetadot3, thetadot4) ~ (m1, n2 - m1, m4 - n2,
+        m4) (Eq. 14), from the kernel
+        [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis] on the given lengths."""
         th = np.radians([self.state.theta[i] for i in (1, 2, 3, 4)])
         m = basis(self.linkage.a, th)
         return (float(m[0]), float(m[0] + m[1]), float(m[3]))

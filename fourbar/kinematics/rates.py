@@ -1,16 +1,17 @@
 """Angular velocities and accelerations of every joint, from the loop-closure equation.
 
-With absolute link angles psi1 = theta1, psi2 = theta1 + theta2 (coupler), psi4 = theta4, the
-chain closes when a1 e^{i psi1} + a2 e^{i psi2} - a3 e^{i psi4} = a4. Its time derivative is a
-linear system J psidot = 0 with two real rows; the driver's rate adds a third row e_d. The null
-vector of J is the cross product of its rows,
+With absolute link angles psi1 = theta1, psi2 = theta1 + theta2 (the coupler's, phi2 on the
+notation page), psi4 = theta4, the chain closes when
+a1 e^{i psi1} + a2 e^{i psi2} - a3 e^{i psi4} = a4. Its time derivative is a linear system
+J psidot = 0 with two real rows; the driver's rate adds a third row e_d. The null vector of J is
+the cross product of its rows,
 
-    n = (a2 a3 sin(theta3), a1 a3 sin(theta4 - theta1), a1 a2 sin(theta2)),
+    (m1, n2, m4) = (a2 a3 sin(theta3), a1 a3 sin(theta4 - theta1), a1 a2 sin(theta2))
 
-so the joint rates (thetadot1, ..., thetadot4) are proportional to the *velocity basis*
-m = (n1, n2 - n1, n3 - n2, n3). Every velocity ratio is m_i / m_j. The second derivative is
-the same system with a right-hand side, solved by Cramer's rule; its determinant is m_d, which
-vanishes exactly when the driving joint is at a dead centre.
+(the names of Lecture 3), so the joint rates (thetadot1, ..., thetadot4) are proportional to the
+*velocity basis* m = (m1, n2 - m1, m4 - n2, m4). Every velocity ratio is m_i / m_j. The second
+derivative is the same system with a right-hand side, solved by Cramer's rule; its determinant
+is m_d, which vanishes exactly when the driving joint is at a dead centre.
 
 This module is the loop-closure route. The paper's algebraic route (Eqs. 11-20, 40-46) lives in
 [`fourbar.algebraic`][fourbar.algebraic] and the instant-centre route (Eqs. 21, 24-26) in
@@ -35,14 +36,14 @@ _E = {
 
 
 def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
-    """Velocity basis m (shape ``th.shape``): theta_i' / theta_j' = m_i / m_j.
+    """Velocity basis m (shape ``th.shape``): thetadot_i / thetadot_j = m_i / m_j.
 
     ``th`` holds theta1..theta4 in radians on its last axis. Each joint's rate is proportional
     to the sine of the *opposite* joint's angle times the two links that meet there,
 
         m = (a2 a3 sin(theta3), a3 a4 sin(theta4), -a1 a4 sin(theta1), a1 a2 sin(theta2)),
 
-    which is the cross-product form (n1, n2 - n1, n3 - n2, n3) of the module docstring with
+    which is the cross-product form (m1, n2 - m1, m4 - n2, m4) of the module docstring with
     the loop closure used to remove the differences: every component is accurate relative to
     itself (no cancellation), and a joint is at rest exactly when the opposite angle is 0 or
     180 deg.

@@ -99,7 +99,7 @@ IO_EQUATIONS: dict[tuple[int, int], tuple[int, tuple[str, str, str, str, str]]] 
 labels made from [`IO_TERMS`][fourbar.algebraic.IO_TERMS], for display only."""
 
 VELOCITY_EQUATION = {(1, 4): 12, (1, 2): 16, (1, 3): 17, (2, 3): 18, (2, 4): 19, (3, 4): 20}
-"""Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
+"""Equation numbers of the velocity ratio vdot_j/vdot_i (12, 16-20) and acceleration relation
 (40, 42-46) for each pairing."""
 ACCELERATION_EQUATION = {(1, 4): 40, (1, 2): 42, (1, 3): 43, (2, 3): 44, (2, 4): 45, (3, 4): 46}
 
@@ -131,7 +131,7 @@ def _partials(c: tuple, vi: NDArray, vj: NDArray) -> tuple[NDArray, NDArray]:
 
 
 def vdot_ratio(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -> NDArray:
-    """v_j'/v_i' by implicit differentiation of the IO equation (Eqs. 12, 16-20).
+    """vdot_j/vdot_i by implicit differentiation of the IO equation (Eqs. 12, 16-20).
 
     E.g. for (1, 4), Eq. (12): vdot4/vdot1 = -((A v4^2 + B) v1 - 4 a1 a3 v4) / ((A v1^2 + C) v4 -
     4 a1 a3 v1).
@@ -164,7 +164,7 @@ def vddot(
     vdj: ArrayLike,
     vddi: ArrayLike,
 ) -> NDArray:
-    """v_j'' from the second time derivative of the IO equation (Eqs. 40, 42-46).
+    """vddot_j from the second time derivative of the IO equation (Eqs. 40, 42-46).
 
     Eq. (40), for (1, 4): ((A v4^2+B) v1 - 4a1a3 v4) vddot1 + ((A v1^2+C) v4 - 4a1a3 v1) vddot4
     + (A v4^2+B) vdot1^2 + (A v1^2+C) vdot4^2 + (4 A v1 v4 - 8 a1a3) vdot1 vdot4 = 0.
@@ -203,7 +203,7 @@ def _trig_form(c: tuple, ti: NDArray, tj: NDArray):
 def theta_dot_ratio(
     linkage: Linkage, i: int, j: int, theta_i: ArrayLike, theta_j: ArrayLike
 ) -> NDArray:
-    """theta_j'/theta_i' from the v_i-v_j IO equation (Eqs. 15, 27, 28 and their kin), exact at
+    """thetadot_j/thetadot_i from the v_i-v_j IO equation (Eqs. 15, 27, 28 and their kin), exact at
     180 deg. Angles in degrees.
 
     Eq. (15) is Eq. (12) times (1 + v1^2)/(1 + v4^2) (by Eqs. 13, 14); here the IO equation is
@@ -226,7 +226,7 @@ def theta_ddot(
     omega_i: ArrayLike,
     alpha_i: ArrayLike,
 ) -> tuple[NDArray, NDArray]:
-    """(theta_j', theta_j'') from theta_i', theta_i'' through the v_i-v_j IO equation: Eqs.
+    """(thetadot_j, thetaddot_j) from thetadot_i, thetaddot_i through the v_i-v_j IO equation: Eqs.
     (40)-(46) with (41), in the form that is exact at 180 deg. Angles in degrees."""
     c = io_coefficients(linkage, i, j)
     ti, tj = np.radians(np.asarray(theta_i, float)), np.radians(np.asarray(theta_j, float))

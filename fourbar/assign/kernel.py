@@ -5,8 +5,8 @@ its errors and this module, so a change of the kinematics' layout touches this f
 * [`angles`][fourbar.kinematics.position.angles] - joint angles (radians) from the driver's angle,
   vectorized (Eqs. 5-7);
 * [`mode_sign`][fourbar.kinematics.position.mode_sign] - the sign sigma of an assembly-mode name;
-* [`basis`][fourbar.kinematics.rates.basis] - the velocity basis m, theta_i'/theta_j' = m_i/m_j (Eq.
-  14);
+* [`basis`][fourbar.kinematics.rates.basis] - the velocity basis m,
+  thetadot_i/thetadot_j = m_i/m_j (Eq. 14);
 * `icv` - the six instant centres as points, vectorized (Aronhold-Kennedy, Eq. 21);
 * [`ratio_extrema`][fourbar.extrema.ratio_extrema] - the extremes of thetadot4/thetadot1 over a turn
   (Eq. 32).

@@ -8,7 +8,7 @@ Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's u
      "linkage": [a1, a2, a3, a4], "grashof": "drag-link", "full_turn": true,
      "ranges": [[lo, hi], ...],            # theta1's range(s) of motion
      "view": [xmin, ymin, xmax, ymax],     # a box holding the chain in every pose
-     "ratios": ["4/1", "3/2", "1/2", "4/2", "3/1", "4/3"],   # "i/j" = theta_i'/theta_j'
+     "ratios": ["4/1", "3/2", "1/2", "4/2", "3/1", "4/3"],   # "i/j" = thetadot_i/thetadot_j
      "kennedy": {"4/1": ["P13", "P14", "P34"], ...},         # the line each ratio is read on
      "modes": {"minus": MODE, "plus": MODE}}
 

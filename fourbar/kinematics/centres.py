@@ -44,7 +44,7 @@ KENNEDY_LINES = {
     "P24-P23-P34": (("P24", "P23", "P34"), (4, 3)),
 }
 """The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
-ratio (i, j) = theta_i'/theta_j' each gives."""
+ratio (i, j) = thetadot_i/thetadot_j each gives."""
 
 
 def _cross(p: NDArray, q: NDArray) -> NDArray:

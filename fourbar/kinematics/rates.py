@@ -77,7 +77,7 @@ def derivatives(
 
     The loop closure z1 + z2 + z3 = a4 with z1 = a1 e^{i psi1}, z2 = a2 e^{i psi2},
     z3 = -a3 e^{i psi4} (module docstring) differentiated n times is, by Faa di Bruno's
-    formula, sum_k z_k B_n(i psi_k', ..., i psi_k^(n)) = 0 with B_n the complete Bell
+    formula, sum_k z_k B_n(i psidot_k, ..., i psi_k^(n)) = 0 with B_n the complete Bell
     polynomial. Its only term in the unknown psi^(n) is i psi_k^(n); the rest, R_n, holds lower
     orders. So every order solves the same 3 x 3 system J psi^(n) = -sum z_k R_n,k,
     e_d . psi^(n) = given[n - 1], by Cramer's rule with determinant m_d: order 1 gives the

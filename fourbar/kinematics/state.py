@@ -33,7 +33,7 @@ SWEEP_BLOCK = 8192
 this length fit in L2)."""
 
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
-"""Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'."""
+"""Ordered pairs (i, j) of the twelve ratios thetadot_i/thetadot_j."""
 
 
 FLAG_DOC = {
@@ -76,10 +76,10 @@ class State:
     ----------
     theta, v, omega, alpha : dict[int, float]
         Joint angles theta1..theta4 (degrees, [0, 360)), v_i = tan(theta_i/2) (``inf`` at 180),
-        joint rates theta_i' and accelerations theta_i''.
+        joint rates thetadot_i and accelerations thetaddot_i.
     ratios : dict[tuple[int, int], float]
-        theta_i'/theta_j' for the twelve ordered pairs; ``inf`` where theta_j' = 0 and
-        theta_i' != 0, ``nan`` where both vanish (a change point). Independent of omega.
+        thetadot_i/thetadot_j for the twelve ordered pairs; ``inf`` where thetadot_j = 0 and
+        thetadot_i != 0, ``nan`` where both vanish (a change point). Independent of omega.
     icv : dict[str, tuple[float, float] | None]
         The six instant centres; ``None`` for a centre at infinity.
     kennedy : dict[str, dict[str, float | None]]
@@ -130,7 +130,7 @@ class State:
         return self.linkage.grashof
 
     def ratio(self, i: int, j: int) -> float:
-        """theta_i' / theta_j'."""
+        """thetadot_i / thetadot_j."""
         return self.ratios[(i, j)]
 
 
@@ -188,7 +188,7 @@ def range_message(linkage: Linkage, driver: int, prefix: str = "") -> str:
 
 
 def _ratio_table(m: list[float], zero: list[bool]) -> dict[tuple[int, int], float]:
-    """theta_i'/theta_j' = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
+    """thetadot_i/thetadot_j = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
     if not (zero[0] or zero[1] or zero[2] or zero[3]):
         return {k: m[i] / m[j] for k, i, j in _PAIR_INDEX}
     out = {}
@@ -359,7 +359,7 @@ class Sweep:
     omega, alpha : ndarray
         Joint rates (rad/s) and accelerations (rad/s^2).
     m : ndarray
-        The velocity basis: theta_i'/theta_j' = m[:, i-1] / m[:, j-1] (computed on first use).
+        The velocity basis: thetadot_i/thetadot_j = m[:, i-1] / m[:, j-1] (computed on first use).
     """
 
     linkage: Linkage
@@ -382,7 +382,7 @@ class Sweep:
         return half_angle(self.theta)
 
     def ratio(self, i: int, j: int) -> NDArray:
-        """theta_i'/theta_j' along the sweep."""
+        """thetadot_i/thetadot_j along the sweep."""
         with np.errstate(divide="ignore", invalid="ignore"):
             return self.m[..., i - 1] / self.m[..., j - 1]
 

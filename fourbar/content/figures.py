@@ -957,7 +957,7 @@ def kennedy_number_lines() -> Figure:
                                     "shrinkA": 0, "shrinkB": 0})
             ax.text(t[n], y, f"  {_d(p, n)} = {_f(t[n])}  ", ha="left" if t[n] > 0 else "right",
                     va="center", fontsize=9.5, color=style.INK)
-        draw.place_labels(ax, names, radius=6.0)
+        draw.place_labels(ax, names, radius=6.0, pad=5.0)  # P14 and P34 sit 2 apart
         ratio = sign * t[q] / t[r]
         label = _ratio_label(i, j)
         head = (f"{label} = {'−' if sign < 0 else ''}{_d(p, q)}/{_d(p, r)} = {_f(ratio)}")

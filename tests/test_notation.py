@@ -36,8 +36,9 @@ ELSEWHERE: dict[tuple[str, str], str] = {
     ("explorer.js", "theta4'"): "docs/assets/explorer/explorer.js (the status line's text)",
     ("explorer.js", "theta1'"): "docs/assets/explorer/explorer.js (the status line's text)",
     ("reference/verification/index.html", "th2'"):
-        "fourbar/paper/verify.py (evidence of eq3: 'a2 e^{i th2'}', 'cos th2' coefficient')",
-    ("cli verify", "th2'"): "fourbar/paper/verify.py (evidence of eq3, as on the site)",
+        "fourbar/symbolic/position.py (freudenstein_coupler's steps, the evidence of Eq. 3: "
+        "'a2 e^{i th2'}', 'cos th2' coefficient')",
+    ("cli verify", "th2'"): "fourbar/symbolic/position.py (the evidence of Eq. 3, as on the site)",
     ("cli analyze --help", "theta1'"): "fourbar/commands/analyze.py (HELP, EXAMPLES, --omega1)",
     ("cli analyze --help", "theta_i'"): "fourbar/commands/analyze.py (HELP)",
     ("cli analyze --help", "theta_j'"): "fourbar/commands/analyze.py (HELP)",

@@ -3,6 +3,8 @@
 The package behind the course textbook on Hayes et al. (2021), *Algebraic Differential
 Kinematics of Planar 4R Linkages*. Degrees at every interface a person sees, radians inside.
 
+Examples
+--------
 >>> from fourbar import Linkage, analyze
 >>> st = analyze(Linkage(5, 6, 8, 2), 45.0)
 >>> round(st.theta[4], 4), round(st.ratios[4, 1], 4)
@@ -23,8 +25,6 @@ from fourbar.linkage import (
 
 __version__ = "0.1.0"
 
-#: The public API. Numeric kernels on plain arrays are in :mod:`fourbar.kinematics` (its
-#: docstring names the one home of each concept); everything else is internal.
 __all__ = [
     "FLAG_DOC",
     "GRASHOF_CLASSES",
@@ -45,3 +45,5 @@ __all__ = [
     "solve",
     "sweep",
 ]
+"""The public API. Numeric kernels on plain arrays are in `fourbar.kinematics` (its
+docstring names the one home of each concept); everything else is internal."""

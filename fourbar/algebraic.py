@@ -7,10 +7,11 @@ Every IO equation has the same biquadratic shape in its two parameters (v_i, v_j
     P v_i^2 v_j^2 + Q v_i^2 + R v_j^2 + S v_i v_j + T = 0,
 
 with (P, Q, R, S, T) products of the factors A1..D2 of Eq. (5) permuted per pairing
-(:data:`IO_TERMS`). One set of functions serves all six pairings.
+([`IO_TERMS`][fourbar.algebraic.IO_TERMS]). One set of functions serves all six pairings.
 
 Because v = tan(theta/2) is infinite at theta = 180 deg, the angle-level functions
-(:func:`theta_dot_ratio`, :func:`theta_ddot`) use the same equation multiplied through by
+([`theta_dot_ratio`][fourbar.algebraic.theta_dot_ratio],
+[`theta_ddot`][fourbar.algebraic.theta_ddot]) use the same equation multiplied through by
 cos^2(theta_i/2) cos^2(theta_j/2), which is a trigonometric polynomial that stays exact there.
 """
 
@@ -76,8 +77,6 @@ def _f(*names: str) -> Factors:
     return Factors(names)
 
 
-#: (i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
-#: six were checked against loop closure (tests).
 IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]] = {
     (1, 4): (5, (_f("A"), _f("B"), _f("C"), LinkPair(-1, 1, 3), _f("D"))),
     (1, 2): (6, (_f("A1", "B1"), _f("A2", "B2"), _f("C1", "D2"), LinkPair(+1, 2, 4),
@@ -89,17 +88,19 @@ IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]]
     (3, 4): (10, (_f("A2", "C1"), _f("B1", "D1"), _f("A1", "C2"), LinkPair(-1, 2, 4),
                   _f("B2", "D2"))),
 }
+"""(i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
+six were checked against loop closure (tests)."""
 
-#: (i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
-#: labels made from :data:`IO_TERMS`, for display only.
 IO_EQUATIONS: dict[tuple[int, int], tuple[int, tuple[str, str, str, str, str]]] = {
     pair: (eq, tuple(t.label for t in terms))  # type: ignore[misc]
     for pair, (eq, terms) in IO_TERMS.items()
 }
+"""(i, j) -> (equation number, printed names of P, Q, R, S, T), e.g. "-8a1a3" for S of Eq. (5):
+labels made from [`IO_TERMS`][fourbar.algebraic.IO_TERMS], for display only."""
 
-#: Equation numbers of the velocity ratio v_j'/v_i' (12, 16-20) and acceleration relation
-#: (40, 42-46) for each pairing.
 VELOCITY_EQUATION = {(1, 4): 12, (1, 2): 16, (1, 3): 17, (2, 3): 18, (2, 4): 19, (3, 4): 20}
+"""Equation numbers of the velocity ratio vdot_j/vdot_i (12, 16-20) and acceleration relation
+(40, 42-46) for each pairing."""
 ACCELERATION_EQUATION = {(1, 4): 40, (1, 2): 42, (1, 3): 43, (2, 3): 44, (2, 4): 45, (3, 4): 46}
 
 
@@ -110,7 +111,8 @@ def _pair(i: int, j: int) -> tuple[int, int]:
 
 
 def io_coefficients(linkage: Linkage, i: int, j: int) -> tuple[float, float, float, float, float]:
-    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10), from :data:`IO_TERMS`."""
+    """(P, Q, R, S, T) of the v_i-v_j IO equation (Eqs. 5-10), from
+    [`IO_TERMS`][fourbar.algebraic.IO_TERMS]."""
     _, terms = IO_TERMS[_pair(i, j)]
     return tuple(t.value(linkage) for t in terms)  # type: ignore[return-value]
 
@@ -129,9 +131,9 @@ def _partials(c: tuple, vi: NDArray, vj: NDArray) -> tuple[NDArray, NDArray]:
 
 
 def vdot_ratio(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -> NDArray:
-    """v_j'/v_i' by implicit differentiation of the IO equation (Eqs. 12, 16-20).
+    """vdot_j/vdot_i by implicit differentiation of the IO equation (Eqs. 12, 16-20).
 
-    E.g. for (1, 4), Eq. (12): v4'/v1' = -((A v4^2 + B) v1 - 4 a1 a3 v4) / ((A v1^2 + C) v4 -
+    E.g. for (1, 4), Eq. (12): vdot4/vdot1 = -((A v4^2 + B) v1 - 4 a1 a3 v4) / ((A v1^2 + C) v4 -
     4 a1 a3 v1).
     """
     c = io_coefficients(linkage, i, j)
@@ -141,13 +143,13 @@ def vdot_ratio(linkage: Linkage, i: int, j: int, vi: ArrayLike, vj: ArrayLike) -
 
 
 def vdot(theta_dot: ArrayLike, v: ArrayLike) -> NDArray:
-    """v' = theta' (1 + v^2) / 2 (Eq. 13)."""
+    """vdot = thetadot (1 + v^2) / 2 (Eq. 13)."""
     v = np.asarray(v, float)
     return np.asarray(theta_dot, float) * (1.0 + v * v) / 2.0
 
 
 def theta_dot_from_v(vd: ArrayLike, v: ArrayLike) -> NDArray:
-    """theta' = 2 v' / (1 + v^2) (Eq. 14)."""
+    """thetadot = 2 vdot / (1 + v^2) (Eq. 14)."""
     v = np.asarray(v, float)
     return 2.0 * np.asarray(vd, float) / (1.0 + v * v)
 
@@ -162,10 +164,10 @@ def vddot(
     vdj: ArrayLike,
     vddi: ArrayLike,
 ) -> NDArray:
-    """v_j'' from the second time derivative of the IO equation (Eqs. 40, 42-46).
+    """vddot_j from the second time derivative of the IO equation (Eqs. 40, 42-46).
 
-    Eq. (40), for (1, 4): ((A v4^2+B) v1 - 4a1a3 v4) v1'' + ((A v1^2+C) v4 - 4a1a3 v1) v4''
-    + (A v4^2+B) v1'^2 + (A v1^2+C) v4'^2 + (4 A v1 v4 - 8 a1a3) v1' v4' = 0.
+    Eq. (40), for (1, 4): ((A v4^2+B) v1 - 4a1a3 v4) vddot1 + ((A v1^2+C) v4 - 4a1a3 v1) vddot4
+    + (A v4^2+B) vdot1^2 + (A v1^2+C) vdot4^2 + (4 A v1 v4 - 8 a1a3) vdot1 vdot4 = 0.
     """
     c = io_coefficients(linkage, i, j)
     P, Q, R, S, _ = c
@@ -177,7 +179,7 @@ def vddot(
 
 
 def theta_ddot_from_v(vdd: ArrayLike, v: ArrayLike, theta_dot: ArrayLike) -> NDArray:
-    """theta'' = 2 v'' / (1 + v^2) - theta'^2 v (Eq. 41)."""
+    """thetaddot = 2 vddot / (1 + v^2) - thetadot^2 v (Eq. 41)."""
     v = np.asarray(v, float)
     return 2.0 * np.asarray(vdd, float) / (1.0 + v * v) - np.asarray(theta_dot, float) ** 2 * v
 
@@ -201,7 +203,7 @@ def _trig_form(c: tuple, ti: NDArray, tj: NDArray):
 def theta_dot_ratio(
     linkage: Linkage, i: int, j: int, theta_i: ArrayLike, theta_j: ArrayLike
 ) -> NDArray:
-    """theta_j'/theta_i' from the v_i-v_j IO equation (Eqs. 15, 27, 28 and their kin), exact at
+    """thetadot_j/thetadot_i from the v_i-v_j IO equation (Eqs. 15, 27, 28 and their kin), exact at
     180 deg. Angles in degrees.
 
     Eq. (15) is Eq. (12) times (1 + v1^2)/(1 + v4^2) (by Eqs. 13, 14); here the IO equation is
@@ -224,7 +226,7 @@ def theta_ddot(
     omega_i: ArrayLike,
     alpha_i: ArrayLike,
 ) -> tuple[NDArray, NDArray]:
-    """(theta_j', theta_j'') from theta_i', theta_i'' through the v_i-v_j IO equation: Eqs.
+    """(thetadot_j, thetaddot_j) from thetadot_i, thetaddot_i through the v_i-v_j IO equation: Eqs.
     (40)-(46) with (41), in the form that is exact at 180 deg. Angles in degrees."""
     c = io_coefficients(linkage, i, j)
     ti, tj = np.radians(np.asarray(theta_i, float)), np.radians(np.asarray(theta_j, float))

@@ -1,4 +1,4 @@
-"""The ``fourbar`` command line. Subcommands live one per module in :mod:`fourbar.commands`;
+"""The ``fourbar`` command line. Subcommands live one per module in `fourbar.commands`;
 each defines ``register(subparsers)``. Bad input of any kind ends in one line on stderr and exit
 status 2, never a traceback."""
 
@@ -23,6 +23,9 @@ conventions:
   modes     minus / plus: the three joints other than the driver's, taken in the order
             P14 -> P12 -> P23 -> P34, turn clockwise (minus, the paper's examples) or
             counter-clockwise (plus)
+  rates     a dot is a time derivative: θ̇i is the rate of joint i (rad/s), θ̈i its
+            angular acceleration (rad/s^2); the velocity ratio i/j is θ̇i/θ̇j
+  ranges    pose angles in [0, 360); driver angles of extremes (extrema) in (-180, 180]
 
 examples:
   fourbar analyze 5 6 8 2 --theta1 45            Table I of the paper
@@ -32,9 +35,9 @@ examples:
 """
 
 
-#: What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
-#: -1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line).
 NEGATIVE_NUMBER = re.compile(r"^-[\d_.]+([eE][-+]?[\d_]+)?$|^-(inf|infinity|nan)$", re.I)
+"""What argparse should read as a (negative) number rather than an option: -1, -1.5, -.5,
+-1e2, -inf and -nan (the last two are then rejected by the number checks with a clear line)."""
 
 
 class OneLineParser(argparse.ArgumentParser):

@@ -1,8 +1,9 @@
 """Drawing primitives shared by the figures: a configuration of the chain, its instant centres,
 lines through homogeneous points clipped to the view, angle arcs and right-angle marks.
 
-Geometry comes from the package (:func:`fourbar.analyze` and
-:func:`fourbar.kinematics.centres.icv_homogeneous`); this module only draws it.
+Geometry comes from the package ([`fourbar.analyze`][fourbar.kinematics.state.analyze] and
+[`fourbar.kinematics.centres.icv_homogeneous`][fourbar.kinematics.centres.icv_homogeneous]); this
+module only draws it.
 """
 
 from __future__ import annotations
@@ -18,9 +19,10 @@ from fourbar import Linkage, State, analyze
 from fourbar.content import style
 from fourbar.kinematics.centres import ICV_NAMES
 
-#: One configuration, in the numbers the figures need: the package's one record of a pose,
-#: :class:`fourbar.State` (``theta``, ``ratios``, the homogeneous centres ``hom``, ``point``).
 Config = State
+"""One configuration, in the numbers the figures need: the package's one record of a pose,
+[`State`][fourbar.kinematics.state.State] (``theta``, ``ratios``, the homogeneous centres
+``hom``, ``point``)."""
 
 
 def config(linkage: Linkage, theta1: float, mode: str = "minus") -> Config:
@@ -125,8 +127,8 @@ def centre_label(name: str) -> str:
     return "P" + _sub(name[1:])
 
 
-#: Label size (points) of the instant centres: about 14 px at the page's width.
 LABEL_SIZE = 11.5
+"""Label size (points) of the instant centres: about 14 px at the page's width."""
 
 
 def centres(
@@ -140,7 +142,7 @@ def centres(
     """Mark and label the instant centres (filled: secondary P13, P24; open: the R-pairs).
 
     Labels get ``offsets[name]`` (points) if given, else a provisional place; pass the
-    returned labels to :func:`place_labels` once everything else is drawn."""
+    returned labels to `place_labels` once everything else is drawn."""
     offsets = offsets or {}
     labels = []
     for name in names:

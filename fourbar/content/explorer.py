@@ -8,7 +8,7 @@ Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's u
      "linkage": [a1, a2, a3, a4], "grashof": "drag-link", "full_turn": true,
      "ranges": [[lo, hi], ...],            # theta1's range(s) of motion
      "view": [xmin, ymin, xmax, ymax],     # a box holding the chain in every pose
-     "ratios": ["4/1", "3/2", "1/2", "4/2", "3/1", "4/3"],   # "i/j" = theta_i'/theta_j'
+     "ratios": ["4/1", "3/2", "1/2", "4/2", "3/1", "4/3"],   # "i/j" = thetadot_i/thetadot_j
      "kennedy": {"4/1": ["P13", "P14", "P34"], ...},         # the line each ratio is read on
      "modes": {"minus": MODE, "plus": MODE}}
 
@@ -23,9 +23,10 @@ Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's u
 
 P14 = (0, 0) and P34 = (a4, 0) are fixed, so the six instant centres are P14, P34, P12, P23
 (the R-pairs) and P13, P24. Samples are uniform in theta1 over each range, with the extreme
-and unit-ratio poses of :func:`fourbar.extrema.extrema` inserted exactly (so the explorer can
-jump to them). Ratios follow :func:`fourbar.analyze`'s contract: ``"inf"``/``"-inf"`` where
-the denominator rate vanishes, ``"nan"`` where both do.
+and unit-ratio poses of [`fourbar.extrema.extrema`][fourbar.extrema.extrema] inserted exactly (so
+the explorer can jump to them). Ratios follow
+[`fourbar.analyze`][fourbar.kinematics.state.analyze]'s contract: ``"inf"``/``"-inf"`` where the
+denominator rate vanishes, ``"nan"`` where both do.
 """
 
 from __future__ import annotations
@@ -46,8 +47,8 @@ from fourbar.linkage import REL_TOL
 
 FORMAT = "fourbar-explorer/1"
 RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
-#: Decimals kept in the JSON: angles, coordinates, line coefficients, ratios.
 DIGITS = {"angle": 6, "xy": 4, "line": 6, "ratio": 7}
+"""Decimals kept in the JSON: angles, coordinates, line coefficients, ratios."""
 
 
 def _key(i: int, j: int) -> str:

@@ -1,8 +1,9 @@
 """The book's figures, drawn by matplotlib from the package: the paper's eight (Figs. 1-8) and
 the course's own (velocity ratios, IO curves, the path of P13, the centrodes).
 
-Every function returns a :class:`Figure` (deterministic SVG text, alt text, caption); every
-number a caption or label shows is computed here by :mod:`fourbar`, never typed.
+Every function returns a [`Figure`][fourbar.content.figures.Figure] (deterministic SVG text, alt
+text, caption); every number a caption or label shows is computed here by [`fourbar`][fourbar],
+never typed.
 
 Examples
 --------
@@ -30,15 +31,15 @@ from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous, ratios_fr
 from fourbar.kinematics.circuits import follow_circuit
 from fourbar.kinematics.position import MODES
 
-#: The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4.
 PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
-#: Table I's input angle (degrees) and assembly mode.
+"""The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4."""
 TABLE_I_THETA1 = 45.0
+"""Table I's input angle (degrees) and assembly mode."""
 TABLE_I_MODE = "minus"
-#: Table IV's constant input rate θ̇₁ (rad/s).
 OMEGA1 = 10.0
-#: The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ.
+"""Table IV's constant input rate θ̇₁ (rad/s)."""
 SIX_RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
+"""The six signed ratios the paper lists in Eq. (30), as (i, j) = θ̇ᵢ/θ̇ⱼ."""
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,8 @@ def _f(x: float, nd: int = 4) -> str:
     """A number as printed in captions: rounded to ``nd`` decimals, trailing zeros dropped
     (45.0000 -> "45", -71.7900 -> "−71.79"), no negative zero, Unicode minus.
 
+    Examples
+    --------
     >>> _f(45.0), _f(-71.79), _f(32.457119), _f(-0.00001), _f(1.00003)
     ('45', '−71.79', '32.4571', '0', '1')
     """
@@ -549,7 +552,7 @@ def fig7_drag_link_parallel() -> Figure:
 @_styled
 def fig8_output_acceleration() -> Figure:
     """Fig. 8: θ̈₄ against theta1 at constant θ̇₁ = 10 rad/s, both modes, with the
-    extremes from :func:`fourbar.extrema.extrema` (Table IV) marked."""
+    extremes from [`fourbar.extrema.extrema`][fourbar.extrema.extrema] (Table IV) marked."""
     name = "fig8-output-acceleration"
     lk = _paper()
     t = np.linspace(-180.0, 180.0, 721)
@@ -654,7 +657,8 @@ def velocity_ratios() -> Figure:
 @_styled
 def io_curves() -> Figure:
     """The six v_i-v_j input-output equations (Eqs. 5-10) as plane algebraic curves: the zero
-    set of :func:`fourbar.algebraic.io_residual`, with each mode's sweep drawn over it."""
+    set of [`fourbar.algebraic.io_residual`][fourbar.algebraic.io_residual], with each mode's sweep
+    drawn over it."""
     name = "io-curves"
     lk = _paper()
     lim = 5.0
@@ -833,8 +837,9 @@ def centrodes() -> Figure:
 @_styled
 def circuit() -> Figure:
     """One circuit of the triple-rocker (7, 13, 8, 16), traced by
-    :func:`fourbar.kinematics.circuits.follow_circuit`: the motion passes the input's dead
-    centres, where the input's assembly mode changes (issue 11, item 4)."""
+    [`fourbar.kinematics.circuits.follow_circuit`][fourbar.kinematics.circuits.follow_circuit]: the
+    motion passes the input's dead centres, where the input's assembly mode changes (issue 11, item
+    4)."""
     name = "circuit"
     lk = Linkage(7.0, 13.0, 8.0, 16.0)
     path = follow_circuit(lk, 60.0, step=0.5)
@@ -901,15 +906,15 @@ def circuit() -> Figure:
 # Drawings for the learner (issue 15): ratios as signed distances, a cycle of acceleration
 # --------------------------------------------------------------------------------------------
 
-#: The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
-#: ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
-#: (Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres).
 _KENNEDY_READING = (
     ("P13-P14-P34", (4, 1), 1.0),
     ("P24-P12-P14", (1, 2), -1.0),
     ("P13-P12-P23", (3, 2), -1.0),
     ("P24-P23-P34", (4, 3), 1.0),
 )
+"""The four Aronhold-Kennedy lines as theorem 1 reads them: (line key, ratio, sign), the
+ratio being sign * d(p, q) / d(p, r) for the line's centres (p, q, r), p the secondary one
+(Eqs. 21 and 24-26 with the corrected signs of fourbar.kinematics.centres)."""
 
 
 def _d(p: str, q: str) -> str:
@@ -952,7 +957,7 @@ def kennedy_number_lines() -> Figure:
                                     "shrinkA": 0, "shrinkB": 0})
             ax.text(t[n], y, f"  {_d(p, n)} = {_f(t[n])}  ", ha="left" if t[n] > 0 else "right",
                     va="center", fontsize=9.5, color=style.INK)
-        draw.place_labels(ax, names, radius=6.0)
+        draw.place_labels(ax, names, radius=6.0, pad=5.0)  # P14 and P34 sit 2 apart
         ratio = sign * t[q] / t[r]
         label = _ratio_label(i, j)
         head = (f"{label} = {'−' if sign < 0 else ''}{_d(p, q)}/{_d(p, r)} = {_f(ratio)}")
@@ -979,8 +984,9 @@ def kennedy_number_lines() -> Figure:
 @_styled
 def rate_and_acceleration() -> Figure:
     """A cycle of the output at constant input speed: theta4-dot and theta4-ddot against
-    theta1 (mode minus), with the extremes of each from :func:`fourbar.extrema.extrema`
-    (Table III's ratio extremes times theta1-dot, Table IV's acceleration extremes)."""
+    theta1 (mode minus), with the extremes of each from
+    [`fourbar.extrema.extrema`][fourbar.extrema.extrema] (Table III's ratio extremes times
+    theta1-dot, Table IV's acceleration extremes)."""
     name = "rate-and-acceleration"
     lk = _paper()
     m = _table_iii(lk, TABLE_I_MODE)
@@ -1089,8 +1095,6 @@ def two_assembly_modes() -> Figure:
     return _finish(fig, name, None, "The two assembly modes", alt, cap)
 
 
-#: One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
-#: class printed is the package's (Linkage.grashof), the examples are only inputs.
 GRASHOF_EXAMPLES = (
     (2.0, 5.0, 4.0, 6.0),
     (5.0, 6.0, 8.0, 2.0),
@@ -1099,6 +1103,8 @@ GRASHOF_EXAMPLES = (
     (7.0, 13.0, 8.0, 16.0),
     (2.0, 4.0, 3.0, 5.0),
 )
+"""One example linkage per Grashof class (a1 input, a2 coupler, a3 output, a4 ground); the
+class printed is the package's (Linkage.grashof), the examples are only inputs."""
 
 
 def _interval_text(iv: tuple[float, float]) -> str:
@@ -1134,7 +1140,7 @@ def _containing(rom: list[tuple[float, float]] | None, angle: float):
 def six_grashof_classes() -> Figure:
     """The six Grashof classes, one example each, drawn at a pose with the ranges of motion
     of the input (theta1 at P14) and the output (theta4 at P34) shaded, from
-    :meth:`fourbar.Linkage.range_of_motion`."""
+    [`fourbar.Linkage.range_of_motion`][fourbar.linkage.Linkage.range_of_motion]."""
     from matplotlib.patches import Wedge
 
     name = "six-grashof-classes"
@@ -1185,7 +1191,8 @@ def six_grashof_classes() -> Figure:
 
 def _roots_of_ratio(lk: Linkage, i: int, j: int, mode: str) -> list[float]:
     """Input angles (degrees) where theta_i-dot/theta_j-dot = 0 in one mode: sign changes
-    of the sweep's ratio, refined by bisection on :func:`fourbar.analyze`."""
+    of the sweep's ratio, refined by bisection on
+    [`fourbar.analyze`][fourbar.kinematics.state.analyze]."""
     t = np.linspace(-180.0, 180.0, 721)
     r = sweep(lk, t, mode=mode).ratio(i, j)
     out = []
@@ -1257,7 +1264,6 @@ def toggle_poses() -> Figure:
     return _finish(fig, name, None, "Toggle and dead-centre poses", alt, cap)
 
 
-#: Every figure, in book order: (function, name).
 FIGURES: tuple[Callable[[], Figure], ...] = (
     fig1_chain,
     fig2_instant_centres,
@@ -1273,10 +1279,9 @@ FIGURES: tuple[Callable[[], Figure], ...] = (
     centrodes,
     circuit,
 )
+"""Every figure, in book order: (function, name)."""
 
 
-#: The drawings added for the learner (kept apart from the tuple above so that additions to
-#: either merge cleanly).
 FIGURES = FIGURES + (
     kennedy_number_lines,
     rate_and_acceleration,
@@ -1284,6 +1289,8 @@ FIGURES = FIGURES + (
     six_grashof_classes,
     toggle_poses,
 )
+"""The drawings added for the learner (kept apart from the tuple above so that additions to
+either merge cleanly)."""
 
 
 # --------------------------------------------------------------------------------------------

@@ -11,14 +11,15 @@ X along it. This reproduces the signs of the paper's Table I.
 
 The ratios, derived by equating the velocity of the shared centre as a point of both bodies:
 
-* line P13-P14-P34 (bodies 1, 3, ground):  theta4'/theta1' = d_P13P14 / d_P13P34   (Eq. 21)
-* line P12-P14-P24 (bodies 1, 2, ground):  theta1'/theta2' = d_P24P12 / d_P14P24   (Eq. 24*)
-* line P12-P13-P23 (bodies 1, 3, coupler): theta3'/theta2' = d_P12P13 / d_P13P23   (Eq. 25*)
-* line P23-P24-P34 (bodies 2, 3, ground):  theta4'/theta3' = d_P24P23 / d_P24P34   (Eq. 26)
+* line P13-P14-P34 (bodies 1, 3, ground):  thetadot4/thetadot1 = d_P13P14 / d_P13P34   (Eq. 21)
+* line P12-P14-P24 (bodies 1, 2, ground):  thetadot1/thetadot2 = d_P24P12 / d_P14P24   (Eq. 24*)
+* line P12-P13-P23 (bodies 1, 3, coupler): thetadot3/thetadot2 = d_P12P13 / d_P13P23   (Eq. 25*)
+* line P23-P24-P34 (bodies 2, 3, ground):  thetadot4/thetadot3 = d_P24P23 / d_P24P34   (Eq. 26)
 
 (*) The paper prints Eqs. (24) and (25) without the minus sign that these forms carry: with
-d_P14P24 = d_P14P12 + d_P12P24, Eq. (24) reads theta1'/theta2' = -d_P24P12/(d_P24P12 + d_P12P14),
-and Eq. (25) reads theta3'/theta2' = -d_P13P12/(d_P13P12 + d_P12P23). See the verification page.
+d_P14P24 = d_P14P12 + d_P12P24, Eq. (24) reads thetadot1/thetadot2 = -d_P24P12/(d_P24P12 +
+d_P12P14), and Eq. (25) reads thetadot3/thetadot2 = -d_P13P12/(d_P13P12 + d_P12P23). See the
+verification page.
 """
 
 from __future__ import annotations
@@ -30,20 +31,20 @@ from numpy.typing import NDArray
 
 from fourbar.kinematics.position import points_from_angles
 
-#: A homogeneous point whose W, relative to the lines that meet there, is below this is at
-#: infinity (the two lines are parallel to within about 1e-12 rad).
 PARALLEL_TOL = 1e-12
+"""A homogeneous point whose W, relative to the lines that meet there, is below this is at
+infinity (the two lines are parallel to within about 1e-12 rad)."""
 
 ICV_NAMES = ("P12", "P13", "P14", "P23", "P24", "P34")
 
-#: The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
-#: ratio (i, j) = theta_i'/theta_j' each gives.
 KENNEDY_LINES = {
     "P13-P14-P34": (("P13", "P14", "P34"), (4, 1)),
     "P24-P12-P14": (("P24", "P12", "P14"), (1, 2)),
     "P13-P12-P23": (("P13", "P12", "P23"), (3, 2)),
     "P24-P23-P34": (("P24", "P23", "P34"), (4, 3)),
 }
+"""The four Aronhold-Kennedy lines: the three collinear centres, middle one second, and the
+ratio (i, j) = thetadot_i/thetadot_j each gives."""
 
 
 def _cross(p: NDArray, q: NDArray) -> NDArray:
@@ -55,7 +56,8 @@ def _cross(p: NDArray, q: NDArray) -> NDArray:
 
 def joints(a: tuple[float, float, float, float], th: NDArray) -> dict[str, NDArray]:
     """The four R-pair centres (primary ICVs) as homogeneous points, shape ``(..., 3)``, from
-    :func:`fourbar.kinematics.position.points_from_angles` (the one home of the joint points)."""
+    [`points_from_angles`][fourbar.kinematics.position.points_from_angles]
+    (the one home of the joint points)."""
     bx, by, cx, cy = points_from_angles(a, th)
     one = np.ones_like(bx)
     zero = np.zeros_like(bx)
@@ -73,10 +75,10 @@ def _cross3(p, q):
 
 
 def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float, float, float]]:
-    """:func:`icv_homogeneous` for one pose, in plain floats, from the joint points
-    ``pts = (bx, by, cx, cy)`` of P12 and P23: :func:`_meet`'s cross products written out with
-    the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the same values, bit for
-    bit, since x - 0 = x and 0 * y = 0)."""
+    """[`icv_homogeneous`][fourbar.kinematics.centres.icv_homogeneous] for one pose, in plain
+    floats, from the joint points ``pts = (bx, by, cx, cy)`` of P12 and P23: `_meet`'s cross
+    products written out with the zero entries of P14 = (0, 0, 1) and P34 = (a4, 0, 1) dropped (the
+    same values, bit for bit, since x - 0 = x and 0 * y = 0)."""
     bx, by, cx, cy = pts
     a4 = a[3]
     # P13: the coupler line P12 x P23 = (by - cy, cx - bx, bx cy - by cx) meets the ground line
@@ -98,7 +100,8 @@ def icv_one(a: tuple[float, float, float, float], pts) -> dict[str, tuple[float,
 
 
 def _line_direction_one(p, q) -> tuple[float, float]:
-    """:func:`line_direction` for one pair of homogeneous 3-tuples."""
+    """[`line_direction`][fourbar.kinematics.centres.line_direction] for one pair of homogeneous
+    3-tuples."""
     ln = _cross3(p, q)
     dx, dy = ln[1], -ln[0]
     if dx < 0 or (dx == 0 and dy < 0):
@@ -171,8 +174,8 @@ def ratios_from_centres(a: tuple[float, float, float, float], th: NDArray) -> di
     """The four velocity ratios of the generalised theorem 1 (Eqs. 21, 24-26, corrected signs),
     from the positions of the instant centres alone.
 
-    Returns ``{(4, 1): theta4'/theta1', (1, 2): theta1'/theta2', (3, 2): theta3'/theta2',
-    (4, 3): theta4'/theta3'}``.
+    Returns ``{(4, 1): thetadot4/thetadot1, (1, 2): thetadot1/thetadot2,
+    (3, 2): thetadot3/thetadot2, (4, 3): thetadot4/thetadot3}``.
     """
     c = icv_homogeneous(a, th)
     out = {}
@@ -196,8 +199,9 @@ def kennedy_distances(
     """Signed distances d_XY between the three centres of each Aronhold-Kennedy line, for one
     pose (``th``: the four joint angles in radians). ``None`` where a centre is at infinity.
 
-    Keys are the line names of :data:`KENNEDY_LINES`; inner keys "XY" such as "P13P14".
-    The direction of each line is that of :func:`line_direction` through its two primary centres.
+    Keys are the line names of [`KENNEDY_LINES`][fourbar.kinematics.centres.KENNEDY_LINES]; inner
+    keys "XY" such as "P13P14". The direction of each line is that of
+    [`line_direction`][fourbar.kinematics.centres.line_direction] through its two primary centres.
     """
     c = icv_homogeneous(a, th) if c is None else c  # reuse the caller's centres
     out: dict[str, dict[str, float | None]] = {}

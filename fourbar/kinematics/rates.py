@@ -1,20 +1,22 @@
 """Angular velocities and accelerations of every joint, from the loop-closure equation.
 
-With absolute link angles psi1 = theta1, psi2 = theta1 + theta2 (coupler), psi4 = theta4, the
-chain closes when a1 e^{i psi1} + a2 e^{i psi2} - a3 e^{i psi4} = a4. Its time derivative is a
-linear system J psi' = 0 with two real rows; the driver's rate adds a third row e_d. The null
-vector of J is the cross product of its rows,
+With absolute link angles psi1 = theta1, psi2 = theta1 + theta2 (the coupler's, phi2 on the
+notation page), psi4 = theta4, the chain closes when
+a1 e^{i psi1} + a2 e^{i psi2} - a3 e^{i psi4} = a4. Its time derivative is a linear system
+J psidot = 0 with two real rows; the driver's rate adds a third row e_d. The null vector of J is
+the cross product of its rows,
 
-    n = (a2 a3 sin(theta3), a1 a3 sin(theta4 - theta1), a1 a2 sin(theta2)),
+    (m1, n2, m4) = (a2 a3 sin(theta3), a1 a3 sin(theta4 - theta1), a1 a2 sin(theta2))
 
-so the joint rates (theta1', ..., theta4') are proportional to the *velocity basis*
-m = (n1, n2 - n1, n3 - n2, n3). Every velocity ratio is m_i / m_j. The second derivative is
-the same system with a right-hand side, solved by Cramer's rule; its determinant is m_d, which
-vanishes exactly when the driving joint is at a dead centre.
+(the names of Lecture 3), so the joint rates (thetadot1, ..., thetadot4) are proportional to the
+*velocity basis* m = (m1, n2 - m1, m4 - n2, m4). Every velocity ratio is m_i / m_j. The second
+derivative is the same system with a right-hand side, solved by Cramer's rule; its determinant
+is m_d, which vanishes exactly when the driving joint is at a dead centre.
 
 This module is the loop-closure route. The paper's algebraic route (Eqs. 11-20, 40-46) lives in
-:mod:`fourbar.algebraic` and the instant-centre route (Eqs. 21, 24-26) in
-:mod:`fourbar.kinematics.centres`; the tests hold the three against each other.
+[`fourbar.algebraic`][fourbar.algebraic] and the instant-centre route (Eqs. 21, 24-26) in
+[`fourbar.kinematics.centres`][fourbar.kinematics.centres]; the tests hold the three against each
+other.
 """
 
 from __future__ import annotations
@@ -34,14 +36,14 @@ _E = {
 
 
 def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
-    """Velocity basis m (shape ``th.shape``): theta_i' / theta_j' = m_i / m_j.
+    """Velocity basis m (shape ``th.shape``): thetadot_i / thetadot_j = m_i / m_j.
 
     ``th`` holds theta1..theta4 in radians on its last axis. Each joint's rate is proportional
     to the sine of the *opposite* joint's angle times the two links that meet there,
 
         m = (a2 a3 sin(theta3), a3 a4 sin(theta4), -a1 a4 sin(theta1), a1 a2 sin(theta2)),
 
-    which is the cross-product form (n1, n2 - n1, n3 - n2, n3) of the module docstring with
+    which is the cross-product form (m1, n2 - m1, m4 - n2, m4) of the module docstring with
     the loop closure used to remove the differences: every component is accurate relative to
     itself (no cancellation), and a joint is at rest exactly when the opposite angle is 0 or
     180 deg.
@@ -57,7 +59,8 @@ def basis(a: tuple[float, float, float, float], th: NDArray) -> NDArray:
 
 
 def basis_one(a: tuple[float, float, float, float], th) -> list[float]:
-    """:func:`basis` for one pose (four floats, radians), in plain floats."""
+    """[`basis`][fourbar.kinematics.rates.basis] for one pose (four floats, radians), in plain
+    floats."""
     a1, a2, a3, a4 = a
     return [a2 * a3 * math.sin(th[2]), a3 * a4 * math.sin(th[3]), -a1 * a4 * math.sin(th[0]),
             a1 * a2 * math.sin(th[1])]
@@ -74,7 +77,7 @@ def derivatives(
 
     The loop closure z1 + z2 + z3 = a4 with z1 = a1 e^{i psi1}, z2 = a2 e^{i psi2},
     z3 = -a3 e^{i psi4} (module docstring) differentiated n times is, by Faa di Bruno's
-    formula, sum_k z_k B_n(i psi_k', ..., i psi_k^(n)) = 0 with B_n the complete Bell
+    formula, sum_k z_k B_n(i psidot_k, ..., i psi_k^(n)) = 0 with B_n the complete Bell
     polynomial. Its only term in the unknown psi^(n) is i psi_k^(n); the rest, R_n, holds lower
     orders. So every order solves the same 3 x 3 system J psi^(n) = -sum z_k R_n,k,
     e_d . psi^(n) = given[n - 1], by Cramer's rule with determinant m_d: order 1 gives the
@@ -82,16 +85,22 @@ def derivatives(
 
     Parameters
     ----------
-    a : the link lengths
-    pts : (bx, by, cx, cy), the joint points P12 and P23 of the pose
-    m : the velocity basis of the pose (:func:`basis_one`)
-    driver : 1..4
-    given : the driver's derivatives (theta_d', theta_d'', ...); one output order each.
+    a : tuple of float
+        The link lengths.
+    pts : tuple of float
+        ``(bx, by, cx, cy)``, the joint points P12 and P23 of the pose.
+    m : list of float
+        The velocity basis of the pose ([`basis_one`][fourbar.kinematics.rates.basis_one]).
+    driver : int
+        1..4.
+    given : sequence of float
+        The driver's time derivatives (rate, acceleration, ...); one output order each.
 
     Returns
     -------
-    list of [theta1^(n), ..., theta4^(n)] for n = 1..len(given). At a dead centre (m_d = 0)
-    the division gives infinities: callers flag it first.
+    list
+        ``[theta1^(n), ..., theta4^(n)]`` for n = 1..len(given). At a dead centre (m_d = 0)
+        the division gives infinities: callers flag it first.
     """
     bx, by, cx, cy = pts
     d = driver - 1
@@ -167,15 +176,18 @@ def rates(
 
     Parameters
     ----------
-    a : link lengths (a1, a2, a3, a4)
-    th : ndarray (..., 4), joint angles in radians (from :func:`position.angles`)
-    driver : 1..4, the joint whose rate ``omega`` (rad/s) and acceleration ``alpha`` (rad/s^2)
+    a : tuple of float
+        Link lengths (a1, a2, a3, a4).
+    th : ndarray (..., 4)
+        Joint angles in radians (from [`angles`][fourbar.kinematics.position.angles]).
+    driver : int
+        1..4, the joint whose rate ``omega`` (rad/s) and acceleration ``alpha`` (rad/s^2)
         are given.
 
     Returns
     -------
     omega, alpha, m : ndarrays (..., 4)
-        Joint rates theta_i', theta_i'' and the velocity basis. Where m[driver] is 0 (the
+        Joint rates, joint accelerations and the velocity basis. Where m[driver] is 0 (the
         driver at a dead centre) omega and alpha are inf or nan: callers flag it.
     """
     a1, a2, a3, _ = a
@@ -198,8 +210,9 @@ def rates_from_points(
     alpha: NDArray | float,
     out: tuple[NDArray, NDArray, NDArray] | None = None,
 ) -> tuple[NDArray, NDArray, NDArray]:
-    """:func:`rates` from the joint points P12 = (bx, by), P23 = (cx, cy): the rows of J are
-    the links' vectors themselves (r1 = -y components, r2 = x components), so no trigonometry."""
+    """[`rates`][fourbar.kinematics.rates.rates] from the joint points P12 = (bx, by), P23 = (cx,
+    cy): the rows of J are the links' vectors themselves (r1 = -y components, r2 = x components), so
+    no trigonometry."""
     a4 = a[3]
     if out is not None and out[2] is None and np.ndim(bx) == 1:
         _rates_block(a4, bx, by, cx, cy, driver, omega, alpha, out[0], out[1])
@@ -312,9 +325,9 @@ def rates_from_rows(
     alpha: NDArray | float,
     out: tuple[NDArray, NDArray, NDArray | None] | None = None,
 ) -> tuple[NDArray, NDArray, NDArray | None]:
-    """:func:`rates` from the two rows of J (d/dpsi of the loop's x and y):
-    r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos psi4).
-    Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given
+    """[`rates`][fourbar.kinematics.rates.rates] from the two rows of J (d/dpsi of the loop's x and
+    y): r1 = (-a1 sin psi1, -a2 sin psi2, a3 sin psi4), r2 = (a1 cos psi1, a2 cos psi2, -a3 cos
+    psi4). Results are written into ``out = (omega, alpha, m)`` arrays of shape (..., 4) if given
     (``m`` may be None there: the basis is then not computed)."""
     n = (
         r1[1] * r2[2] - r1[2] * r2[1],
@@ -359,7 +372,8 @@ def rates_from_rows(
 
 def _mul(u: NDArray | float, v: NDArray | float) -> NDArray | float:
     """u * v, or a scalar 0.0 when either is a float zero (no array pass). Callers pass
-    Python floats for scalars (0-d arrays are converted by :func:`fourbar.sweep`)."""
+    Python floats for scalars (0-d arrays are converted by
+    [`fourbar.sweep`][fourbar.kinematics.state.sweep])."""
     if (u.__class__ is float and u == 0.0) or (v.__class__ is float and v == 0.0):
         return 0.0
     return u * v

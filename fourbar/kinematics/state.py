@@ -1,5 +1,6 @@
-"""The public layer: one configuration (:func:`analyze`) or a vectorized sweep (:func:`sweep`),
-validated, with singular poses flagged rather than hidden."""
+"""The public layer: one configuration ([`analyze`][fourbar.kinematics.state.analyze]) or a
+vectorized sweep ([`sweep`][fourbar.kinematics.state.sweep]), validated, with singular poses flagged
+rather than hidden."""
 
 from __future__ import annotations
 
@@ -27,11 +28,12 @@ from fourbar.kinematics.position import (
 from fourbar.kinematics.rates import basis, basis_one, derivatives, rates_from_points
 from fourbar.linkage import Linkage, _check_joint
 
-#: Angles per block of :func:`sweep` (a few dozen float64 temporaries of this length fit in L2).
 SWEEP_BLOCK = 8192
+"""Angles per block of [`sweep`][fourbar.kinematics.state.sweep] (a few dozen float64 temporaries of
+this length fit in L2)."""
 
-#: Ordered pairs (i, j) of the twelve ratios theta_i'/theta_j'.
 PAIRS = tuple((i, j) for i in range(1, 5) for j in range(1, 5) if i != j)
+"""Ordered pairs (i, j) of the twelve ratios thetadot_i/thetadot_j."""
 
 
 FLAG_DOC = {
@@ -45,11 +47,12 @@ FLAG_DOC = {
     "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is "
     "instantaneously translating",
 }
+"""What each flag of `State.flags` means, as `fourbar analyze` prints it under its table."""
 
 
-#: Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
-#: centripetal terms (rate squared times length) would overflow a float.
 MAX_RATE = 1e100
+"""Largest driver rate accepted (rad/s); accelerations up to its square. Beyond, the
+centripetal terms (rate squared times length) would overflow a float."""
 _MAX_ACC = MAX_RATE**2
 
 
@@ -79,19 +82,20 @@ class State:
     ----------
     theta, v, omega, alpha : dict[int, float]
         Joint angles theta1..theta4 (degrees, [0, 360)), v_i = tan(theta_i/2) (``inf`` at 180),
-        joint rates theta_i' and accelerations theta_i''.
+        joint rates thetadot_i and accelerations thetaddot_i.
     ratios : dict[tuple[int, int], float]
-        theta_i'/theta_j' for the twelve ordered pairs; ``inf`` where theta_j' = 0 and
-        theta_i' != 0, ``nan`` where both vanish (a change point). Independent of omega.
+        thetadot_i/thetadot_j for the twelve ordered pairs; ``inf`` where thetadot_j = 0 and
+        thetadot_i != 0, ``nan`` where both vanish (a change point). Independent of omega.
     icv : dict[str, tuple[float, float] | None]
         The six instant centres; ``None`` for a centre at infinity.
     kennedy : dict[str, dict[str, float | None]]
         Signed distances d_XY along each Aronhold-Kennedy line (see
-        :func:`fourbar.kinematics.centres.kennedy_distances` for the direction convention).
+        [`kennedy_distances`][fourbar.kinematics.centres.kennedy_distances]
+        for the direction convention).
     collineation : dict | None
         The collineation axis through P13 and P24 (a point and a unit direction).
     flags : list[str]
-        Singular features of the pose; see :data:`FLAG_DOC`.
+        Singular features of the pose; see [`FLAG_DOC`][fourbar.kinematics.state.FLAG_DOC].
 
     ``v``, ``kennedy`` and ``collineation`` are computed on first use (most callers never
     read them, and one configuration is the call people wait for).
@@ -106,9 +110,10 @@ class State:
     ratios: dict[tuple[int, int], float]
     icv: dict[str, tuple[float, float] | None]
     flags: list[str] = field(default_factory=list)
-    #: the six centres as homogeneous points on unit lengths, and the size they scale by:
-    #: what :attr:`kennedy` and :attr:`collineation` are computed from, on first use
     _hom: dict | None = field(default=None, repr=False, compare=False)
+    """the six centres as homogeneous points on unit lengths, and the size they scale by:
+    what [`kennedy`][fourbar.kinematics.state.State.kennedy] and
+    [`collineation`][fourbar.kinematics.state.State.collineation] are computed from, on first use"""
     _size: float = field(default=1.0, repr=False, compare=False)
 
     @cached_property
@@ -146,7 +151,7 @@ class State:
         return self.linkage.grashof
 
     def ratio(self, i: int, j: int) -> float:
-        """theta_i' / theta_j'."""
+        """thetadot_i / thetadot_j."""
         return self.ratios[(i, j)]
 
 
@@ -164,16 +169,16 @@ def _scaled_axis(axis: dict | None, size: float) -> dict | None:
             "direction": axis["direction"]}
 
 
-#: |sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
-#: 0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size.
 REST_TOL = 8 * 2.0**-52
+"""|sin| of a joint angle at or below which the joint opposite it is at rest (the angle is
+0 or 180 deg to rounding: sin(pi) is 1.2e-16 in floats). Relative, so it holds at any size."""
 
 _DEG = 180.0 / math.pi
 _PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
 
 
 def _wrap360_one(x: float) -> float:
-    """:func:`wrap360` for one float."""
+    """[`wrap360`][fourbar.kinematics.position.wrap360] for one float."""
     if 0.0 <= x < 360.0:
         return x
     x %= 360.0
@@ -181,7 +186,7 @@ def _wrap360_one(x: float) -> float:
 
 
 def _half_angle_one(t: float) -> float:
-    """:func:`half_angle` for one angle in [0, 360) degrees."""
+    """[`half_angle`][fourbar.kinematics.position.half_angle] for one angle in [0, 360) degrees."""
     if t == 180.0:
         return math.inf
     if t == 90.0:
@@ -204,7 +209,7 @@ def range_message(linkage: Linkage, driver: int, prefix: str = "") -> str:
 
 
 def _ratio_table(m: list[float], zero: list[bool]) -> dict[tuple[int, int], float]:
-    """theta_i'/theta_j' = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
+    """thetadot_i/thetadot_j = m_i / m_j, exactly infinite (or nan) where joint j is at rest."""
     if not (zero[0] or zero[1] or zero[2] or zero[3]):
         return {k: m[i] / m[j] for k, i, j in _PAIR_INDEX}
     out = {}
@@ -228,10 +233,11 @@ def analyze(
     """Positions, the twelve velocity ratios, instant centres, rates and accelerations of one
     configuration.
 
-    This is the single-configuration path: plain floats and :mod:`math` throughout
-    (:func:`~fourbar.kinematics.position.pose_one`, :func:`~fourbar.kinematics.rates.derivatives`,
-    :func:`~fourbar.kinematics.centres.icv_one`), the same arithmetic as the array kernels of
-    :func:`sweep`, with which it agrees to rounding.
+    This is the single-configuration path: plain floats and `math` throughout
+    ([`pose_one`][fourbar.kinematics.position.pose_one],
+    [`derivatives`][fourbar.kinematics.rates.derivatives],
+    [`icv_one`][fourbar.kinematics.centres.icv_one]), the same arithmetic as the array kernels of
+    [`sweep`][fourbar.kinematics.state.sweep], with which it agrees to rounding.
 
     Parameters
     ----------
@@ -241,7 +247,7 @@ def analyze(
     driver : {1, 2, 3, 4}
         Which joint drives (default the input, theta1).
     mode : {"minus", "plus"}
-        Assembly mode (see :mod:`fourbar.kinematics.position`).
+        Assembly mode (see [`fourbar.kinematics.position`][fourbar.kinematics.position]).
     omega, alpha : float
         The driver's rate theta_driver' (rad/s) and acceleration theta_driver'' (rad/s^2).
 
@@ -332,15 +338,15 @@ def analyze(
     )
 
 
-#: Sweeps of at most this many angles take the single-configuration path angle by angle
-#: (below it numpy's per-call overhead costs more than the arithmetic).
 SMALL_SWEEP = 32
+"""Sweeps of at most this many angles take the single-configuration path angle by angle
+(below it numpy's per-call overhead costs more than the arithmetic)."""
 
 
 def _small_sweep(a, t, driver, sigma, w, al, degrees_out):
-    """A short sweep by :func:`~fourbar.kinematics.position.pose_one` and
-    :func:`~fourbar.kinematics.rates.derivatives`, or None (the array path then decides) when
-    an angle is out of range, singular or at a toggle, or the rates are arrays."""
+    """A short sweep by [`pose_one`][fourbar.kinematics.position.pose_one] and
+    [`derivatives`][fourbar.kinematics.rates.derivatives], or None (the array path then decides)
+    when an angle is out of range, singular or at a toggle, or the rates are arrays."""
     if np.ndim(w) or np.ndim(al):
         return None
     w, al = float(w), float(al)
@@ -374,7 +380,7 @@ class Sweep:
     omega, alpha : ndarray
         Joint rates (rad/s) and accelerations (rad/s^2).
     m : ndarray
-        The velocity basis: theta_i'/theta_j' = m[:, i-1] / m[:, j-1] (computed on first use).
+        The velocity basis: thetadot_i/thetadot_j = m[:, i-1] / m[:, j-1] (computed on first use).
     """
 
     linkage: Linkage
@@ -387,7 +393,8 @@ class Sweep:
 
     @cached_property
     def m(self) -> NDArray:
-        """The velocity basis (see :func:`fourbar.kinematics.rates.basis`)."""
+        """The velocity basis (see
+        [`fourbar.kinematics.rates.basis`][fourbar.kinematics.rates.basis])."""
         return basis(self.linkage.unit, np.radians(self.theta) if self.degrees else self.theta)
 
     @property
@@ -396,7 +403,7 @@ class Sweep:
         return half_angle(self.theta)
 
     def ratio(self, i: int, j: int) -> NDArray:
-        """theta_i'/theta_j' along the sweep."""
+        """thetadot_i/thetadot_j along the sweep."""
         with np.errstate(divide="ignore", invalid="ignore"):
             return self.m[..., i - 1] / self.m[..., j - 1]
 

@@ -15,7 +15,7 @@ Each entry is an envelope ``{"format", "name", "key", "sha256", "payload"}``: on
 SHA-256 of the canonical JSON of the payload, the name and the key must match, and an optional
 ``validate`` callback must accept the payload. A damaged entry is reported with one line on
 stderr and ``None`` is returned, so the caller recomputes (and overwrites it). Writes are
-atomic (temporary file, then :func:`os.replace`). No sympy import here.
+atomic (temporary file, then `os.replace`). No sympy import here.
 """
 
 from __future__ import annotations
@@ -41,8 +41,8 @@ from fourbar.store import user_cache_candidates as _candidates  # noqa: F401
 __all__ = ["FORMAT", "MAX_BYTES", "cache_dir", "content_hash", "entry_path", "load",
            "source_hash", "store", "store_for"]
 
-#: Version of the envelope format; entries of another format are recomputed.
 FORMAT = 2
+"""Version of the envelope format; entries of another format are recomputed."""
 
 
 def cache_dir() -> Path:

@@ -24,10 +24,6 @@ from fourbar.symbolic.symbols import (
     half_angle,
 )
 
-#: For each Aronhold-Kennedy ratio: equation number, (numerator, denominator) joint indices of
-#: thetadot, the ICV whose relative velocity vanishes, the rotations (rate index, sign, pivot)
-#: whose sum is the velocity of that ICV in the relative motion, and the three ICVs X, Y, Z
-#: used by the printed form d_XY / (d_XY + d_YZ).
 AK_LINES: dict[str, dict] = {
     "eq21": {"number": 21, "ratio": (4, 1), "icv": "P13",
              # link 1 about P14 (thetadot1) minus link 3 about P34 (thetadot4)
@@ -42,13 +38,17 @@ AK_LINES: dict[str, dict] = {
              # link 2 w.r.t. ground: link 3 about P34, then link 2 w.r.t. link 3 about P23
              "chain": [(4, 1, "P34"), (3, -1, "P23")], "xyz": ("P24", "P23", "P34")},
 }
+"""For each Aronhold-Kennedy ratio: equation number, (numerator, denominator) joint indices of
+thetadot, the ICV whose relative velocity vanishes, the rotations (rate index, sign, pivot)
+whose sum is the velocity of that ICV in the relative motion, and the three ICVs X, Y, Z
+used by the printed form d_XY / (d_XY + d_YZ)."""
 
 
 def aronhold_kennedy(eq_id: str) -> Derived:
     """One of Eqs. (21), (24)-(26) from the velocity composition along its line.
 
     A rotation at rate w about pivot P moves the point of the line at coordinate s with normal
-    velocity w (s - s_P). The ICV named in :data:`AK_LINES` has zero velocity in the relative
+    velocity w (s - s_P). The ICV named in `AK_LINES` has zero velocity in the relative
     motion, which fixes the ratio; it is then written in the directed distances d_XY, d_YZ of
     the printed form (s_X = 0, s_Y = d_XY, s_Z = d_XY + d_YZ)."""
     spec = AK_LINES[eq_id]

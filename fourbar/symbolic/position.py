@@ -38,9 +38,9 @@ from fourbar.symbolic.symbols import (
     th4,
 )
 
-#: IO equation number for each pair (i, j) of joint angles.
 IO_NUMBER: dict[tuple[int, int], int] = {(1, 4): 5, (1, 2): 6, (1, 3): 7, (2, 3): 8, (2, 4): 9,
                                          (3, 4): 10}
+"""IO equation number for each pair (i, j) of joint angles."""
 
 
 def exact_configuration() -> tuple[dict[sp.Symbol, sp.Rational], dict[sp.Symbol, sp.Rational]]:
@@ -101,7 +101,8 @@ def freudenstein() -> tuple[Derived, Derived]:
 
 
 def freudenstein_coupler() -> tuple[Derived, Derived]:
-    """Eqs. (3) and (4): the theta1 - theta2' equation, theta2' the absolute coupler angle."""
+    """Eqs. (3) and (4): the theta1 - phi2 equation, phi2 = theta1 + theta2 the absolute coupler
+    angle (the paper's theta'_2)."""
     c1, s1, cp, spp = sp.symbols("c1 s1 cp sp")
     # a3 e^{i th4} = a1 e^{i th1} + a2 e^{i th2'} - a4  ->  |.|^2 = a3^2
     e = ((a1 * c1 + a2 * cp - a4) ** 2 + (a1 * s1 + a2 * spp) ** 2 - a3**2) / (2 * a1 * a2)
@@ -261,7 +262,7 @@ def io_factored() -> dict[tuple[int, int], sp.Expr]:
 
 
 def io_equations() -> list[Derived]:
-    """Eqs. (5)-(10) as :class:`Derived` records."""
+    """Eqs. (5)-(10) as `Derived` records."""
     recs = []
     for pair, expr in sorted(io_factored().items(), key=lambda kv: IO_NUMBER[kv[0]]):
         n = IO_NUMBER[pair]

@@ -170,6 +170,7 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
         for links in sorted(linkages):
             _add_explorer(files, config, links, linkages[links])
         _refuse_keys(files)
+        _check_kernel(root)
         _add_downloads(files, config, root)
     except SiteError as exc:
         raise _fail(exc) from exc
@@ -261,6 +262,19 @@ def _add_explorer(files: Files, config: MkDocsConfig, links: tuple[float, ...],
     file = File.generated(config, uri, content=text)
     files.append(file)
     _state["explorers"][args.stem] = file
+
+
+def _check_kernel(root: Path) -> None:
+    """The explorer's kinematics (``docs/assets/explorer/fourbar-kernel.js``) is generated from
+    the package's sympy derivations (``fourbar.content.jskernel``): a stale copy stops the build."""
+    if _plain():
+        return
+    from fourbar.content import jskernel
+
+    text = _state["cache"].get_or_compute(f"jskernel {jskernel.VERSION}", jskernel.generate)
+    reason = jskernel.check(root, text)
+    if reason:
+        raise SiteError(reason)
 
 
 def _render(d: directives.Directive, page: Page, seen: set[str]) -> str:

@@ -41,6 +41,7 @@ nav:
       - 4. Instant centres: lectures/04-instant-centres.md
       - 5. Extreme velocity ratios: lectures/05-extreme-ratios.md
       - 6. Acceleration: lectures/06-acceleration.md
+      - Linkage explorer: explorer.md
       - Course pack (all lectures, printable): print.md
       - Run this book: run.md
   - Instructors:

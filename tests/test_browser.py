@@ -285,86 +285,189 @@ def _shown(text: str) -> float:
     return special[t] if t in special else float(t)
 
 
+def _open_explorer(driver, url: str):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    driver.get(url)
+    WebDriverWait(driver, 20).until(lambda d: d.execute_script(
+        "const e = document.querySelector('.fourbar-explorer');"
+        "return e && e.dataset.fbxReady === 'yes' && !!window.fourbarExplorer;"))
+    return driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
+
+
+BATCH_JS = """
+const [configs, linkages] = arguments;
+const X = window.fourbarExplorer;
+const run = (f) => { try { return f(); } catch (e) { return {error: e.kind || String(e)}; } };
+const t0 = performance.now();
+const states = configs.map(c => run(() => { X.set(c); return X.state(); }));
+const t1 = performance.now();
+const extrema = linkages.map(a => run(() => { X.set({a: a}); return X.extrema(); }));
+return {states, extrema, ms_per_set: (t1 - t0) / configs.length};
+"""
+
+
+def test_explorer_contract_matches_the_package(built_site, server, driver):
+    """window.fourbarExplorer.set/state/extrema against fourbar analyze and fourbar extrema:
+    at least 1000 configurations (every Grashof class, both modes, dead centres, toggles,
+    theta1 = 0 and 180) to 1e-9 relative (explorer_configs.tolerance), and the extrema of 100
+    random linkages to 1e-6 deg. One batched execute_script."""
+    from explorer_configs import (
+        configurations,
+        differences,
+        expected,
+        expected_extrema,
+        extrema_differences,
+        extrema_linkages,
+        tolerance,
+    )
+
+    site = built_site.path
+    _open_explorer(driver, _url(server, site, site / "explorer" / "index.html"))
+    configs = configurations()
+    linkages = extrema_linkages(100)
+    assert len(configs) >= 1000
+    driver.set_script_timeout(600)
+    got = driver.execute_script(BATCH_JS, configs, linkages)
+    bad, worst = [], 0.0
+    for cfg, g in zip(configs, got["states"], strict=True):
+        diffs, w = differences(expected(cfg), g, tolerance(cfg))
+        worst = max(worst, w)
+        bad += [f"{cfg}: {d}" for d in diffs]
+    assert bad[:20] == [], f"{len(bad)} differences"
+    ex_bad, ex_worst = [], 0.0
+    for a, g in zip(linkages, got["extrema"], strict=True):
+        diffs, w = extrema_differences(expected_extrema(a), g)
+        ex_worst = max(ex_worst, w)
+        ex_bad += [f"{a}: {d}" for d in diffs]
+    assert ex_bad[:20] == [], f"{len(ex_bad)} differences"
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "explorer-contract.json").write_text(json.dumps({
+        "configurations": len(configs), "max_relative_difference": worst,
+        "extrema_linkages": len(linkages), "max_extrema_theta1_difference_deg": ex_worst,
+        "ms_per_set": got["ms_per_set"]}, indent=1) + "\n", encoding="utf-8")
+
+
 def test_explorer_in_a_lecture_shows_fourbar_analyze(built_site, server, driver):
-    """Slider and keyboard on a real lecture page; the six ratios equal analyze's (4 decimals)."""
+    """The embedded explorer of a lecture opens at its directive's pose and shows analyze's
+    twelve ratios (4 decimals); the slider moves theta1 in (-180, 180] without wrapping."""
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support.ui import WebDriverWait
 
     from fourbar import Linkage, analyze
 
     site = built_site.path
-    page = _explorer_page(site)
     driver.get_log("browser")
-    driver.get(_url(server, site, page))
-    WebDriverWait(driver, 20).until(lambda d: d.execute_script(
-        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
-    root = driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
-    data = json.loads((page.parent / root.get_attribute("data-src")).read_text(encoding="utf-8"))
-    lk = Linkage(*data["linkage"])
-
-    def state() -> tuple[str, int]:
-        return root.get_attribute("data-state-mode"), int(root.get_attribute("data-state-index"))
-
-    def check(mode: str, k: int) -> None:
-        assert state() == (mode, k)
-        t1 = data["modes"][mode]["theta"][k][0]
-        st = analyze(lk, t1, mode=mode)
-        for key in data["ratios"]:
-            i, j = (int(x) for x in key.split("/"))
-            text = root.find_element(By.CSS_SELECTOR, f'td.fbx-ratio[data-ratio="{key}"]').text
-            want, got = st.ratios[i, j], _shown(text)
-            if math.isfinite(want):
-                assert abs(got - want) <= 0.5e-4 + 1e-9, (mode, t1, key, text, want)
-            else:
-                assert got == want, (mode, t1, key, text, want)
-
-    # it opens where the directive says (data-theta1, data-mode)
-    mode, k = state()
-    assert mode == root.get_attribute("data-mode")
-    if root.get_attribute("data-theta1") is not None:  # the sample nearest the directive's angle
-        t0, th = float(root.get_attribute("data-theta1")), data["modes"][mode]["theta"]
-        assert k == min(range(len(th)), key=lambda n: abs(th[n][0] - t0))
-    check(mode, k)
+    root = _open_explorer(driver, _url(server, site, _explorer_page(site)))
+    a = [float(x) for x in root.get_attribute("data-a").split(",")]
+    t0 = float(root.get_attribute("data-theta1"))
+    assert float(root.get_attribute("data-state-theta1")) == t0
+    st = analyze(Linkage(*a), t0, mode=root.get_attribute("data-mode"))
+    for (i, j), want in st.ratios.items():
+        text = root.find_element(By.CSS_SELECTOR, f'td.fbx-ratio[data-ratio="{i}/{j}"]').text
+        assert abs(_shown(text) - want) <= 0.5e-4 + 1e-9, (i, j, text, want)
     slider = root.find_element(By.CSS_SELECTOR, ".fbx-slider")
-    for mode, want_t1 in (("minus", 45.0), ("minus", 200.0), ("plus", 120.0), ("plus", -30.0)):
-        root.find_element(By.CSS_SELECTOR, f"input[type=radio][value={mode}]").click()
-        md = data["modes"][mode]
-        k = min(range(len(md["theta"])), key=lambda n: abs(md["theta"][n][0] - want_t1))
-        driver.execute_script(
-            "arguments[0].value = arguments[1];"
-            "arguments[0].dispatchEvent(new Event('input', {bubbles: true}));", slider, k)
-        check(mode, k)
-    slider.send_keys(Keys.ARROW_RIGHT)  # the keyboard moves one sample
-    check(mode, k + 1)
-    ARTIFACTS.mkdir(exist_ok=True)
-    assert driver.save_screenshot(str(ARTIFACTS / "lecture-explorer.png"))
+    assert (slider.get_attribute("min"), slider.get_attribute("max")) == ("-180", "180")
+    driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", slider)
+    driver.execute_script("arguments[0].value = -170; arguments[0].dispatchEvent("
+                          "new Event('input', {bubbles: true}));", slider)
+    assert float(root.get_attribute("data-state-theta1")) == -170.0
+    slider.send_keys(Keys.ARROW_LEFT)
+    assert float(root.get_attribute("data-state-theta1")) == pytest.approx(-170.1)
     errors = [e for e in driver.get_log("browser") if e["level"] in ("SEVERE", "ERROR")]
     assert errors == []
 
 
+def _boxes(driver) -> list[dict]:
+    return driver.execute_script(
+        "return [...document.querySelectorAll('.fourbar-explorer .fbx-view .fbx-label')].map(t => {"
+        "const b = t.getBBox(); return {text: t.textContent, x: b.x, y: b.y, w: b.width, "
+        "h: b.height};});")
+
+
+def test_explorer_page_labels_url_and_exports(built_site, server, driver):
+    """The explorer page: the URL gives the view (and follows it), no two centre labels overlap
+    (at theta1 = 171 deg mode plus and across a sweep), an off-view centre is marked with its
+    coordinates, the command, CSV and SVG exports are right."""
+    from selenium.webdriver.common.by import By
+
+    from fourbar import Linkage, analyze
+
+    site = built_site.path
+    base = _url(server, site, site / "explorer" / "index.html")
+    root = _open_explorer(driver, base + "?a=5,6,8,2&theta1=171&mode=plus")
+    st = driver.execute_script("return window.fourbarExplorer.state();")
+    want = analyze(Linkage(5, 6, 8, 2), 171.0, mode="plus")
+    assert st["mode"] == "plus" and st["theta"]["4"] == pytest.approx(want.theta[4], rel=1e-12)
+    for t1 in [171.0] + [float(t) for t in range(-180, 180, 15)]:
+        for mode in ("minus", "plus"):
+            driver.execute_script("window.fourbarExplorer.set(arguments[0]);",
+                                  {"theta1": t1, "mode": mode})
+            boxes = _boxes(driver)
+            assert len(boxes) == 6
+            for p in range(6):
+                for q in range(p + 1, 6):
+                    b, c = boxes[p], boxes[q]
+                    dx = min(b["x"] + b["w"], c["x"] + c["w"]) - max(b["x"], c["x"])
+                    dy = min(b["y"] + b["h"], c["y"] + c["h"]) - max(b["y"], c["y"])
+                    overlap = dx > 0.5 and dy > 0.5
+                    assert not overlap, (t1, mode, b["text"], c["text"])
+    driver.execute_script("window.fourbarExplorer.set(arguments[0]);",
+                          {"a": [5, 6, 8, 2], "theta1": 45, "mode": "minus"})
+    assert "a=5,6,8,2&theta1=45&mode=minus" in driver.current_url
+    off = root.find_element(By.CSS_SELECTOR, ".fbx-offview-list").text  # P13 at x = 32.46
+    assert "P\u2081\u2083 = (32.4571" in off
+    assert [b["text"] for b in _boxes(driver) if b["text"].startswith("P\u2081\u2083")] == [
+        "P\u2081\u2083 (32.46, 0.00)"]
+    cmd = driver.execute_script("return window.fourbarExplorer.command();")
+    assert cmd == "fourbar analyze 5 6 8 2 --theta1 45 --mode minus --omega1 1 --alpha1 0"
+    csv = driver.execute_script("return window.fourbarExplorer.csv();").splitlines()
+    assert csv[0].startswith("theta1_deg,theta2_deg") and len(csv) == 361
+    row = dict(zip(csv[0].split(","), csv[1 + 180 + 45].split(","), strict=True))
+    assert float(row["theta1_deg"]) == 45.0
+    assert float(row["ratio_4_1"]) == pytest.approx(analyze(Linkage(5, 6, 8, 2), 45.0).ratios[
+        4, 1], rel=1e-12)
+    svg = driver.execute_script("return window.fourbarExplorer.svg();")
+    assert svg.startswith("<?xml") and "<svg" in svg and "fbx-kennedy" in svg
+    ARTIFACTS.mkdir(exist_ok=True)
+    (ARTIFACTS / "explorer-drawing.svg").write_text(svg, encoding="utf-8")
+    for palette in ("default", "slate"):
+        driver.execute_script("document.body.setAttribute('data-md-color-scheme', arguments[0]);",
+                              palette)
+        driver.execute_script("arguments[0].scrollIntoView();", root)
+        assert driver.save_screenshot(str(ARTIFACTS / f"explorer-page-{palette}.png"))
+    driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride", PHONE)
+    try:
+        _open_explorer(driver, base)
+        sw, cw = driver.execute_script("return [document.documentElement.scrollWidth, "
+                                       "document.documentElement.clientWidth];")
+        assert sw <= cw
+        assert driver.save_screenshot(str(ARTIFACTS / "explorer-page-phone.png"))
+    finally:
+        driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+
+
 def test_explorer_by_keyboard_alone(built_site, server, driver):
-    """Tab reaches the explorer's mode radios, its slider and its Kennedy-line rows; each shows a
-    visible focus ring (the screenshot of the control's box changes when it takes focus), the
-    arrow keys move the slider and a focused row highlights its line."""
+    """Tab reaches the explorer's mode radio, its slider, a Kennedy-line legend button and a
+    jump button; each shows a visible focus ring (the screenshot of the control's box changes
+    when it takes focus); the arrow keys move the slider, a focused legend button highlights its
+    line, Enter on a jump button moves to that pose."""
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support.ui import WebDriverWait
 
     site = built_site.path
-    driver.get(_url(server, site, _explorer_page(site)))
-    WebDriverWait(driver, 20).until(lambda d: d.execute_script(
-        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
-    root = driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
+    root = _open_explorer(driver, _url(server, site, site / "explorer" / "index.html"))
     targets = {"radio": root.find_element(By.CSS_SELECTOR, "input[type=radio]:checked"),
                "slider": root.find_element(By.CSS_SELECTOR, ".fbx-slider"),
-               "row": root.find_element(By.CSS_SELECTOR, "tr.fbx-has-line")}
-    driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", root)
-    # a focus ring is drawn around (outside) the control: photograph the box that holds it
+               "legend": root.find_element(By.CSS_SELECTOR, ".fbx-legend-item"),
+               "jump": root.find_element(By.CSS_SELECTOR, ".fbx-jump")}
     boxes = {k: el.find_element(By.XPATH, "..") for k, el in targets.items()}
-    shots_before = {k: box.screenshot_as_png for k, box in boxes.items()}
-    # walk with Tab from the page's top; record which controls get focus, in order
+    shots_before = {}
+    for k, box in boxes.items():
+        driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", box)
+        shots_before[k] = box.screenshot_as_png
     driver.execute_script("document.activeElement && document.activeElement.blur();"
                           "window.scrollTo(0, 0);")
     reached: list[str] = []
@@ -375,15 +478,18 @@ def test_explorer_by_keyboard_alone(built_site, server, driver):
             if k not in reached and driver.execute_script(
                     "return document.activeElement === arguments[0]", el):
                 reached.append(k)
-                driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", root)
+                driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", boxes[k])
                 shots_focused[k] = boxes[k].screenshot_as_png
-                if k == "row":
+                if k == "legend":
                     assert root.find_elements(By.CSS_SELECTOR, ".fbx-kennedy.fbx-hl")
         if len(reached) == len(targets):
             break
-    assert reached == ["radio", "slider", "row"]
-    for k in targets:  # the focus ring changes what the control looks like
+    assert reached == ["radio", "slider", "legend", "jump"]
+    for k in targets:
         assert shots_focused[k] != shots_before[k], f"no visible focus on the {k}"
-    k0 = int(root.get_attribute("data-state-index"))
+    t = float(targets["jump"].get_attribute("data-theta1"))
+    targets["jump"].send_keys(Keys.ENTER)
+    assert float(root.get_attribute("data-state-theta1")) == t
+    t0 = float(root.get_attribute("data-state-theta1"))
     targets["slider"].send_keys(Keys.ARROW_RIGHT)
-    assert int(root.get_attribute("data-state-index")) == k0 + 1
+    assert float(root.get_attribute("data-state-theta1")) != t0

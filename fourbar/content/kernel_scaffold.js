@@ -418,7 +418,7 @@
         }
       });
       var rows = found.map(function (list, k) {
-        return list.map(function (f) {
+        return list.filter(function (f) { return conditions(a, sigma, f.t1) !== null; }).map(function (f) {
           var s = conditions(a, sigma, f.t1)[3];
           var t1 = toHalfOpen(f.t1 * DEG);
           if (k === 0) {

@@ -1,15 +1,19 @@
-/* fourbar explorer: draws a planar 4R linkage, its six instant centres, the four
- * Aronhold-Kennedy lines and the collineation axis, and shows the six signed velocity ratios.
+/* fourbar explorer: any planar 4R linkage, drawn to scale with its six instant centres, the four
+ * Aronhold-Kennedy lines and the collineation axis; all twelve signed velocity ratios, the joint
+ * rates and accelerations, and the extremes of the whole motion on a plot against theta1.
  *
- * All kinematics come from the Python package at build time (fourbar.content.explorer.data,
- * format "fourbar-explorer/1"); this script only draws the samples and, while animating,
- * interpolates between neighbouring samples. At rest the slider sits on a sample, so every
- * number shown is the package's.
+ * Every number comes from FourbarKernel (fourbar-kernel.js), generated from the package's sympy
+ * derivations (fourbar.content.jskernel); this file only draws, lays out labels and handles
+ * input. No fetch: it works offline and from file://.
  *
- * Markup: <div class="fourbar-explorer" data-src="linkage.json"
- *              [data-theta1="45"] [data-mode="minus"] [data-autoplay]></div>
- * or the JSON inline: <script type="application/json"> inside the div (then no data-src).
- * No framework, no other host; works with Material's instant navigation (document$).
+ * Markup: <div class="fourbar-explorer" data-a="5,6,8,2" [data-theta1="45"] [data-mode="minus"]>
+ * On the explorer page (an element .fbx-page-marker is present) the first explorer keeps its
+ * state in the URL (?a=5,6,8,2&theta1=45&mode=minus&omega1=1&alpha1=0).
+ *
+ * Testing contract (the first explorer of the page):
+ *   window.fourbarExplorer.state()   -> the object of `fourbar analyze --json` for the view
+ *   window.fourbarExplorer.set({a, theta1, mode, omega1, alpha1}) -> state() after the change
+ *   window.fourbarExplorer.extrema() -> the object of `fourbar extrema --json`
  */
 (function () {
   "use strict";
@@ -17,426 +21,650 @@
   var NS = "http://www.w3.org/2000/svg";
   var MINUS = "\u2212";
   var SUB = { "1": "\u2081", "2": "\u2082", "3": "\u2083", "4": "\u2084" };
-  var SPEED = 40; /* degrees of theta1 per second while playing */
+  var W = 560, H = 400, PW = 560, PH = 210;
+  var LINE_NAMES = ["P13-P14-P34", "P24-P12-P14", "P13-P12-P23", "P24-P23-P34"];
 
-  function sub(s) {
-    return String(s).replace(/[1-4]/g, function (c) { return SUB[c]; });
-  }
-  function ratioLabel(key) {
-    var p = key.split("/");
-    return "\u03b8" + sub(p[0]) + "\u2032/\u03b8" + sub(p[1]) + "\u2032";
-  }
-  function fmt(v, nd) {
-    if (v === "inf") return "\u221e";
-    if (v === "-inf") return MINUS + "\u221e";
-    if (v === "nan" || v === null || v === undefined) return "undefined";
-    var s = Number(v).toFixed(nd);
-    if (/^-0\.0*$/.test(s)) s = s.slice(1);
-    return s.replace("-", MINUS);
-  }
-  /* An angle as the book states angles: degrees in [0, 360), always nd decimals. (The data
-   * keep a rocker's theta1 continuous, so it may be negative there.) */
-  function deg(v, nd) {
-    var x = ((Number(v) % 360) + 360) % 360;
-    var s = x.toFixed(nd);
-    return parseFloat(s) >= 360 ? (0).toFixed(nd) : s;
-  }
-  var ANGLE_DECIMALS = 4;
+  function sub(s) { return String(s).replace(/[1-4]/g, function (c) { return SUB[c]; }); }
   function el(tag, attrs, parent, svg) {
     var e = svg ? document.createElementNS(NS, tag) : document.createElement(tag);
-    for (var k in attrs) if (Object.prototype.hasOwnProperty.call(attrs, k)) e.setAttribute(k, attrs[k]);
-    if (parent) parent.appendChild(e);
+    for (var k in attrs) { if (Object.prototype.hasOwnProperty.call(attrs, k)) { e.setAttribute(k, attrs[k]); } }
+    if (parent) { parent.appendChild(e); }
     return e;
   }
-  function lerp(a, b, f) { return a + (b - a) * f; }
+  function txt(parent, s) { parent.appendChild(document.createTextNode(s)); return parent; }
+  function fmt(v, nd) {
+    if (v === Infinity) { return "\u221e"; }
+    if (v === -Infinity) { return MINUS + "\u221e"; }
+    if (v === null || v === undefined || isNaN(v)) { return "undefined"; }
+    var s = Math.abs(v) >= 1e6 || (v !== 0 && Math.abs(v) < 1e-3) ? v.toPrecision(6) : v.toFixed(nd);
+    if (/^-0\.?0*$/.test(s)) { s = s.slice(1); }
+    return s.replace("-", MINUS);
+  }
+  /* an angle in (-180, 180], the book's range for the explorer */
+  function half(d) {
+    var x = d % 360;
+    if (x <= -180) { x += 360; }
+    if (x > 180) { x -= 360; }
+    return x;
+  }
+  function num(s) { return Number(String(s).replace("\u2212", "-")); }
 
-  /* End points of the line l0 x + l1 y + l2 = 0 inside the box [x0, y0, x1, y1], or null. */
-  function clipLine(l, box) {
-    var pts = [], x, y, i;
-    if (Math.abs(l[1]) > 1e-12) {
-      for (i = 0; i < 2; i++) {
-        x = i === 0 ? box[0] : box[2];
-        y = -(l[0] * x + l[2]) / l[1];
-        if (y >= box[1] - 1e-9 && y <= box[3] + 1e-9) pts.push([x, y]);
-      }
+  function mount(root, K, primary) {
+    var S = {
+      a: (root.getAttribute("data-a") || "5,6,8,2").split(",").map(Number),
+      theta1: Number(root.getAttribute("data-theta1") || 45),
+      mode: root.getAttribute("data-mode") || "minus",
+      omega1: 1, alpha1: 0
+    };
+    if (primary && location.search) {
+      var q = new URLSearchParams(location.search);
+      if (q.get("a")) { S.a = q.get("a").split(",").map(Number); }
+      ["theta1", "omega1", "alpha1"].forEach(function (k) { if (q.get(k) !== null) { S[k] = Number(q.get(k)); } });
+      if (q.get("mode")) { S.mode = q.get("mode"); }
     }
-    if (Math.abs(l[0]) > 1e-12) {
-      for (i = 0; i < 2; i++) {
-        y = box[i === 0 ? 1 : 3];
-        x = -(l[1] * y + l[2]) / l[0];
-        if (x >= box[0] - 1e-9 && x <= box[2] + 1e-9) pts.push([x, y]);
-      }
-    }
-    if (pts.length < 2) return null;
-    pts.sort(function (p, q) { return p[0] - q[0] || p[1] - q[1]; });
-    return [pts[0], pts[pts.length - 1]];
-  }
-  function lineThrough(p, q) {
-    return [p[1] - q[1], q[0] - p[0], p[0] * q[1] - q[0] * p[1]];
-  }
-
-  function Explorer(root, data) {
-    this.root = root;
-    this.d = data;
-    this.mode = root.getAttribute("data-mode") === "plus" ? "plus" : "minus";
-    this.playing = false;
-    this.dir = 1;
-    this.t = null; /* theta1 while animating (fractional position) */
-    this.build();
-    var t0 = parseFloat(root.getAttribute("data-theta1"));
-    this.setIndex(this.nearest(this.mode, isNaN(t0) ? this.m().theta[0][0] : t0, null));
-    var reduce = window.matchMedia && window.matchMedia("(prefers-reduced-motion: reduce)").matches;
-    if (root.hasAttribute("data-autoplay") && !reduce) this.play(true);
-  }
-
-  Explorer.prototype.m = function (mode) { return this.d.modes[mode || this.mode]; };
-
-  Explorer.prototype.build = function () {
-    var d = this.d, self = this, root = this.root;
-    root.textContent = "";
-    root.classList.add("fbx");
+    try { K.grashof(S.a); } catch (e) { S.a = [5, 6, 8, 2]; }
+    var cache = {};
+    root.innerHTML = "";
+    root.classList.add("fbx-full");
     var uid = "fbx" + Math.random().toString(36).slice(2, 8);
 
-    var bar = el("div", { "class": "fbx-controls" }, root);
-    this.btn = el("button", { type: "button", "class": "fbx-play", "aria-pressed": "false" }, bar);
-    this.btn.textContent = "Play";
-    this.btn.addEventListener("click", function () { self.play(!self.playing); });
-
-    var modes = el("div", { "class": "fbx-modes", role: "radiogroup", "aria-label": "Assembly mode" }, bar);
-    this.radios = {};
-    ["minus", "plus"].forEach(function (mode) {
-      var lab = el("label", { "class": "fbx-mode" }, modes);
-      var r = el("input", { type: "radio", name: uid + "-mode", value: mode }, lab);
-      lab.appendChild(document.createTextNode(" mode " + mode));
-      r.addEventListener("change", function () { if (r.checked) self.setMode(mode); });
-      self.radios[mode] = r;
+    /* ---- controls ---- */
+    var controls = el("div", { "class": "fbx-controls" }, root);
+    var lengths = el("fieldset", { "class": "fbx-lengths" }, controls);
+    txt(el("legend", {}, lengths), "Link lengths");
+    var lenInputs = [], lenSliders = [];
+    ["input a\u2081", "coupler a\u2082", "output a\u2083", "ground a\u2084"].forEach(function (name, i) {
+      var lab = el("label", { "class": "fbx-len" }, lengths);
+      txt(el("span", {}, lab), name + " ");
+      var n = el("input", { type: "number", min: "0.01", step: "any", "class": "fbx-a", "data-i": String(i),
+                            "aria-label": "length " + name }, lab);
+      var r = el("input", { type: "range", min: "0.1", max: "20", step: "0.01", "class": "fbx-a-slider",
+                            "aria-label": "drag length " + name }, lab);
+      lenInputs.push(n); lenSliders.push(r);
+      var onLen = function (src) {
+        return function () {
+          var a = S.a.slice();
+          a[i] = Number(src.value);
+          setLinkage(a, src);
+        };
+      };
+      n.addEventListener("change", onLen(n));
+      r.addEventListener("input", onLen(r));
     });
-
-    var sl = el("label", { "class": "fbx-slider-label" }, bar);
-    sl.appendChild(document.createTextNode("\u03b8\u2081 "));
-    this.slider = el("input", { type: "range", "class": "fbx-slider", min: "0", step: "1",
-                                "aria-label": "input angle theta1" }, sl);
-    this.slider.addEventListener("input", function () {
-      self.play(false);
-      self.setIndex(parseInt(self.slider.value, 10));
+    var pose = el("fieldset", { "class": "fbx-pose" }, controls);
+    txt(el("legend", {}, pose), "Pose and input rate");
+    var modes = el("span", { "class": "fbx-modes", role: "radiogroup", "aria-label": "assembly mode" }, pose);
+    var radios = {};
+    ["minus", "plus"].forEach(function (m) {
+      var lab = el("label", {}, modes);
+      radios[m] = el("input", { type: "radio", name: uid + "-mode", value: m }, lab);
+      txt(lab, " " + m);
+      radios[m].addEventListener("change", function () { if (radios[m].checked) { update({ mode: m }, true); } });
     });
-    this.theta1Out = el("output", { "class": "fbx-theta1" }, bar);
-
-    this.jumps = el("div", { "class": "fbx-jumps" }, bar);
-
-    /* drawing */
-    var v = d.view;
-    this.box = v;
-    var w = v[2] - v[0], h = v[3] - v[1];
-    this.unit = Math.max(w, h);
-    var svg = el("svg", { "class": "fbx-view", viewBox: [v[0], -v[3], w, h].join(" "),
-                          role: "img", tabindex: "0", focusable: "true" }, root, true);
-    this.svgTitle = el("title", {}, svg, true);
-    this.svg = svg;
-    var g = function (cls) { return el("g", { "class": cls }, svg, true); };
-    this.gLines = g("fbx-lines");
-    this.gAxis = g("fbx-axis-g");
-    this.gLinks = g("fbx-links");
-    this.gCentres = g("fbx-centres");
-    this.lines = {};
-    Object.keys(d.kennedy).forEach(function (key, i) {
-      var ln = el("line", { "class": "fbx-kennedy fbx-k" + i, "data-ratio": key }, self.gLines, true);
-      self.lines[key] = ln;
-    });
-    this.axis = el("line", { "class": "fbx-axis" }, this.gAxis, true);
-    this.ground = el("line", { "class": "fbx-ground", x1: 0, y1: 0, x2: d.linkage[3], y2: 0 }, this.gLinks, true);
-    this.link = {};
-    [1, 2, 3].forEach(function (k) {
-      self.link[k] = el("line", { "class": "fbx-link fbx-a" + k }, self.gLinks, true);
-    });
-    this.centre = {};
-    var r = 0.011 * this.unit, fs = 0.03 * this.unit;
-    ["P14", "P34", "P12", "P23", "P13", "P24"].forEach(function (name) {
-      var sec = name === "P13" || name === "P24";
-      var c = el("g", { "class": "fbx-centre" + (sec ? " fbx-secondary" : "") }, self.gCentres, true);
-      var dot = el("circle", { r: sec ? r * 1.1 : r }, c, true);
-      var txt = el("text", { "font-size": fs, dx: 1.2 * r, dy: -1.2 * r }, c, true);
-      txt.textContent = "P" + sub(name.slice(1));
-      self.centre[name] = { g: c, dot: dot, txt: txt, name: name };
-    });
-    this.place(this.centre.P14, [0, 0]);
-    this.place(this.centre.P34, [d.linkage[3], 0]);
-
-    svg.addEventListener("keydown", function (e) { self.key(e); });
-
-    /* numbers */
-    var table = el("table", { "class": "fbx-ratios" }, root);
-    var cap = el("caption", {}, table);
-    cap.textContent = "Signed velocity ratios";
-    var tb = el("tbody", {}, table);
-    this.cells = {};
-    d.ratios.forEach(function (key) {
-      var tr = el("tr", {}, tb);
-      var th = el("th", { scope: "row" }, tr);
-      th.textContent = ratioLabel(key);
-      var td = el("td", { "class": "fbx-ratio", "data-ratio": key }, tr);
-      self.cells[key] = td;
-      var src = el("td", { "class": "fbx-source" }, tr);
-      var line = d.kennedy[key];
-      src.textContent = line ? "line " + line.map(function (n) { return "P" + sub(n.slice(1)); }).join("\u2013")
-                             : "no Kennedy line";
-      if (line) {
-        tr.classList.add("fbx-has-line");
-        var on = function () { self.lines[key].classList.add("fbx-hl"); };
-        var off = function () { self.lines[key].classList.remove("fbx-hl"); };
-        tr.addEventListener("mouseenter", on);
-        tr.addEventListener("mouseleave", off);
-        // the keyboard too: the row takes focus and highlights its line while focused
-        tr.setAttribute("tabindex", "0");
-        tr.addEventListener("focus", on);
-        tr.addEventListener("blur", off);
-      }
-    });
-    this.table = table;
-    this.anglesOut = el("p", { "class": "fbx-angles" }, root);
-    this.live = el("p", { "class": "fbx-sr", "aria-live": "polite" }, root);
-  };
-
-  Explorer.prototype.place = function (c, p, clamp) {
-    if (!p) { c.g.setAttribute("visibility", "hidden"); return; }
-    c.g.removeAttribute("visibility");
-    var b = this.box, x = p[0], y = p[1], off = false;
-    if (clamp) {
-      var m = 0.02 * this.unit;
-      var cx = Math.min(Math.max(x, b[0] + m), b[2] - 4 * m);
-      var cy = Math.min(Math.max(y, b[1] + m), b[3] - m);
-      off = cx !== x || cy !== y;
-      x = cx; y = cy;
-    }
-    c.dot.setAttribute("cx", x); c.dot.setAttribute("cy", -y);
-    c.txt.setAttribute("x", x); c.txt.setAttribute("y", -y);
-    c.g.classList.toggle("fbx-offview", off);
-    c.txt.textContent = "P" + sub(c.name.slice(1)) + (off ? " \u2192" : "");
-  };
-
-  Explorer.prototype.segment = function (mode, k) {
-    var segs = this.m(mode).segments;
-    for (var i = 0; i < segs.length; i++) if (k >= segs[i][0] && k <= segs[i][1]) return segs[i];
-    return segs[0];
-  };
-
-  /* Index of the sample nearest theta1 (within segment seg if given). */
-  Explorer.prototype.nearest = function (mode, t, seg) {
-    var th = this.m(mode).theta, best = 0, bd = Infinity;
-    var lo = seg ? seg[0] : 0, hi = seg ? seg[1] : th.length - 1;
-    for (var k = lo; k <= hi; k++) {
-      var dd = Math.abs(th[k][0] - t);
-      if (dd < bd) { bd = dd; best = k; }
-    }
-    return best;
-  };
-
-  /* The state at sample k (exact package numbers). */
-  Explorer.prototype.sample = function (k) {
-    var m = this.m(), r = {};
-    this.d.ratios.forEach(function (key) { r[key] = m.ratio[key][k]; });
-    return { theta: m.theta[k], P12: m.P12[k], P23: m.P23[k], P13: m.P13[k], P24: m.P24[k],
-             axis: m.axis[k], ratio: r };
-  };
-
-  /* The state between samples k and k + 1 at fraction f (drawing only). */
-  Explorer.prototype.between = function (k, f) {
-    var a = this.sample(k), b = this.sample(k + 1), near = f < 0.5 ? a : b, big = this.unit;
-    function pt(p, q) {
-      if (!p || !q) return f < 0.5 ? p : q;
-      if (Math.abs(p[0] - q[0]) + Math.abs(p[1] - q[1]) > big) return f < 0.5 ? p : q;
-      return [lerp(p[0], q[0], f), lerp(p[1], q[1], f)];
-    }
-    var out = { theta: a.theta.map(function (x, i) { return lerp(x, b.theta[i], f); }),
-                P12: pt(a.P12, b.P12), P23: pt(a.P23, b.P23), P13: pt(a.P13, b.P13),
-                P24: pt(a.P24, b.P24), ratio: {} };
-    for (var i = 1; i < 4; i++) if (Math.abs(b.theta[i] - a.theta[i]) > 180) out.theta[i] = near.theta[i];
-    if (a.axis && b.axis && a.axis[0] * b.axis[0] + a.axis[1] * b.axis[1] > 0.9) {
-      out.axis = a.axis.map(function (x, i) { return lerp(x, b.axis[i], f); });
-    } else {
-      out.axis = near.axis;
-    }
-    this.d.ratios.forEach(function (key) {
-      var x = a.ratio[key], y = b.ratio[key];
-      out.ratio[key] = (typeof x === "number" && typeof y === "number" && Math.abs(y - x) < 1)
-        ? lerp(x, y, f) : near.ratio[key];
-    });
-    return out;
-  };
-
-  Explorer.prototype.draw = function (s, exact) {
-    var self = this, box = this.box;
-    var P14 = [0, 0], P34 = [this.d.linkage[3], 0];
-    function seg(node, p, q) {
-      node.setAttribute("x1", p[0]); node.setAttribute("y1", -p[1]);
-      node.setAttribute("x2", q[0]); node.setAttribute("y2", -q[1]);
-    }
-    function inf(node, l) {
-      var c = l ? clipLine(l, box) : null;
-      if (!c) { node.setAttribute("visibility", "hidden"); return; }
-      node.removeAttribute("visibility");
-      seg(node, c[0], c[1]);
-    }
-    seg(this.link[1], P14, s.P12);
-    seg(this.link[2], s.P12, s.P23);
-    seg(this.link[3], P34, s.P23);
-    var joints = { P14: P14, P34: P34, P12: s.P12, P23: s.P23 };
-    Object.keys(this.d.kennedy).forEach(function (key) {
-      var names = self.d.kennedy[key].filter(function (n) { return joints[n]; });
-      inf(self.lines[key], lineThrough(joints[names[0]], joints[names[1]]));
-    });
-    inf(this.axis, s.axis);
-    this.place(this.centre.P12, s.P12);
-    this.place(this.centre.P23, s.P23);
-    this.place(this.centre.P13, s.P13, true);
-    this.place(this.centre.P24, s.P24, true);
-    var nd = exact ? 4 : 2;
-    this.d.ratios.forEach(function (key) { self.cells[key].textContent = fmt(s.ratio[key], nd); });
-    var t = s.theta;
-    var nda = ANGLE_DECIMALS;
-    this.theta1Out.textContent = "\u03b8\u2081 = " + deg(t[0], nda) + "\u00b0";
-    this.anglesOut.textContent = "\u03b8\u2082 = " + deg(t[1], nda) + "\u00b0, \u03b8\u2083 = " +
-      deg(t[2], nda) + "\u00b0, \u03b8\u2084 = " + deg(t[3], nda) + "\u00b0 (mode " + this.mode + ")";
-    var inf13 = s.P13 ? "" : "; P13 at infinity";
-    var inf24 = s.P24 ? "" : "; P24 at infinity";
-    var txt = "theta1 " + deg(t[0], 2) + " degrees, mode " + this.mode + "; theta4'/theta1' " +
-      fmt(s.ratio["4/1"], 4) + inf13 + inf24;
-    this.svgTitle.textContent = "Linkage at " + txt;
-    this.slider.setAttribute("aria-valuetext", deg(t[0], 2) + " degrees");
-    if (exact) this.live.textContent = txt;
-  };
-
-  Explorer.prototype.setIndex = function (k) {
-    var m = this.m(), n = m.theta.length;
-    k = Math.max(0, Math.min(n - 1, k));
-    this.k = k;
-    this.t = m.theta[k][0];
-    this.slider.max = String(n - 1);
-    this.slider.value = String(k);
-    this.radios[this.mode].checked = true;
-    this.root.setAttribute("data-state-mode", this.mode);
-    this.root.setAttribute("data-state-index", String(k));
-    this.draw(this.sample(k), true);
-    this.markJumps();
-  };
-
-  Explorer.prototype.markJumps = function () {
-    var self = this, m = this.m();
-    if (this.jumpsFor === this.mode) return;
-    this.jumpsFor = this.mode;
-    this.jumps.textContent = "";
-    var names = { "ratio-min": "min ratio", "ratio-max": "max ratio", "unit-ratio": "ratio 1" };
-    m.marks.forEach(function (mk) {
-      var b = el("button", { type: "button", "class": "fbx-jump", "data-kind": mk.kind }, self.jumps);
-      b.textContent = names[mk.kind] + " (" + deg(mk.theta1, 2) + "\u00b0)";
-      b.title = "Go to theta1 = " + deg(mk.theta1, ANGLE_DECIMALS) + " degrees";
-      b.addEventListener("click", function () { self.play(false); self.setIndex(mk.index); });
-    });
-  };
-
-  Explorer.prototype.setMode = function (mode) {
-    if (mode === this.mode) return;
-    var t = this.t;
-    this.mode = mode;
-    this.setIndex(this.nearest(mode, t, null));
-  };
-
-  Explorer.prototype.key = function (e) {
-    var step = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1, PageUp: 10, PageDown: -10 }[e.key];
-    if (step) { this.play(false); this.setIndex(this.k + step); e.preventDefault(); return; }
-    if (e.key === "Home") { this.play(false); this.setIndex(0); e.preventDefault(); return; }
-    if (e.key === "End") { this.play(false); this.setIndex(this.m().theta.length - 1); e.preventDefault(); return; }
-    if (e.key === " " || e.key === "Enter") { this.play(!this.playing); e.preventDefault(); return; }
-    if (e.key === "m" || e.key === "M") { this.setMode(this.mode === "minus" ? "plus" : "minus"); }
-  };
-
-  Explorer.prototype.play = function (on) {
-    var self = this;
-    if (on === this.playing) return;
-    this.playing = on;
-    this.btn.textContent = on ? "Pause" : "Play";
-    this.btn.setAttribute("aria-pressed", on ? "true" : "false");
-    this.live.setAttribute("aria-live", on ? "off" : "polite");
-    this.root.classList.toggle("fbx-playing", on);
-    if (!on) {
-      if (this.raf) cancelAnimationFrame(this.raf);
-      this.raf = null;
-      this.setIndex(this.nearest(this.mode, this.t, this.segment(this.mode, this.k)));
-      return;
-    }
-    var last = null;
-    function frame(ts) {
-      if (!self.playing) return;
-      if (last !== null) self.advance(Math.min(0.1, (ts - last) / 1000) * SPEED);
-      last = ts;
-      self.raf = requestAnimationFrame(frame);
-    }
-    this.raf = requestAnimationFrame(frame);
-  };
-
-  /* Move theta1 by dt degrees along the motion: a crank wraps round; a rocker reverses at the
-   * end of its range and carries on in the other assembly mode (the two modes meet there). */
-  Explorer.prototype.advance = function (dt) {
-    var m = this.m(), s = this.segment(this.mode, this.k), th = m.theta;
-    var lo = th[s[0]][0], hi = th[s[1]][0], t = this.t + this.dir * dt;
-    if (t > hi || t < lo) {
-      if (this.d.full_turn) {
-        t = t > hi ? lo + (t - hi) : hi - (lo - t);
-      } else {
-        t = t > hi ? hi - (t - hi) : lo + (lo - t);
-        this.dir = -this.dir;
-        this.mode = this.mode === "minus" ? "plus" : "minus";
-        this.jumpsFor = null;
-        this.markJumps();
-        this.radios[this.mode].checked = true;
-        m = this.m(); th = m.theta;
-        s = this.segment(this.mode, this.nearest(this.mode, t, null));
-      }
-    }
-    this.t = t;
-    var k = s[0];
-    while (k < s[1] - 1 && th[k + 1][0] <= t) k++;
-    var f = Math.max(0, Math.min(1, (t - th[k][0]) / (th[k + 1][0] - th[k][0] || 1)));
-    this.k = f < 0.5 ? k : k + 1;
-    this.slider.value = String(this.k);
-    this.root.setAttribute("data-state-index", String(this.k));
-    this.draw(this.between(k, f), false);
-  };
-
-  function load(root) {
-    var inline = root.querySelector('script[type="application/json"]');
-    if (inline) return Promise.resolve(JSON.parse(inline.textContent));
-    var src = root.getAttribute("data-src");
-    if (!src) return Promise.reject(new Error("fourbar-explorer: no data-src"));
-    return fetch(src).then(function (r) {
-      if (!r.ok) throw new Error("fourbar-explorer: " + src + ": HTTP " + r.status);
-      return r.json();
-    });
-  }
-
-  function initAll() {
-    var roots = document.querySelectorAll(".fourbar-explorer");
-    Array.prototype.forEach.call(roots, function (root) {
-      if (root.getAttribute("data-fbx-ready")) return;
-      root.setAttribute("data-fbx-ready", "loading");
-      load(root).then(function (d) {
-        if (d.format !== "fourbar-explorer/1") throw new Error("fourbar-explorer: unknown format " + d.format);
-        root.fbx = new Explorer(root, d);
-        root.setAttribute("data-fbx-ready", "yes");
-      }).catch(function (err) {
-        root.setAttribute("data-fbx-ready", "error");
-        root.textContent = "The linkage explorer could not load its data (" + err.message + ").";
-        if (window.console) console.error(err);
+    var sl = el("label", { "class": "fbx-slider-label" }, pose);
+    txt(el("span", {}, sl), "\u03b8\u2081 ");
+    var slider = el("input", { type: "range", min: "-180", max: "180", step: "0.1", "class": "fbx-slider",
+                               "aria-label": "input angle theta1 in degrees, from -180 to 180" }, sl);
+    var t1in = el("input", { type: "number", step: "any", min: "-180", max: "180", "class": "fbx-theta1-input",
+                             "aria-label": "theta1 in degrees" }, sl);
+    txt(sl, "\u00b0");
+    slider.addEventListener("input", function () { update({ theta1: Number(slider.value) }, true, true); });
+    t1in.addEventListener("change", function () { update({ theta1: num(t1in.value) }, true); });
+    var rates = {};
+    [["omega1", "\u03b8\u0307\u2081 (rad/s)"], ["alpha1", "\u03b8\u0308\u2081 (rad/s\u00b2)"]].forEach(function (p) {
+      var lab = el("label", { "class": "fbx-rate" }, pose);
+      txt(el("span", {}, lab), p[1] + " ");
+      rates[p[0]] = el("input", { type: "number", step: "any", "aria-label": p[0] === "omega1" ?
+        "input rate theta1 dot in rad/s" : "input acceleration theta1 double dot in rad/s^2" }, lab);
+      rates[p[0]].addEventListener("change", function () {
+        var o = {}; o[p[0]] = num(rates[p[0]].value); update(o, true);
       });
     });
+    var actions = el("div", { "class": "fbx-actions" }, controls);
+    var copyBtn = el("button", { type: "button", "class": "fbx-copy" }, actions);
+    txt(copyBtn, "Copy the fourbar analyze command");
+    var csvBtn = el("button", { type: "button", "class": "fbx-csv" }, actions);
+    txt(csvBtn, "Export a sweep (CSV)");
+    var svgBtn = el("button", { type: "button", "class": "fbx-svg" }, actions);
+    txt(svgBtn, "Export the drawing (SVG)");
+    var cmd = el("output", { "class": "fbx-command", "aria-live": "polite" }, actions);
+    var msg = el("p", { "class": "fbx-message", role: "status", "aria-live": "polite" }, controls);
+
+    /* ---- summary ---- */
+    var summary = el("p", { "class": "fbx-summary" }, root);
+
+    /* ---- drawing ---- */
+    var view = el("svg", { "class": "fbx-view", viewBox: "0 0 " + W + " " + H, role: "img",
+                           "aria-labelledby": uid + "-title", xmlns: NS }, root, true);
+    txt(el("title", { id: uid + "-title" }, view, true), "The linkage to scale with its instant centres");
+    var offList = el("p", { "class": "fbx-offview-list" }, root);
+    var legend = el("div", { "class": "fbx-legend", role: "group", "aria-label": "Aronhold-Kennedy lines" }, root);
+    var legendBtns = {};
+    var highlighted = null;
+    LINE_NAMES.forEach(function (name, k) {
+      var b = el("button", { type: "button", "class": "fbx-legend-item fbx-kl" + k, "aria-pressed": "false",
+                             "data-line": name }, legend);
+      el("span", { "class": "fbx-swatch fbx-ks" + k, "aria-hidden": "true" }, b);
+      txt(b, " " + name.replace(/P(\d)(\d)/g, function (m, i, j) { return "P" + sub(i) + sub(j); }));
+      legendBtns[name] = b;
+      var on = function () { highlight(name); };
+      var off = function () { if (b.getAttribute("aria-pressed") !== "true") { highlight(null); } };
+      b.addEventListener("mouseenter", on); b.addEventListener("focus", on);
+      b.addEventListener("mouseleave", off); b.addEventListener("blur", off);
+      b.addEventListener("click", function () {
+        var p = b.getAttribute("aria-pressed") === "true";
+        LINE_NAMES.forEach(function (n) { legendBtns[n].setAttribute("aria-pressed", "false"); });
+        b.setAttribute("aria-pressed", p ? "false" : "true");
+        highlight(p ? null : name);
+      });
+    });
+    var axisKey = el("span", { "class": "fbx-legend-axis" }, legend);
+    el("span", { "class": "fbx-swatch fbx-axis-swatch", "aria-hidden": "true" }, axisKey);
+    txt(axisKey, " collineation axis P\u2081\u2083P\u2082\u2084");
+
+    /* ---- numbers ---- */
+    var tables = el("div", { "class": "fbx-tables" }, root);
+    var ratioTable = el("table", { "class": "fbx-ratios" }, tables);
+    txt(el("caption", {}, ratioTable), "Signed velocity ratios \u03b8\u0307\u1d62/\u03b8\u0307\u2c7c (row i, column j)");
+    var rhead = el("tr", {}, el("thead", {}, ratioTable));
+    txt(el("th", { scope: "col" }, rhead), "i \\ j");
+    for (var j = 1; j <= 4; j++) { txt(el("th", { scope: "col" }, rhead), String(j)); }
+    var rbody = el("tbody", {}, ratioTable), ratioCells = {};
+    for (var i = 1; i <= 4; i++) {
+      var tr = el("tr", {}, rbody);
+      txt(el("th", { scope: "row" }, tr), String(i));
+      for (j = 1; j <= 4; j++) {
+        var td = el("td", { "class": i === j ? "fbx-diag" : "fbx-ratio", "data-ratio": i + "/" + j }, tr);
+        if (i === j) { txt(td, "1"); } else { ratioCells[i + "/" + j] = td; }
+      }
+    }
+    var angTable = el("table", { "class": "fbx-angles" }, tables);
+    txt(el("caption", {}, angTable), "Joint angles, rates and accelerations");
+    var ahead = el("tr", {}, el("thead", {}, angTable));
+    ["joint", "\u03b8 (\u00b0)", "\u03b8\u0307 (rad/s)", "\u03b8\u0308 (rad/s\u00b2)"].forEach(function (h) {
+      txt(el("th", { scope: "col" }, ahead), h);
+    });
+    var abody = el("tbody", {}, angTable), angCells = [];
+    for (i = 1; i <= 4; i++) {
+      var ar = el("tr", {}, abody);
+      txt(el("th", { scope: "row" }, ar), String(i));
+      angCells.push([el("td", { "class": "fbx-theta", "data-joint": String(i) }, ar),
+                     el("td", { "class": "fbx-omega", "data-joint": String(i) }, ar),
+                     el("td", { "class": "fbx-alpha", "data-joint": String(i) }, ar)]);
+    }
+    var flagsP = el("ul", { "class": "fbx-flags" }, root);
+
+    /* ---- the whole motion ---- */
+    var motion = el("section", { "class": "fbx-motion", "aria-label": "the whole motion" }, root);
+    var plot = el("svg", { "class": "fbx-plot", viewBox: "0 0 " + PW + " " + PH, role: "img",
+                           "aria-labelledby": uid + "-ptitle", xmlns: NS }, motion, true);
+    txt(el("title", { id: uid + "-ptitle" }, plot, true), "The ratio theta4 dot / theta1 dot against theta1, with its extremes");
+    var jumps = el("div", { "class": "fbx-jumps", role: "group", "aria-label": "jump to an extreme pose" }, motion);
+
+    /* ---- state ---- */
+    var st = null, raw = null;
+
+    function setLinkage(a, src) {
+      try { K.grashof(a); } catch (e) { msg.textContent = e.message; return; }
+      msg.textContent = "";
+      S.a = a;
+      cache = {};
+      var rom = K.range(a);
+      if (!inRange(S.theta1, rom)) { S.theta1 = nearest(S.theta1, rom); }
+      render(src);
+    }
+
+    function inRange(t, rom) {
+      if (rom === null) { return true; }
+      return rom.some(function (r) { return (r[0] <= t && t <= r[1]) || (r[0] <= t + 360 && t + 360 <= r[1]) ||
+                                            (r[0] <= t - 360 && t - 360 <= r[1]); });
+    }
+    function nearest(t, rom) {
+      var best = t, bd = Infinity;
+      rom.forEach(function (r) {
+        [r[0], r[1]].forEach(function (e) {
+          var d = Math.abs(half(t - e));
+          if (d < bd) { bd = d; best = e; }
+        });
+      });
+      return best;
+    }
+
+    /* Follow the circuit: dragging theta1 past the end of a rocker's range (a dead centre) stops
+     * there and passes to the other assembly mode, as the motion itself does; never a silent
+     * jump to the other branch. */
+    function update(o, user, dragging) {
+      var rom = K.range(S.a);
+      if (o.mode !== undefined) { S.mode = o.mode; }
+      if (o.omega1 !== undefined && isFinite(o.omega1)) { S.omega1 = o.omega1; }
+      if (o.alpha1 !== undefined && isFinite(o.alpha1)) { S.alpha1 = o.alpha1; }
+      if (o.theta1 !== undefined && isFinite(o.theta1)) {
+        var t = o.theta1;
+        if (!inRange(t, rom)) {
+          var end = nearest(t, rom);
+          if (dragging && Math.abs(half(S.theta1 - end)) < 1e-9) {
+            S.mode = S.mode === "minus" ? "plus" : "minus";
+            msg.textContent = "Dead centre at \u03b8\u2081 = " + fmt(half(end), 4) +
+              "\u00b0: the motion continues in mode " + S.mode + ".";
+          } else {
+            msg.textContent = "\u03b8\u2081 = " + fmt(half(t), 4) + "\u00b0 is outside the range of motion: held at its end.";
+          }
+          t = end;
+        } else if (user) { msg.textContent = ""; }
+        S.theta1 = t;
+      }
+      render();
+    }
+
+    function compute() {
+      var o = { a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 };
+      st = K.analyze(o);
+      raw = K._solve(o);
+    }
+
+    function sweepOf(mode) {
+      var key = mode;
+      if (cache[key]) { return cache[key]; }
+      var rom = K.range(S.a) || [[-180, 180]];
+      var pts = [];
+      rom.forEach(function (r, ri) {
+        var n = Math.max(40, Math.round(360 * (r[1] - r[0]) / 360));
+        for (var k = 0; k <= n; k++) {
+          var t = r[0] + (r[1] - r[0]) * k / n;
+          if (rom.length && (k === 0 || k === n) && K.range(S.a) !== null) {
+            t = r[0] + (r[1] - r[0]) * (k === 0 ? 1e-6 : 1 - 1e-6);
+          }
+          try {
+            var s = K._solve({ a: S.a, theta1: t, mode: mode });
+            pts.push({ t: t, r: s.ratios === null ? NaN : s.ratios["4/1"], seg: ri });
+          } catch (e) { /* outside: skip */ }
+        }
+      });
+      cache[key] = pts;
+      return pts;
+    }
+
+    function extremaNow() {
+      /* the poses do not depend on the input rate: found once at 1 rad/s, values scaled */
+      if (!cache.ex) { cache.ex = K.extrema(S.a, 1); }
+      return cache.ex;
+    }
+
+    /* ---- drawing ---- */
+    var box, k;
+    function frame() {
+      var a = S.a;
+      var x0 = Math.min(-a[0], a[3] - a[2]), x1 = Math.max(a[0], a[3] + a[2]);
+      var y1 = Math.max(a[0], a[2]), y0 = -y1;
+      var pad = 0.12 * Math.max(x1 - x0, y1 - y0);
+      box = [x0 - pad, y0 - pad, x1 + pad, y1 + pad];
+      k = Math.min(W / (box[2] - box[0]), H / (box[3] - box[1]));
+      var ox = (W - k * (box[2] - box[0])) / 2, oy = (H - k * (box[3] - box[1])) / 2;
+      box.ox = ox; box.oy = oy;
+    }
+    function X(x) { return box.ox + (x - box[0]) * k; }
+    function Y(y) { return box.oy + (box[3] - y) * k; }
+    function inView(p) { return p && X(p[0]) >= 4 && X(p[0]) <= W - 4 && Y(p[1]) >= 4 && Y(p[1]) <= H - 4; }
+
+    /* the segment of the line through (px, py) with direction (dx, dy) inside the view */
+    function clip(px, py, dx, dy) {
+      var ts = [];
+      var x0 = box[0] - box.ox / k, x1 = box[0] + (W - box.ox) / k;
+      var y1 = box[3] + box.oy / k, y0 = box[3] - (H - box.oy) / k;
+      if (Math.abs(dx) > 1e-15) { ts.push((x0 - px) / dx, (x1 - px) / dx); }
+      if (Math.abs(dy) > 1e-15) { ts.push((y0 - py) / dy, (y1 - py) / dy); }
+      var pts = ts.map(function (t) { return [px + t * dx, py + t * dy]; }).filter(function (p) {
+        return p[0] >= x0 - 1e-9 && p[0] <= x1 + 1e-9 && p[1] >= y0 - 1e-9 && p[1] <= y1 + 1e-9;
+      });
+      if (pts.length < 2) { return null; }
+      pts.sort(function (p, q) { return (p[0] - q[0]) * dx + (p[1] - q[1]) * dy; });
+      return [pts[0], pts[pts.length - 1]];
+    }
+    function line(g, seg, cls) {
+      if (!seg) { return null; }
+      return el("line", { x1: X(seg[0][0]).toFixed(2), y1: Y(seg[0][1]).toFixed(2), x2: X(seg[1][0]).toFixed(2),
+                          y2: Y(seg[1][1]).toFixed(2), "class": cls }, g, true);
+    }
+
+    function highlight(name) {
+      highlighted = name;
+      view.querySelectorAll(".fbx-kennedy").forEach(function (e) {
+        e.classList.toggle("fbx-hl", e.getAttribute("data-line") === name);
+      });
+    }
+
+    function place(labels, obstacles) {
+      /* greedy: each label takes the first of 12 positions around its point that overlaps no
+       * label placed before it, no joint marker and stays inside the view */
+      var placed = [];
+      var cand = [];
+      for (var r = 0; r < 3; r++) {
+        for (var q = 0; q < 8; q++) {
+          var ang = Math.PI / 4 * q + (r % 2) * Math.PI / 8;
+          cand.push([Math.cos(ang) * (12 + 9 * r), Math.sin(ang) * (12 + 9 * r)]);
+        }
+      }
+      labels.forEach(function (lb) {
+        var w = 7.2 * lb.text.length + 4, h = 15, best = null, bestCost = Infinity;
+        cand.forEach(function (c) {
+          var cx = lb.x + c[0], cy = lb.y + c[1];
+          var bx = c[0] >= 0 ? cx : cx - w;
+          if (Math.abs(c[0]) < 4) { bx = cx - w / 2; }
+          var by = cy - h / 2;
+          var b = [bx, by, bx + w, by + h];
+          var cost = 0;
+          if (b[0] < 0 || b[2] > W || b[1] < 0 || b[3] > H) { cost += 100; }
+          placed.concat(obstacles).forEach(function (o) {
+            var ox = Math.min(b[2], o[2]) - Math.max(b[0], o[0]), oy = Math.min(b[3], o[3]) - Math.max(b[1], o[1]);
+            if (ox > 0 && oy > 0) { cost += 10 + ox * oy; }
+          });
+          cost += Math.hypot(c[0], c[1]) / 100;
+          if (cost < bestCost) { bestCost = cost; best = b; }
+        });
+        placed.push(best);
+        lb.box = best;
+      });
+      return labels;
+    }
+
+    function draw() {
+      frame();
+      while (view.lastChild && view.lastChild.nodeName !== "title") { view.removeChild(view.lastChild); }
+      var icv = st.icv, hom = raw.hom, sz = raw.size;
+      var g = el("g", {}, view, true);
+      el("line", { x1: X(0), y1: Y(0), x2: X(S.a[3]), y2: Y(0), "class": "fbx-ground" }, g, true);
+      /* the Aronhold-Kennedy lines: through their two joints (always finite) */
+      LINE_NAMES.forEach(function (name, kk) {
+        var pts = K.constants.KENNEDY_LINES[name][0];
+        var p = icv[pts[1]], q = icv[pts[2]];
+        var seg = clip(p[0], p[1], q[0] - p[0], q[1] - p[1]);
+        var ln = line(g, seg, "fbx-kennedy fbx-k" + kk + (highlighted === name ? " fbx-hl" : ""));
+        if (ln) { ln.setAttribute("data-line", name); }
+      });
+      var ax = st.collineation_axis;
+      if (ax) { line(g, clip(ax.point[0], ax.point[1], ax.direction[0], ax.direction[1]), "fbx-axis"); }
+      var B = icv.P12, C = icv.P23;
+      el("line", { x1: X(0), y1: Y(0), x2: X(B[0]), y2: Y(B[1]), "class": "fbx-link fbx-a1" }, g, true);
+      el("line", { x1: X(B[0]), y1: Y(B[1]), x2: X(C[0]), y2: Y(C[1]), "class": "fbx-link fbx-a2" }, g, true);
+      el("line", { x1: X(S.a[3]), y1: Y(0), x2: X(C[0]), y2: Y(C[1]), "class": "fbx-link fbx-a3" }, g, true);
+      var labels = [], obstacles = [], off = [];
+      K.constants.ICV_NAMES.forEach(function (name) {
+        var p = icv[name];
+        var label = "P" + sub(name.slice(1));
+        if (p && inView(p)) {
+          var cg = el("g", { "class": "fbx-centre" + (name === "P13" || name === "P24" ? " fbx-secondary" : ""),
+                             "data-centre": name }, view, true);
+          el("circle", { cx: X(p[0]).toFixed(2), cy: Y(p[1]).toFixed(2), r: name === "P12" ? 7 : 4.5,
+                         "class": name === "P12" ? "fbx-handle" : "" }, cg, true);
+          obstacles.push([X(p[0]) - 5, Y(p[1]) - 5, X(p[0]) + 5, Y(p[1]) + 5]);
+          labels.push({ name: name, text: label, x: X(p[0]), y: Y(p[1]), g: cg });
+        } else {
+          /* an edge marker pointing at the centre (or along its direction at infinity) */
+          var h = hom[name], dx, dy;
+          if (h[2] === 0) { dx = h[0]; dy = h[1]; } else { dx = p[0] - (box[0] + box[2]) / 2; dy = p[1] - (box[1] + box[3]) / 2; }
+          var n = Math.hypot(dx, dy) || 1;
+          var ux = dx / n, uy = -dy / n;
+          var s = Math.min(Math.abs((W / 2 - 14) / (ux || 1e-12)), Math.abs((H / 2 - 14) / (uy || 1e-12)));
+          var mx = W / 2 + ux * s, my = H / 2 + uy * s;
+          var og = el("g", { "class": "fbx-centre fbx-offview", "data-centre": name }, view, true);
+          var ang = Math.atan2(uy, ux) * 180 / Math.PI;
+          el("path", { d: "M 8 0 L -5 -6 L -5 6 Z", transform: "translate(" + mx.toFixed(2) + " " + my.toFixed(2) +
+                       ") rotate(" + ang.toFixed(2) + ")", "class": "fbx-edge-marker" }, og, true);
+          var where = h[2] === 0 ? "at \u221e" : "(" + fmt(p[0], 2) + ", " + fmt(p[1], 2) + ")";
+          obstacles.push([mx - 7, my - 7, mx + 7, my + 7]);
+          labels.push({ name: name, text: label + " " + where, x: mx, y: my, g: og });
+          off.push(label + (h[2] === 0 ? " is at infinity (direction " + fmt(dx / n, 3) + ", " + fmt(dy / n, 3) + ")" :
+                            " = (" + fmt(p[0], 4) + ", " + fmt(p[1], 4) + ")"));
+        }
+      });
+      place(labels, obstacles).forEach(function (lb) {
+        var t = el("text", { x: (lb.box[0] + 2).toFixed(2), y: (lb.box[3] - 3.5).toFixed(2), "class": "fbx-label" }, lb.g, true);
+        txt(t, lb.text);
+      });
+      offList.textContent = off.length ? "Outside the view: " + off.join("; ") + "." : "";
+      void sz;
+    }
+
+    function drawPlot() {
+      while (plot.lastChild && plot.lastChild.nodeName !== "title") { plot.removeChild(plot.lastChild); }
+      var pts = sweepOf(S.mode), ex = extremaNow();
+      var finiteR = pts.map(function (p) { return p.r; }).filter(isFinite).sort(function (a, b) { return a - b; });
+      if (!finiteR.length) { return; }
+      var lo = finiteR[Math.floor(finiteR.length * 0.03)], hi = finiteR[Math.ceil(finiteR.length * 0.97) - 1];
+      var mx = ex.modes.filter(function (m) { return m.mode === S.mode; })[0];
+      mx.ratio_extrema.forEach(function (e) { lo = Math.min(lo, e.ratio); hi = Math.max(hi, e.ratio); });
+      lo = Math.min(lo, 1); hi = Math.max(hi, 1);
+      if (hi - lo < 1e-9) { hi = lo + 1; }
+      var padY = 0.08 * (hi - lo); lo -= padY; hi += padY;
+      var L = 46, R = PW - 8, T = 8, Bm = PH - 28;
+      var tx = function (t) { return L + (half(t) + 180) / 360 * (R - L); };
+      var ty = function (r) { return T + (hi - Math.max(lo, Math.min(hi, r))) / (hi - lo) * (Bm - T); };
+      var g = el("g", {}, plot, true);
+      el("rect", { x: L, y: T, width: R - L, height: Bm - T, "class": "fbx-plot-frame" }, g, true);
+      [-180, -90, 0, 90, 180].forEach(function (t) {
+        el("line", { x1: tx(t), y1: Bm, x2: tx(t), y2: Bm + 4, "class": "fbx-tick" }, g, true);
+        txt(el("text", { x: tx(t), y: Bm + 17, "text-anchor": "middle", "class": "fbx-tick-label" }, g, true),
+            (t < 0 ? MINUS + (-t) : String(t)) + "\u00b0");
+      });
+      [lo + padY, 1, hi - padY].forEach(function (r) {
+        txt(el("text", { x: L - 4, y: ty(r) + 4, "text-anchor": "end", "class": "fbx-tick-label" }, g, true), fmt(r, 2));
+      });
+      el("line", { x1: L, y1: ty(1), x2: R, y2: ty(1), "class": "fbx-unit-line" }, g, true);
+      var d = "", prev = null;
+      pts.forEach(function (p) {
+        if (!isFinite(p.r)) { prev = null; return; }
+        var cmdc = (prev === null || prev.seg !== p.seg || Math.abs(half(p.t) - half(prev.t)) > 30) ? "M" : "L";
+        d += cmdc + tx(p.t).toFixed(1) + " " + ty(p.r).toFixed(1) + " ";
+        prev = p;
+      });
+      el("path", { d: d, "class": "fbx-curve" }, g, true);
+      var marks = [];
+      mx.ratio_extrema.forEach(function (e) { marks.push({ t: e.theta1, r: e.ratio, kind: "ratio-" + e.kind,
+        text: "\u03b8\u0307\u2084/\u03b8\u0307\u2081 " + e.kind + " " + fmt(e.ratio, 4) }); });
+      mx.unit_ratio.forEach(function (e) { marks.push({ t: e.theta1, r: 1, kind: "unit-ratio",
+        text: "\u03b8\u0307\u2084/\u03b8\u0307\u2081 = 1" }); });
+      mx.alpha4_extrema.forEach(function (e) {
+        marks.push({ t: e.theta1, r: e.omega4, kind: "alpha4-" + e.kind,
+                     text: "\u03b8\u0308\u2084 " + e.kind + " " + fmt(e.alpha4 * S.omega1 * S.omega1, 4) +
+                       " rad/s\u00b2" });
+      });
+      marks.sort(function (p, q) { return p.t - q.t; });
+      marks.forEach(function (m) {
+        var x = tx(m.t), y = ty(m.r);
+        var shape = m.kind.indexOf("ratio-") === 0 ? "M " + (x - 5) + " " + y + " a 5 5 0 1 0 10 0 a 5 5 0 1 0 -10 0" :
+          m.kind === "unit-ratio" ? "M " + (x - 4) + " " + (y - 4) + " h 8 v 8 h -8 Z" :
+          "M " + x + " " + (y - 6) + " l 6 6 l -6 6 l -6 -6 Z";
+        el("path", { d: shape, "class": "fbx-mark fbx-mark-" + m.kind }, g, true);
+      });
+      el("line", { x1: tx(S.theta1), y1: T, x2: tx(S.theta1), y2: Bm, "class": "fbx-now" }, g, true);
+      txt(el("text", { x: L + 4, y: T + 13, "class": "fbx-tick-label" }, g, true),
+          "\u03b8\u0307\u2084/\u03b8\u0307\u2081 against \u03b8\u2081, mode " + S.mode +
+          " (\u25cb extreme ratio, \u25a1 unit ratio, \u25c7 extreme \u03b8\u0308\u2084)");
+      /* jump buttons, sorted by angle */
+      jumps.innerHTML = "";
+      marks.forEach(function (m) {
+        var b = el("button", { type: "button", "class": "fbx-jump", "data-theta1": String(m.t), "data-kind": m.kind }, jumps);
+        txt(b, "\u03b8\u2081 = " + fmt(m.t, 4) + "\u00b0: " + m.text);
+        b.addEventListener("click", function () { update({ theta1: m.t }, true); });
+      });
+      plot.onclick = function (ev) {
+        var rect = plot.getBoundingClientRect();
+        var x = (ev.clientX - rect.left) / rect.width * PW;
+        if (x >= L && x <= R) { update({ theta1: half((x - L) / (R - L) * 360 - 180) }, true); }
+      };
+    }
+
+    function fillTables() {
+      K.constants.PAIRS.forEach(function (p) {
+        var key = p[0] + "/" + p[1];
+        ratioCells[key].textContent = raw.ratios === null ? "undefined" : fmt(raw.ratios[key], 4);
+      });
+      for (var i = 0; i < 4; i++) {
+        angCells[i][0].textContent = fmt(half(st.theta[String(i + 1)]), 4);
+        angCells[i][1].textContent = fmt(raw.om[i], 4);
+        angCells[i][2].textContent = fmt(raw.acc[i], 4);
+      }
+      flagsP.innerHTML = "";
+      st.flags.forEach(function (f) { txt(el("li", {}, flagsP), f + ": " + K.FLAG_DOC[f]); });
+    }
+
+    function command() {
+      var a = S.a.map(function (x) { return String(x); }).join(" ");
+      return "fourbar analyze " + a + " --theta1 " + S.theta1 + " --mode " + S.mode +
+        " --omega1 " + S.omega1 + " --alpha1 " + S.alpha1;
+    }
+
+    function render(src) {
+      try { compute(); } catch (e) {
+        msg.textContent = e.message;
+        if (e.kind === "out-of-range" && e.range) { S.theta1 = nearest(S.theta1, e.range); compute(); }
+        else { throw e; }
+      }
+      var rom = K.range(S.a);
+      summary.textContent = "a = (" + S.a.join(", ") + "): " + st.grashof + "; \u03b8\u2081 " +
+        (rom === null ? "turns fully" : "moves in " + rom.map(function (r) {
+          return "[" + fmt(r[0], 4) + "\u00b0, " + fmt(r[1], 4) + "\u00b0]";
+        }).join(" and ")) + "; mode " + S.mode + ".";
+      S.a.forEach(function (v, i) {
+        if (lenInputs[i] !== src && document.activeElement !== lenInputs[i]) { lenInputs[i].value = String(v); }
+        if (lenSliders[i] !== src) { lenSliders[i].value = String(v); }
+      });
+      radios[S.mode].checked = true;
+      slider.value = String(half(S.theta1));
+      slider.setAttribute("aria-valuetext", fmt(half(S.theta1), 4) + " degrees");
+      if (document.activeElement !== t1in) { t1in.value = String(+half(S.theta1).toFixed(6)); }
+      rates.omega1.value = String(S.omega1);
+      rates.alpha1.value = String(S.alpha1);
+      cmd.textContent = command();
+      draw();
+      fillTables();
+      drawPlot();
+      root.setAttribute("data-state-mode", S.mode);
+      root.setAttribute("data-state-theta1", String(S.theta1));
+      if (primary && history.replaceState && location.protocol !== "about:") {
+        var qs = "?a=" + S.a.join(",") + "&theta1=" + S.theta1 + "&mode=" + S.mode +
+          (S.omega1 !== 1 ? "&omega1=" + S.omega1 : "") + (S.alpha1 !== 0 ? "&alpha1=" + S.alpha1 : "");
+        try { history.replaceState(null, "", qs + location.hash); } catch (e) { /* file:// in some browsers */ }
+      }
+    }
+
+    /* ---- drag the input joint P12 on the drawing ---- */
+    var dragging = false;
+    function pointerAngle(ev) {
+      var rect = view.getBoundingClientRect();
+      var sx = (ev.clientX - rect.left) / rect.width * W, sy = (ev.clientY - rect.top) / rect.height * H;
+      var x = box[0] + (sx - box.ox) / k, y = box[3] - (sy - box.oy) / k;
+      return Math.atan2(y, x) * 180 / Math.PI;
+    }
+    view.addEventListener("pointerdown", function (ev) {
+      if (!ev.target.classList || !ev.target.classList.contains("fbx-handle")) { return; }
+      dragging = true;
+      view.setPointerCapture(ev.pointerId);
+      ev.preventDefault();
+    });
+    view.addEventListener("pointermove", function (ev) {
+      if (dragging) { update({ theta1: pointerAngle(ev) }, true, true); }
+    });
+    view.addEventListener("pointerup", function () { dragging = false; });
+    view.addEventListener("pointercancel", function () { dragging = false; });
+
+    /* ---- exports ---- */
+    function download(name, type, text) {
+      var url = URL.createObjectURL(new Blob([text], { type: type }));
+      var link = el("a", { href: url, download: name }, document.body);
+      link.click();
+      document.body.removeChild(link);
+      setTimeout(function () { URL.revokeObjectURL(url); }, 1000);
+    }
+    function csv() {
+      var rom = K.range(S.a) || [[-180, 180]];
+      var head = ["theta1_deg", "theta2_deg", "theta3_deg", "theta4_deg"];
+      K.constants.PAIRS.forEach(function (p) { head.push("ratio_" + p[0] + "_" + p[1]); });
+      [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_dot"); });
+      [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_ddot"); });
+      var rows = [head.join(",")];
+      rom.forEach(function (r) {
+        for (var t = Math.ceil(r[0]); t <= Math.floor(r[1]); t++) {
+          try {
+            var s = K.analyze({ a: S.a, theta1: half(t), mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
+            var row = [half(t), s.theta["2"], s.theta["3"], s.theta["4"]];
+            K.constants.PAIRS.forEach(function (p) { row.push(s.ratios[p[0] + "/" + p[1]]); });
+            ["1", "2", "3", "4"].forEach(function (i) { row.push(s.omega[i]); });
+            ["1", "2", "3", "4"].forEach(function (i) { row.push(s.alpha[i]); });
+            rows.push(row.map(function (v) { return v === null ? "" : String(v); }).join(","));
+          } catch (e) { /* a pose the chain cannot reach */ }
+        }
+      });
+      return rows.join("\n") + "\n";
+    }
+    function svgText() {
+      var clone = view.cloneNode(true);
+      var style = el("style", {}, null, true);
+      style.textContent = "line{stroke:#333;stroke-linecap:round}.fbx-link{stroke-width:4px}.fbx-a1{stroke:#2f6db0}" +
+        ".fbx-a2{stroke:#2e7d43}.fbx-a3{stroke:#b35a16}.fbx-k0{stroke:#7d4fb3}.fbx-k1{stroke:#17777a}" +
+        ".fbx-k2{stroke:#8a6c0e}.fbx-k3{stroke:#b8324a}.fbx-axis{stroke-dasharray:7 4}.fbx-ground{stroke-dasharray:5 4}" +
+        "circle{fill:#fff;stroke:#222}.fbx-secondary circle{fill:#222}text{font:13px sans-serif;fill:#222}path{fill:#555}";
+      clone.insertBefore(style, clone.firstChild);
+      return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone) + "\n";
+    }
+    copyBtn.addEventListener("click", function () {
+      var c = command();
+      var done = function () { msg.textContent = "Copied: " + c; };
+      if (navigator.clipboard && navigator.clipboard.writeText) {
+        navigator.clipboard.writeText(c).then(done, function () { msg.textContent = "Select and copy: " + c; });
+      } else { msg.textContent = "Select and copy: " + c; }
+    });
+    csvBtn.addEventListener("click", function () {
+      download("fourbar-" + S.a.join("-") + "-" + S.mode + ".csv", "text/csv", csv());
+    });
+    svgBtn.addEventListener("click", function () {
+      download("fourbar-" + S.a.join("-") + ".svg", "image/svg+xml", svgText());
+    });
+
+    render();
+    root.setAttribute("data-fbx-ready", "yes");
+    root.dataset.fbxReady = "yes";
+
+    return {
+      state: function () { return K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 }); },
+      set: function (o) {
+        if (o.a !== undefined) {
+          K.grashof(o.a);
+          var a = o.a.map(Number);
+          if (a.join(",") !== S.a.join(",")) { cache = {}; }
+          S.a = a;
+        }
+        if (o.mode !== undefined) { S.mode = o.mode; }
+        if (o.omega1 !== undefined) { S.omega1 = Number(o.omega1); }
+        if (o.alpha1 !== undefined) { S.alpha1 = Number(o.alpha1); }
+        if (o.theta1 !== undefined) { S.theta1 = Number(o.theta1); }
+        var s = K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
+        if (!o.noRender) { render(); }
+        return s;
+      },
+      extrema: function () { return K.extrema(S.a, S.omega1 || 1); },
+      csv: csv,
+      svg: svgText,
+      command: command
+    };
   }
 
-  window.fourbarExplorer = { init: initAll, Explorer: Explorer };
+  function init() {
+    var K = window.FourbarKernel;
+    var roots = document.querySelectorAll(".fourbar-explorer:not([data-fbx-ready])");
+    if (!K || !roots.length) { return; }
+    var page = !!document.querySelector(".fbx-page-marker");
+    roots.forEach(function (root, n) {
+      var api = mount(root, K, page && n === 0);
+      if (n === 0 || !window.fourbarExplorer) { window.fourbarExplorer = api; }
+    });
+  }
+
   if (window.document$ && typeof window.document$.subscribe === "function") {
-    window.document$.subscribe(initAll);
+    window.document$.subscribe(init);
   } else if (document.readyState === "loading") {
-    document.addEventListener("DOMContentLoaded", initAll);
+    document.addEventListener("DOMContentLoaded", init);
   } else {
-    initAll();
+    init();
   }
 })();

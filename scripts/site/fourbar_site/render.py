@@ -277,7 +277,8 @@ def explorer_html(src: str, links: tuple[float, ...], theta1: float | None, mode
     return (
         f'<div class="fb-explorer">'
         f'<div class="fourbar-explorer" data-src="{text.html(src)}"{attrs} '
-        f'data-mode="{text.html(mode)}" aria-label="Linkage explorer for a = {lengths}">'
+        f'data-mode="{text.html(mode)}" data-a="{",".join(f"{a:g}" for a in links)}" '
+        f'role="region" aria-label="Linkage explorer for a = {lengths}">'
         "<noscript><p>The linkage explorer needs JavaScript.</p></noscript></div>"
         f'<p class="fb-print-only">An interactive explorer of the linkage a = ({lengths}) is on '
         "this page of the web edition.</p></div>"

@@ -303,7 +303,7 @@ const run = (f) => { try { return f(); } catch (e) { return {error: e.kind || St
 const t0 = performance.now();
 const states = configs.map(c => run(() => { X.set(c); return X.state(); }));
 const t1 = performance.now();
-const extrema = linkages.map(a => run(() => { X.set({a: a}); return X.extrema(); }));
+const extrema = linkages.map(a => run(() => { X.set({a: a, omega1: 1}); return X.extrema(); }));
 return {states, extrema, ms_per_set: (t1 - t0) / configs.length};
 """
 
@@ -423,8 +423,9 @@ def test_explorer_page_labels_url_and_exports(built_site, server, driver):
     cmd = driver.execute_script("return window.fourbarExplorer.command();")
     assert cmd == "fourbar analyze 5 6 8 2 --theta1 45 --mode minus --omega1 1 --alpha1 0"
     csv = driver.execute_script("return window.fourbarExplorer.csv();").splitlines()
-    assert csv[0].startswith("theta1_deg,theta2_deg") and len(csv) == 361
-    row = dict(zip(csv[0].split(","), csv[1 + 180 + 45].split(","), strict=True))
+    assert csv[0].startswith("theta1_deg,theta2_deg") and len(csv) == 1 + 360
+    row = next(dict(zip(csv[0].split(","), r.split(","), strict=True)) for r in csv[1:]
+               if r.startswith("45,"))
     assert float(row["theta1_deg"]) == 45.0
     assert float(row["ratio_4_1"]) == pytest.approx(analyze(Linkage(5, 6, 8, 2), 45.0).ratios[
         4, 1], rel=1e-12)

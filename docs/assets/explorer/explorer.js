@@ -582,9 +582,11 @@
       K.constants.PAIRS.forEach(function (p) { head.push("ratio_" + p[0] + "_" + p[1]); });
       [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_dot"); });
       [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_ddot"); });
-      var rows = [head.join(",")];
+      var rows = [head.join(",")], seen = {};
       rom.forEach(function (r) {
         for (var t = Math.ceil(r[0]); t <= Math.floor(r[1]); t++) {
+          if (seen[half(t)]) { continue; }  /* -180 and 180 are one pose */
+          seen[half(t)] = true;
           try {
             var s = K.analyze({ a: S.a, theta1: half(t), mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
             var row = [half(t), s.theta["2"], s.theta["3"], s.theta["4"]];
@@ -638,6 +640,10 @@
         if (o.omega1 !== undefined) { S.omega1 = Number(o.omega1); }
         if (o.alpha1 !== undefined) { S.alpha1 = Number(o.alpha1); }
         if (o.theta1 !== undefined) { S.theta1 = Number(o.theta1); }
+        var rom = K.range(S.a);
+        if (o.theta1 === undefined && !inRange(S.theta1, rom)) {  /* new lengths: the middle of a range */
+          S.theta1 = 0.5 * (rom[0][0] + rom[0][1]);
+        }
         var s = K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
         if (!o.noRender) { render(); }
         return s;

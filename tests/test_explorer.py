@@ -4,13 +4,10 @@ real headless Chromium, whose displayed ratios must equal ``fourbar analyze`` to
 
 from __future__ import annotations
 
-import functools
-import http.server
 import json
 import math
 import re
 import shutil
-import threading
 from pathlib import Path
 
 import numpy as np
@@ -140,47 +137,39 @@ def test_bad_n():
 def test_assets_are_small_and_local():
     js = (ASSETS / "explorer.js").read_text()
     css = (ASSETS / "explorer.css").read_text()
-    assert len(js) < 30_000 and len(css) < 10_000
-    assert "fetch(src)" in js and "import " not in js
+    kernel = (ASSETS / "fourbar-kernel.js").read_text()
+    assert len(js) < 45_000 and len(css) < 16_000 and len(kernel) < 40_000
+    for text in (js, kernel):  # nothing fetched: it works offline and from file://
+        assert "fetch(" not in text and "XMLHttpRequest" not in text and "import " not in text
     # the only URL is the SVG namespace name (never fetched)
-    import re
-
     assert set(re.findall(r"https?://[^\s\"')]+", js)) == {"http://www.w3.org/2000/svg"}
+    assert not re.findall(r"https?://", kernel)
     assert "http" not in css and "@import" not in css
 
 
-# -- the page, in a real browser -------------------------------------------------------------
+# -- the page from file://, in a real browser ------------------------------------------------
 
 PAGE = """<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>explorer test</title>
 <link rel="icon" href="data:,">
 <link rel="stylesheet" href="explorer.css"></head>
 <body style="max-width: 60rem; margin: 1rem auto; font-family: sans-serif">
-<div class="fourbar-explorer" data-src="paper.json" data-theta1="45" data-mode="minus"></div>
+<p class="fbx-page-marker" hidden></p>
+<div class="fourbar-explorer" data-a="A" data-theta1="T" data-mode="minus"></div>
+<script src="fourbar-kernel.js"></script>
 <script src="explorer.js"></script>
 </body></html>
 """
 
 
 @pytest.fixture(scope="module")
-def served(tmp_path_factory):
-    root = tmp_path_factory.mktemp("explorer-site")
-    for name in ("explorer.js", "explorer.css"):
+def page_dir(tmp_path_factory):
+    root = tmp_path_factory.mktemp("explorer-file")
+    for name in ("explorer.js", "explorer.css", "fourbar-kernel.js"):
         shutil.copy(ASSETS / name, root / name)
-    explorer.write(PAPER, root / "paper.json")
-    (root / "index.html").write_text(PAGE)
-
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args):
-            pass
-
-    handler = functools.partial(Quiet, directory=str(root))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}", root
-    server.shutdown()
-    server.server_close()
+    (root / "paper.html").write_text(PAGE.replace("A", "5,6,8,2").replace("T", "45"))
+    (root / "rocker.html").write_text(PAGE.replace("A", "7,13,8,16").replace("T", "120"))
+    return root
 
 
 @pytest.fixture(scope="module")
@@ -197,126 +186,105 @@ def browser(tmp_path_factory):
                  "--disable-component-update", "--disable-sync", "--window-size=1200,900",
                  f"--user-data-dir={tmp_path_factory.mktemp('chromium-profile')}"):
         opts.add_argument(flag)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     drv = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=opts)
     yield drv
     drv.quit()
 
 
-def _cli_ratios(capsys, t1: float, mode: str) -> dict[str, float]:
-    """The twelve ratios as ``fourbar analyze ... --json`` prints them."""
-    from fourbar.cli import main
+def _open(browser, url: str):
+    from selenium.webdriver.support.ui import WebDriverWait
 
-    capsys.readouterr()
-    assert main(["analyze", "5", "6", "8", "2", "--theta1", repr(t1), "--mode", mode,
-                 "--json"]) == 0
-    return json.loads(capsys.readouterr().out)["ratios"]
+    browser.get(url)
+    WebDriverWait(browser, 20).until(lambda d: d.execute_script(
+        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
 
 
-def _shown(text: str) -> float:
-    return float(text.replace("\u2212", "-"))
+#: Drag the input joint P12 along a circle of angles (degrees), one pointer event per frame;
+#: returns per step the explorer's theta1, mode and the coupler joint P23.
+DRAG_JS = """
+const [angles] = arguments;
+const view = document.querySelector('.fbx-view');
+const X = window.fourbarExplorer;
+const handle = () => view.querySelector('.fbx-handle');
+const at = (deg) => {  // the screen point at the given angle, at the crank's radius
+  const h = handle().getBoundingClientRect(), r = view.getBoundingClientRect();
+  const st = X.state(), p = st.icv.P12, a1 = st.linkage[0];
+  const k = h.width / 14;  // not needed: use the drawing's own transform below
+  return null;
+};
+const svgPoint = (x, y) => {
+  const m = view.getScreenCTM(); const pt = view.createSVGPoint(); pt.x = x; pt.y = y;
+  const q = pt.matrixTransform(m); return [q.x, q.y];
+};
+const ev = (type, xy) => view.dispatchEvent(new PointerEvent(type, {bubbles: true,
+  clientX: xy[0], clientY: xy[1], pointerId: 1, isPrimary: true}));
+const out = [];
+const h = handle();
+const c0 = [Number(h.getAttribute('cx')), Number(h.getAttribute('cy'))];
+h.dispatchEvent(new PointerEvent('pointerdown', {bubbles: true, clientX: svgPoint(...c0)[0],
+  clientY: svgPoint(...c0)[1], pointerId: 1, isPrimary: true}));
+// the pivot P14 on the screen: the ground line's first end
+const g = view.querySelector('.fbx-ground');
+const o = [Number(g.getAttribute('x1')), Number(g.getAttribute('y1'))];
+const rad = Math.hypot(c0[0] - o[0], c0[1] - o[1]);
+for (const d of angles) {
+  const t = d * Math.PI / 180;
+  ev('pointermove', svgPoint(o[0] + rad * Math.cos(t), o[1] - rad * Math.sin(t)));
+  const st = X.state();
+  out.push({theta1: st.theta['1'], mode: st.mode, P23: st.icv.P23});
+}
+ev('pointerup', svgPoint(...c0));
+return out;
+"""
 
 
 @pytest.mark.browser
 @pytest.mark.slow
-def test_explorer_in_chromium_shows_fourbar_analyze(served, browser, capsys):
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.common.keys import Keys
-    from selenium.webdriver.support.ui import WebDriverWait
-
-    base, root = served
-    data = json.loads((root / "paper.json").read_text())
-    browser.get(base + "/index.html")
-    WebDriverWait(browser, 20).until(
-        lambda d: d.execute_script(
-            "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
-    ARTIFACTS.mkdir(exist_ok=True)
-
-    def state() -> tuple[str, int]:
-        el = browser.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
-        return el.get_attribute("data-state-mode"), int(el.get_attribute("data-state-index"))
-
-    # the page opens at data-theta1 = 45 (Table I)
-    mode, k = state()
-    assert mode == "minus" and data["modes"]["minus"]["theta"][k][0] == 45.0
-
-    checks = [("minus", 45.0), ("minus", -154.313561), ("plus", 120.5)]
-    for n, (mode, want_t1) in enumerate(checks):
-        browser.find_element(By.CSS_SELECTOR, f"input[type=radio][value={mode}]").click()
-        md = data["modes"][mode]
-        k = min(range(len(md["theta"])), key=lambda i: abs(md["theta"][i][0] - want_t1))
-        t1 = md["theta"][k][0]
-        browser.execute_script(
-            "var s = document.querySelector('.fbx-slider'); s.value = arguments[0];"
-            "s.dispatchEvent(new Event('input', {bubbles: true}));", k)
-        assert state() == (mode, k)
-        shown_t1 = browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text
-        assert _shown_angle(shown_t1) == f"{t1 % 360:.4f}", (t1, shown_t1)  # in [0, 360)
-        cli = _cli_ratios(capsys, t1, mode)
-        for key in data["ratios"]:
-            text = browser.find_element(By.CSS_SELECTOR, f'td.fbx-ratio[data-ratio="{key}"]').text
-            assert _shown(text) == round(cli[key], 4), (mode, t1, key, text, cli[key])
-        browser.save_screenshot(str(ARTIFACTS / f"explorer-{n + 1}-{mode}-{t1:g}.png"))
-
-    # keyboard: one arrow press moves one sample
-    slider = browser.find_element(By.CSS_SELECTOR, ".fbx-slider")
-    _, k = state()
-    slider.send_keys(Keys.ARROW_RIGHT)
-    assert state()[1] == k + 1
-
-    # play, then pause: while playing theta1 keeps its format and stays in [0, 360); paused,
-    # the view lands back on a sample and shows its exact numbers
-    browser.find_element(By.CSS_SELECTOR, ".fbx-play").click()
-    playing = []
-    for _ in range(8):
-        browser.execute_script("return new Promise(r => setTimeout(r, 60))")
-        playing.append(browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text)
-    browser.find_element(By.CSS_SELECTOR, ".fbx-play").click()
-    assert len(set(playing)) > 1, playing  # it did move
-    assert all(0.0 <= float(_shown_angle(t)) < 360.0 for t in playing), playing
-    assert _shown_angle(browser.find_element(By.CSS_SELECTOR, ".fbx-theta1").text)
-    mode, k = state()
-    md = data["modes"][mode]
-    text = browser.find_element(By.CSS_SELECTOR, 'td.fbx-ratio[data-ratio="4/1"]').text
-    assert _shown(text) == round(md["ratio"]["4/1"][k], 4)
-
-    # nothing was requested from any host but the local server; no console errors
-    urls = browser.execute_script(
-        "return performance.getEntriesByType('resource').map(e => e.name)")
-    assert urls and all(u.startswith(base + "/") for u in urls), urls
+def test_explorer_from_a_file_url(page_dir, browser):
+    """From file:// (no server, nothing fetched): the paper's pose is analyze's; dragging the
+    input joint turns theta1; dragging a rocker's input past its dead centre passes to the other
+    mode as the motion does, with the coupler joint moving continuously (no branch jump)."""
+    _open(browser, (page_dir / "paper.html").as_uri())
+    st = browser.execute_script("return window.fourbarExplorer.state();")
+    want = analyze(PAPER, 45.0)
+    assert st["theta"]["4"] == pytest.approx(want.theta[4], rel=1e-12)
+    assert st["ratios"]["4/1"] == pytest.approx(want.ratios[4, 1], rel=1e-12)
+    steps = browser.execute_script(DRAG_JS, [45 + 2 * k for k in range(30)])
+    assert [round(s["theta1"], 6) for s in steps] == pytest.approx(
+        [45 + 2 * k for k in range(30)], abs=1e-3)  # to the pixel: the events carry screen points
+    # a rocker (triple-rocker, theta1 in [-127.38, 127.38]): drag up to the end and back
+    lk = Linkage(7, 13, 8, 16)
+    hi = lk.range_of_motion(1)[0][1]
+    _open(browser, (page_dir / "rocker.html").as_uri())
+    path = [120 + k for k in range(12)] + [131 - k for k in range(20)]
+    steps = browser.execute_script(DRAG_JS, path)
+    modes = [s["mode"] for s in steps]
+    assert modes[0] == "minus" and modes[-1] == "plus"  # passed through the dead centre
+    assert max(s["theta1"] if s["theta1"] <= 180 else s["theta1"] - 360 for s in steps) == (
+        pytest.approx(hi, abs=1e-9))
+    jumps = [math.dist(p["P23"], q["P23"]) for p, q in zip(steps, steps[1:], strict=False)]
+    assert max(jumps) < 0.2 * lk.scale / 4, jumps  # continuous: no jump to the other branch
+    for s in steps:  # every step is analyze's pose in the mode shown
+        t = analyze(lk, s["theta1"], mode=s["mode"])
+        assert math.dist(s["P23"], t.icv["P23"]) < 1e-9 * lk.scale
     logs = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
     assert not logs, logs
 
 
-def _shown_angle(text: str) -> str:
-    """The number of an explorer's "θ₁ = 205.6864°" read-out; it must have 4 decimals."""
-    m = re.fullmatch(r"\u03b8\u2081 = ([0-9]{1,3}\.[0-9]{4})\u00b0", text.strip())
-    assert m, text
-    return m[1]
-
-
 @pytest.mark.browser
 @pytest.mark.slow
-def test_reduced_motion_never_autoplays(served, browser):
-    from selenium.webdriver.common.by import By
-    from selenium.webdriver.support.ui import WebDriverWait
-
-    base, root = served
-    (root / "auto.html").write_text(PAGE.replace("data-mode=", "data-autoplay data-mode="))
+def test_reduced_motion_and_nothing_animates(page_dir, browser):
+    """The explorer never animates (no play button, no transitions) under any motion setting."""
     browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {
         "features": [{"name": "prefers-reduced-motion", "value": "reduce"}]})
     try:
-        browser.get(base + "/auto.html")
-        WebDriverWait(browser, 20).until(
-            lambda d: d.execute_script(
-                "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
-        assert browser.find_element(By.CSS_SELECTOR, ".fbx-play").get_attribute(
-            "aria-pressed") == "false"
+        _open(browser, (page_dir / "paper.html").as_uri())
+        moving = browser.execute_script(
+            "return [...document.querySelectorAll('.fourbar-explorer *')].filter(e => {"
+            "const s = getComputedStyle(e); return parseFloat(s.transitionDuration) > 0 ||"
+            " s.animationName !== 'none';}).length;")
+        assert moving == 0
+        assert not browser.find_elements("css selector", ".fbx-play")
     finally:
         browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": []})
-    browser.get(base + "/auto.html")
-    WebDriverWait(browser, 20).until(
-        lambda d: d.execute_script(
-            "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
-    assert browser.find_element(By.CSS_SELECTOR, ".fbx-play").get_attribute(
-        "aria-pressed") == "true"
-    browser.save_screenshot(str(ARTIFACTS / "explorer-autoplay.png"))

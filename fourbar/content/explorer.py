@@ -1,6 +1,9 @@
-"""The interactive explorer's data: a sampled sweep of theta1 in both assembly modes, shipped as
-JSON so that the page's script only draws and interpolates (one implementation of the
-kinematics: this package).
+"""A sampled sweep of theta1 in both assembly modes as JSON (``fourbar-explorer/1``), every sample
+from :func:`fourbar.analyze` (the public API: no kinematics of its own).
+
+The page's explorer no longer reads this file: it computes any linkage in the page with the
+kernel generated from the package's derivations (:mod:`fourbar.content.jskernel`). The site
+still writes the sweep next to each explorer as a data download of its linkage.
 
 Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's units)::
 
@@ -36,13 +39,10 @@ from pathlib import Path
 
 import numpy as np
 
-from fourbar import Linkage
+from fourbar import MODES, Linkage, OutOfRangeError, analyze
 from fourbar.errors import FourbarError
 from fourbar.extrema import extrema
-from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous
-from fourbar.kinematics.position import MODES, angles, mode_sign, to_degrees, wrap360
-from fourbar.kinematics.rates import rates
-from fourbar.linkage import REL_TOL
+from fourbar.kinematics import KENNEDY_LINES
 
 FORMAT = "fourbar-explorer/1"
 RATIOS = ((4, 1), (3, 2), (1, 2), (4, 2), (3, 1), (4, 3))
@@ -59,22 +59,6 @@ def _ranges(linkage: Linkage) -> tuple[list[tuple[float, float]], bool]:
     if rom is None:
         return [(-180.0, 180.0)], True
     return [(float(lo), float(hi)) for lo, hi in rom], False
-
-
-def _solve(linkage: Linkage, t_deg: np.ndarray, sigma: int) -> np.ndarray:
-    """Joint angles in radians; an end of a rocker's range that rounding puts a hair outside
-    the range is pulled in by 1e-9 of the range before solving."""
-    try:
-        return angles(linkage.a, np.radians(t_deg), 1, sigma)
-    except FourbarError:
-        pass
-    t = t_deg.copy()
-    span = float(t.max() - t.min()) or 1.0
-    t[0] += 1e-9 * span
-    t[-1] -= 1e-9 * span
-    th = angles(linkage.a, np.radians(t), 1, sigma)
-    th[:, 0] = np.radians(t_deg)
-    return th
 
 
 def _samples(ranges, n: int, extra: list[float]) -> tuple[list[np.ndarray], list[int]]:
@@ -101,72 +85,62 @@ def _samples(ranges, n: int, extra: list[float]) -> tuple[list[np.ndarray], list
     return out, where
 
 
-def _ratio_values(m: np.ndarray, scale: float) -> dict[str, list]:
-    """The six ratios with analyze's contract for vanishing denominators."""
-    tol = REL_TOL * scale * scale
-    out = {}
-    for i, j in RATIOS:
-        mi, mj = m[:, i - 1], m[:, j - 1]
-        vals = []
-        for a, b in zip(mi.tolist(), mj.tolist(), strict=True):
-            if abs(b) <= tol:
-                if abs(a) <= tol:
-                    vals.append("nan")
-                else:
-                    vals.append("inf" if math.copysign(1.0, a * (b or 1.0)) > 0 else "-inf")
-            else:
-                vals.append(round(a / b, DIGITS["ratio"]) + 0.0)
-        out[_key(i, j)] = vals
-    return out
+def _ratio_value(r: float):
+    """A ratio with analyze's contract for vanishing denominators, as JSON text-safe data."""
+    if math.isnan(r):
+        return "nan"
+    if math.isinf(r):
+        return "inf" if r > 0 else "-inf"
+    return round(r, DIGITS["ratio"]) + 0.0
 
 
-def _points(h: np.ndarray, nd: int) -> list:
-    w = h[:, 2]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xy = np.round(h[:, :2] / w[:, None], nd) + 0.0
-    return [None if wk == 0.0 else p for wk, p in zip(w.tolist(), xy.tolist(), strict=True)]
+def _point(p) -> list | None:
+    return None if p is None else [round(p[0], DIGITS["xy"]) + 0.0, round(p[1], DIGITS["xy"]) + 0.0]
 
 
-def _axis(p13: np.ndarray, p24: np.ndarray) -> list:
-    ln = np.cross(p13, p24)
-    nrm = np.hypot(ln[:, 0], ln[:, 1])
-    out = []
-    for row, n in zip(ln.tolist(), nrm.tolist(), strict=True):
-        if not n > 1e-12 * max(1.0, abs(row[2])):
-            out.append(None)
-            continue
-        s = 1.0 if (row[0] > 0 or (row[0] == 0 and row[1] >= 0)) else -1.0
-        out.append([round(s * v / n, DIGITS["line"]) + 0.0 for v in row])
-    return out
+def _axis(ax: dict | None) -> list | None:
+    """The collineation axis as l0 x + l1 y + l2 = 0 (unit normal, l0 > 0 or l0 = 0 <= l1)."""
+    if ax is None:
+        return None
+    (px, py), (dx, dy) = ax["point"], ax["direction"]
+    l0, l1 = dy, -dx
+    s = 1.0 if (l0 > 0 or (l0 == 0 and l1 >= 0)) else -1.0
+    return [round(s * v, DIGITS["line"]) + 0.0 for v in (l0, l1, -(l0 * px + l1 * py))]
+
+
+def _state(linkage: Linkage, t: float, mode: str, span: float):
+    """analyze at theta1 = t; an end of a rocker's range that rounding puts a hair outside the
+    range is pulled in by 1e-9 of the range."""
+    try:
+        return analyze(linkage, t, 1, mode)
+    except OutOfRangeError:
+        for nudge in (1e-9 * span, -1e-9 * span):
+            try:
+                return analyze(linkage, t + nudge, 1, mode)
+            except OutOfRangeError:
+                continue
+        raise
 
 
 def _mode(linkage: Linkage, mode: str, ranges, n: int, marks: list[dict]) -> dict:
-    sigma = mode_sign(mode)
     samples, where = _samples(ranges, n, [mk["theta1"] for mk in marks])
-    thetas, segments, start = [], [], 0
+    segments, start, rows = [], 0, []
     for t in samples:
-        thetas.append(_solve(linkage, t, sigma))
+        span = float(t.max() - t.min()) or 1.0
+        rows += [(float(x), _state(linkage, float(x), mode, span)) for x in t]
         segments.append([start, start + len(t) - 1])
         start += len(t)
-    t1 = np.concatenate(samples)
-    # the same degree round trip as fourbar.analyze, so every number is analyze's, bit for bit
-    deg = to_degrees(np.concatenate(thetas))
-    deg[:, 0] = wrap360(t1)
-    th = np.radians(deg)
-    hom = icv_homogeneous(linkage.a, th)
-    with np.errstate(divide="ignore", invalid="ignore"):  # rates are unused; m is finite
-        m = rates(linkage.a, th, 1, 1.0, 0.0)[2]
-    deg[:, 0] = t1
     out = {
-        "theta": (np.round(deg, DIGITS["angle"]) + 0.0).tolist(),
+        "theta": [[round(t1, DIGITS["angle"]) + 0.0]
+                  + [round(st.theta[i], DIGITS["angle"]) + 0.0 for i in (2, 3, 4)]
+                  for t1, st in rows],
         "segments": segments,
-        "P12": _points(hom["P12"], DIGITS["xy"]),
-        "P23": _points(hom["P23"], DIGITS["xy"]),
-        "P13": _points(hom["P13"], DIGITS["xy"]),
-        "P24": _points(hom["P24"], DIGITS["xy"]),
-        "axis": _axis(hom["P13"], hom["P24"]),
-        "ratio": _ratio_values(m, linkage.scale),
+        **{name: [_point(st.icv[name]) for _, st in rows] for name in ("P12", "P23", "P13", "P24")},
+        "axis": [_axis(st.collineation) for _, st in rows],
+        "ratio": {_key(i, j): [_ratio_value(st.ratios[(i, j)]) for _, st in rows]
+                  for i, j in RATIOS},
     }
+    t1 = np.array([r[0] for r in rows])
     placed = []
     for mk, r in zip(marks, where, strict=True):
         if r < 0:

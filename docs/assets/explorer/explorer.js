@@ -551,9 +551,11 @@
     /* ---- drag the input joint P12 on the drawing ---- */
     var dragging = false;
     function pointerAngle(ev) {
-      var rect = view.getBoundingClientRect();
-      var sx = (ev.clientX - rect.left) / rect.width * W, sy = (ev.clientY - rect.top) / rect.height * H;
-      var x = box[0] + (sx - box.ox) / k, y = box[3] - (sy - box.oy) / k;
+      /* the screen point in the drawing's own coordinates (the SVG may be letterboxed) */
+      var pt = view.createSVGPoint();
+      pt.x = ev.clientX; pt.y = ev.clientY;
+      var q = pt.matrixTransform(view.getScreenCTM().inverse());
+      var x = box[0] + (q.x - box.ox) / k, y = box[3] - (q.y - box.oy) / k;
       return Math.atan2(y, x) * 180 / Math.PI;
     }
     view.addEventListener("pointerdown", function (ev) {

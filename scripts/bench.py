@@ -98,6 +98,17 @@ def _assignment_scale(quick: bool, reps: int) -> dict:
 EXTRA_PARTS["extrema_latency"] = _extrema_latency
 EXTRA_PARTS["assignment_scale"] = _assignment_scale
 
+
+def _explorer(quick: bool, reps: int) -> dict:
+    """Issue 17: the explorer page's weight, load to interactive (phone), drag frame rate."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_explorer import bench_explorer
+
+    return bench_explorer(quick=quick)
+
+
+EXTRA_PARTS["explorer"] = _explorer
+
 # ----------------------------------------------------------------------------------------------
 # The hand-written closed form (independent of fourbar's code)
 # ----------------------------------------------------------------------------------------------

@@ -264,14 +264,10 @@ def _add_explorer(files: Files, config: MkDocsConfig, links: tuple[float, ...],
     _state["explorers"][args.stem] = file
 
 
-def jskernel_dir() -> str:
-    return "docs/assets/explorer"
-
-
 def _check_kernel(root: Path) -> None:
     """The explorer's kinematics (``docs/assets/explorer/fourbar-kernel.js``) is generated from
     the package's sympy derivations (``fourbar.content.jskernel``): a stale copy stops the build."""
-    if _plain() or not (root / jskernel_dir()).is_dir():  # a book without the explorer
+    if _plain() or not (root / "docs" / EXPLORERS).is_dir():  # a book without the explorer
         return
     from fourbar.content import jskernel
 

@@ -425,7 +425,16 @@
       void sz;
     }
 
+    /* the plot is redrawn only when the linkage, the mode or the rate changes; a new theta1
+     * only moves its marker (dragging redraws the linkage, not the whole motion) */
+    var plotKey = null, nowLine = null, plotX = null;
     function drawPlot() {
+      var key = S.a.join(",") + "|" + S.mode + "|" + S.omega1;
+      if (key === plotKey && nowLine) {
+        nowLine.setAttribute("x1", plotX(S.theta1)); nowLine.setAttribute("x2", plotX(S.theta1));
+        return;
+      }
+      plotKey = key; nowLine = null;
       while (plot.lastChild && plot.lastChild.nodeName !== "title") { plot.removeChild(plot.lastChild); }
       var pts = sweepOf(S.mode), ex = extremaNow();
       var finiteR = pts.map(function (p) { return p.r; }).filter(isFinite).sort(function (a, b) { return a - b; });
@@ -476,7 +485,8 @@
           "M " + x + " " + (y - 6) + " l 6 6 l -6 6 l -6 -6 Z";
         el("path", { d: shape, "class": "fbx-mark fbx-mark-" + m.kind }, g, true);
       });
-      el("line", { x1: tx(S.theta1), y1: T, x2: tx(S.theta1), y2: Bm, "class": "fbx-now" }, g, true);
+      nowLine = el("line", { x1: tx(S.theta1), y1: T, x2: tx(S.theta1), y2: Bm, "class": "fbx-now" }, g, true);
+      plotX = tx;
       txt(el("text", { x: L + 4, y: T + 13, "class": "fbx-tick-label" }, g, true),
           "\u03b8\u0307\u2084/\u03b8\u0307\u2081 against \u03b8\u2081, mode " + S.mode +
           " (\u25cb extreme ratio, \u25a1 unit ratio, \u25c7 extreme \u03b8\u0308\u2084)");
@@ -541,11 +551,14 @@
       drawPlot();
       root.setAttribute("data-state-mode", S.mode);
       root.setAttribute("data-state-theta1", String(S.theta1));
-      if (primary && history.replaceState && location.protocol !== "about:") {
-        var qs = "?a=" + S.a.join(",") + "&theta1=" + S.theta1 + "&mode=" + S.mode +
-          (S.omega1 !== 1 ? "&omega1=" + S.omega1 : "") + (S.alpha1 !== 0 ? "&alpha1=" + S.alpha1 : "");
-        try { history.replaceState(null, "", qs + location.hash); } catch (e) { /* file:// in some browsers */ }
-      }
+      if (primary && history.replaceState) { clearTimeout(urlTimer); urlTimer = setTimeout(writeUrl, 150); }
+    }
+    var urlTimer = null;
+    function writeUrl() {  /* the view in the address, so that a link reproduces it */
+      clearTimeout(urlTimer);
+      var qs = "?a=" + S.a.join(",") + "&theta1=" + S.theta1 + "&mode=" + S.mode +
+        (S.omega1 !== 1 ? "&omega1=" + S.omega1 : "") + (S.alpha1 !== 0 ? "&alpha1=" + S.alpha1 : "");
+      try { history.replaceState(null, "", qs + location.hash); } catch (e) { /* some file:// */ }
     }
 
     /* ---- drag the input joint P12 on the drawing ---- */
@@ -628,6 +641,7 @@
     render();
     root.setAttribute("data-fbx-ready", "yes");
     root.dataset.fbxReady = "yes";
+    if (primary && window.performance && performance.mark) { performance.mark("fbx-ready"); }
 
     return {
       state: function () { return K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 }); },
@@ -647,7 +661,7 @@
           S.theta1 = 0.5 * (rom[0][0] + rom[0][1]);
         }
         var s = K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
-        if (!o.noRender) { render(); }
+        if (!o.noRender) { render(); if (primary) { writeUrl(); } }
         return s;
       },
       extrema: function () { return K.extrema(S.a, S.omega1 || 1); },

@@ -328,7 +328,8 @@ def test_explorer_contract_matches_the_package(built_site, server, driver):
     configs = configurations()
     linkages = extrema_linkages(100)
     assert len(configs) >= 1000
-    driver.set_script_timeout(600)
+    driver.set_script_timeout(900)
+    driver.command_executor._client_config.timeout = 900  # a loaded machine: minutes, not 120 s
     got = driver.execute_script(BATCH_JS, configs, linkages)
     bad, worst = [], 0.0
     for cfg, g in zip(configs, got["states"], strict=True):

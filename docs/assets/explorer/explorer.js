@@ -548,7 +548,7 @@
       cmd.textContent = command();
       draw();
       fillTables();
-      drawPlot();
+      if (!deferPlot) { drawPlot(); }
       root.setAttribute("data-state-mode", S.mode);
       root.setAttribute("data-state-theta1", String(S.theta1));
       if (primary && history.replaceState) { clearTimeout(urlTimer); urlTimer = setTimeout(writeUrl, 150); }
@@ -638,10 +638,16 @@
       download("fourbar-" + S.a.join("-") + ".svg", "image/svg+xml", svgText());
     });
 
+    /* the first drawing at once; the whole motion (its extrema) after the page has loaded, so
+     * that a page with several explorers (the course pack) is not held up */
+    var deferPlot = true;
     render();
-    root.setAttribute("data-fbx-ready", "yes");
-    root.dataset.fbxReady = "yes";
-    if (primary && window.performance && performance.mark) { performance.mark("fbx-ready"); }
+    setTimeout(function () {
+      deferPlot = false;
+      drawPlot();
+      root.setAttribute("data-fbx-ready", "yes");
+      if (primary && window.performance && performance.mark) { performance.mark("fbx-ready"); }
+    }, 0);
 
     return {
       state: function () { return K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 }); },

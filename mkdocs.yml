@@ -44,6 +44,7 @@ nav:
       - 7. Transmission and circuits: lectures/07-transmission.md
       - 8. Coupler curves: lectures/08-coupler-curves.md
       - 9. Jerk: lectures/09-jerk.md
+      - Linkage explorer: explorer.md
       - The whole book (printable, PDF): print.md
       - Run this book: run.md
   - Instructors:

@@ -34,11 +34,12 @@ from functools import lru_cache
 from fourbar.errors import FourbarError
 from fourbar.linkage import Linkage
 
-#: Digits of the singular points' refinement.
 DIGITS = 50
-#: How far from P12 a coupler point may be, in units of the linkage's size (the sum of its
-#: lengths): exact arithmetic on a point a billion sizes away only produces huge integers.
+"""Digits of the singular points' refinement."""
 MAX_REACH = 1e3
+"""How far from P12 a coupler point may be, in units of the linkage's size (the sum of its
+lengths): exact arithmetic on a point a billion sizes away only produces huge integers.
+"""
 
 
 def exact(x: float):
@@ -85,7 +86,7 @@ class SingularPoint:
 
 @dataclass(frozen=True)
 class CouplerCurve:
-    """What :func:`coupler_curve` returns.
+    """What `coupler_curve` returns.
 
     Attributes
     ----------
@@ -231,7 +232,7 @@ def _curve(a: tuple[float, float, float, float], u: float, v: float) -> tuple:
 def coupler_curve(linkage: Linkage, u: float, v: float) -> CouplerCurve:
     """The implicit coupler curve F(x, y) = 0 of the point (u, v) and its singular points.
 
-    Lengths are taken as the exact rationals of their decimal forms (:func:`exact`), so the
+    Lengths are taken as the exact rationals of their decimal forms (`exact`), so the
     polynomial and its singular points are those of exactly the linkage typed.
 
     Examples

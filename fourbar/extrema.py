@@ -183,9 +183,10 @@ class ModeExtrema(_Record):
     alpha4_extrema: tuple[Alpha4Extremum, ...]
     notes: tuple[str, ...]
     constant_ratio: tuple[ConstantRatio, ...] = ()
-    #: issue 20's extremes: None when not asked for (``extrema(..., beyond=False)``), and then
-    #: absent from the JSON shape
     transmission_extrema: tuple[TransmissionExtremum, ...] | None = None
+    """issue 20's extremes: None when not asked for (``extrema(..., beyond=False)``), and then
+    absent from the JSON shape
+    """
     jerk4_extrema: tuple[Jerk4Extremum, ...] | None = None
 
     @property
@@ -306,7 +307,7 @@ class _Freudenstein:
         return [math.factorial(k) * x4[k] for k in range(1, order + 1)]
 
     def taylor_array(self, t1, t4, order: int) -> list:
-        """:meth:`taylor` on arrays (real or complex: the resultant samples complex theta4)."""
+        """`taylor` on arrays (real or complex: the resultant samples complex theta4)."""
         x1 = [t1, np.ones_like(t1)] + [np.zeros_like(t1)] * (order - 1)
         x4 = [np.asarray(t4)] + [np.zeros_like(t4)] * order
         f4 = self.partials(t1, t4)["4"]

@@ -1,21 +1,21 @@
 """The one content-addressed store behind every cache of the project (issue 10).
 
-A :class:`Store` is a directory of entries addressed by a key. Its parts, each in one place:
+A `Store` is a directory of entries addressed by a key. Its parts, each in one place:
 
 * **where an entry lives**: ``layout(key)``, a path relative to the directory (a content hash
   of the key and a salt for the site's blocks, ``name-key.json`` for the derivations);
-* **what an entry is**: a :class:`Codec` that frames a value with a version and the SHA-256 of
-  what it covers, and on reading refuses (raises :class:`Damaged`) anything whose frame or hash
+* **what an entry is**: a `Codec` that frames a value with a version and the SHA-256 of
+  what it covers, and on reading refuses (raises `Damaged`) anything whose frame or hash
   does not match: an edited, truncated, foreign or old entry is never served;
 * **how it is written**: atomically (a temporary file in the same folder, then
-  :func:`os.replace`), so a reader sees the old entry or the new one, never half of one;
-* **how it is read**: bounded (:data:`MAX_BYTES`), regular files only (no symlinks);
-* **how it is cleared**: :meth:`Store.clear`, and :func:`clear_caches` for every cache at once.
+  `os.replace`), so a reader sees the old entry or the new one, never half of one;
+* **how it is read**: bounded (`MAX_BYTES`), regular files only (no symlinks);
+* **how it is cleared**: `Store.clear`, and `clear_caches` for every cache at once.
 
-Two codecs cover the two kinds of entry: :class:`JsonEnvelope` (JSON data: the symbolic
-derivations and the verification report, :mod:`fourbar.symbolic.cache`) and
-:class:`HeaderText` (text blocks of the site build, ``scripts/site/fourbar_site/cache.py``).
-Digests of source trees, the usual keys, are :func:`tree_digest` and :func:`files_digest`.
+Two codecs cover the two kinds of entry: `JsonEnvelope` (JSON data: the symbolic
+derivations and the verification report, `fourbar.symbolic.cache`) and
+`HeaderText` (text blocks of the site build, ``scripts/site/fourbar_site/cache.py``).
+Digests of source trees, the usual keys, are `tree_digest` and `files_digest`.
 No sympy, numpy or MkDocs import here.
 """
 
@@ -31,8 +31,8 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any, Protocol
 
-#: Entries larger than this are refused unread (bounded reads).
 MAX_BYTES = 64 * 1024 * 1024
+"""Entries larger than this are refused unread (bounded reads)."""
 
 
 class Damaged(Exception):
@@ -47,7 +47,7 @@ class Codec(Protocol):
         ...
 
     def decode(self, key: str, raw: bytes) -> Any:
-        """The value of a sound entry for ``key``; raises :class:`Damaged` otherwise."""
+        """The value of a sound entry for ``key``; raises `Damaged` otherwise."""
         ...
 
 
@@ -102,7 +102,7 @@ def tree_digest(roots: Iterable[Path], suffixes: tuple[str, ...] = (".py", ".jso
 
 def atomic_write(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` atomically: a temporary file beside it, then
-    :func:`os.replace` (the folder is created if needed). Raises OSError."""
+    `os.replace` (the folder is created if needed). Raises OSError."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem[:40]}-", suffix=".tmp")
     try:
@@ -119,7 +119,7 @@ def atomic_write(path: Path, data: bytes) -> None:
 
 def read_bounded(path: Path, max_bytes: int = MAX_BYTES) -> bytes | None:
     """The bytes of the regular file ``path``, None if it does not exist; raises
-    :class:`Damaged` for a symlink or other non-regular file, one over ``max_bytes``, or one
+    `Damaged` for a symlink or other non-regular file, one over ``max_bytes``, or one
     that cannot be read."""
     try:
         st = os.lstat(path)
@@ -185,7 +185,7 @@ def user_cache_candidates() -> list[Path]:
 
 
 def user_cache_dir() -> Path:
-    """The package's private cache directory (see :func:`user_cache_candidates`)."""
+    """The package's private cache directory (see `user_cache_candidates`)."""
     return private_dir(user_cache_candidates())
 
 
@@ -264,13 +264,13 @@ class Store:
     ----------
     directory : Path, or a callable returning one (resolved on every access; an OSError from
         it makes that access a miss that writes nothing, e.g. no private directory exists)
-    codec : the entry format (:class:`JsonEnvelope`, :class:`HeaderText`)
+    codec : the entry format (`JsonEnvelope`, `HeaderText`)
     layout : key -> the entry's path relative to the directory
-    pattern : glob (relative to the directory) of the entries :meth:`clear` removes
+    pattern : glob (relative to the directory) of the entries `clear` removes
     enabled : False: nothing is read or written (every access computes)
     on_damaged : called as ``on_damaged(path, key, why)`` when a present entry is refused
 
-    ``hits``, ``misses`` and ``repaired`` count what :meth:`get_or_compute` did (a repaired
+    ``hits``, ``misses`` and ``repaired`` count what `get_or_compute` did (a repaired
     entry is a miss too).
     """
 

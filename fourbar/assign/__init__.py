@@ -5,8 +5,9 @@ LMS exports and grading.
 Examples
 --------
 >>> from fourbar.assign import exercise, SETS
->>> list(SETS)
-['velocity', 'instant-centres', 'extreme-ratios', 'acceleration']
+>>> list(SETS)  # doctest: +NORMALIZE_WHITESPACE
+['velocity', 'instant-centres', 'extreme-ratios', 'acceleration', 'transmission',
+ 'coupler-point', 'jerk']
 """
 
 from fourbar.assign.sets import SETS, ProblemSet, Question, exercise, get_set

@@ -32,9 +32,10 @@ from fourbar.assign.safety import (
 )
 from fourbar.errors import FourbarError
 
-#: ``--map-to`` choices: the header written for each, per LMS (Moodle's own names in its
-#: gradebook export and mapping menu; Canvas's columns of its gradebook export).
 MOODLE_FIELDS = {"idnumber": "ID number", "username": "Username", "email": "Email address"}
+"""``--map-to`` choices: the header written for each, per LMS (Moodle's own names in its gradebook
+export and mapping menu; Canvas's columns of its gradebook export).
+"""
 CANVAS_FIELDS = {"sis-user-id": "SIS User ID", "sis-login-id": "SIS Login ID"}
 CANVAS_COLUMNS = ("Student", "ID", "SIS User ID", "SIS Login ID", "Section")
 DEFAULT_MAP = {"moodle": "idnumber", "canvas": "sis-user-id"}
@@ -42,7 +43,7 @@ DEFAULT_MAP = {"moodle": "idnumber", "canvas": "sis-user-id"}
 
 def roster_columns(key_path: str | Path) -> dict[str, dict[str, str]]:
     """Each student's roster cells as ``answers.json`` keeps them (``{id: {column: value}}``,
-    the ``id`` column included). The key itself is checked by :func:`grading.load_key`."""
+    the ``id`` column included). The key itself is checked by `grading.load_key`."""
     data = load_json(read_bounded(Path(key_path), "--key", MAX_KEY_BYTES), "--key",
                      str(key_path))
     out: dict[str, dict[str, str]] = {}
@@ -108,10 +109,10 @@ def canvas_people(path: str | Path) -> dict[str, dict[str, dict[str, str]]]:
 def marks_csv(results: list[dict], roster: dict[str, dict[str, str]], lms: str = "moodle",
               id_column: str = "id", map_to: str | None = None, item: str = "fourbar",
               people: dict[str, dict[str, dict[str, str]]] | None = None) -> str:
-    """The marks file for ``lms`` (``moodle`` or ``canvas``) from :func:`grading.grade`'s
+    """The marks file for ``lms`` (``moodle`` or ``canvas``) from `grading.grade`'s
     ``results``: the id (``id_column`` of the roster) under the header of ``map_to``, the
     score under ``item``; an empty score for a student with no submission. For Canvas,
-    ``people`` (:func:`canvas_people` of the course's own gradebook export) fills in the
+    ``people`` (`canvas_people` of the course's own gradebook export) fills in the
     student's Canvas ``ID``, name and section, matched on the ``map_to`` column; a student
     missing from it is refused."""
     map_to = map_to or DEFAULT_MAP.get(lms, "")

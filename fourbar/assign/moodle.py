@@ -7,7 +7,7 @@ questiontype.php``: ``qtype_numerical_answer_processor::apply_units``; ``questio
 ``get_matching_answer``, ``qtype_numerical_answer::get_tolerance_interval``):
 
 * one category per question, ``$course$/fourbar/<set> (<class>)/<question>``, holding N
-  numerical questions, one per pool variant (:func:`fourbar.assign.pool.pool`); a quiz takes
+  numerical questions, one per pool variant (`fourbar.assign.pool.pool`); a quiz takes
   one random question from each category, so each student gets some variant that Moodle
   grades. Moodle cannot hand category X to student X only: a per-student keyed assignment
   goes through sheets and ``fourbar grade`` instead (docs/instructors/lms-keyed.md);
@@ -17,7 +17,7 @@ questiontype.php``: ``qtype_numerical_answer_processor::apply_units``; ``questio
   ``showunits`` 0 = typed in the answer box), so ``237.3 deg`` and ``237.3`` are both read;
 * the answer is the key with the sheets' absolute tolerance (Moodle's "nominal" type);
 * an angle is asked in [0°, 360°) and the pool keeps angles clear of 0° and 360°
-  (:func:`fourbar.assign.pool.seam_clear`), since Moodle does not reduce modulo 360;
+  (`fourbar.assign.pool.seam_clear`), since Moodle does not reduce modulo 360;
 * the question says how to type a number: Moodle refuses the minus sign U+2212 (its pattern is
   ``[+-]?``) and reads a decimal comma only where the site's language uses one.
 
@@ -43,15 +43,16 @@ from fourbar.assign.sets import ProblemSet, Question, givens
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
 
-#: The unit names Moodle accepts after the number for each unit of a question (all with
-#: multiplier 1; Moodle removes spaces before it looks the unit up, so none has one).
 UNIT_NAMES = {"°": ("°", "deg", "degrees"), "rad/s": ("rad/s",),
               "rad/s²": ("rad/s²", "rad/s^2", "rad/s2")}
+"""The unit names Moodle accepts after the number for each unit of a question (all with multiplier
+1; Moodle removes spaces before it looks the unit up, so none has one).
+"""
 
 FIGURE_ALT = "Sketch of the four-bar linkage with its links and joints named"
 
-#: In the first lines of every pool file (so ``--force`` replaces only such a file).
 POOL_MARK = "fourbar-moodle-pool"
+"""In the first lines of every pool file (so ``--force`` replaces only such a file)."""
 HEAD = (f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- {KEY_MARKER} -->\n'
         f"<!-- {POOL_MARK}: import into the question bank (Import > Moodle XML) -->\n<quiz>\n")
 TAIL = "</quiz>\n"
@@ -66,7 +67,7 @@ def unit_names(q: Question) -> tuple[str, ...]:
 
 def how_to_type(q: Question, platform: str = "moodle") -> str:
     """What the question tells the student about typing the answer, for Moodle's reading of a
-    number (:mod:`fourbar.assign.moodle`) or PrairieLearn's (``platform="prairielearn"``:
+    number (`fourbar.assign.moodle`) or PrairieLearn's (``platform="prairielearn"``:
     either minus sign is read, the unit is printed after the box and must not be typed)."""
     rule = q.rule().replace(" (modulo 360°)", "")
     if platform == "prairielearn":
@@ -106,7 +107,7 @@ def self_test(q: Question, answer: float, tol: float) -> dict:
 
 
 def lms_given_lines(ps: ProblemSet, w: Work) -> list[str]:
-    """The givens as the sheets state them (:func:`~fourbar.assign.render.given_lines`), less
+    """The givens as the sheets state them (`given_lines`), less
     the sheets' remark on the pose a figure shows when no input angle is given: an exported
     question's figure is drawn at the pose its caption names."""
     return [re.sub(r"; the figure shows one pose, θ₁ = [^°]*°", "", t)
@@ -193,7 +194,7 @@ def pool_xml(ps: ProblemSet, kind: str, seed: str, n: int) -> str:
 
 def write_pool(ps: ProblemSet, kind: str, seed: str, n: int, out: str | Path,
                force: bool = False) -> Path:
-    """Write :func:`pool_xml` to the file ``out`` (``.xml``; mode 0600, a private key file):
+    """Write `pool_xml` to the file ``out`` (``.xml``; mode 0600, a private key file):
     a new file, or with ``force`` an earlier pool file of fourbar; written to a temporary file
     renamed into place, so nothing is half-written."""
     p = Path(out)

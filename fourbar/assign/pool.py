@@ -2,7 +2,7 @@
 category") or one per PrairieLearn variant seed.
 
 A pool variant is drawn and checked exactly as a student's keyed variant is
-(:mod:`fourbar.assign.variants`: away from singular poses, the set's own test), from another
+(`fourbar.assign.variants`: away from singular poses, the set's own test), from another
 *family* of values, so no pool variant is ever a student's keyed variant, whatever the seed:
 
 * keyed sheets have link lengths in steps of 0.5 (``variants.LENGTH_STEP``);
@@ -12,7 +12,7 @@ A pool variant is drawn and checked exactly as a student's keyed variant is
   scale-free).
 
 An angle answer is posed in [0°, 360°) and a pool variant is kept only if the answer lies at
-least :data:`SEAM_TOLERANCES` tolerances inside that range: then exactly one number in the
+least `SEAM_TOLERANCES` tolerances inside that range: then exactly one number in the
 range is right and a platform that cannot reduce modulo 360 (Moodle, PrairieLearn) grades it
 as ``fourbar grade`` does.
 """
@@ -40,19 +40,19 @@ from fourbar.assign.variants import (
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
 
-#: An angle answer lies at least this many tolerances from 0° and 360°.
 SEAM_TOLERANCES = 3.0
-#: The most variants a pool may hold (Moodle imports larger files, but nobody reviews them).
+"""An angle answer lies at least this many tolerances from 0° and 360°."""
 MAX_POOL = 1000
-#: Labels of the two draws (the HMAC message starts with one of them, never a student id).
+"""The most variants a pool may hold (Moodle imports larger files, but nobody reviews them)."""
 POOL_LABEL = "lms-pool"
+"""Labels of the two draws (the HMAC message starts with one of them, never a student id)."""
 PL_LABEL = "prairielearn"
 
 
 @functools.cache
 def pool_links(kind: str) -> tuple[tuple[float, float, float, float], ...]:
     """The link-length tuples of the pool family for Grashof class ``kind``: each keyed tuple
-    (:func:`~fourbar.assign.variants.link_tables`) with a length that is an odd multiple of
+    (`link_tables`) with a length that is an odd multiple of
     0.5, halved (lengths in steps of 0.25 from 0.5 to 6, one of them never a multiple of 0.5)."""
     table = link_tables().get(kind, ())
     return tuple(tuple(x / 2.0 for x in a) for a in table if any(x % 1.0 for x in a))
@@ -65,7 +65,7 @@ def in_pool_family(links: list[float] | tuple[float, ...]) -> bool:
 
 
 def seam_clear(ps: ProblemSet, answers: dict[str, float], tols: dict[str, float]) -> bool:
-    """Every angle answer at least :data:`SEAM_TOLERANCES` tolerances inside [0°, 360°)."""
+    """Every angle answer at least `SEAM_TOLERANCES` tolerances inside [0°, 360°)."""
     for q in ps.questions:
         if q.angle:
             a, t = answers[q.name], tols[q.name]

@@ -18,8 +18,8 @@ The export is a course fragment::
 Each answer is graded with ``rtol="0"`` and ``atol`` the sheets' absolute tolerance of that
 variant's answer (``max(tol_abs, tol_rel |a|)``), so PrairieLearn accepts exactly what ``fourbar
 grade`` accepts; angles are asked in [0°, 360°) and drawn clear of 0° and 360°
-(:func:`fourbar.assign.pool.seam_clear`). Variants are of the pool family (never a keyed
-student's variant, :mod:`fourbar.assign.pool`).
+(`fourbar.assign.pool.seam_clear`). Variants are of the pool family (never a keyed
+student's variant, `fourbar.assign.pool`).
 """
 
 from __future__ import annotations
@@ -40,9 +40,10 @@ from fourbar.assign.safety import check_not_published
 from fourbar.assign.sets import ProblemSet, get_set, givens
 from fourbar.errors import FourbarError
 
-#: The namespace of every question uuid (uuid5 of "fourbar/prairielearn"): the same set and
-#: class always give the same uuid, so a re-export updates the question instead of adding one.
 NAMESPACE = uuid.uuid5(uuid.NAMESPACE_URL, "https://fourbar.invalid/prairielearn")
+"""The namespace of every question uuid (uuid5 of "fourbar/prairielearn"): the same set and class
+always give the same uuid, so a re-export updates the question instead of adding one.
+"""
 MARKER = ".fourbar-prairielearn.json"
 
 
@@ -138,7 +139,7 @@ def pl_generate(data: dict, set_name: str, kind: str) -> None:
 
 def pl_self_test(data: dict, set_name: str, kind: str) -> dict:
     """For the variant of ``data["variant_seed"]``: per question the key (to be accepted) and
-    two wrong answers (to be refused), as in :func:`fourbar.assign.moodle.self_test`."""
+    two wrong answers (to be refused), as in `fourbar.assign.moodle.self_test`."""
     ps = get_set(set_name)
     _params, _w, answers, tols = seeded_variant(ps, kind, data["variant_seed"])
     return {q.name: self_test(q, answers[q.name], tols[q.name]) for q in ps.questions}

@@ -122,7 +122,7 @@ def moodle_student(ps: ProblemSet, row: dict, w: Work, answers: dict, tols: dict
     """One student's Moodle category and numerical questions (units declared, the way to type
     the answer stated, an angle's neighbour across 0°/360° accepted when the tolerance reaches
     it). Moodle cannot give this category to this student alone: it serves one quiz per
-    student; a class quiz uses the pool (:mod:`fourbar.assign.moodle`)."""
+    student; a class quiz uses the pool (`fourbar.assign.moodle`)."""
     from fourbar.assign.moodle import how_to_type, unit_names  # moodle imports this module
 
     e = html.escape

@@ -1,6 +1,6 @@
 """Problem sets of the chapters beyond the paper (issue 20): Lecture 7's transmission angle and
 mechanical advantage, Lecture 8's coupler point and Lecture 9's jerk. Registered in
-:data:`fourbar.assign.sets.SETS` by one line there, so ``fourbar assignment --set
+`fourbar.assign.sets.SETS` by one line there, so ``fourbar assignment --set
 transmission`` (``coupler-point``, ``jerk``) draws variants of them like any other set.
 
 Text is plain Unicode with a dot for a time derivative (θ̇₁), as on the notation page."""
@@ -187,5 +187,5 @@ JERK = ProblemSet(
     accept=_jerk_moderate,
 )
 
-#: The sets of this module, by name (merged into :data:`fourbar.assign.sets.SETS`).
 BEYOND_SETS: dict[str, ProblemSet] = {s.name: s for s in (TRANSMISSION, COUPLER_POINT, JERK)}
+"""The sets of this module, by name (merged into `fourbar.assign.sets.SETS`)."""

@@ -1,8 +1,8 @@
 """A sampled sweep of theta1 in both assembly modes as JSON (``fourbar-explorer/1``), every sample
-from :func:`fourbar.analyze` (the public API: no kinematics of its own).
+from `fourbar.analyze` (the public API: no kinematics of its own).
 
 The page's explorer no longer reads this file: it computes any linkage in the page with the
-kernel generated from the package's derivations (:mod:`fourbar.content.jskernel`). The site
+kernel generated from the package's derivations (`fourbar.content.jskernel`). The site
 still writes the sweep next to each explorer as a data download of its linkage.
 
 Format ``fourbar-explorer/1`` (all angles in degrees, lengths in the linkage's units)::

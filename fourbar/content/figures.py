@@ -1297,16 +1297,16 @@ either merge cleanly)."""
 # Beyond the paper (issue 20): Lecture 7's transmission angle
 # --------------------------------------------------------------------------------------------
 
-#: Lecture 7's three linkages: (lengths, colour).
 TRANSMISSION_LINKAGES = (((2.0, 4.0, 5.0, 6.0), style.BLUE), (PAPER_LINKAGE, style.ORANGE),
                          ((7.0, 13.0, 8.0, 16.0), style.GREEN))
+"""Lecture 7's three linkages: (lengths, colour)."""
 
 
 @_styled
 def transmission_angle() -> Figure:
     """The transmission angle mu over the input's range for a crank-rocker, the paper's
     drag-link and Eq. (23)'s triple-rocker, with the extremes of
-    :func:`fourbar.extrema.transmission_extrema` marked (the same in both modes)."""
+    `fourbar.extrema.transmission_extrema` marked (the same in both modes)."""
     from fourbar.extrema import transmission_extrema
     from fourbar.kinematics.extras import pose_extras
 
@@ -1359,7 +1359,7 @@ def transmission_angle() -> Figure:
 @_styled
 def output_jerk() -> Figure:
     """The output jerk over a cycle at constant input rate (the paper's linkage, mode minus,
-    Table IV's 10 rad/s), with its extremes from :func:`fourbar.extrema.jerk4_extrema` and
+    Table IV's 10 rad/s), with its extremes from `fourbar.extrema.jerk4_extrema` and
     the zeros at Table IV's acceleration extremes."""
     from fourbar.extrema import jerk4_extrema
     from fourbar.kinematics.extras import pose_extras
@@ -1413,7 +1413,7 @@ def output_jerk() -> Figure:
 def coupler_curves() -> Figure:
     """One coupler curve per Grashof class (Lecture 8's points), traced by sweeping both
     assembly modes, with the real singular points of the implicit sextic
-    (:func:`fourbar.coupler_curve.coupler_curve`) marked: crunodes by crosses, acnodes by
+    (`fourbar.coupler_curve.coupler_curve`) marked: crunodes by crosses, acnodes by
     open squares."""
     from fourbar.content.book.lecture08 import CLASS_CURVES, MIDPOINT
     from fourbar.coupler_curve import coupler_curve

@@ -1,27 +1,27 @@
 """The explorer's kinematics as JavaScript, generated from sympy derivations of the loop closure.
 
 ``python -m fourbar.content.jskernel`` writes ``docs/assets/explorer/fourbar-kernel.js``; the
-site build regenerates the text and fails if the committed copy differs (:func:`check`), and so
+site build regenerates the text and fails if the committed copy differs (`check`), and so
 does a test. The page loads the file with a plain ``<script>`` (no ``fetch``), so it works from
 ``file://``.
 
-What is generated, and from what (:func:`derivations`; each is checked symbolically before it is
-printed with sympy's :class:`~sympy.printing.jscode.JavascriptCodePrinter`):
+What is generated, and from what (`derivations`; each is checked symbolically before it is
+printed with sympy's `JavascriptCodePrinter`):
 
-* the velocity basis m (:func:`fourbar.kinematics.basis`): the null vector n = r1 x r2 of the
+* the velocity basis m (`fourbar.kinematics.basis`): the null vector n = r1 x r2 of the
   Jacobian of the loop closure, m = (n1, n2 - n1, n3 - n2, n3), proved equal to the
   cancellation-free sine form (two links times the sine of the opposite joint's angle);
 * the joint-angle derivatives of order 2 and 3 (accelerations, jerk): the loop closure
   differentiated n times in t, solved for psi^(n) by Cramer's rule with determinant m1
-  (:func:`fourbar.kinematics.derivatives`);
+  (`fourbar.kinematics.derivatives`);
 * the instant centres P13 and P24 as meets of lines (homogeneous cross products,
-  :func:`fourbar.kinematics.icv_one`), and the direction of a line through two points;
-* the half-angle form of a triangle's angle (:func:`fourbar.linkage.interior_angle`) from the
+  `fourbar.kinematics.icv_one`), and the direction of a line through two points;
+* the half-angle form of a triangle's angle (`fourbar.linkage.interior_angle`) from the
   law of cosines, for the ranges of motion;
 * every tolerance and name table, read from the package (nothing retyped).
 
 Hand-written (``fourbar/content/kernel_scaffold.js``): the circle intersection that solves the
-position (the same arithmetic as :func:`fourbar.kinematics.pose_one`, driver theta1), the
+position (the same arithmetic as `fourbar.kinematics.pose_one`, driver theta1), the
 flags, the JSON shape, the Grashof classification and the root finding of :js:`extrema`.
 
 The JavaScript API (``window.FourbarKernel``; stable, used by the explorer and the exercises)::
@@ -61,8 +61,8 @@ from fourbar.linkage import GRASHOF_CLASSES, MIN_RELATIVE_LENGTH, REL_TOL
 VERSION = "fourbar-kernel/1"
 HERE = Path(__file__).resolve().parent
 SCAFFOLD = HERE / "kernel_scaffold.js"
-#: Where the generated kernel is committed (relative to the repository root).
 TARGET = Path("docs/assets/explorer/fourbar-kernel.js")
+"""Where the generated kernel is committed (relative to the repository root)."""
 
 
 def _js(expr) -> str:

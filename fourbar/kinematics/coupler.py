@@ -13,7 +13,7 @@ and acceleration phi2' = theta1' + theta2', phi2'' = theta1'' + theta2'',
     P'' = P12'' + phi2'' k x r - phi2'^2 r,      P12'' = theta1'' k x P12 - theta1'^2 P12,
 
 (k x (x, y) = (-y, x)), the joint rates coming from the one home
-:func:`fourbar.kinematics.rates.derivatives`.
+`fourbar.kinematics.rates.derivatives`.
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ def coupler_rates(pts: tuple[float, float, float, float], a2: float, u: float, v
 def coupler_curve_points(a: tuple[float, float, float, float], th: NDArray, u: float,
                          v: float) -> tuple[NDArray, NDArray]:
     """The coupler point along a sweep: ``th`` holds theta1..theta4 (radians) on its last
-    axis, as from :func:`fourbar.kinematics.angles`; lengths in the units of ``a``."""
+    axis, as from `fourbar.kinematics.angles`; lengths in the units of ``a``."""
     a1 = a[0]
     t1, phi = th[..., 0], th[..., 0] + th[..., 1]
     c, s = np.cos(phi), np.sin(phi)

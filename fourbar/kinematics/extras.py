@@ -1,9 +1,9 @@
 """Beyond the paper, for one pose: the transmission angle, the jerk of every joint and a point
 fixed to the coupler with its velocity and acceleration (issue 20; Lectures 7-9).
 
-The pose and its rates come from the kernel (:func:`~fourbar.kinematics.position.pose_one`,
-:func:`~fourbar.kinematics.rates.derivatives` with one more given order: the driver's jerk), so
-these numbers agree with :func:`fourbar.analyze` to rounding.
+The pose and its rates come from the kernel (`pose_one`,
+`derivatives` with one more given order: the driver's jerk), so
+these numbers agree with `fourbar.analyze` to rounding.
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ class CouplerPoint:
 
 @dataclass(frozen=True)
 class PoseExtras:
-    """What :func:`pose_extras` returns.
+    """What `pose_extras` returns.
 
     Attributes
     ----------
@@ -63,7 +63,7 @@ def pose_extras(linkage: Linkage, theta: float, driver: int = 1, mode: object = 
     Parameters
     ----------
     linkage, theta, driver, mode, omega, alpha
-        As for :func:`fourbar.analyze` (theta in degrees).
+        As for `fourbar.analyze` (theta in degrees).
     jerk : float
         The driver's third derivative theta_d''' in rad/s^3 (default 0: constant acceleration).
     coupler : (u, v) or None

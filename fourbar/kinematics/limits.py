@@ -49,7 +49,7 @@ def discriminant(linkage: Linkage, theta1_deg: float) -> float:
 
 @dataclass(frozen=True)
 class Limits:
-    """What :func:`limits` returns.
+    """What `limits` returns.
 
     Attributes
     ----------

@@ -225,11 +225,11 @@ def rates_from_points(
 def _rates_block(a4: float, bx: NDArray, by: NDArray, cx: NDArray, cy: NDArray, driver: int,
                  omega: NDArray | float, alpha: NDArray | float, om: NDArray,
                  al: NDArray) -> None:
-    """:func:`rates_from_rows` on one block of a sweep, written into ``om`` and ``al``: the same
+    """`rates_from_rows` on one block of a sweep, written into ``om`` and ``al``: the same
     Cramer solution with the rows r1 = (-by, u, cy), r2 = (bx, v, w) (u = by - cy, v = cx - bx,
     w = a4 - cx) and e_d's zeros and signs worked out per driver, in place, so that a block
     costs some 40 passes over its arrays instead of 60 (the speed of a long sweep is the
-    number of passes). Agrees with :func:`rates_from_rows` to rounding."""
+    number of passes). Agrees with `rates_from_rows` to rounding."""
     u, v, w = by - cy, cx - bx, a4 - cx
     t = np.empty_like(bx)
     n0 = u * w
@@ -278,7 +278,7 @@ def _rates_block(a4: float, bx: NDArray, by: NDArray, cx: NDArray, cy: NDArray, 
 
 
 def _cramer(driver: int, b1, c2, bx, by, cx, cy, u, v, w, t) -> list[NDArray]:
-    """The three numerators b1 (r2 x e)_k + c2 (r1 x e)_k of :func:`_rates_block` (before the
+    """The three numerators b1 (r2 x e)_k + c2 (r1 x e)_k of `_rates_block` (before the
     alpha n term and the division), for r1 = (-by, u, cy), r2 = (bx, v, w); ``t`` is scratch."""
     if driver == 1:  # r x e = (0, r_2, -r_1)
         q0 = np.zeros_like(b1)

@@ -72,11 +72,11 @@ def _number(name: str, value: object, limit: float = math.inf) -> float:
 class State:
     """Everything about one configuration. Angles in degrees, rates in rad/s and rad/s^2.
 
-    The one record of "a linkage in a pose with its rates" (issue 10): :func:`analyze` makes
+    The one record of "a linkage in a pose with its rates" (issue 10): `analyze` makes
     it; the CLI, the content layer (``fourbar.content.draw.Config`` is this class), the
     assignments (``fourbar.assign.work.Work.state``) and the book's named numbers read it;
-    :meth:`Sweep.state` gives one pose of a sweep as one. ``Pose`` (from
-    :func:`~fourbar.kinematics.position.solve`) is its angles-only view.
+    `Sweep.state` gives one pose of a sweep as one. ``Pose`` (from
+    `solve`) is its angles-only view.
 
     Attributes
     ----------
@@ -135,14 +135,14 @@ class State:
     def hom(self) -> dict[str, NDArray]:
         """The six instant centres as homogeneous points (X, Y, W) in the linkage's units,
         W = 0 for a centre at infinity (Eqs. 21, 24-26, by
-        :func:`~fourbar.kinematics.centres.icv_homogeneous` on the given lengths; computed
+        `icv_homogeneous` on the given lengths; computed
         on first use). What the figures draw lines through."""
         th = np.radians([self.theta[i] for i in range(1, 5)])
         return {k: np.asarray(v, dtype=float)
                 for k, v in centres.icv_homogeneous(self.linkage.a, th).items()}
 
     def point(self, name: str) -> tuple[float, float] | None:
-        """Cartesian position of the centre ``name`` from :attr:`hom`, ``None`` at infinity."""
+        """Cartesian position of the centre ``name`` from `hom`, ``None`` at infinity."""
         x, y, w = self.hom[name]
         return None if w == 0.0 else (float(x / w), float(y / w))
 
@@ -408,7 +408,7 @@ class Sweep:
             return self.m[..., i - 1] / self.m[..., j - 1]
 
     def state(self, k: int | tuple[int, ...]) -> State:
-        """Pose ``k`` of the sweep as the one record, :class:`State` (by :func:`analyze` at
+        """Pose ``k`` of the sweep as the one record, `State` (by `analyze` at
         that driver angle, rate and acceleration: the same numbers to rounding, plus the
         instant centres, ratios and flags a sweep does not keep)."""
         d = self.driver - 1

@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import math
 
-#: Degrees per radian.
 _DEG = 180.0 / math.pi
+"""Degrees per radian."""
 
 
 def transmission_from_points(a: tuple[float, float, float, float],

@@ -1,6 +1,6 @@
 """On-disk cache of JSON results, keyed on a hash of the code that produced them.
 
-A thin layer over the project's one store, :mod:`fourbar.store` (its ``JsonEnvelope``
+A thin layer over the project's one store, `fourbar.store` (its ``JsonEnvelope``
 entries in the package's private cache directory); what stays here is only what
 is particular to these entries: one file ``<name>-<key>.json`` per result, and the line on
 stderr that reports a damaged one.

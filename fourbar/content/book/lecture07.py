@@ -19,9 +19,10 @@ from fourbar.kinematics.extras import pose_extras
 from fourbar.kinematics.limits import discriminant_coefficients, limits
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
-#: The crank-rocker of the worked example, and the linkages of the circuits table (one per
-#: Grashof class, the paper's drag-link and Eq. (23)'s triple-rocker among them).
 CRANK_ROCKER = (2.0, 4.0, 5.0, 6.0)
+"""The crank-rocker of the worked example, and the linkages of the circuits table (one per Grashof
+class, the paper's drag-link and Eq. (23)'s triple-rocker among them).
+"""
 TRIPLE_ROCKER = (7.0, 13.0, 8.0, 16.0)
 CLASS_EXAMPLES = {
     "crank-rocker": CRANK_ROCKER,
@@ -75,7 +76,7 @@ def _poly_tex(expr: sp.Expr, var: sp.Symbol) -> str:
 
 @functools.cache
 def latex_blocks() -> dict[str, str]:
-    """Display LaTeX of the page's equations, printed from :func:`derivations`."""
+    """Display LaTeX of the page's equations, printed from `derivations`."""
     d = derivations()
     th2, th3 = sp.symbols(r"\theta_2 \theta_3")
     ma = a3 * sp.sin(th3) / (a1 * sp.sin(th2))

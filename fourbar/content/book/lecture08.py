@@ -1,8 +1,8 @@
 """Named values of lecture 08 (lectures/08-*.md); the contract is in ``fourbar.content.book``.
 
 Coupler-point kinematics and coupler curves: the point (u, v) in the coupler's frame, its
-velocity and acceleration (:mod:`fourbar.kinematics.coupler`), its implicit curve and singular
-points (:mod:`fourbar.coupler_curve`). ``tex_*`` names hold display LaTeX printed by sympy.
+velocity and acceleration (`fourbar.kinematics.coupler`), its implicit curve and singular
+points (`fourbar.coupler_curve`). ``tex_*`` names hold display LaTeX printed by sympy.
 """
 
 from __future__ import annotations
@@ -19,9 +19,8 @@ from fourbar.kinematics.extras import pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0
-#: The running coupler point of the page, in the coupler's frame.
 POINT = (3.0, 1.0)
-#: One coupler point per Grashof class (lengths, (u, v)), drawn in the figure.
+"""The running coupler point of the page, in the coupler's frame."""
 CLASS_CURVES = {
     "crank-rocker": ((2.0, 4.0, 5.0, 6.0), (2.0, 2.0)),
     "drag-link": (TABLE1_LENGTHS, (3.0, 1.0)),
@@ -29,8 +28,9 @@ CLASS_CURVES = {
     "double-rocker": ((6.0, 2.0, 5.0, 4.0), (1.0, -1.0)),
     "triple-rocker": ((7.0, 13.0, 8.0, 16.0), (5.0, 4.0)),
 }
-#: The crunode example: the midpoint of a crank-rocker's coupler.
+"""One coupler point per Grashof class (lengths, (u, v)), drawn in the figure."""
 MIDPOINT = ((2.0, 4.0, 5.0, 6.0), (2.0, 0.0))
+"""The crunode example: the midpoint of a crank-rocker's coupler."""
 
 
 @functools.cache

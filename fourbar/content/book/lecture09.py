@@ -1,8 +1,8 @@
 """Named values of lecture 09 (lectures/09-*.md); the contract is in ``fourbar.content.book``.
 
 Jerk: the third time derivatives of every joint angle (the loop closure differentiated a third
-time, :func:`fourbar.kinematics.rates.derivatives` with order 3), the output jerk over a cycle
-at constant input rate and its extremes as roots (:func:`fourbar.extrema.jerk4_extrema`).
+time, `fourbar.kinematics.rates.derivatives` with order 3), the output jerk over a cycle
+at constant input rate and its extremes as roots (`fourbar.extrema.jerk4_extrema`).
 ``tex_*`` names hold display LaTeX printed by sympy.
 """
 
@@ -20,8 +20,8 @@ from fourbar.kinematics.extras import pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0
-#: Exercise 9.1's input acceleration (rad/s^2).
 ALPHA1 = 5.0
+"""Exercise 9.1's input acceleration (rad/s^2)."""
 
 
 @functools.cache

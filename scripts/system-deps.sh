@@ -36,9 +36,10 @@ fi
 # npm checkers, reinstalled only when the pins change
 stamp=.tools/package.json
 if ! cmp -s scripts/tools/package.json "$stamp" || [ ! -f .tools/node_modules/axe-core/axe.min.js ] \
-    || [ ! -f .tools/node_modules/vnu-jar/build/dist/vnu.jar ]; then
+    || [ ! -f .tools/node_modules/vnu-jar/build/dist/vnu.jar ] \
+    || [ ! -f .tools/node_modules/lighthouse/cli/index.js ]; then
   mkdir -p .tools
   cp scripts/tools/package.json "$stamp"
-  echo "system-deps: npm install (axe-core, vnu-jar) into .tools/" >&2
+  echo "system-deps: npm install (axe-core, vnu-jar, lighthouse) into .tools/" >&2
   (cd .tools && npm install --ignore-scripts --no-audit --no-fund --no-save --omit=dev --loglevel=error >/dev/null)
 fi

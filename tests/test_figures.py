@@ -70,7 +70,7 @@ def test_every_figure_has_alt_text_and_caption(figs):
     for f in figs.values():
         assert len(f.alt.strip()) > 40, f.name
         assert len(f.caption.strip()) > 40, f.name
-        assert 'aria-label="' in f.svg and "<title>" in f.svg, f.name
+        assert 'aria-labelledby="' in f.svg and "<title id=" in f.svg, f.name
 
 
 def test_svg_is_clean_and_self_contained(figs):
@@ -262,7 +262,8 @@ _PRIMED = re.compile(r"(?:θ|φ|ω|α|theta|phi|omega|alpha|[a-z])(?:_?\{?[0-9�
 
 def _svg_strings(svg: str) -> list[str]:
     """What a reader meets in an SVG: its title, aria-label and every text's string."""
-    return (re.findall(r'aria-label="([^"]*)"', svg) + re.findall(r"<title>(.*?)</title>", svg)
+    return (re.findall(r'aria-label="([^"]*)"', svg)
+            + re.findall(r"<(?:title|desc)\b[^>]*>(.*?)</(?:title|desc)>", svg, re.DOTALL)
             + re.findall(r'<g id="text_\d+">\s*<!-- (.*?) -->', svg, re.DOTALL))
 
 

@@ -92,7 +92,7 @@ def test_instructor_regions_are_kept_and_marked_in_the_instructor_edition():
     out = directives.expand(REGION_TEXT, "p.md", _echo, instructor=True)
     assert out == (
         '!!! question "Exercise 1.1"\n    Question.\n\n'
-        '\n    <div class="fb-solution fb-worked" markdown="1">\n\n'
+        '\n    <div class="fb-solution fb-worked">\n\n'
         '    ??? example "Worked solution"\n        Step [value|x].\n'
         '\n    </div>\n\n\nAfter [value|y].')
     kinds = [d.kind for d in directives.edition_directives(REGION_TEXT, "p.md", True)]
@@ -105,7 +105,8 @@ def test_instructor_region_renders_as_a_solution_block():
     md = markdown.Markdown(extensions=["admonition", "pymdownx.details", "md_in_html"])
     text = directives.expand(REGION_TEXT, "p.md", _echo, instructor=True)
     html = md.convert(text)
-    assert re.search(r'<div class="fb-solution fb-worked"( markdown="1")?>', html), html
+    assert re.search(r'<div class="fb-solution fb-worked">', html), html
+    assert "markdown=" not in html  # invalid HTML (the Nu Html Checker's error)
     assert html.index("fb-worked") < html.index("<summary>Worked solution</summary>")
     assert html.index('<div class="admonition question">') < html.index("fb-worked")
     assert "fourbar" not in markdown.markdown(directives.expand(REGION_TEXT, "p.md", _echo))

@@ -13,6 +13,7 @@ the input angle's arc and text labels. The same variant gives the same bytes.
 
 from __future__ import annotations
 
+import hashlib
 import html
 import math
 from collections.abc import Iterable, Iterator
@@ -26,6 +27,7 @@ from fourbar.assign.kernel import icv as centres_icv
 from fourbar.assign.sets import ProblemSet, Question
 from fourbar.assign.variants import regular_poses
 from fourbar.assign.work import Work, fmt_len
+from fourbar.content.svg_a11y import label_svg
 from fourbar.errors import FourbarError
 
 #: A figure's pose is accepted when every measurable value is this many tolerances away from
@@ -169,8 +171,7 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
     cx = sum(p[0] for p in P.values()) / 4
     cy = sum(p[1] for p in P.values()) / 4
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH:.0f}" '
-           f'height="{height:.0f}" viewBox="0 0 {WIDTH:.0f} {height:.0f}" role="img" '
-           'aria-label="sketch of the linkage, not to be measured">']
+           f'height="{height:.0f}" viewBox="0 0 {WIDTH:.0f} {height:.0f}">']
     for k, (a, b) in ENDS.items():
         (ax, ay), (bx, by) = P[a], P[b]
         dash = ' stroke-dasharray="6 4"' if k == "a4" else ""
@@ -218,7 +219,26 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
         lx, ly = _clear_spot(x, y, label, (x - cx, y - cy), segs, boxes)
         boxes.append(_box(lx, ly, label))
         out.append(_text(lx, ly, label, INK))
-    return "\n".join(out) + "\n</svg>\n"
+    svg = "\n".join(out) + "\n</svg>\n"
+    # an id from the drawing itself: distinct sketches on one page never share one
+    sid = "fb-sketch-" + hashlib.sha256(svg.encode("utf-8")).hexdigest()[:12]
+    return label_svg(svg, sid, TITLE, describe(lengths, theta1))
+
+
+#: The sketch's accessible name (its ``<title>``).
+TITLE = "Sketch of the linkage, not to be measured"
+
+
+def describe(lengths: dict[str, str], theta1: float | None) -> str:
+    """The sketch's ``<desc>``: its links with their lengths and ends, and the input angle it
+    is drawn at (the numbers the drawing shows, and nothing it does not)."""
+    links = (f"input link a₁ = {lengths['a1']} from P₁₄ to P₁₂, coupler a₂ = {lengths['a2']} "
+             f"from P₁₂ to P₂₃, output link a₃ = {lengths['a3']} from P₃₄ to P₂₃ and ground "
+             f"a₄ = {lengths['a4']} (dashed) between the fixed pivots P₁₄ and P₃₄")
+    if theta1 is None:
+        return f"A schematic four-bar linkage, not drawn to these lengths: {links}."
+    return (f"A four-bar linkage with its {links}, drawn at the input angle θ₁ = "
+            f"{fmt_len(theta1)}° (an arc at P₁₄ marks it), joints rounded to whole pixels.")
 
 
 def _box(x: float, y: float, s: str) -> tuple[float, float, float, float]:

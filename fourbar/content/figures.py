@@ -118,7 +118,7 @@ def _paper() -> Linkage:
 
 
 def _finish(fig, name: str, number: int | None, title: str, alt: str, caption: str) -> Figure:
-    svg = style.svg_text(fig, name, alt)
+    svg = style.svg_text(fig, name, alt, caption)  # caption: the <desc>, with its numbers
     return Figure(name, number, title, alt, caption, svg)
 
 

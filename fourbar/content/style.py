@@ -21,13 +21,13 @@ bytes, whatever ``SOURCE_DATE_EPOCH`` says.
 
 from __future__ import annotations
 
-import html
 import io
 import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 
@@ -48,6 +48,7 @@ from fourbar.content.palette import (  # noqa: E402 - the one palette, shared wi
     RED,
     TEAL,
 )
+from fourbar.content.svg_a11y import label_svg  # noqa: E402 - also used by the sheets
 
 #: Kept for callers of the old names (the SVG no longer uses CSS custom properties).
 INK_FALLBACK = INK
@@ -139,9 +140,12 @@ def new_figure(width: float, height: float) -> MplFigure:
 SVG_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
 
 
-def svg_text(fig: MplFigure, name: str, alt: str) -> str:
+def svg_text(fig: MplFigure, name: str, alt: str, caption: str = "") -> str:
     """The figure as a standalone, deterministic SVG document (no DOCTYPE, no metadata),
-    with ``role="img"``, an ``aria-label`` and a ``<title>`` holding the alt text."""
+    accessible by itself: ``role="img"``, named by a ``<title>`` holding the alt text
+    (``aria-labelledby``) and described by a ``<desc>`` (``aria-describedby``) holding the
+    caption, whose numbers the package computed, and :func:`data_summary`'s plotted extremes.
+    Every figure saved here gets both, so a new figure inherits them."""
     buf = io.StringIO()
     with figure_style(name):
         fig.savefig(buf, format="svg", metadata=SVG_METADATA)
@@ -149,14 +153,47 @@ def svg_text(fig: MplFigure, name: str, alt: str) -> str:
     s = re.sub(r"<!DOCTYPE[^>]*>\s*", "", s, count=1)
     s = _round_coordinates(s)
     s = re.sub(r"\n +", "\n", s)  # no indentation: the file is for browsers, not people
-    label = html.escape(alt, quote=True)
-    s = s.replace(
-        f'id="fig-{name}"',
-        f'id="fig-{name}" role="img" aria-label="{label}"',
-        1,
-    )
-    s = re.sub(r"(<svg [^>]*>)", lambda m: m.group(1) + f"\n <title>{label}</title>", s, count=1)
-    return s
+    return label_svg(s, f"fig-{name}", alt, " ".join(x for x in (caption, data_summary(fig)) if x))
+
+
+def _num(v: float) -> str:
+    """A plotted value to 4 significant digits, Unicode minus (as the captions print)."""
+    s = f"{v:.4g}"
+    if "e" not in s and "." in s:
+        s = s.rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s.replace("-", "\u2212")
+
+
+def data_summary(fig: MplFigure) -> str:
+    """What each plot of ``fig`` shows, in numbers: for every labelled curve of every axes
+    with visible axes (plots, not drawings), its least and greatest value within the view and
+    where it reaches them. Derived from the plotted data, so any new figure gets it."""
+    parts = []
+    for ax in fig.axes:
+        if not ax.axison:
+            continue
+        xlabel = ax.get_xlabel() or next(
+            (a.get_xlabel() for a in ax.get_shared_x_axes().get_siblings(ax) if a.get_xlabel()),
+            "x")
+        what = ax.get_title() or ax.get_ylabel() or "plot"
+        (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+        curves = []
+        for line in ax.get_lines():
+            label = str(line.get_label())
+            x = np.asarray(line.get_xdata(), dtype=float)
+            y = np.asarray(line.get_ydata(), dtype=float)
+            if label.startswith("_") or x.size < 3 or x.shape != y.shape:
+                continue
+            ok = np.isfinite(x) & np.isfinite(y) & (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
+            if not ok.any():
+                continue
+            xs, ys = x[ok], y[ok]
+            lo, hi = int(np.argmin(ys)), int(np.argmax(ys))
+            curves.append(f"{label} from {_num(ys[lo])} at {xlabel} = {_num(xs[lo])} to "
+                          f"{_num(ys[hi])} at {xlabel} = {_num(xs[hi])}")
+        if curves:
+            parts.append(f"{what}: " + "; ".join(curves) + ".")
+    return ("Plotted data (within the axes shown): " + " ".join(parts)) if parts else ""
 
 
 _COORD_ATTR = re.compile(r'(\s(?:d|x|y|width|height)=")([^"]*)(")')
@@ -188,7 +225,9 @@ def inline_svg(svg: str, name: str) -> str:
     scoped to this figure, and every id prefixed so two figures never share one."""
     s = re.sub(r"<\?xml[^>]*\?>\s*", "", svg, count=1)
     prefix = f"{name}-"
-    ids = set(re.findall(r'\bid="([^"]+)"', s)) - {f"fig-{name}"}
+    # the root's id and its title's and desc's (aria-labelledby, aria-describedby) stay
+    keep = {f"fig-{name}{x}" for x in ("", "-title", "-desc")}
+    ids = set(re.findall(r'\bid="([^"]+)"', s)) - keep
     for i in sorted(ids, key=len, reverse=True):
         s = s.replace(f'id="{i}"', f'id="{prefix}{i}"')
         s = s.replace(f'"#{i}"', f'"#{prefix}{i}"')

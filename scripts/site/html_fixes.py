@@ -12,12 +12,16 @@ Each rewrite leaves what a browser renders unchanged:
 * KaTeX writes ``\overset`` under a subscript (``\dddot\theta_4``) as
   ``<mi><mover><mo><mi>θ</mi></mo>...</mover></mi>`` (an ``mi`` may hold only text): written
   ``<mover><mi>θ</mi>...</mover>``, the same formula.
+* KaTeX writes an operator name in a subscript (``\ddot\theta_{4_\max}``) as two script
+  children, ``<msub><mn>4</mn><mi>max</mi><mo>&#x2061;</mo></msub>`` (an ``msub`` takes
+  exactly two): the name and its function-application operator are grouped in an ``mrow``.
 * The explorer's ``<div aria-label>`` gets ``role="group"`` (an ``aria-label`` needs a role).
 * Material's table-of-contents title is a ``<label for="__toc">`` even on a page without the
   ``__toc`` toggle: the dangling ``for`` is dropped there.
 * Inside an inline ``<svg>`` an id must be an XML name, which cannot start with a digit (the
   course pack prefixes ids with a lecture's slug, ``03-velocity--``): such ids, and the
-  ``url(#..)`` and ``href="#.."`` references to them within the same drawing, get ``fb-``.
+  ``url(#..)``, ``href="#.."`` and ``aria-labelledby``/``aria-describedby`` references to them
+  within the same drawing, get ``fb-``.
 * A table header cell with no content becomes a data cell (an empty ``th`` names nothing).
 """
 
@@ -30,12 +34,13 @@ _EMPTY_TABINDEX = re.compile(r'(<label\b[^>]*?)\s+tabindex=""')
 _MTD_WIDTH = re.compile(r'<mtd width="[^"]*">')
 _NEG_HEIGHT = re.compile(r'(style="[^"]*?)height:-[0-9.]+em;?')
 _MOVER_IN_MI = re.compile(r"<mi><mover><mo><mi>([^<]*)</mi></mo>(.*?)</mover></mi>", re.S)
+_FN_IN_MSUB = re.compile("<msub>(<m[a-z]+>[^<]*</m[a-z]+>)(<mi>[^<]*</mi><mo>\u2061</mo>)</msub>")
 _EXPLORER = re.compile(r'<div class="fourbar-explorer"(?![^>]*\srole=)')
 _EMPTY_TH = re.compile(r"<th(\s[^>]*)?>(\s*)</th>")
 
 
 _SVG = re.compile(r"<svg\b.*?</svg>", re.S)
-_SVG_ID = re.compile(r'(\sid="|url\(#|href="#)(?=\d)')
+_SVG_ID = re.compile(r'(\sid="|url\(#|href="#|aria-labelledby="|aria-describedby=")(?=\d)')
 
 
 def _svg_ids(m: re.Match[str]) -> str:
@@ -49,6 +54,7 @@ def fix(html: str) -> str:
     html = _MTD_WIDTH.sub("<mtd>", html)
     html = _NEG_HEIGHT.sub(r"\1", html)
     html = _MOVER_IN_MI.sub(r"<mover><mi>\1</mi>\2</mover>", html)
+    html = _FN_IN_MSUB.sub(r"<msub>\1<mrow>\2</mrow></msub>", html)
     if 'id="__toc"' not in html:
         html = html.replace('<label class="md-nav__title" for="__toc">',
                             '<label class="md-nav__title">')

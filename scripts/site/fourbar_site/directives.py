@@ -55,6 +55,11 @@ KINDS: dict[str, bool] = {name: k.block for name, k in registry.KINDS.items()}
 REGION = ("instructor", "end")
 #: What an instructor region's start becomes in the instructor edition (and its end: ``</div>``).
 WORKED_OPEN = '<div class="fb-solution fb-worked" markdown="1">'
+#: The same inside an indented block (an exercise's admonition: every region today). There
+#: ``md_in_html`` never sees the tag (Python-Markdown passes indented HTML through as inline
+#: raw HTML, and the admonition parses the content as Markdown anyway), so a ``markdown``
+#: attribute would reach the page, where it is invalid HTML.
+WORKED_OPEN_NESTED = '<div class="fb-solution fb-worked">'
 
 DIRECTIVE = re.compile(r"<!--\s*fourbar:(?P<kind>[A-Za-z0-9_-]*)(?P<args>.*?)-->")
 LOOSE = re.compile(r"<!--\s*fourbar\b")
@@ -185,7 +190,8 @@ def expand(text: str, page: str, render: Callable[[Directive], str],
 
     Instructor regions first: the public edition (``instructor`` false) drops each region with
     everything in it, unevaluated; the instructor edition keeps the content between
-    ``WORKED_OPEN`` and ``</div>`` (indented like the markers, blank lines around).
+    ``WORKED_OPEN`` (``WORKED_OPEN_NESTED`` when indented) and ``</div>`` (indented like the
+    markers, blank lines around).
 
     Block output is indented like the directive and surrounded by blank lines; inline output
     replaces the comment in place. Errors from ``render`` are re-raised with the location.
@@ -205,7 +211,8 @@ def expand(text: str, page: str, render: Callable[[Directive], str],
         line = lines[i]
         indent = line[: len(line) - len(line.lstrip())]
         if items[0][1].kind in REGION:
-            tag = WORKED_OPEN if items[0][1].kind == "instructor" else "</div>"
+            tag = (WORKED_OPEN_NESTED if indent else WORKED_OPEN) \
+                if items[0][1].kind == "instructor" else "</div>"
             out[i] = f"\n{indent}{tag}\n"
             continue
         if KINDS[items[0][1].kind]:

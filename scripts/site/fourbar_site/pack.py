@@ -6,7 +6,8 @@ Each lecture becomes a ``<section id="STEM">`` and everything that refers to a p
 rewritten for the new page:
 
 * ``id``, ``for`` and radio ``name`` values get the prefix ``STEM--`` (two lectures may both
-  have ``#eq-1`` or a first content tab), and so do in-page links and ``url(#...)``;
+  have ``#eq-1`` or a first content tab), and so do in-page links, ``url(#...)`` and the ids
+  that ``aria-labelledby`` and ``aria-describedby`` list;
 * a link to another lecture in the pack becomes a link into the pack (``#STEM--eq-18``);
 * every other relative URL (figures, the explorer's data, other pages) is rebased from the
   lecture's URL to the pack's.
@@ -24,7 +25,8 @@ from . import text
 
 PLACEHOLDER = '<div class="fb-pack" id="fb-pack"></div>'
 _ATTR = re.compile(
-    r'(?P<pre>\s(?P<name>xlink:href|href|src|data-src|id|for|name)=")(?P<value>[^"]*)"')
+    r'(?P<pre>\s(?P<name>xlink:href|href|src|data-src|id|for|name|aria-labelledby'
+    r'|aria-describedby)=")(?P<value>[^"]*)"')
 _URL_REF = re.compile(r"url\(#(?P<id>[^)]+)\)")
 
 
@@ -73,6 +75,8 @@ def rebase(lecture: Lecture, pack_url: str, in_pack: dict[str, str]) -> str:
         name, value = m["name"], html.unescape(m["value"])
         if name in ("id", "for"):
             new = prefix + value
+        elif name.startswith("aria-"):  # a list of ids (an SVG's title and desc)
+            new = " ".join(prefix + v for v in value.split())
         elif name == "name":
             new = prefix + value if value.startswith("__") else value  # content-tab radios
         elif value.startswith("#"):

@@ -297,6 +297,8 @@ def scope_svg(svg: str, prefix: str) -> str:
         new = f"{prefix}-{name}"
         svg = svg.replace(f'id="{name}"', f'id="{new}"').replace(f"url(#{name})", f"url(#{new})")
         svg = svg.replace(f'href="#{name}"', f'href="#{new}"')
+        for aria in ("aria-labelledby", "aria-describedby"):  # the title's and desc's ids
+            svg = svg.replace(f'{aria}="{name}"', f'{aria}="{new}"')
     return svg
 
 

@@ -176,7 +176,10 @@ def load(driver, url: str) -> None:
     # client-side typesetting (older builds) finishes when every .arithmatex holds a .katex
     WebDriverWait(driver, 30).until(lambda d: d.execute_script(
         "return document.readyState === 'complete' && document.fonts.status === 'loaded' && "
-        "[...document.querySelectorAll('.arithmatex')].every(e => e.querySelector('.katex'))"))
+        "[...document.querySelectorAll('.arithmatex')].every(e => e.querySelector('.katex')) && "
+        # scroll-cue.js has marked every scrolling box (it works in small batches)
+        "(document.documentElement.dataset.fbScrollCue === 'done' || "
+        "!document.querySelector('script[src*=\"scroll-cue\"]'))"))
 
 
 def measure(driver) -> dict:

@@ -15,22 +15,41 @@
     const t = caption ? caption.textContent.trim().split(".")[0] : "Table";
     return `${t}, scrolls sideways`;
   };
+  // Boxes are measured a few at a time, and changed after each batch's measurements: a change
+  // between two measurements would make the browser lay the page out again for each box, and
+  // one long pass over a lecture (200 formulas, 17,000 nodes, most of them off screen and not
+  // laid out yet: fourbar.css) held the main thread for seconds (Lighthouse's TBT). When the
+  // whole page is marked, <html data-fb-scroll-cue="done"> says so (the tests wait for it).
+  let pass = 0;
   const mark = () => {
-    let n = 0;  // region names must be unique on the page (axe: landmark-unique)
-    for (const el of document.querySelectorAll(SELECTOR)) {
-      const ox = getComputedStyle(el).overflowX;
-      const wide = (ox === "auto" || ox === "scroll") && el.scrollWidth > el.clientWidth + 1;
-      if (wide) {
-        n += 1;
-        el.setAttribute("data-fb-scroll", "");
-        el.setAttribute("tabindex", "0");
-        el.setAttribute("role", "region");
-        el.setAttribute("aria-label", label(el).replace(",", ` ${n},`));
-      } else if (el.hasAttribute("data-fb-scroll")) {
-        el.removeAttribute("data-fb-scroll");
-        for (const a of ["tabindex", "role", "aria-label"]) el.removeAttribute(a);
+    const boxes = [...document.querySelectorAll(SELECTOR)];
+    const me = ++pass;
+    let i = 0, n = 0;  // n: region names must be unique on the page (axe: landmark-unique)
+    document.documentElement.removeAttribute("data-fb-scroll-cue");
+    const batch = () => {
+      if (me !== pass) return;  // a newer pass (the window was resized) took over
+      const t0 = performance.now(), seen = [];
+      while (i < boxes.length && (seen.length === 0 || performance.now() - t0 < 8)) {
+        const el = boxes[i++];
+        const ox = getComputedStyle(el).overflowX;
+        seen.push([el, (ox === "auto" || ox === "scroll") && el.scrollWidth > el.clientWidth + 1]);
       }
-    }
+      for (const [el, wide] of seen) {
+        if (wide) {
+          n += 1;
+          el.setAttribute("data-fb-scroll", "");
+          el.setAttribute("tabindex", "0");
+          el.setAttribute("role", "region");
+          el.setAttribute("aria-label", label(el).replace(",", ` ${n},`));
+        } else if (el.hasAttribute("data-fb-scroll")) {
+          el.removeAttribute("data-fb-scroll");
+          for (const a of ["tabindex", "role", "aria-label"]) el.removeAttribute(a);
+        }
+      }
+      if (i < boxes.length) setTimeout(batch, 0);
+      else document.documentElement.setAttribute("data-fb-scroll-cue", "done");
+    };
+    batch();
   };
   let queued = false;
   const later = () => {
@@ -45,9 +64,10 @@
       }
     }
   }).observe(document.documentElement, { subtree: true, attributeFilter: ["tabindex"] });
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", mark);
-  else mark();
-  addEventListener("load", mark);
+  // widths are final once the page and its fonts have loaded: one pass then
+  const loaded = new Promise((ok) => {
+    if (document.readyState === "complete") ok(); else addEventListener("load", ok);
+  });
+  Promise.all([loaded, document.fonts ? document.fonts.ready : null]).then(mark);
   addEventListener("resize", later);
-  if (document.fonts) document.fonts.ready.then(mark);
 })();

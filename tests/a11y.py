@@ -29,11 +29,33 @@ PALETTES = ("default", "slate")
 
 RUN_AXE = """
 const done = arguments[arguments.length - 1];
+// math_only: every node is an element whose only content is typeset math (see MATH_ONLY)
+const mathOnly = (n) => {
+  const el = n.target.length === 1 && document.querySelector(n.target[0]);
+  if (!el || !el.querySelector('.katex')) return false;
+  const bare = el.cloneNode(true);
+  bare.querySelectorAll('.katex').forEach(k => k.remove());
+  return bare.textContent.trim() === '';
+};
 axe.run({exclude: [['.katex-html']]}, arguments[0]).then(r => done(r.violations.map(v => ({
-  id: v.id, impact: v.impact,
+  id: v.id, impact: v.impact, math_only: v.nodes.every(mathOnly),
   nodes: v.nodes.map(n => n.target.join(' ') + ' :: ' + (n.failureSummary || '').slice(0, 160))
 })))).catch(e => done([{id: 'axe-error', impact: 'critical', nodes: [String(e)]}]));
 """
+
+
+#: The one finding left, and why: a table header cell whose only content is a formula
+#: (Lecture 1's "s + l", the sign tables' "A1"). KaTeX writes each formula twice, MathML for
+#: assistive technology (visually hidden) and HTML for the eye (aria-hidden), and axe's
+#: best-practice rule empty-table-header (minor) counts neither as text both seen and read,
+#: even when the MathML is drawn; a screen reader reads the header's MathML. Allowed for such
+#: cells only (checked node by node: ``math_only``).
+MATH_ONLY = ("empty-table-header",)
+
+
+def allowed(v: dict) -> bool:
+    """Whether a violation is the known math-only header finding (:data:`MATH_ONLY`)."""
+    return v["id"] in MATH_ONLY and v["impact"] == "minor" and bool(v.get("math_only"))
 
 
 #: In the dark palette only the colours change: the rules that look at colours.
@@ -50,9 +72,10 @@ requestAnimationFrame(() => requestAnimationFrame(() => {
 """
 
 
-def axe_page(driver, url: str, palette: str) -> list[dict]:
+def axe_page(driver, url: str, palette: str, rules: dict | None = None) -> list[dict]:
     """axe-core's violations of the page at ``url`` in the given Material palette (every rule
-    in the light one, the colour rules in the dark one)."""
+    in the light one, the colour rules in the dark one; ``rules`` switches rules off or on,
+    axe's ``{"rules": {id: {"enabled": bool}}}``)."""
     rv.load(driver, url)
     driver.execute_script(
         "document.body.setAttribute('data-md-color-scheme', arguments[0]);", palette)
@@ -65,22 +88,63 @@ def axe_page(driver, url: str, palette: str) -> list[dict]:
     options: dict = {"resultTypes": ["violations"]}
     if palette != PALETTES[0]:
         options["runOnly"] = COLOUR_RULES
+    if rules:
+        options["rules"] = rules
     return driver.execute_async_script(RUN_AXE, options)
 
 
-def axe_site(site: Path, verbose: bool = False,
-             skip: tuple[str, ...] = ()) -> dict[tuple[str, str], list[dict]]:
-    """{(page, palette): violations} for every page of the built site."""
+#: Reduced motion, asked for as a reader's system does (CSS media feature emulated).
+REDUCED_MOTION = [{"name": "prefers-reduced-motion", "value": "reduce"}]
+
+MOTION_JS = """
+const moving = [];
+const secs = (v) => Math.max(...v.split(',').map(
+  s => parseFloat(s) * (s.trim().endsWith('ms') ? 0.001 : 1)));
+for (const el of document.querySelectorAll('*')) {
+  for (const pseudo of [null, '::before', '::after']) {
+    const cs = getComputedStyle(el, pseudo);
+    const t = secs(cs.transitionDuration) + secs(cs.transitionDelay);
+    const a = cs.animationName !== 'none' ? secs(cs.animationDuration) : 0;
+    if (t > 0 || a > 0) moving.push((el.id ? '#' + el.id : el.tagName.toLowerCase() + '.' +
+      [...el.classList].join('.')) + (pseudo || '') + ` transition ${t}s animation ${a}s`);
+  }
+}
+const smooth = getComputedStyle(document.documentElement).scrollBehavior === 'smooth';
+return {moving: moving.slice(0, 20), count: moving.length, smooth,
+        running: document.getAnimations().filter(x => x.playState === 'running').length};
+"""
+
+
+def motion(driver, url: str) -> dict:
+    """What still moves on the page at ``url`` with reduced motion asked for: elements (and
+    pseudo-elements) with a transition or an animation longer than 0 s, smooth scrolling, and
+    animations running after load."""
+    driver.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": REDUCED_MOTION})
+    try:
+        rv.load(driver, url)
+        return driver.execute_script(MOTION_JS)
+    finally:
+        driver.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": []})
+
+
+def axe_site(site: Path, verbose: bool = False, skip: tuple[str, ...] = (),
+             only: tuple[str, ...] = (), palettes: tuple[str, ...] = PALETTES,
+             rules: dict | None = None) -> dict[tuple[str, str], list[dict]]:
+    """{(page, palette): violations} for every page of the built site (or the pages whose
+    site path starts with one of ``only``)."""
     out = {}
     with tempfile.TemporaryDirectory() as prof, rv.serve(site) as base:
         drv = rv.chromium(Path(prof))
         drv.command_executor._client_config.timeout = 900  # the course pack takes minutes
         try:
             for page in rv.pages(site, skip):
-                for palette in PALETTES:
-                    name = page.relative_to(site).as_posix()
+                name = page.relative_to(site).as_posix()
+                if only and not name.startswith(only):
+                    continue
+                for palette in palettes:
                     t0 = time.monotonic()
-                    out[(name, palette)] = axe_page(drv, rv.url_of(base, site, page), palette)
+                    out[(name, palette)] = axe_page(drv, rv.url_of(base, site, page), palette,
+                                                    rules)
                     if verbose:
                         print(f"  {name} {palette}: {time.monotonic() - t0:.1f} s", flush=True)
         finally:

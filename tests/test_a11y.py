@@ -2,10 +2,13 @@
 
 * axe-core (pinned in ``scripts/tools/package.json``, installed by ``scripts/system-deps.sh``)
   injected into Chromium through Selenium, over every page of both editions, light palette (every
-  rule) and dark palette (the colour rules): 0 critical and 0 serious violations. The course
-  pack is left out (its content is the lectures', checked page by page).
+  rule) and dark palette (the colour rules): 0 violations of any impact, but for math-only
+  table header cells (``a11y.MATH_ONLY``: why, there). The course pack is
+  checked on its own (every rule but colour contrast, whose CSS and text are the lectures'
+  and which takes minutes over its 100,000 nodes).
 * The Nu Html Checker (``vnu.jar`` from the pinned ``vnu-jar``, on Debian's Java) over every
-  HTML and SVG file of the public edition: 0 errors.
+  HTML and SVG file of both editions: 0 errors, nothing allow-listed.
+* Reduced motion (the media feature emulated in Chromium): nothing moves.
 """
 
 from __future__ import annotations
@@ -37,18 +40,46 @@ def _tools() -> None:
 
 
 @pytest.mark.parametrize("edition", ["public", "instructor"])
-def test_axe_finds_nothing_serious(edition, request):
+def test_axe_finds_nothing(edition, request):
+    """Every impact: critical, serious, moderate and minor (but ``a11y.MATH_ONLY``)."""
     _tools()
     site: BuiltSite = request.getfixturevalue(
         "built_site" if edition == "public" else "instructor_site")
-    # the course pack (print/) is every lecture again, each checked here on its own page; axe
-    # over its 100,000 nodes takes minutes per palette, too long for every CI run
-    results = a11y.axe_site(site.path, skip=("print/",))
+    results = a11y.axe_site(site.path, skip=("print/",))  # the pack: the test below
     assert len(results) >= 2 * 15
     bad = [f"{page} [{palette}] {v['id']} ({v['impact']}): {v['nodes'][:3]}"
-           for (page, palette), violations in sorted(results.items())
-           for v in violations if v["impact"] in ("critical", "serious")]
+           for (page, palette), violations in sorted(results.items()) for v in violations
+           if not a11y.allowed(v)]
     assert bad == []
+
+
+def test_axe_on_the_course_pack(built_site):
+    _tools()
+    results = a11y.axe_site(built_site.path, only=("print/",), palettes=a11y.PALETTES[:1],
+                            rules={"color-contrast": {"enabled": False}})
+    assert list(results) == [("print/index.html", "default")]
+    bad = [f"{v['id']} ({v['impact']}): {v['nodes'][:3]}"
+           for violations in results.values() for v in violations if not a11y.allowed(v)]
+    assert bad == []
+
+
+def test_nothing_moves_with_reduced_motion(built_site):
+    import tempfile
+
+    import reader_view as rv
+
+    with tempfile.TemporaryDirectory() as prof, rv.serve(built_site.path) as base:
+        drv = rv.chromium(Path(prof))
+        try:
+            for page in ("", "lectures/05-extreme-ratios/"):
+                got = a11y.motion(drv, base + page)
+                assert got["count"] == 0 and not got["smooth"], (page, got)
+                assert got["running"] == 0, (page, got)
+            # the control: without the preference the theme does animate (so the check sees)
+            rv.load(drv, base)
+            assert drv.execute_script(a11y.MOTION_JS)["count"] > 0
+        finally:
+            drv.quit()
 
 
 def _checked_files(site: Path) -> list[Path]:
@@ -56,19 +87,14 @@ def _checked_files(site: Path) -> list[Path]:
                   and not p.relative_to(site).as_posix().startswith("assets/javascripts/"))
 
 
-#: One known KaTeX MathML quirk not yet rewritten by scripts/site/html_fixes.py (an operator
-#: as the base of a subscript on the verification page); listed exactly, so anything new fails.
-KNOWN_KATEX = ("Element \u201cmo\u201d not allowed as child of element \u201cmsub\u201d",)
-
-
-def test_nu_html_checker_finds_no_error(built_site):
-    """The public edition (the instructor edition still has ``markdown`` attributes left on the
-    worked solutions' divs: not yet checked here)."""
+@pytest.mark.parametrize("edition", ["public", "instructor"])
+def test_nu_html_checker_finds_no_error(edition, request):
     _tools()
-    files = _checked_files(built_site.path)
+    site: BuiltSite = request.getfixturevalue(
+        "built_site" if edition == "public" else "instructor_site")
+    files = _checked_files(site.path)
     assert len(files) >= 20
-    errors = [f"{e.get('url', '?').rsplit('/site', 1)[-1]}:{e.get('lastLine', '?')}: "
-              f"{e['message']}" for e in a11y.vnu(files)
-              if not (e["url"].endswith("reference/verification/index.html")
-                      and e["message"].startswith(KNOWN_KATEX))]
+    assert sum(p.suffix == ".svg" for p in files) >= 12
+    errors = [f"{e.get('url', '?').rsplit(site.path.name, 1)[-1]}:{e.get('lastLine', '?')}: "
+              f"{e['message']}" for e in a11y.vnu(files)]
     assert errors == []

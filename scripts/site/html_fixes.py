@@ -23,6 +23,10 @@ Each rewrite leaves what a browser renders unchanged:
   ``url(#..)``, ``href="#.."`` and ``aria-labelledby``/``aria-describedby`` references to them
   within the same drawing, get ``fb-``.
 * A table header cell with no content becomes a data cell (an empty ``th`` names nothing).
+* Material names a navigation section's ``<nav>`` by the label that opens it, which holds only
+  an icon when the section has an index page (the text is in the link beside it): unnamed,
+  the sections' landmarks cannot be told apart (axe: landmark-unique). The ``<nav>`` is named
+  by its own title label instead (the section's name, first child of the ``<nav>``).
 """
 
 from __future__ import annotations
@@ -37,6 +41,8 @@ _MOVER_IN_MI = re.compile(r"<mi><mover><mo><mi>([^<]*)</mi></mo>(.*?)</mover></m
 _FN_IN_MSUB = re.compile("<msub>(<m[a-z]+>[^<]*</m[a-z]+>)(<mi>[^<]*</mi><mo>\u2061</mo>)</msub>")
 _EXPLORER = re.compile(r'<div class="fourbar-explorer"(?![^>]*\srole=)')
 _EMPTY_TH = re.compile(r"<th(\s[^>]*)?>(\s*)</th>")
+_NAV_LABEL = re.compile(r'(<nav class="md-nav" data-md-level="\d+" aria-labelledby=")'
+                        r'(__nav_[\d_]+?)_label("[^>]*>\s*<label class="md-nav__title" for="\2")>')
 
 
 _SVG = re.compile(r"<svg\b.*?</svg>", re.S)
@@ -59,5 +65,6 @@ def fix(html: str) -> str:
         html = html.replace('<label class="md-nav__title" for="__toc">',
                             '<label class="md-nav__title">')
     html = _SVG.sub(_svg_ids, html)
+    html = _NAV_LABEL.sub(r'\1\2_title\3 id="\2_title">', html)
     html = _EXPLORER.sub('<div class="fourbar-explorer" role="group"', html)
     return _EMPTY_TH.sub(lambda m: f"<td{m.group(1) or ''}>{m.group(2)}</td>", html)

@@ -49,4 +49,19 @@
   } else {
     mark(document.body);
   }
+
+  // Material puts each code block's copy button in a <nav> of its own, unnamed: several
+  // navigation landmarks that cannot be told apart (axe: landmark-unique). Each gets the name
+  // of what it serves, numbered in page order, as soon as the theme adds it.
+  const nameCodeNavs = () => {
+    document.querySelectorAll(".md-code__nav").forEach((nav, i) => {
+      const name = `Code block ${i + 1}`;
+      if (nav.getAttribute("aria-label") !== name) nav.setAttribute("aria-label", name);
+    });
+  };
+  new MutationObserver((records) => {
+    if (records.some((r) => [...r.addedNodes].some((n) => n.nodeType === 1 &&
+        (n.matches(".md-code__nav") || n.querySelector(".md-code__nav"))))) nameCodeNavs();
+  }).observe(document.documentElement, { subtree: true, childList: true });
+  nameCodeNavs();
 })();

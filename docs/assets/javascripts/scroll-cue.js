@@ -17,8 +17,9 @@
   };
   // Boxes are measured a few at a time, and changed after each batch's measurements: a change
   // between two measurements would make the browser lay the page out again for each box, and
-  // one long pass over a lecture (200 formulas, 17,000 nodes, most of them off screen and not
-  // laid out yet: fourbar.css) held the main thread for seconds (Lighthouse's TBT). When the
+  // one long pass over a lecture (200 formulas, 17,000 nodes) held the main thread for
+  // seconds (Lighthouse's total blocking time). A box's own size is read as laid out, so
+  // nothing on the page may skip layout (no content-visibility: auto). When the
   // whole page is marked, <html data-fb-scroll-cue="done"> says so (the tests wait for it).
   let pass = 0;
   const mark = () => {

@@ -6,7 +6,7 @@ export NO_MKDOCS_2_WARNING := 1
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup system-deps serve build test lint bench clean
+.PHONY: setup system-deps serve build test lint bench lighthouse clean
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
@@ -36,6 +36,11 @@ test: setup system-deps
 bench: $(BIN)/python
 	$(BIN)/pip install -q --disable-pip-version-check -e '.[docs,test,bench]'
 	$(BIN)/python scripts/bench.py
+
+# Lighthouse (pinned in scripts/tools/package.json) in headless Chromium over the home page and
+# every lecture, mobile and desktop: build/lighthouse/report.{json,md} (a report, no assert)
+lighthouse: build system-deps
+	$(BIN)/python scripts/lighthouse.py site
 
 clean:
 	rm -rf site site-instructor .cache build .tools

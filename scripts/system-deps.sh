@@ -2,7 +2,7 @@
 # Everything the test suite needs beyond Python, on a fresh Debian machine, idempotently:
 #   Debian: chromium, chromium-driver (browser tests), default-jre-headless (Nu Html Checker),
 #           nodejs (build-time KaTeX), npm (the checkers below), poppler-utils (PDF text), make
-#   npm:    axe-core and vnu-jar at the versions pinned in scripts/tools/package.json, into
+#   npm:    axe-core, vnu-jar and lighthouse at the versions pinned in scripts/tools/package.json, into
 #           .tools/node_modules (project-local; nothing global; --ignore-scripts: vnu-jar's
 #           postinstall would fetch a JDK from GitHub, Debian's Java is used instead)
 # Called by `make test` and by .ci/run; returns at once when everything is present.

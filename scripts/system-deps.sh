@@ -2,7 +2,7 @@
 # Everything the test suite needs beyond Python, on a fresh Debian machine, idempotently:
 #   Debian: chromium, chromium-driver (browser tests), default-jre-headless (Nu Html Checker),
 #           nodejs (build-time KaTeX), npm (the checkers below), poppler-utils (PDF text), make
-#   npm:    axe-core and vnu-jar at the versions pinned in scripts/tools/package.json, into
+#   npm:    axe-core, vnu-jar and lighthouse at the versions pinned in scripts/tools/package.json, into
 #           .tools/node_modules (project-local; nothing global; --ignore-scripts: vnu-jar's
 #           postinstall would fetch a JDK from GitHub, Debian's Java is used instead)
 # Called by `make test` and by .ci/run; returns at once when everything is present.
@@ -36,9 +36,10 @@ fi
 # npm checkers, reinstalled only when the pins change
 stamp=.tools/package.json
 if ! cmp -s scripts/tools/package.json "$stamp" || [ ! -f .tools/node_modules/axe-core/axe.min.js ] \
-    || [ ! -f .tools/node_modules/vnu-jar/build/dist/vnu.jar ]; then
+    || [ ! -f .tools/node_modules/vnu-jar/build/dist/vnu.jar ] \
+    || [ ! -f .tools/node_modules/lighthouse/cli/index.js ]; then
   mkdir -p .tools
   cp scripts/tools/package.json "$stamp"
-  echo "system-deps: npm install (axe-core, vnu-jar) into .tools/" >&2
+  echo "system-deps: npm install (axe-core, vnu-jar, lighthouse) into .tools/" >&2
   (cd .tools && npm install --ignore-scripts --no-audit --no-fund --no-save --omit=dev --loglevel=error >/dev/null)
 fi

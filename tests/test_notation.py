@@ -32,29 +32,8 @@ from site_fixtures import BuiltSite, cold_site, shared_build
 from test_notation_detector import html_primes, js_primes, primes
 
 ELSEWHERE: dict[tuple[str, str], str] = {
-    # (surface, primed token): the file that writes it
-    ("explorer.js", "theta4'"): "docs/assets/explorer/explorer.js (the status line's text)",
-    ("explorer.js", "theta1'"): "docs/assets/explorer/explorer.js (the status line's text)",
-    ("reference/verification/index.html", "th2'"):
-        "fourbar/symbolic/position.py (freudenstein_coupler's steps, the evidence of Eq. 3: "
-        "'a2 e^{i th2'}', 'cos th2' coefficient')",
-    ("cli verify", "th2'"): "fourbar/symbolic/position.py (the evidence of Eq. 3, as on the site)",
-    ("cli analyze --help", "theta1'"): "fourbar/commands/analyze.py (HELP, EXAMPLES, --omega1)",
-    ("cli analyze --help", "theta_i'"): "fourbar/commands/analyze.py (HELP)",
-    ("cli analyze --help", "theta_j'"): "fourbar/commands/analyze.py (HELP)",
-    ("cli analyze --help", "theta1''"): "fourbar/commands/analyze.py (--alpha1 help)",
-    ("cli analyze", "theta1'"): "fourbar/commands/analyze.py (the header line)",
-    ("cli analyze", "theta1''"): "fourbar/commands/analyze.py (the header line)",
-    ("cli analyze", "theta_i'"): "fourbar/commands/analyze.py (the ratio table's title)",
-    ("cli analyze", "theta_j'"): "fourbar/commands/analyze.py (the ratio table's title)",
-    ("cli analyze notes", "theta4'"): "fourbar/kinematics/state.py (FLAG_DOC['P13-at-infinity'])",
-    ("cli analyze notes", "theta1'"): "fourbar/kinematics/state.py (FLAG_DOC['P13-at-infinity'])",
-    ("cli extrema --help", "theta1'"): "fourbar/commands/extrema.py (HELP, --omega1)",
-    ("cli extrema --help", "theta4'"): "fourbar/commands/extrema.py (HELP)",
-    ("cli extrema --help", "theta4''"): "fourbar/commands/extrema.py (HELP)",
-    ("cli extrema", "theta1'"): "fourbar/commands/extrema.py (run)",
-    ("cli extrema", "theta4'"): "fourbar/commands/extrema.py (run)",
-    ("cli extrema", "theta4''"): "fourbar/commands/extrema.py (run)",
+    # (surface, primed token): the file that writes it. Empty: every surface is clean; an
+    # entry goes here only while a string in a file owned elsewhere waits for its fix.
 }
 
 

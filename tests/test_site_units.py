@@ -357,3 +357,15 @@ def test_explorer_mount_names_its_linkage():
     out = render.explorer_html("d.json", (5.0, 6.5, 8.0, 2.0), None, "minus")
     assert 'aria-label="Linkage explorer for a = 5, 6.5, 8, 2"' in out
     assert "linkage a = (5, 6.5, 8, 2)" in out and "data-theta1" not in out
+
+
+def test_table_cells_print_the_minus_sign() -> None:
+    """A negative number in a table cell reads with U+2212, as in the prose and the formulas;
+    a hyphen inside a word or after the cell's first character is left alone."""
+    from html_fixes import fix
+
+    html = ('<td class="fb-value">-32.4571</td><td>-∞</td><td>a-1</td>'
+            '<td> -0.5 rad/s</td><th>-1</th>')
+    assert fix(html) == ('<td class="fb-value">\u221232.4571</td><td>\u2212∞</td><td>a-1</td>'
+                         '<td> \u22120.5 rad/s</td><th>-1</th>')
+    assert fix(fix(html)) == fix(html)  # idempotent

@@ -43,7 +43,7 @@ FLAG_DOC = {
     "change-point": "all joint rates vanish together (a flat, folded change-point pose): the "
     "motion may branch, so velocity ratios, rates and accelerations are undefined (null)",
     "P13-at-infinity": "the coupler is parallel to the ground line: P13 is at infinity and "
-    "theta4'/theta1' = 1 (the corollary to Freudenstein's theorem 2)",
+    "thetadot4/thetadot1 = 1 (the corollary to Freudenstein's theorem 2)",
     "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is "
     "instantaneously translating",
 }

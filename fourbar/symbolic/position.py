@@ -104,21 +104,21 @@ def freudenstein_coupler() -> tuple[Derived, Derived]:
     """Eqs. (3) and (4): the theta1 - phi2 equation, phi2 = theta1 + theta2 the absolute coupler
     angle (the paper's theta'_2)."""
     c1, s1, cp, spp = sp.symbols("c1 s1 cp sp")
-    # a3 e^{i th4} = a1 e^{i th1} + a2 e^{i th2'} - a4  ->  |.|^2 = a3^2
+    # a3 e^{i th4} = a1 e^{i th1} + a2 e^{i phi2} - a4  ->  |.|^2 = a3^2
     e = ((a1 * c1 + a2 * cp - a4) ** 2 + (a1 * s1 + a2 * spp) ** 2 - a3**2) / (2 * a1 * a2)
     e = sp.expand(sp.expand(e).subs({s1**2: 1 - c1**2, spp**2: 1 - cp**2}))
     p = sp.Poly(e, c1, s1, cp, spp)
-    # e = cos(th1 - th2') - kcp cos th2' - k4 cos th1 - k5
+    # e = cos(th1 - phi2) - kcp cos phi2 - k4 cos th1 - k5
     kcp = -p.coeff_monomial(cp)
     kk4 = -p.coeff_monomial(c1)
     kk5 = sp.factor(-p.coeff_monomial(1))
     if (p.coeff_monomial(c1 * cp), p.coeff_monomial(s1 * spp)) != (1, 1):
         raise RuntimeError("Eq. (3) derivation: unexpected terms")
     if sp.simplify(kcp - a4 / a1) != 0:
-        raise RuntimeError("Eq. (3) derivation: cos th2' coefficient is not a4/a1")
+        raise RuntimeError("Eq. (3) derivation: cos phi2 coefficient is not a4/a1")
     steps = [
-        "Loop closure: |a1 e^{i th1} + a2 e^{i th2'} - a4| = a3; expand, divide by 2 a1 a2.",
-        f"cos th2' coefficient = {kcp} (this is k2 of Eq. 2, not k1); "
+        "Loop closure: |a1 e^{i th1} + a2 e^{i phi2} - a4| = a3; expand, divide by 2 a1 a2.",
+        f"cos phi2 coefficient = {kcp} (this is k2 of Eq. 2, not k1); "
         f"cos th1 coefficient k4 = {kk4}; constant k5 = {sp.sstr(kk5)}.",
     ]
     d_lhs = L.add(k2 * sp.cos(th2abs), k4 * sp.cos(th1), k5)

@@ -27,6 +27,8 @@ Each rewrite leaves what a browser renders unchanged:
   an icon when the section has an index page (the text is in the link beside it): unnamed,
   the sections' landmarks cannot be told apart (axe: landmark-unique). The ``<nav>`` is named
   by its own title label instead (the section's name, first child of the ``<nav>``).
+* A table cell whose text starts with a hyphen-minus before a number (``-32.4571``) gets the
+  minus sign U+2212, the sign the prose and the formulas print (one notation, issue 15).
 """
 
 from __future__ import annotations
@@ -43,6 +45,9 @@ _EXPLORER = re.compile(r'<div class="fourbar-explorer"(?![^>]*\srole=)')
 _EMPTY_TH = re.compile(r"<th(\s[^>]*)?>(\s*)</th>")
 _NAV_LABEL = re.compile(r'(<nav class="md-nav" data-md-level="\d+" aria-labelledby=")'
                         r'(__nav_[\d_]+?)_label("[^>]*>\s*<label class="md-nav__title" for="\2")>')
+
+
+_TD_MINUS = re.compile(r"(<td\b[^>]*>\s*)-(?=[0-9.∞])")
 
 
 _SVG = re.compile(r"<svg\b.*?</svg>", re.S)
@@ -67,4 +72,5 @@ def fix(html: str) -> str:
     html = _SVG.sub(_svg_ids, html)
     html = _NAV_LABEL.sub(r'\1\2_title\3 id="\2_title">', html)
     html = _EXPLORER.sub('<div class="fourbar-explorer" role="group"', html)
+    html = _TD_MINUS.sub("\\1\u2212", html)
     return _EMPTY_TH.sub(lambda m: f"<td{m.group(1) or ''}>{m.group(2)}</td>", html)

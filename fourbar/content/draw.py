@@ -17,7 +17,7 @@ from matplotlib.text import Annotation
 
 from fourbar import Linkage, State, analyze
 from fourbar.content import style
-from fourbar.kinematics.centres import ICV_NAMES
+from fourbar.kinematics import ICV_NAMES
 
 Config = State
 """One configuration, in the numbers the figures need: the package's one record of a pose,

@@ -27,9 +27,13 @@ from fourbar import Linkage, analyze, sweep
 from fourbar.algebraic import IO_EQUATIONS, io_residual
 from fourbar.content import draw, style
 from fourbar.extrema import extrema
-from fourbar.kinematics.centres import KENNEDY_LINES, icv_homogeneous, ratios_from_centres
-from fourbar.kinematics.circuits import follow_circuit
-from fourbar.kinematics.position import MODES
+from fourbar.kinematics import (
+    KENNEDY_LINES,
+    MODES,
+    follow_circuit,
+    icv_homogeneous,
+    ratios_from_centres,
+)
 
 PAPER_LINKAGE = (5.0, 6.0, 8.0, 2.0)
 """The paper's example linkage (Tables I, III, IV): a1, a2, a3, a4."""

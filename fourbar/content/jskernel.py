@@ -53,9 +53,18 @@ import sys
 from functools import cache
 from pathlib import Path
 
-from fourbar.kinematics.centres import ICV_NAMES, KENNEDY_LINES, PARALLEL_TOL
-from fourbar.kinematics.position import FLAT_TOL, MODES, SHORT_BASE
-from fourbar.kinematics.state import FLAG_DOC, MAX_RATE, PAIRS, REST_TOL
+from fourbar.kinematics import (
+    FLAG_DOC,
+    FLAT_TOL,
+    ICV_NAMES,
+    KENNEDY_LINES,
+    MAX_RATE,
+    MODES,
+    PAIRS,
+    PARALLEL_TOL,
+    REST_TOL,
+    SHORT_BASE,
+)
 from fourbar.linkage import GRASHOF_CLASSES, MIN_RELATIVE_LENGTH, REL_TOL
 
 VERSION = "fourbar-kernel/1"

@@ -18,6 +18,10 @@ lengths overflows), angles in radians.
 | ratios from the centres | `ratios_from_centres` |
 | collineation axis | `collineation_axis` |
 | Grashof class, k1..k5, A1..D2 | `fourbar.linkage.grashof_class`, `freudenstein_k`, `io_factors` |
+| following one circuit | `follow_circuit` |
+| transmission, jerk, coupler point of a pose | `pose_extras` |
+| limit positions (the IO discriminant) | `limits`, `discriminant_coefficients` |
+| flags and bounds | `FLAG_DOC`, `PAIRS`, `MAX_RATE`, `REST_TOL`, `PARALLEL_TOL`, `SHORT_BASE` |
 
 The independent oracle in `fourbar.paper` and the closed-form baseline in
 ``scripts/bench.py`` deliberately do not use these: they are the checks.
@@ -26,6 +30,7 @@ The independent oracle in `fourbar.paper` and the closed-form baseline in
 from fourbar.kinematics.centres import (
     ICV_NAMES,
     KENNEDY_LINES,
+    PARALLEL_TOL,
     collineation_axis,
     icv_homogeneous,
     icv_one,
@@ -34,9 +39,13 @@ from fourbar.kinematics.centres import (
     ratios_from_centres,
     signed_distance,
 )
+from fourbar.kinematics.circuits import follow_circuit
+from fourbar.kinematics.extras import pose_extras
+from fourbar.kinematics.limits import discriminant_coefficients, limits
 from fourbar.kinematics.position import (
     FLAT_TOL,
     MODES,
+    SHORT_BASE,
     angles,
     half_angle,
     joint_points,
@@ -48,12 +57,23 @@ from fourbar.kinematics.position import (
     wrap360,
 )
 from fourbar.kinematics.rates import basis, basis_one, derivatives, rates
+from fourbar.kinematics.state import FLAG_DOC, MAX_RATE, PAIRS, REST_TOL  # noqa: I001
 
 __all__ = [
+    "FLAG_DOC",
     "FLAT_TOL",
     "ICV_NAMES",
     "KENNEDY_LINES",
+    "MAX_RATE",
     "MODES",
+    "PAIRS",
+    "PARALLEL_TOL",
+    "REST_TOL",
+    "SHORT_BASE",
+    "discriminant_coefficients",
+    "follow_circuit",
+    "limits",
+    "pose_extras",
     "angles",
     "basis",
     "basis_one",

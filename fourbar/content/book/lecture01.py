@@ -16,7 +16,7 @@ import math
 from typing import Any
 
 from fourbar import Linkage, analyze
-from fourbar.kinematics.circuits import follow_circuit
+from fourbar.kinematics import follow_circuit
 
 EXAMPLE = (5.0, 6.0, 8.0, 2.0)
 """The paper's example linkage (a1, a2, a3, a4), the one Tables I, III and IV use."""

@@ -15,8 +15,7 @@ import sympy as sp
 
 from fourbar import Linkage, analyze
 from fourbar.extrema import transmission_extrema
-from fourbar.kinematics.extras import pose_extras
-from fourbar.kinematics.limits import discriminant_coefficients, limits
+from fourbar.kinematics import discriminant_coefficients, limits, pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 CRANK_ROCKER = (2.0, 4.0, 5.0, 6.0)

@@ -15,7 +15,7 @@ import sympy as sp
 
 from fourbar import Linkage, analyze
 from fourbar.coupler_curve import coupler_curve, implicit_equation
-from fourbar.kinematics.extras import pose_extras
+from fourbar.kinematics import pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0

@@ -16,7 +16,7 @@ import sympy as sp
 
 from fourbar import Linkage, analyze
 from fourbar.extrema import jerk4_extrema, output_derivatives
-from fourbar.kinematics.extras import pose_extras
+from fourbar.kinematics import pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
 OMEGA1 = 10.0

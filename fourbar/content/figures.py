@@ -1312,7 +1312,7 @@ def transmission_angle() -> Figure:
     drag-link and Eq. (23)'s triple-rocker, with the extremes of
     `fourbar.extrema.transmission_extrema` marked (the same in both modes)."""
     from fourbar.extrema import transmission_extrema
-    from fourbar.kinematics.extras import pose_extras
+    from fourbar.kinematics import pose_extras
 
     name = "transmission-angle"
     fig = _new(6.8, 3.9, name)
@@ -1366,7 +1366,7 @@ def output_jerk() -> Figure:
     Table IV's 10 rad/s), with its extremes from `fourbar.extrema.jerk4_extrema` and
     the zeros at Table IV's acceleration extremes."""
     from fourbar.extrema import jerk4_extrema
-    from fourbar.kinematics.extras import pose_extras
+    from fourbar.kinematics import pose_extras
 
     name = "output-jerk"
     lk = _paper()
@@ -1421,7 +1421,7 @@ def coupler_curves() -> Figure:
     open squares."""
     from fourbar.content.book.lecture08 import CLASS_CURVES, MIDPOINT
     from fourbar.coupler_curve import coupler_curve
-    from fourbar.kinematics.coupler import coupler_curve_points
+    from fourbar.kinematics import coupler_curve_points
 
     name = "coupler-curves"
     cases = [*CLASS_CURVES.items(), ("crank-rocker, coupler midpoint", MIDPOINT)]

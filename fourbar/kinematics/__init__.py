@@ -19,7 +19,7 @@ lengths overflows), angles in radians.
 | collineation axis | `collineation_axis` |
 | Grashof class, k1..k5, A1..D2 | `fourbar.linkage.grashof_class`, `freudenstein_k`, `io_factors` |
 | following one circuit | `follow_circuit` |
-| transmission, jerk, coupler point of a pose | `pose_extras` |
+| transmission, jerk, coupler point | `pose_extras`; a traced curve: `coupler_curve_points` |
 | limit positions (the IO discriminant) | `limits`, `discriminant_coefficients` |
 | flags and bounds | `FLAG_DOC`, `PAIRS`, `MAX_RATE`, `REST_TOL`, `PARALLEL_TOL`, `SHORT_BASE` |
 
@@ -40,6 +40,7 @@ from fourbar.kinematics.centres import (
     signed_distance,
 )
 from fourbar.kinematics.circuits import follow_circuit
+from fourbar.kinematics.coupler import coupler_curve_points
 from fourbar.kinematics.extras import pose_extras
 from fourbar.kinematics.limits import discriminant_coefficients, limits
 from fourbar.kinematics.position import (
@@ -70,6 +71,7 @@ __all__ = [
     "PARALLEL_TOL",
     "REST_TOL",
     "SHORT_BASE",
+    "coupler_curve_points",
     "discriminant_coefficients",
     "follow_circuit",
     "limits",

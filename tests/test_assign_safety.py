@@ -610,7 +610,8 @@ def test_assign_imports_only_the_public_api():
     needs come through fourbar.assign.kernel, the one documented door."""
     import ast
 
-    allowed = {"fourbar", "fourbar.errors", "fourbar.content.palette"}  # palette: plain data
+    # palette and svg_a11y: plain data and string work, no plotting library, no kinematics
+    allowed = {"fourbar", "fourbar.errors", "fourbar.content.palette", "fourbar.content.svg_a11y"}
     for path in sorted((ROOT / "fourbar" / "assign").glob("*.py")):
         if path.name == "kernel.py":
             continue

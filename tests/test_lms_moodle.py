@@ -23,7 +23,8 @@ from fourbar.assign.sets import SETS
 from fourbar.assign.variants import draw_variant, link_tables
 
 SEED = strong("lms-moodle")
-N = {"velocity": 12, "instant-centres": 6, "extreme-ratios": 6, "acceleration": 6}
+N = {"velocity": 12, "instant-centres": 6, "extreme-ratios": 6, "acceleration": 6,
+     "transmission": 6, "coupler-point": 6, "jerk": 6}
 
 
 @pytest.fixture(scope="module")

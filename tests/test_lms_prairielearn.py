@@ -146,7 +146,10 @@ def test_server_py_answers_equal_fourbars_for_200_seeds(runs, course):
                 a = answers[q.name]
                 assert pl_correct(repr(a + 0.999 * atol), a, 0.0, atol)
                 assert not pl_correct(repr(a + 1.001 * atol), a, 0.0, atol)
-        assert len(keys) >= 0.95 * SEEDS  # the seeds give (almost always) different problems
+        # the seeds give (almost always) different problems; a set unique on its links alone
+        # draws from the pool's finite lattice of linkages (about 10^3 per class for the
+        # transmission set), where 200 draws repeat a few by the birthday rule
+        assert len(keys) >= (0.9 if ps.unique_on == "links" else 0.95) * SEEDS, name
 
 
 def test_typical_answers_in_prairielearn(runs):

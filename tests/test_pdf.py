@@ -250,7 +250,9 @@ def test_contents_with_page_numbers_and_every_page_numbered(book):
 def test_lectures_in_order(book):
     starts = book["report"]["starts"]
     stems = [s for s in starts if s[:2].isdigit()]
-    assert stems == sorted(stems) and len(stems) == 6
+    lectures = sorted(p.stem for p in (Path(__file__).resolve().parents[1] / "lectures")
+                      .glob("[0-9][0-9]-*.md"))
+    assert stems == lectures  # every numbered lecture, in order
     assert starts["lectures"] < starts[stems[0]]
 
 

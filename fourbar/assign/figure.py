@@ -226,8 +226,8 @@ def _svg(pts: dict[str, tuple[float, float]], lengths: dict[str, str], theta1: f
     return label_svg(svg, sid, TITLE, describe(lengths, theta1))
 
 
-#: The sketch's accessible name (its ``<title>``).
 TITLE = "Sketch of the linkage, not to be measured"
+"""The sketch's accessible name (its ``<title>``)."""
 
 
 def describe(lengths: dict[str, str], theta1: float | None) -> str:

@@ -144,7 +144,7 @@ def svg_text(fig: MplFigure, name: str, alt: str, caption: str = "") -> str:
     """The figure as a standalone, deterministic SVG document (no DOCTYPE, no metadata),
     accessible by itself: ``role="img"``, named by a ``<title>`` holding the alt text
     (``aria-labelledby``) and described by a ``<desc>`` (``aria-describedby``) holding the
-    caption, whose numbers the package computed, and :func:`data_summary`'s plotted extremes.
+    caption, whose numbers the package computed, and `data_summary`'s plotted extremes.
     Every figure saved here gets both, so a new figure inherits them."""
     buf = io.StringIO()
     with figure_style(name):

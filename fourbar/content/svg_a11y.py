@@ -1,8 +1,8 @@
 """An SVG's accessible name and description, written into the file itself.
 
 Plain string work (no plotting library), shared by the book's figures
-(:func:`fourbar.content.style.svg_text`) and the problem sets' sketches
-(:mod:`fourbar.assign.figure`): the root gets ``role="img"``, its first children are a
+(`fourbar.content.style.svg_text`) and the problem sets' sketches
+(`fourbar.assign.figure`): the root gets ``role="img"``, its first children are a
 ``<title>`` (the name) and a ``<desc>`` (the description, carrying the figure's numbers), and
 ``aria-labelledby`` / ``aria-describedby`` point at them, as the SVG Accessibility API
 Mappings define the name and description of a graphic (and screen readers read them whether

@@ -7,10 +7,12 @@ angle, e = (cos phi2, sin phi2) and n = (-sin phi2, cos phi2),
     P = P12 + u e + v n.
 
 Rigid-body transport along the coupler: with r = P - P12 and the coupler's angular velocity
-and acceleration phi2' = theta1' + theta2', phi2'' = theta1'' + theta2'',
+and acceleration phidot2 = thetadot1 + thetadot2, phiddot2 = thetaddot1 + thetaddot2 (a dot
+per time derivative, as on the notation page),
 
-    P'  = P12' + phi2' k x r,                    P12'  = theta1' k x P12,
-    P'' = P12'' + phi2'' k x r - phi2'^2 r,      P12'' = theta1'' k x P12 - theta1'^2 P12,
+    Pdot  = P12dot + phidot2 k x r,                     P12dot  = thetadot1 k x P12,
+    Pddot = P12ddot + phiddot2 k x r - phidot2^2 r,     P12ddot = thetaddot1 k x P12
+                                                                  - thetadot1^2 P12,
 
 (k x (x, y) = (-y, x)), the joint rates coming from the one home
 `fourbar.kinematics.rates.derivatives`.
@@ -43,8 +45,9 @@ def coupler_rates(pts: tuple[float, float, float, float], a2: float, u: float, v
                   omega: tuple[float, float], alpha: tuple[float, float]):
     """Velocity and acceleration ((vx, vy), (ax, ay)) of the coupler point (u, v).
 
-    ``omega = (theta1', theta2')`` and ``alpha = (theta1'', theta2'')`` (rad/s, rad/s^2), the
-    lengths of ``pts`` and ``a2`` in the same units as u, v (module docstring's equations).
+    ``omega = (thetadot1, thetadot2)`` and ``alpha = (thetaddot1, thetaddot2)`` (rad/s,
+    rad/s^2), the lengths of ``pts`` and ``a2`` in the same units as u, v (module docstring's
+    equations).
     """
     bx, by = pts[0], pts[1]
     px, py = coupler_point(pts, a2, u, v)

@@ -65,7 +65,7 @@ def pose_extras(linkage: Linkage, theta: float, driver: int = 1, mode: object = 
     linkage, theta, driver, mode, omega, alpha
         As for `fourbar.analyze` (theta in degrees).
     jerk : float
-        The driver's third derivative theta_d''' in rad/s^3 (default 0: constant acceleration).
+        The driver's third derivative thetadddot_d in rad/s^3 (default 0: constant acceleration).
     coupler : (u, v) or None
         A point in the coupler's frame (origin P12, x axis towards P23), in linkage units.
 

@@ -195,7 +195,7 @@
     var flagsP = el("ul", { "class": "fbx-flags" }, root);
 
     /* ---- the whole motion ---- */
-    var motion = el("section", { "class": "fbx-motion", "aria-label": "the whole motion" }, root);
+    var motion = el("div", { "class": "fbx-motion", role: "group", "aria-label": "the whole motion" }, root);
     var plot = el("svg", { "class": "fbx-plot", viewBox: "0 0 " + PW + " " + PH, role: "img",
                            "aria-labelledby": uid + "-ptitle", xmlns: NS }, motion, true);
     txt(el("title", { id: uid + "-ptitle" }, plot, true), "The ratio theta4 dot / theta1 dot against theta1, with its extremes");

@@ -113,6 +113,9 @@ def rebase(lecture: Lecture, pack_url: str, in_pack: dict[str, str]) -> str:
         return f'{m["pre"]}{text.html(new)}"'
 
     out = _ATTR.sub(attr, lecture.html)
+    # two lectures may embed the same explorer: on one page their regions need distinct names
+    out = out.replace('aria-label="Linkage explorer for',
+                      f'aria-label="{text.html(lecture.title)}: linkage explorer for')
     return _URL_REF.sub(
         lambda m: f"url(#{prefix}{m['id']})" if m["id"] in ids else m.group(0), out)
 

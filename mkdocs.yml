@@ -6,6 +6,13 @@ site_description: >-
   A course on the velocity and acceleration kinematics of planar 4R linkages, with every
   equation, table and number computed by the fourbar package at build time.
 site_url: !ENV [SITE_URL, ""]
+# The repository's link in the header and each page's edit button, only when the build is
+# given one (REPO_URL, its shown name REPO_NAME; REPO_EDIT_URI is the edit path below it,
+# GitLab: "-/edit/main/"). The header shows no star or fork counts: those would be fetched
+# from another host.
+repo_url: !ENV [REPO_URL, null]
+repo_name: !ENV [REPO_NAME, null]
+edit_uri: !ENV [REPO_EDIT_URI, "edit/main/"]
 copyright: Text and code of this book are MIT licensed.
 
 docs_dir: docs          # lectures/ are added by scripts/site/hooks.py (on_files), not symlinked
@@ -79,6 +86,7 @@ theme:
     - search.highlight
     - search.suggest
     - content.code.copy
+    - content.action.edit
     - content.tabs.link
     - toc.follow
   palette:
@@ -103,7 +111,6 @@ extra:
 extra_css:
   - assets/katex/katex.min.css
   - assets/stylesheets/fourbar.css
-  - assets/stylesheets/print.css
 
 extra_javascript:
   - assets/javascripts/scroll-cue.js

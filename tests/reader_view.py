@@ -165,10 +165,37 @@ def load(driver, url: str) -> None:
     # client-side typesetting (older builds) finishes when every .arithmatex holds a .katex
     WebDriverWait(driver, 120).until(lambda d: d.execute_script(
         "return document.readyState === 'complete' && document.fonts.status === 'loaded' && "
-        "[...document.querySelectorAll('.arithmatex')].every(e => e.querySelector('.katex')) && "
-        # scroll-cue.js has marked every scrolling box (it works in small batches)
-        "(document.documentElement.dataset.fbScrollCue === 'done' || "
-        "!document.querySelector('script[src*=\"scroll-cue\"]'))"))
+        "[...document.querySelectorAll('.arithmatex')].every(e => e.querySelector('.katex'))"))
+    read_through(driver)
+
+
+#: A reader's pass through the page: a screen at a time to the end, then back to the top.
+#: scroll-cue.js measures each wide box as it comes near the viewport (the page's lower
+#: blocks skip layout until then), and says "done" when it has seen every box.
+READ_THROUGH_JS = """
+const done = arguments[arguments.length - 1];
+const cue = () => document.documentElement.dataset.fbScrollCue === 'done' ||
+  !document.querySelector('script[src*="scroll-cue"]');
+const frame = () => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+(async () => {
+  const step = Math.max(200, innerHeight * 0.8);
+  for (let y = 0; y <= document.documentElement.scrollHeight; y += step) {
+    scrollTo(0, y);
+    await frame();
+  }
+  for (let k = 0; k < 200 && !cue(); k++) await frame();
+  scrollTo(0, 0);
+  await frame();
+  done(cue());
+})();
+"""
+
+
+def read_through(driver) -> None:
+    """Scroll through the loaded page as a reader does; fail if a wide box was never measured."""
+    driver.set_script_timeout(120)
+    if not driver.execute_async_script(READ_THROUGH_JS):
+        raise AssertionError(f"scroll-cue.js did not measure every box on {driver.current_url}")
 
 
 def measure(driver) -> dict:

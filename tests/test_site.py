@@ -808,3 +808,21 @@ def test_course_pack_script_bad_input(tmp_path):
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "has no course pack" in proc.stderr
     assert not (tmp_path / "x.pdf").exists()
+
+
+@pytest.mark.slow
+def test_a_repository_link_only_when_the_build_is_given_one(tmp_path_factory, built_site):
+    """REPO_URL gives the header a link to the repository and every page an edit button that
+    names the file in the repository (lectures/ or docs/); without it there is neither. The
+    theme's star and fork counts, fetched from the host's API, stay off (offline)."""
+    site = shared_build(tmp_path_factory, "site-repo", REPO_URL="https://example.invalid/fourbar/",
+                        REPO_NAME="fourbar")
+    lecture = (site.path / "lectures" / "03-velocity" / "index.html").read_text(encoding="utf-8")
+    home = (site.path / "index.html").read_text(encoding="utf-8")
+    assert '<a href="https://example.invalid/fourbar/" title="Go to repository"' in lecture
+    assert 'href="https://example.invalid/fourbar/edit/main/lectures/03-velocity.md"' in lecture
+    assert 'href="https://example.invalid/fourbar/edit/main/docs/index.md"' in home
+    assert 'md-source__repository">\n    fourbar' in home
+    assert 'data-md-component="source"' not in home
+    plain = (built_site.path / "index.html").read_text(encoding="utf-8")
+    assert "md-source" not in plain and 'rel="edit"' not in plain

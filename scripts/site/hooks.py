@@ -165,6 +165,9 @@ def on_files(files: Files, config: MkDocsConfig) -> Files:
             if uri in files.src_uris:
                 raise SiteError(f"{uri} exists both in docs/ and in {LECTURES}/")
             files.append(File(uri, str(root), config.site_dir, config.use_directory_urls))
+        for f in files.documentation_pages():  # edit buttons (REPO_URL) name the file in the repo
+            if not f.src_uri.startswith(f"{LECTURES}/") and f.generated_by is None:
+                f.edit_uri = f"{Path(config.docs_dir).name}/{f.src_uri}"
         names: dict[str, str] = {}
         linkages: dict[tuple[float, ...], str] = {}
         for f in files.documentation_pages():

@@ -15,43 +15,72 @@
     const t = caption ? caption.textContent.trim().split(".")[0] : "Table";
     return `${t}, scrolls sideways`;
   };
-  // Boxes are measured a few at a time, and changed after each batch's measurements: a change
-  // between two measurements would make the browser lay the page out again for each box, and
-  // one long pass over a lecture (200 formulas, 17,000 nodes) held the main thread for
-  // seconds (Lighthouse's total blocking time). A box's own size is read as laid out, so
-  // nothing on the page may skip layout (no content-visibility: auto). When the
-  // whole page is marked, <html data-fb-scroll-cue="done"> says so (the tests wait for it).
-  let pass = 0;
-  const mark = () => {
-    const boxes = [...document.querySelectorAll(SELECTOR)];
-    const me = ++pass;
-    let i = 0, n = 0;  // n: region names must be unique on the page (axe: landmark-unique)
-    document.documentElement.removeAttribute("data-fb-scroll-cue");
-    const batch = () => {
-      if (me !== pass) return;  // a newer pass (the window was resized) took over
-      const t0 = performance.now(), seen = [];
-      while (i < boxes.length && (seen.length === 0 || performance.now() - t0 < 8)) {
-        const el = boxes[i++];
-        const ox = getComputedStyle(el).overflowX;
-        seen.push([el, (ox === "auto" || ox === "scroll") && el.scrollWidth > el.clientWidth + 1]);
+  // The page's blocks below the first screen skip layout until they come near the viewport
+  // (content-visibility: auto in fourbar.css: a lecture holds 200 formulas, 17,000 nodes, and
+  // laying out one display takes a phone tens of milliseconds). Measuring a box lays it out,
+  // so a box is measured only when it is about to be seen: when it comes within a screen of
+  // the viewport (an IntersectionObserver), or when keyboard focus lands just before it (so
+  // Tab always reaches the next wide box). Each batch is measured first and changed after:
+  // a change between two measurements would lay the page out again. No task is long
+  // (Lighthouse's total blocking time). When every box has been measured (the reader has
+  // been through the page), <html data-fb-scroll-cue="done"> says so; the tests scroll
+  // through the page, as a reader does, and wait for it.
+  let pass = 0, n = 0;  // n: region names must be unique on the page (axe: landmark-unique)
+  let todo = new Set(), observer = null;
+  const write = (seen) => {
+    for (const [el, wide] of seen) {
+      if (wide) {
+        n += 1;
+        el.setAttribute("data-fb-scroll", "");
+        el.setAttribute("tabindex", "0");
+        el.setAttribute("role", "region");
+        el.setAttribute("aria-label", label(el).replace(",", ` ${n},`));
+      } else if (el.hasAttribute("data-fb-scroll")) {
+        el.removeAttribute("data-fb-scroll");
+        for (const a of ["tabindex", "role", "aria-label"]) el.removeAttribute(a);
       }
-      for (const [el, wide] of seen) {
-        if (wide) {
-          n += 1;
-          el.setAttribute("data-fb-scroll", "");
-          el.setAttribute("tabindex", "0");
-          el.setAttribute("role", "region");
-          el.setAttribute("aria-label", label(el).replace(",", ` ${n},`));
-        } else if (el.hasAttribute("data-fb-scroll")) {
-          el.removeAttribute("data-fb-scroll");
-          for (const a of ["tabindex", "role", "aria-label"]) el.removeAttribute(a);
-        }
-      }
-      if (i < boxes.length) setTimeout(batch, 0);
-      else document.documentElement.setAttribute("data-fb-scroll-cue", "done");
-    };
-    batch();
+    }
   };
+  const wideness = (el) => {
+    const ox = getComputedStyle(el).overflowX;
+    return (ox === "auto" || ox === "scroll") && el.scrollWidth > el.clientWidth + 1;
+  };
+  const hidden = (el) => el.checkVisibility ? !el.checkVisibility() : !el.getClientRects().length;
+  const take = (boxes) => {
+    const seen = [];
+    for (const el of boxes) {
+      if (!todo.delete(el)) continue;
+      if (observer) observer.unobserve(el);
+      seen.push([el, wideness(el)]);
+    }
+    write(seen);
+    // a box that is not shown (a folded answer, another content tab) is measured when it is
+    // shown and comes into view; until then it cannot scroll, so the page counts as marked
+    if ([...todo].every(hidden)) {
+      if (!todo.size && observer) observer.disconnect();
+      document.documentElement.setAttribute("data-fb-scroll-cue", "done");
+    }
+  };
+  const mark = () => {
+    const me = ++pass;
+    n = 0;
+    document.documentElement.removeAttribute("data-fb-scroll-cue");
+    if (observer) observer.disconnect();
+    todo = new Set(document.querySelectorAll(SELECTOR));
+    if (!("IntersectionObserver" in window)) { take([...todo]); return; }
+    observer = new IntersectionObserver((entries) => {
+      if (me === pass) take(entries.filter((e) => e.isIntersecting).map((e) => e.target));
+    }, { rootMargin: "100% 0px" });
+    for (const el of todo) observer.observe(el);
+    take([]);
+  };
+  // Focus about to move past unmeasured boxes: measure the next few after the focused element.
+  addEventListener("focusin", (e) => {
+    if (!todo.size || !(e.target instanceof Element)) return;
+    const after = [...todo].filter((el) =>
+      e.target.compareDocumentPosition(el) & Node.DOCUMENT_POSITION_FOLLOWING);
+    take(after.slice(0, 4));
+  });
   let queued = false;
   const later = () => {
     if (!queued) { queued = true; requestAnimationFrame(() => { queued = false; mark(); }); }

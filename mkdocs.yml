@@ -12,7 +12,6 @@ site_url: !ENV [SITE_URL, ""]
 # from another host.
 repo_url: !ENV [REPO_URL, null]
 repo_name: !ENV [REPO_NAME, null]
-edit_uri: !ENV [REPO_EDIT_URI, "edit/main/"]
 copyright: Text and code of this book are MIT licensed.
 
 docs_dir: docs          # lectures/ are added by scripts/site/hooks.py (on_files), not symlinked

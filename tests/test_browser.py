@@ -13,18 +13,15 @@ The explorer of a real lecture page is driven with the slider and the keyboard a
 
 from __future__ import annotations
 
-import functools
-import gzip
 import json
 import math
 import re
-import threading
 from collections.abc import Iterator
-from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
+import reader_view as rv
 from site_fixtures import ROOT, BuiltSite, cold_site, lecture_pages
 
 pytestmark = [pytest.mark.slow, pytest.mark.browser]
@@ -43,45 +40,12 @@ def built_site(tmp_path_factory: pytest.TempPathFactory) -> BuiltSite:
     return cold_site(tmp_path_factory)
 
 
-class _QuietHandler(SimpleHTTPRequestHandler):
-    """A static server that, like GitHub Pages and most hosts, gzips text when asked to, so
-    that the transfer sizes the browser reports are what a reader downloads."""
-
-    COMPRESS = {".html", ".css", ".js", ".json", ".svg", ".xml", ".txt"}
-
-    def log_message(self, format: str, *args: object) -> None:  # noqa: A002 - stdlib name
-        pass
-
-    def do_GET(self) -> None:  # noqa: N802 - stdlib name
-        url_path = self.path.split("?", 1)[0].split("#", 1)[0]
-        path = Path(self.translate_path(self.path))
-        if path.is_dir():
-            if not url_path.endswith("/"):
-                return super().do_GET()  # the redirect to the directory's URL
-            path = path / "index.html"
-        if ("gzip" not in self.headers.get("Accept-Encoding", "") or not path.is_file()
-                or path.suffix not in self.COMPRESS):
-            return super().do_GET()
-        body = gzip.compress(path.read_bytes(), 6, mtime=0)
-        self.send_response(200)
-        self.send_header("Content-Type", self.guess_type(str(path)))
-        self.send_header("Content-Encoding", "gzip")
-        self.send_header("Content-Length", str(len(body)))
-        self.end_headers()
-        self.wfile.write(body)
-
-
 @pytest.fixture(scope="module")
 def server(built_site: BuiltSite) -> Iterator[str]:
-    handler = functools.partial(_QuietHandler, directory=str(built_site.path))
-    httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{httpd.server_address[1]}/"
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+    """The site from the one local static server (gzip as the usual hosts do, so the transfer
+    sizes the browser reports are what a reader downloads)."""
+    with rv.serve(built_site.path) as base:
+        yield base
 
 
 @pytest.fixture(scope="module")

@@ -129,6 +129,9 @@ def on_config(config: MkDocsConfig) -> MkDocsConfig:
     # a cold build: derivations and the verification report computed beside it, once
     _state["prefetch"] = prefetch.Prefetch(None) if _plain() else prefetch.start(
         root, [Path(config.docs_dir), root / LECTURES])
+    # edit buttons only with a repository; the path below it is ours (not MkDocs' GitHub
+    # default "edit/master/docs/"): on_files names each page's file from the repository root
+    config.edit_uri = os.environ.get("REPO_EDIT_URI", "edit/main/") if config.repo_url else None
     ed = edition()
     _state["edition"] = ed
     config.extra["fourbar_edition"] = ed

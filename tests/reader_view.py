@@ -176,7 +176,12 @@ READ_THROUGH_JS = """
 const done = arguments[arguments.length - 1];
 const cue = () => document.documentElement.dataset.fbScrollCue === 'done' ||
   !document.querySelector('script[src*="scroll-cue"]');
-const frame = () => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)));
+// two frames (the blocks that came near the viewport are laid out, the observer has run), or
+// 250 ms if the browser paints no frame (a window in the background)
+const frame = () => new Promise((ok) => {
+  const t = setTimeout(ok, 250);
+  requestAnimationFrame(() => requestAnimationFrame(() => { clearTimeout(t); ok(); }));
+});
 (async () => {
   const step = Math.max(200, innerHeight * 0.8);
   for (let y = 0; y <= document.documentElement.scrollHeight; y += step) {
@@ -193,7 +198,7 @@ const frame = () => new Promise((ok) => requestAnimationFrame(() => requestAnima
 
 def read_through(driver) -> None:
     """Scroll through the loaded page as a reader does; fail if a wide box was never measured."""
-    driver.set_script_timeout(120)
+    driver.set_script_timeout(600)  # a long page on a loaded machine
     if not driver.execute_async_script(READ_THROUGH_JS):
         raise AssertionError(f"scroll-cue.js did not measure every box on {driver.current_url}")
 

@@ -222,9 +222,35 @@ class _Checker:
         return pts
 
     def _ev(self, e, pt, pm=None):
+        """Value of ``e`` at the rational point ``pt`` (and branch ``pm``) as an mpmath complex
+        to at least 50 digits: the expression compiled once to mpmath (``lambdify``) and
+        evaluated at 60 digits from the exact rationals. Where that evaluation fails (a pole
+        hit exactly), exact substitution and ``N(., 50)`` decide, as they always did."""
         sub = dict(pt)
         if pm is not None:
             sub[self.ns["pm"]] = pm
+        mp = self.mp
+        with mp.workdps(60):
+            syms, f = self._compiled(e)
+            try:
+                args = [mp.mpf(sub[s].p) / sub[s].q if s in sub else None for s in syms]
+                if None not in args:
+                    z = mp.mpc(f(*args))
+                    if mp.isfinite(z.real) and mp.isfinite(z.imag):
+                        return z
+            except (ZeroDivisionError, ValueError, TypeError, AttributeError):
+                pass
+        return self._ev_exact(e, sub)
+
+    def _compiled(self, e):
+        """(sorted free symbols, mpmath function) of ``e``, compiled once per expression."""
+        memo = self.__dict__.setdefault("_lambdas", {})
+        if e not in memo:
+            syms = sorted(e.free_symbols, key=lambda s: s.name)
+            memo[e] = (syms, self.sp.lambdify(syms, e, modules="mpmath"))
+        return memo[e]
+
+    def _ev_exact(self, e, sub):
         # keep all 50 digits (a Python complex would round to 16 and blunt the 1e-28 tests)
         re_, im_ = self.sp.N(e.subs(sub), 50).as_real_imag()
         with self.mp.workdps(60):

@@ -79,8 +79,11 @@ NAMESPACE["t"] = t
 
 
 def expand_factors(expr: sp.Expr) -> sp.Expr:
-    """Replace A..D and A1..D2 by their definitions in the link lengths (Eq. 5)."""
-    return sp.expand(sp.sympify(expr).subs(PRODUCTS).subs(FACTORS))
+    """Replace A..D and A1..D2 by their definitions in the link lengths (Eq. 5).
+
+    ``xreplace`` (a plain tree walk: the keys are symbols, so it is what ``subs`` does here,
+    without its per-node matching) and one expansion."""
+    return sp.expand(sp.sympify(expr).xreplace(PRODUCTS).xreplace(FACTORS))
 
 
 def half_angle(v: sp.Symbol) -> tuple[sp.Expr, sp.Expr]:

@@ -228,8 +228,9 @@ def _rates_block(a4: float, bx: NDArray, by: NDArray, cx: NDArray, cy: NDArray, 
     """`rates_from_rows` on one block of a sweep, written into ``om`` and ``al``: the same
     Cramer solution with the rows r1 = (-by, u, cy), r2 = (bx, v, w) (u = by - cy, v = cx - bx,
     w = a4 - cx) and e_d's zeros and signs worked out per driver, in place, so that a block
-    costs some 40 passes over its arrays instead of 60 (the speed of a long sweep is the
-    number of passes). Agrees with `rates_from_rows` to rounding."""
+    costs some 35 passes over its arrays instead of 60 (the speed of a long sweep is the
+    number of passes, and the number of live temporaries, which must stay in cache). Agrees
+    with `rates_from_rows` to rounding."""
     u, v, w = by - cy, cx - bx, a4 - cx
     t = np.empty_like(bx)
     n0 = u * w
@@ -242,78 +243,94 @@ def _rates_block(a4: float, bx: NDArray, by: NDArray, cx: NDArray, cy: NDArray, 
     np.multiply(u, bx, out=t)
     n2 += t
     np.negative(n2, out=n2)  # r1_0 r2_1 - r1_1 r2_0
-    det = {1: n0, 4: n2, 2: n1 - n0, 3: n2 - n1}[driver]  # e_d . n
+    # e_d . n: only the driver's combination is formed
+    det = n0 if driver == 1 else n2 if driver == 4 else (n1 - n0 if driver == 2 else n2 - n1)
     with np.errstate(divide="ignore", invalid="ignore"):
         inv = np.divide(1.0, det)
         lam = inv * omega
         w1, w2, w4 = lam * n0, lam * n1, np.multiply(lam, n2, out=lam)
+        # the rates are written now (their columns are not read again)
+        om[:, 0] = w1
+        np.subtract(w2, w1, out=om[:, 1])
+        np.subtract(w4, w2, out=om[:, 2])
+        om[:, 3] = w4
         # centripetal right-hand side: b1 = sum w_k^2 r2_k, c2 = sum w_k^2 r1_k (= -b2)
-        k1, k2, k4 = np.square(w1), np.square(w2), np.square(w4)
+        k1, k2, k4 = np.square(w1, out=w1), np.square(w2, out=w2), np.square(w4, out=w4)
         b1 = k1 * bx
         np.multiply(k2, v, out=t)
         b1 += t
         np.multiply(k4, w, out=t)
         b1 += t
         c2 = np.multiply(k2, u, out=k2)
-        np.multiply(k1, by, out=t)
-        c2 -= t
+        np.multiply(k1, by, out=k1)
+        c2 -= k1
         np.multiply(k4, cy, out=k4)
         c2 += k4
         # psi'' = (b1 (r2 x e) + c2 (r1 x e) + alpha n) / det, r x e worked out for each e_d
         q = _cramer(driver, b1, c2, bx, by, cx, cy, u, v, w, t)
         if not (alpha.__class__ is float and alpha == 0.0):
-            for qk, nk in zip(q, (n0, n1, n2), strict=True):
-                qk += alpha * nk
-        for qk in q:
-            qk *= inv
+            for k, nk in enumerate((n0, n1, n2)):
+                if q[k] is None:  # a zero numerator: alpha n_k alone
+                    q[k] = alpha * nk
+                else:
+                    q[k] += alpha * nk
+        # psi''_k = q_k / det; a numerator that is exactly zero still gives 0 * (1 / det)
+        # (nan at a dead centre, as the generic solution does)
+        cols = (0, 1, 2)
+        for k in cols:
+            if q[k] is not None:
+                q[k] *= inv
+        if q[0] is None:
+            np.multiply(inv, 0.0, out=al[:, 0])
+        else:
+            al[:, 0] = q[0]
+        if q[2] is None:
+            np.multiply(inv, 0.0, out=al[:, 3])
+        else:
+            al[:, 3] = q[2]
     with np.errstate(invalid="ignore"):  # inf - inf at a dead centre: nan, flagged by callers
-        om[:, 0] = w1
-        np.subtract(w2, w1, out=om[:, 1])
-        np.subtract(w4, w2, out=om[:, 2])
-        om[:, 3] = w4
-        al[:, 0] = q[0]
-        np.subtract(q[1], q[0], out=al[:, 1])
-        np.subtract(q[2], q[1], out=al[:, 2])
-        al[:, 3] = q[2]
+        np.subtract(al[:, 3] if q[2] is None else q[2], q[1], out=al[:, 2])
+        np.subtract(q[1], al[:, 0] if q[0] is None else q[0], out=al[:, 1])
 
 
-def _cramer(driver: int, b1, c2, bx, by, cx, cy, u, v, w, t) -> list[NDArray]:
+def _cramer(driver: int, b1, c2, bx, by, cx, cy, u, v, w, t) -> list[NDArray | None]:
     """The three numerators b1 (r2 x e)_k + c2 (r1 x e)_k of `_rates_block` (before the
-    alpha n term and the division), for r1 = (-by, u, cy), r2 = (bx, v, w); ``t`` is scratch."""
+    alpha n term and the division), for r1 = (-by, u, cy), r2 = (bx, v, w); ``t`` is scratch,
+    and ``b1``, ``c2`` are reused for the results. None for a numerator that is zero."""
     if driver == 1:  # r x e = (0, r_2, -r_1)
-        q0 = np.zeros_like(b1)
         q1 = b1 * w
         np.multiply(c2, cy, out=t)
         q1 += t
-        q2 = b1 * v
-        np.multiply(c2, u, out=t)
-        q2 += t
-        np.negative(q2, out=q2)
-        return [q0, q1, q2]
+        np.multiply(b1, v, out=b1)
+        np.multiply(c2, u, out=c2)
+        b1 += c2
+        q2 = np.negative(b1, out=b1)
+        return [None, q1, q2]
     if driver == 4:  # r x e = (r_1, -r_0, 0)
         q0 = b1 * v
         np.multiply(c2, u, out=t)
         q0 += t
-        q1 = c2 * by
-        np.multiply(b1, bx, out=t)
-        q1 -= t
-        return [q0, q1, np.zeros_like(b1)]
+        np.multiply(c2, by, out=c2)
+        np.multiply(b1, bx, out=b1)
+        q1 = np.subtract(c2, b1, out=c2)
+        return [q0, q1, None]
     if driver == 2:  # r x e = (-r_2, -r_2, r_0 + r_1): r2_0 + r2_1 = cx, r1_0 + r1_1 = -cy
         q0 = b1 * w
         np.multiply(c2, cy, out=t)
         q0 += t
         np.negative(q0, out=q0)
-        q2 = b1 * cx
-        np.multiply(c2, cy, out=t)
-        q2 -= t
+        np.multiply(b1, cx, out=b1)
+        np.multiply(c2, cy, out=c2)
+        q2 = np.subtract(b1, c2, out=b1)
         return [q0, q0.copy(), q2]
     # driver 3: r x e = (r_1 + r_2, -r_0, -r_0): r2_1 + r2_2 = a4 - bx, r1_1 + r1_2 = by
-    q0 = b1 * (v + w)
+    np.add(v, w, out=t)
+    q0 = b1 * t
     np.multiply(c2, by, out=t)
     q0 += t
-    q1 = c2 * by
-    np.multiply(b1, bx, out=t)
-    q1 -= t
+    np.multiply(c2, by, out=c2)
+    np.multiply(b1, bx, out=b1)
+    q1 = np.subtract(c2, b1, out=c2)
     return [q0, q1, q1.copy()]
 
 

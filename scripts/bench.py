@@ -460,26 +460,39 @@ def bench_kernel(quick: bool, peers: bool, reps: int) -> dict:
         sizes[name] = m
     # Repetitions interleaved round-robin, so that a change in the machine's load touches every
     # contender alike (timing them one after another lets the load decide the ratios).
+    # Wall and CPU seconds of each repetition side by side: on a shared machine the wall
+    # clock also counts the time the process waited for a core, CPU time does not.
     times: dict[str, list[float]] = {k: [] for k in timed}
+    cpu: dict[str, list[float]] = {k: [] for k in timed}
     for rep in range(reps):
         for name, (fn, _) in timed.items():
             if name == "mechanism" and rep >= 3:
                 continue  # the slow per-configuration solver: three repetitions are enough
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             fn()
             times[name].append(time.perf_counter() - t0)
+            cpu[name].append(time.process_time() - c0)
+    rates_cpu = {}
     for name, (_, m) in timed.items():
         rates[name], raw[name] = m / statistics.median(times[name]), times[name]
+        c = statistics.median(cpu[name])
+        rates_cpu[name] = m / c if c > 0 else None
     skipped.update(failed)
     base = rates.get("fourbar")
     ratios = {k: (base / v if base and v else None) for k, v in rates.items()}
+    base_cpu = rates_cpu.get("fourbar")
+    ratios_cpu = {k: (base_cpu / v if base_cpu and v else None) for k, v in rates_cpu.items()}
     return {
         "rates": {k: rates.get(k) for k in ("fourbar", "numpy_closed_form", "mechanism",
                                             "pylinkage")},
         "rates_extra": {"numpy_closed_form_unblocked": rates.get("numpy_closed_form_unblocked")},
         "fourbar_over": ratios,
+        "rates_cpu": {k: rates_cpu.get(k) for k in ("fourbar", "numpy_closed_form",
+                                                    "mechanism", "pylinkage")},
+        "fourbar_over_cpu": ratios_cpu,
         "configurations": sizes,
         "repetition_seconds": raw,
+        "repetition_cpu_seconds": cpu,
         "agreement_vs_closed_form": agree,
         "check_angles_deg": list(CHECK_DEG),
         "closed_form_checks": check_closed_form(),
@@ -973,12 +986,15 @@ def report_text(res: dict) -> str:
             lines.append(f"  {name:28s} theta4 {d['theta4_rad']:.1e} rad, theta4' "
                          f"{d['omega4_rel']:.1e}, theta4'' {d['alpha4_rel']:.1e} (relative)")
         lines.append("")
-        lines.append(f"{'kernel':28s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}")
+        lines.append(f"{'kernel':28s} {'configs/s':>12s} {'configs':>10s} {'fourbar / this':>15s}"
+                     f" {'(CPU)':>8s}")
         for name, r in {**k["rates"], **k["rates_extra"]}.items():
             ratio = k["fourbar_over"].get(name)
+            ratio_cpu = k.get("fourbar_over_cpu", {}).get(name)
             size = k["configurations"].get(name, "-")
             lines.append(f"{name:28s} {_fmt_rate(r):>12s} {size!s:>10s}"
-                         f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}")
+                         f" {('-' if ratio is None else f'{ratio:.3g}'):>15s}"
+                         f" {('-' if ratio_cpu is None else f'{ratio_cpu:.3g}'):>8s}")
         for name, why in k["skipped"].items():
             lines.append(f"  {name}: skipped: {why}")
     if "latency" in res:
@@ -1057,9 +1073,10 @@ def report_markdown(res: dict) -> str:
     k = res.get("kernel_details")
     if k:
         cf = k["fourbar_over"].get("numpy_closed_form")
-        rows.append(f"| 10^6 kernel, wall, interleaved{at('kernel')}: fourbar / numpy closed form "
-                    f"| {_ratio(cf)} ({_fmt_rate(k['rates']['fourbar'])} configurations/s) "
-                    "| >= 0.8 |")
+        cf_cpu = k.get("fourbar_over_cpu", {}).get("numpy_closed_form")
+        rows.append(f"| 10^6 kernel, interleaved{at('kernel')}: fourbar / numpy closed form, wall "
+                    f"(CPU) | {_ratio(cf)} ({_ratio(cf_cpu)}); "
+                    f"{_fmt_rate(k['rates']['fourbar'])} configurations/s | >= 0.8 |")
         for peer in ("pylinkage", "mechanism"):
             r = k["fourbar_over"].get(peer)
             if r is not None:
@@ -1156,7 +1173,10 @@ TARGETS = (
      ("latency", "sweep", "1000000", "numpy_over_fourbar"), ">=", 0.8),
     ("10^6 kernel: fourbar / numpy closed form rate (wall, round-robin)",
      ("kernel_details", "fourbar_over", "numpy_closed_form"), ">=", 0.8),
+    ("10^6 kernel: fourbar / numpy closed form rate (CPU, round-robin)",
+     ("kernel_details", "fourbar_over_cpu", "numpy_closed_form"), ">=", 0.8),
     ("cold strict build / warm strict build (wall)", ("site", "cold_over_warm"), "<=", 6.0),
+    ("cold strict build / warm strict build (CPU)", ("site", "cold_over_warm_cpu"), "<=", 6.0),
 )
 
 

@@ -129,3 +129,28 @@ def test_the_readme_table_is_printed_from_a_run(core, tmp_path):
     bad = subprocess.run([sys.executable, str(BENCH), "--markdown", str(tmp_path / "no.json")],
                          capture_output=True, text=True)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_kernel_reports_cpu_beside_wall(core):
+    """Issue 21: the kernel's ratios in CPU time beside the wall-clock ones (the machine is
+    shared: wall time also counts waiting for a core), from the same interleaved repetitions."""
+    k = core["kernel_details"]
+    assert set(k["repetition_cpu_seconds"]) == set(k["repetition_seconds"])
+    for name, cpu in k["repetition_cpu_seconds"].items():
+        assert len(cpu) == len(k["repetition_seconds"][name]) and all(c >= 0 for c in cpu)
+    assert k["rates_cpu"]["fourbar"] > 0 and k["rates_cpu"]["numpy_closed_form"] > 0
+    assert k["fourbar_over_cpu"]["fourbar"] == 1.0
+    names = [t["target"] for t in core["targets"]]
+    assert any("10^6 kernel" in n and "CPU" in n and "round-robin" in n for n in names)
+
+
+def test_the_cold_build_target_is_judged_in_cpu_too():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bench_mod", BENCH)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    got = {t["target"]: t["met"] for t in bench.targets(
+        {"site": {"cold_over_warm": 4.8, "cold_over_warm_cpu": 8.0}})}
+    assert got == {"cold strict build / warm strict build (wall)": True,
+                   "cold strict build / warm strict build (CPU)": False}

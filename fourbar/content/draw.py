@@ -196,6 +196,28 @@ def _seg_in_box(p: np.ndarray, q: np.ndarray, box: tuple[float, float, float, fl
     return float((t1 - t0) * np.hypot(*d))
 
 
+def _segs_in_box(p: np.ndarray, d: np.ndarray, length: np.ndarray,
+                 box: tuple[float, float, float, float]) -> np.ndarray:
+    """`_seg_in_box` for many segments at once (starts ``p``, directions ``d``, shape (n, 2),
+    and their lengths): the same clipping arithmetic, element by element, so the same values.
+    A segment is dropped when a parallel edge leaves it outside or its entry passes its exit
+    (the entry only grows and the exit only shrinks, so testing once at the end is the same
+    as testing after each edge)."""
+    x0, y0, x1, y1 = box
+    n = p.shape[0]
+    t0, t1 = np.zeros(n), np.ones(n)
+    out = np.zeros(n, dtype=bool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for pk, qk in ((-d[:, 0], p[:, 0] - x0), (d[:, 0], x1 - p[:, 0]),
+                       (-d[:, 1], p[:, 1] - y0), (d[:, 1], y1 - p[:, 1])):
+            out |= (pk == 0.0) & (qk < 0.0)
+            t = qk / pk
+            t0 = np.where(pk < 0.0, np.maximum(t0, t), t0)
+            t1 = np.where(pk > 0.0, np.minimum(t1, t), t1)
+    out |= t0 > t1
+    return np.where(out, 0.0, (t1 - t0) * length)
+
+
 def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
     w = min(a[2], b[2]) - max(a[0], b[0])
     h = min(a[3], b[3]) - max(a[1], b[1])
@@ -252,6 +274,10 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
     fb = ax.bbox if inside_axes else fig.bbox  # a plot keeps its labels off the axes
     placed: dict[int, tuple[float, float, float, float]] = {}
     cands = _candidates(radius)
+    # the segments as arrays, clipped against each candidate box in one go
+    seg_p = np.array([p for p, _ in segments], dtype=float).reshape(-1, 2)
+    seg_d = np.array([q - p for p, q in segments], dtype=float).reshape(-1, 2)
+    seg_len = np.hypot(seg_d[:, 0], seg_d[:, 1])
     for _round in range(2):
         for k, lab in enumerate(labels):
             placed.pop(k, None)
@@ -264,8 +290,8 @@ def place_labels(ax: Axes, labels: list[Annotation], radius: float = 6.0,
                 box = (e.x0 - pad, e.y0 - pad, e.x1 + pad, e.y1 + pad)
                 cost = pref
                 # any line through the label costs more than moving one ring further out
-                crossed = [_seg_in_box(p, q, box) for p, q in segments]
-                cost += sum(15.0 + ln for ln in crossed if ln > 0.0)
+                crossed = _segs_in_box(seg_p, seg_d, seg_len, box)
+                cost += sum((15.0 + crossed[crossed > 0.0]).tolist())
                 hits = [_overlap(box, b) for b in blocks]
                 cost += sum(3.0 * math.sqrt(h) + 20.0 for h in hits if h > 0.0)
                 hits = [_overlap(box, b) for b in placed.values()]

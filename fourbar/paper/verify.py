@@ -242,6 +242,26 @@ class _Checker:
                 pass
         return self._ev_exact(e, sub)
 
+    def _with_factors(self, pt, *exprs):
+        """The rational point ``pt`` (values of the expanded forms' symbols) extended to the
+        symbols of the compact ``exprs``: A1..D2 and A..D from the lengths (Eq. 5), exactly,
+        and any other symbol, one the expansion cancelled (so its value does not matter), 1."""
+        from fourbar.symbolic.symbols import FACTORS, PRODUCTS
+
+        sp = self.sp
+        sub = dict(pt)
+        need = set().union(*(e.free_symbols for e in exprs)) - {self.ns["pm"]}
+        lengths = set().union(*(v.free_symbols for v in FACTORS.values()))
+        for s in sorted(lengths - set(sub), key=lambda s: s.name):
+            sub[s] = sp.Integer(1)
+        for k, v in FACTORS.items():
+            sub.setdefault(k, v.xreplace(sub))
+        for k, v in PRODUCTS.items():
+            sub.setdefault(k, v.xreplace(sub))
+        for s in sorted(need - set(sub), key=lambda s: s.name):
+            sub[s] = sp.Integer(1)
+        return sub
+
     def _compiled(self, e):
         """(sorted free symbols, mpmath function) of ``e``, compiled once per expression."""
         memo = self.__dict__.setdefault("_lambdas", {})
@@ -264,9 +284,12 @@ class _Checker:
     def _same(self, p, d) -> bool:
         if isinstance(p, self.sp.Tuple) or isinstance(d, self.sp.Tuple):
             return len(p) == len(d) and all(self._same(x, y) for x, y in zip(p, d, strict=True))
-        p, d = self.expand_factors(p), self.expand_factors(d)
-        has_pm = self.ns["pm"] in p.free_symbols | d.free_symbols
-        for pt in self._points([p, d]):
+        # the points are drawn for the symbols of the expanded forms (A1..D2 written out in the
+        # lengths); the values are those of the compact forms at the same lengths
+        pe, de = self.expand_factors(p), self.expand_factors(d)
+        has_pm = self.ns["pm"] in pe.free_symbols | de.free_symbols
+        for pt in self._points([pe, de]):
+            pt = self._with_factors(pt, p, d)
             if has_pm:
                 pv = sorted((self._ev(p, pt, s) for s in (1, -1)), key=lambda z: (z.real, z.imag))
                 dv = sorted((self._ev(d, pt, s) for s in (1, -1)), key=lambda z: (z.real, z.imag))
@@ -282,9 +305,9 @@ class _Checker:
             return self._proportional(p, d)
 
     def _proportional(self, p, d) -> bool:
-        p, d = self.expand_factors(p), self.expand_factors(d)
         ratios = []
-        for pt in self._points([p, d]):
+        for pt in self._points([self.expand_factors(p), self.expand_factors(d)]):
+            pt = self._with_factors(pt, p, d)
             dv = self._ev(d, pt)
             if abs(dv) < 1e-30:
                 continue

@@ -88,7 +88,7 @@ def _p_plus_qc(p: float, q: float, c, s):
         return np.where(c > 0, (p + q) - q * (s * s) / (1.0 + c), (p - q) + q * (s * s) / (1.0 - c))
 
 
-def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None):
+def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None, d2min=None):
     """Apex X of the triangle on base P->Q with |XP| = r1, |XQ| = r2, on the given side
     (+1: left of P->Q). Returns its x, y and whether the triangle is flat (a toggle).
 
@@ -99,9 +99,13 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None):
     has g = 0 exactly; its apex still lies within FLAT_TOL of both circles.
     """
     dx = qx - px if dx is None else dx  # the caller's accurate base, if it has one
-    dy = qy - py
+    # Q on the x axis (qy the float 0) with the base's length given: dy = -py, and the
+    # products with it below are taken with py and the sign folded into the sum (exactly the
+    # same numbers: negation is exact), so no array is spent on it
+    neg_py = d2 is not None and qy.__class__ is float and qy == 0.0 and np.ndim(py) > 0
+    dy = None if neg_py else qy - py
     d2 = dx * dx + dy * dy if d2 is None else d2  # (or its squared length, if it has it)
-    if np.min(d2) <= (REL_TOL * scale) ** 2:  # a reduction, no boolean temporary
+    if (np.min(d2) if d2min is None else d2min) <= (REL_TOL * scale) ** 2:  # no temporary
         bad = np.flatnonzero(np.ravel(d2) <= (REL_TOL * scale) ** 2)
         err = SingularPoseError(
             "two joints coincide at this driving angle (the diagonal opposite the driver has "
@@ -140,13 +144,23 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None):
     g *= inv  # g of the docstring is side * this: the side picks the signs below (exactly)
     kx = k * dx
     kx += px
-    ky = np.multiply(k, dy, out=k)
-    ky += py
+    if neg_py:  # k dy + py = py - k py; -+ g dy = +- g py
+        ky = np.multiply(k, py, out=k)
+        ky = np.subtract(py, ky, out=ky)
+        if side > 0:
+            kx += g * py
+        else:
+            kx -= g * py
+    else:
+        ky = np.multiply(k, dy, out=k)
+        ky += py
+        if side > 0:
+            kx -= g * dy
+        else:
+            kx += g * dy
     if side > 0:
-        kx -= g * dy
         ky += np.multiply(g, dx, out=g)
     else:
-        kx += g * dy
         ky -= np.multiply(g, dx, out=g)
     return kx, ky, flat
 
@@ -166,10 +180,12 @@ def _points(a, th, driver: int, sigma: int):
         bx, by = a1 * c, a1 * s
         dx = a4 - bx
         d2 = dx * dx + by * by
-        if np.min(d2) < SHORT_BASE * scale * scale:
+        d2min = np.min(d2)
+        if d2min < SHORT_BASE * scale * scale:
             dx = _p_plus_qc(a4, -a1, c, s)
             d2 = dx * dx + by * by
-        cx, cy, toggle = _apex(bx, by, a2, a4, zero, a3, -sigma, scale, dx, d2)
+            d2min = np.min(d2)
+        cx, cy, toggle = _apex(bx, by, a2, a4, zero, a3, -sigma, scale, dx, d2, d2min)
         sides = (a1, a4)
     elif driver == 4:
         cx, cy = a4 + a3 * c, a3 * s

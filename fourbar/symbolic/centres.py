@@ -187,16 +187,31 @@ def branch_counts(pc: sp.Poly, f: sp.Expr, g: sp.Expr) -> dict[str, dict]:
     v4 = (-b +- sqrt(b^2 - 4 a c)) / (2 a) with the principal square root (one per assembly
     mode): for each branch, how many roots are real, non-real, and whether its non-real roots
     are closed under complex conjugation (so come in conjugate pairs)."""
+    import mpmath
+
     v1, v4 = V[0], V[3]
-    fq = sp.Poly(f, v4)
-    qa, qb, qc = (fq.coeff_monomial(v4**k) for k in (2, 1, 0))
+    # the coefficients of F and G in v4, as polynomials in v1 compiled once to mpmath (what
+    # substituting each root into F and G and building polynomials in v4 computed, 30 digits)
+    fq, gq = sp.Poly(f, v4), sp.Poly(g, v4)
+    f_co = [sp.lambdify(v1, c, modules="mpmath") for c in fq.all_coeffs()]
+    g_co = [sp.lambdify(v1, c, modules="mpmath") for c in gq.all_coeffs()]
+    qa, qb, qc = (sp.lambdify(v1, fq.coeff_monomial(v4**k), modules="mpmath") for k in (2, 1, 0))
     out: dict[str, list[complex]] = {"+": [], "-": []}
     for r in pc.nroots(n=30, maxsteps=200):
         z = complex(r)
-        fr = sp.Poly(f.subs(v1, r), v4)
-        gr = sp.Poly(g.subs(v1, r), v4)
-        w = min((complex(x) for x in fr.nroots(n=30)), key=lambda x: abs(complex(gr.eval(x))))
-        av, bv, cv = (complex(sp.N(e.subs(v1, r), 30)) for e in (qa, qb, qc))
+        with mpmath.workdps(30):
+            x = mpmath.mpc(*(mpmath.mpf(str(c)) for c in r.as_real_imag()))
+            fr = [mpmath.mpc(c(x)) for c in f_co]
+            gr = [mpmath.mpc(c(x)) for c in g_co]
+            try:
+                v4s = mpmath.polyroots(fr, maxsteps=50, cleanup=True, error=False,
+                                       extraprec=10 * (len(fr) - 1))
+            except mpmath.libmp.NoConvergence:
+                v4s = mpmath.polyroots(fr, maxsteps=50, cleanup=True, error=False,
+                                       extraprec=15 * (len(fr) - 1))
+            w = min((complex(y) for y in v4s),
+                    key=lambda y: abs(complex(mpmath.polyval(gr, mpmath.mpc(y)))))
+            av, bv, cv = (complex(c(x)) for c in (qa, qb, qc))
         root = (bv * bv - 4 * av * cv) ** 0.5
         plus = (-bv + root) / (2 * av)
         minus = (-bv - root) / (2 * av)

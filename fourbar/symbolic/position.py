@@ -245,7 +245,54 @@ def to_factored(coeff: sp.Expr) -> sp.Expr:
 @cache
 def io_factored() -> dict[tuple[int, int], sp.Expr]:
     """The six IO equations in A1..D2 form, content removed, first term positive.
-    Eq. (5) uses the products A, B, C, D."""
+    Eq. (5) uses the products A, B, C, D.
+
+    Kept in the package cache beside the derivations (same key: the derivation sources), so
+    that another process needing only these (a lecture's values while a cold build's
+    derivations run beside it) reads them instead of deriving them again; the entry is
+    checked by its hash and by parsing back to polynomials in the paper's symbols."""
+    from fourbar.symbolic import derivation_key
+    from fourbar.symbolic.cache import load, store
+
+    key = derivation_key()
+    got = load("io", key, validate=_valid_io)
+    if got is not None:
+        return _io_parse(got)
+    out = _io_factored_derived()
+    store("io", key, {f"{i},{j}": sp.sstr(e) for (i, j), e in sorted(out.items())})
+    return out
+
+
+_LOOP_ORDER = ((1, 4), (1, 2), (2, 3), (3, 4), (1, 3), (2, 4))
+
+
+def _valid_io(data) -> bool:
+    """The shape of a cached `io_factored` (a damaged entry is derived again)."""
+    if not (isinstance(data, dict) and set(data) == {f"{i},{j}" for i, j in IO_NUMBER}
+            and all(isinstance(v, str) for v in data.values())):
+        return False
+    try:
+        _io_parse(data)
+    except (sp.SympifyError, SyntaxError, TypeError, ValueError):
+        return False
+    return True
+
+
+def _io_parse(data: dict[str, str]) -> dict[tuple[int, int], sp.Expr]:
+    from fourbar.symbolic.symbols import NAMESPACE
+
+    out = {}
+    for k, text in data.items():
+        i, j = (int(x) for x in k.split(","))
+        e = sp.sympify(text, locals=dict(NAMESPACE))
+        if not e.free_symbols <= set(NAMESPACE.values()):
+            raise ValueError(f"IO polynomial {k} has unknown symbols")
+        out[(i, j)] = e
+    return {pair: out[pair] for pair in _LOOP_ORDER}  # the order loop_polynomials makes
+
+
+def _io_factored_derived() -> dict[tuple[int, int], sp.Expr]:
+    """`io_factored`, derived (see there)."""
     out = {}
     for pair, (p, _) in io_polynomials().items():
         gens = (V[pair[0] - 1], V[pair[1] - 1])

@@ -4,6 +4,8 @@ the critical-point equation (32) with its true degree.
 
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
 from fourbar.symbolic import render as L
@@ -80,6 +82,7 @@ def aronhold_kennedy(eq_id: str) -> Derived:
                    lhs, sign * p / (p + q), L.tagged(body, spec["number"]), steps)
 
 
+@cache
 def p13_rational() -> tuple[sp.Expr, sp.Expr]:
     """(N, D) with P13 = N / D: the x-axis crossing of the coupler line P12 P23 in v1, v4."""
     v1, v4 = V[0], V[3]

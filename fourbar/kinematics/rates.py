@@ -228,7 +228,7 @@ def _rates_block(a4: float, bx: NDArray, by: NDArray, cx: NDArray, cy: NDArray, 
     """`rates_from_rows` on one block of a sweep, written into ``om`` and ``al``: the same
     Cramer solution with the rows r1 = (-by, u, cy), r2 = (bx, v, w) (u = by - cy, v = cx - bx,
     w = a4 - cx) and e_d's zeros and signs worked out per driver, in place, so that a block
-    costs some 35 passes over its arrays instead of 60 (the speed of a long sweep is the
+    costs under 50 passes over its arrays instead of 60 (the speed of a long sweep is the
     number of passes, and the number of live temporaries, which must stay in cache). Agrees
     with `rates_from_rows` to rounding."""
     u, v, w = by - cy, cx - bx, a4 - cx

@@ -54,7 +54,17 @@ class Pose:
     alpha: list
     points: dict
     icv: dict = field(default_factory=dict)
-    dist: dict = field(default_factory=dict)
+    _dist: dict | None = field(default=None, repr=False, compare=False)
+    _dist_fn: Any = field(default=None, repr=False, compare=False)
+
+    @property
+    def dist(self) -> dict:
+        """Directed distances d_XY along each Aronhold-Kennedy line (computed on first use, at
+        the precision the pose was solved at: most poses of a scan never need them)."""
+        if self._dist is None:
+            self._dist = self._dist_fn() if self._dist_fn is not None else {}
+            self._dist_fn = None
+        return self._dist
 
     def v(self, i: int) -> Any:
         """v_i = tan(theta_i / 2)."""
@@ -194,12 +204,20 @@ def pose(a, theta1_deg, mode: str = "minus", omega1=1.0, alpha1=0.0,
     icv["P13"] = _intersect(pts["P12"], (cx - bx, cy - by), pts["P14"], (M.mpf(1), M.mpf(0)))
     icv["P24"] = _intersect(pts["P14"], (bx, by), pts["P34"], (cx - a4, cy))
     p.icv = icv
-    for _, ((pa, pb), names) in AK_LINES.items():
-        u = _unit_pos_x(pts[pa], pts[pb], M)
-        for n1 in names:
-            for n2 in names:
-                if n1 != n2 and icv[n1] is not None and icv[n2] is not None:
-                    p.dist[f"d_{n1}{n2}"] = _directed(icv[n1], icv[n2], u)
+    dps = mpmath.mp.dps
+
+    def distances() -> dict:
+        out = {}
+        with mpmath.workdps(dps):
+            for _, ((pa, pb), names) in AK_LINES.items():
+                u = _unit_pos_x(pts[pa], pts[pb], M)
+                for n1 in names:
+                    for n2 in names:
+                        if n1 != n2 and icv[n1] is not None and icv[n2] is not None:
+                            out[f"d_{n1}{n2}"] = _directed(icv[n1], icv[n2], u)
+        return out
+
+    p._dist_fn = distances
     return p
 
 

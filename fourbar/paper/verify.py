@@ -222,9 +222,55 @@ class _Checker:
         return pts
 
     def _ev(self, e, pt, pm=None):
+        """Value of ``e`` at the rational point ``pt`` (and branch ``pm``) as an mpmath complex
+        to at least 50 digits: the expression compiled once to mpmath (``lambdify``) and
+        evaluated at 60 digits from the exact rationals. Where that evaluation fails (a pole
+        hit exactly), exact substitution and ``N(., 50)`` decide, as they always did."""
         sub = dict(pt)
         if pm is not None:
             sub[self.ns["pm"]] = pm
+        mp = self.mp
+        with mp.workdps(60):
+            syms, f = self._compiled(e)
+            try:
+                args = [mp.mpf(sub[s].p) / sub[s].q if s in sub else None for s in syms]
+                if None not in args:
+                    z = mp.mpc(f(*args))
+                    if mp.isfinite(z.real) and mp.isfinite(z.imag):
+                        return z
+            except (ZeroDivisionError, ValueError, TypeError, AttributeError):
+                pass
+        return self._ev_exact(e, sub)
+
+    def _with_factors(self, pt, *exprs):
+        """The rational point ``pt`` (values of the expanded forms' symbols) extended to the
+        symbols of the compact ``exprs``: A1..D2 and A..D from the lengths (Eq. 5), exactly,
+        and any other symbol, one the expansion cancelled (so its value does not matter), 1."""
+        from fourbar.symbolic.symbols import FACTORS, PRODUCTS
+
+        sp = self.sp
+        sub = dict(pt)
+        need = set().union(*(e.free_symbols for e in exprs)) - {self.ns["pm"]}
+        lengths = set().union(*(v.free_symbols for v in FACTORS.values()))
+        for s in sorted(lengths - set(sub), key=lambda s: s.name):
+            sub[s] = sp.Integer(1)
+        for k, v in FACTORS.items():
+            sub.setdefault(k, v.xreplace(sub))
+        for k, v in PRODUCTS.items():
+            sub.setdefault(k, v.xreplace(sub))
+        for s in sorted(need - set(sub), key=lambda s: s.name):
+            sub[s] = sp.Integer(1)
+        return sub
+
+    def _compiled(self, e):
+        """(sorted free symbols, mpmath function) of ``e``, compiled once per expression."""
+        memo = self.__dict__.setdefault("_lambdas", {})
+        if e not in memo:
+            syms = sorted(e.free_symbols, key=lambda s: s.name)
+            memo[e] = (syms, self.sp.lambdify(syms, e, modules="mpmath"))
+        return memo[e]
+
+    def _ev_exact(self, e, sub):
         # keep all 50 digits (a Python complex would round to 16 and blunt the 1e-28 tests)
         re_, im_ = self.sp.N(e.subs(sub), 50).as_real_imag()
         with self.mp.workdps(60):
@@ -238,9 +284,12 @@ class _Checker:
     def _same(self, p, d) -> bool:
         if isinstance(p, self.sp.Tuple) or isinstance(d, self.sp.Tuple):
             return len(p) == len(d) and all(self._same(x, y) for x, y in zip(p, d, strict=True))
-        p, d = self.expand_factors(p), self.expand_factors(d)
-        has_pm = self.ns["pm"] in p.free_symbols | d.free_symbols
-        for pt in self._points([p, d]):
+        # the points are drawn for the symbols of the expanded forms (A1..D2 written out in the
+        # lengths); the values are those of the compact forms at the same lengths
+        pe, de = self.expand_factors(p), self.expand_factors(d)
+        has_pm = self.ns["pm"] in pe.free_symbols | de.free_symbols
+        for pt in self._points([pe, de]):
+            pt = self._with_factors(pt, p, d)
             if has_pm:
                 pv = sorted((self._ev(p, pt, s) for s in (1, -1)), key=lambda z: (z.real, z.imag))
                 dv = sorted((self._ev(d, pt, s) for s in (1, -1)), key=lambda z: (z.real, z.imag))
@@ -256,9 +305,9 @@ class _Checker:
             return self._proportional(p, d)
 
     def _proportional(self, p, d) -> bool:
-        p, d = self.expand_factors(p), self.expand_factors(d)
         ratios = []
-        for pt in self._points([p, d]):
+        for pt in self._points([self.expand_factors(p), self.expand_factors(d)]):
+            pt = self._with_factors(pt, p, d)
             dv = self._ev(d, pt)
             if abs(dv) < 1e-30:
                 continue

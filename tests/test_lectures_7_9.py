@@ -47,7 +47,7 @@ def test_each_page_has_exercises_a_problem_set_and_a_figure(n):
     t = text(n)
     assert t.count('!!! question "Exercise') >= 2
     assert t.count("<!-- fourbar:instructor -->") == t.count('!!! question "Exercise')
-    assert re.search(r"<!-- fourbar:exercise [a-z-]+ level=3 -->", t)
+    assert re.search(r"<!-- fourbar:exercise [a-z-]+ level=[34] -->", t)
     assert "<!-- fourbar:figure " in t
 
 

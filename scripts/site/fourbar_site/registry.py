@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
-from . import pack, providers, render, tables, values
+from . import pack, practice_block, providers, render, tables, values
 from .errors import SiteError
 
 if TYPE_CHECKING:
@@ -192,6 +192,8 @@ KINDS: dict[str, Kind] = {k.name: k for k in (
     Kind("exercise", True, EXERCISE, anchor=lambda a: f"exercise-{exercise_args(a)[0]}",
          compute=_exercise, by_edition=True),
     Kind("coursepack", True, re.compile(r"^$"), place=_coursepack),
+    Kind("practice", True, practice_block.PATTERN, anchor=practice_block.anchor,
+         place=practice_block.place),
     Kind("instructor", True, re.compile(r"^$"), place=_no_render),
     Kind("end", True, re.compile(r"^(?:instructor)?$"), place=_no_render),
 )}

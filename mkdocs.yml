@@ -51,6 +51,7 @@ nav:
       - instructors/index.md
       - Writing lectures: instructors/writing.md
       - Assignments and problem sets: instructors/assignments.md
+      - Practice sets: instructors/practice.md
       - "LMS route 1: keyed sheets": instructors/lms-keyed.md
       - "LMS route 2: a Moodle pool": instructors/lms-pool.md
       - PrairieLearn questions: instructors/lms-prairielearn.md

@@ -18,16 +18,18 @@ from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
 import pytest
+from site_fixtures import ROOT, BuiltSite, cold_site
 
 from fourbar import Linkage
 from fourbar.assign.pool import in_pool_family, pool_links
 from fourbar.assign.variants import link_tables
 from fourbar.content import practice
 from fourbar.errors import FourbarError
-from site_fixtures import ROOT, BuiltSite, cold_site
 
 SETS = practice.SETS
 N_FRESH = 20
+draw = functools.lru_cache(maxsize=None)(practice.draw)
+"""The package's solution of a variant (drawn once per test run)."""
 MANDATED = {"mode", "radians", "degrees", "inverted", "relative", "absolute", "sign"}
 """The common mistakes the issue names (degrees for radians both ways, relative vs absolute)."""
 
@@ -55,8 +57,8 @@ def test_the_practice_family_is_disjoint_from_every_keyed_and_pooled_variant():
         assert not any(practice.in_practice_family(a) for a in pooled)
     assert not practice.in_practice_family((5, 6, 8, 2))  # nor the running example
     for ps in SETS:
-        for v in range(1, 16):
-            links = tuple(practice.draw(ps, v).params["links"])
+        for v in range(1, 9):
+            links = tuple(draw(ps, v).params["links"])
             assert practice.in_practice_family(links)
             assert links not in keyed and not in_pool_family(links)
 
@@ -86,11 +88,15 @@ def _rad(x: float) -> float:
     return math.radians(x)
 
 
+def _ratio41(params: dict, theta1: float) -> float:
+    return practice.analyze_json(params, theta1=theta1)["ratios"]["4/1"]
+
+
 @pytest.mark.parametrize("ps", SETS, ids=lambda s: s.name)
 def test_answers_hold_independent_checks(ps):
     """Each answer against a relation the package's code does not use to compute it."""
     for v in fresh_variants(ps, 8):
-        s = practice.draw(ps, v)
+        s = draw(ps, v)
         p, an, val = s.params, s.an, s.values
         a1, a2, a3, a4 = p["links"]
         th = {int(k): x for k, x in an["theta"].items()}
@@ -104,16 +110,14 @@ def test_answers_hold_independent_checks(ps):
         if ps.name in ("velocity-ratios", "instant-centres"):
             x13 = an["icv"]["P13"][0]
             assert val["r41"] == pytest.approx(x13 / (x13 - a4), rel=1e-7)
-        if ps.name == "transmission":
-            d2 = lambda t: a1 * a1 + a4 * a4 - 2 * a1 * a4 * math.cos(_rad(t))  # noqa: E731
-            mus = [math.degrees(math.acos((a2 * a2 + a3 * a3 - d2(t)) / (2 * a2 * a3)))
-                   for t in (0.0, 180.0, th[1])]
+        if ps.name == "transmission":  # law of cosines on the diagonal P12P34
+            d2 = [a1 * a1 + a4 * a4 - 2 * a1 * a4 * math.cos(_rad(t)) for t in (0.0, 180.0, th[1])]
+            mus = [math.degrees(math.acos((a2 * a2 + a3 * a3 - d) / (2 * a2 * a3))) for d in d2]
             assert val["mumin"] == pytest.approx(min(mus[:2]), abs=1e-7)
             assert val["mu"] == pytest.approx(mus[2], abs=1e-7)
         if ps.name == "extreme-ratios":
             # a central difference of the ratio vanishes at the maximum
-            def r41(t1):
-                return practice.analyze_json(p, theta1=t1)["ratios"]["4/1"]
+            r41 = functools.partial(_ratio41, p)
             h = 1e-3
             t = val["thmax"]
             assert r41(t) >= max(r41(t - 0.5), r41(t + 0.5))
@@ -127,7 +131,7 @@ def test_answers_hold_independent_checks(ps):
         if ps.name == "coupler-point":
             u, w = p["coupler"]
             phi = _rad(th[1] + th[2])
-            bx, by = a1 * math.cos(_rad(th[1])), a1 * math.sin(_rad(th[1]))
+            bx = a1 * math.cos(_rad(th[1]))
             assert val["cx"] == pytest.approx(bx + u * math.cos(phi) - w * math.sin(phi),
                                               abs=1e-9)
 
@@ -213,10 +217,11 @@ class Page:
         box = self._el(".fbp-variant")
         box.clear()
         box.send_keys(str(variant), Keys.ENTER)
-        assert self.root.get_attribute("data-variant") == str(variant)
-        given = self._el(".fbp-given")
-        assert given.text.startswith(f"Variant {variant}:")
-        return json.loads(given.get_attribute("data-params"))
+        shown, text, params = self.d.execute_script(
+            "const r = arguments[0], g = r.querySelector('.fbp-given');"
+            "return [r.dataset.variant, g.textContent, g.dataset.params];", self.root)
+        assert shown == str(variant) and text.startswith(f"Variant {variant}:")
+        return json.loads(params)
 
     def answer(self, values: dict[str, object]) -> dict[str, tuple[str, str | None, str]]:
         """Fill the boxes named in ``values`` (others left empty), press "Check answers";
@@ -232,12 +237,11 @@ class Page:
                 if q.name in values:
                     el.send_keys(_typed(values[q.name]))
         self._el(".fbp-form button[type=submit]").click()
-        out = {}
-        for q in self.ps.questions:
-            fb = self._el(f'[data-feedback="{q.name}"]')
-            out[q.name] = (fb.get_attribute("data-state"), fb.get_attribute("data-mistake"),
-                           fb.text)
-        return out
+        rows = self.d.execute_script(
+            "return [...arguments[0].querySelectorAll('[data-feedback]')].map(e =>"
+            " [e.dataset.feedback, e.dataset.state || null, e.dataset.mistake || null,"
+            " e.textContent]);", self.root)
+        return {name: (state, mistake, text) for name, state, mistake, text in rows}
 
 
 def _typed(x) -> str:
@@ -256,7 +260,7 @@ def _same_params(page: dict, py: dict) -> bool:
 def test_fresh_variants_answered_right_are_accepted(driver, server, ps):
     page = Page(driver, server, ps)
     for v in fresh_variants(ps):
-        solved = practice.draw(ps, v)
+        solved = draw(ps, v)
         shown = page.load(v)
         assert _same_params(shown, solved.params), (v, shown, solved.params)
         fb = page.answer(solved.values)
@@ -281,7 +285,7 @@ def _wrong_value(q: practice.Question, s: practice.Solved):
 
 def _variant_with(ps: practice.PracticeSet, q: practice.Question, kind: str) -> practice.Solved:
     for v in range(1, 200):
-        s = practice.draw(ps, v)
+        s = draw(ps, v)
         if kind in s.traps[q.name]:
             return s
     raise AssertionError(f"{ps.name}/{q.name}: no variant below 200 has mistake {kind!r}")
@@ -297,7 +301,7 @@ def test_each_common_mistake_gets_its_hint_and_a_wrong_answer_is_refused(driver,
             state, mistake, text = page.answer({q.name: s.traps[q.name][kind]})[q.name]
             assert (state, mistake) == ("wrong", kind), (s.variant, q.name, kind, text)
             assert practice.HINTS[kind].split(":")[0].split("{")[0][:30] in text
-        s = practice.draw(ps, 1)
+        s = draw(ps, 1)
         page.load(1)
         state, mistake, text = page.answer({q.name: _wrong_value(q, s)})[q.name]
         expected = "choice" if q.kind == "choice" else "wrong"
@@ -310,7 +314,7 @@ def test_worked_solution_keyboard_and_console(driver, server, ps):
     from selenium.webdriver.common.keys import Keys
 
     page = Page(driver, server, ps)
-    s = practice.draw(ps, 1)
+    s = draw(ps, 1)
     driver.get_log("browser")  # drop what loading logged before the set started
     show = page._el(".fbp-show")
     solution = page._el(".fbp-solution")

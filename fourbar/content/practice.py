@@ -244,7 +244,8 @@ def _imul(a: int, b: int) -> int:
 
 
 class Rng:
-    """mulberry32, bit for bit as in the page (``Math.imul`` and ``>>>`` on 32-bit words)."""
+    """mulberry32, bit for bit as in the page (``Math.imul`` and unsigned shifts on 32-bit
+    words)."""
 
     def __init__(self, seed: int):
         self.state = seed & _M32
@@ -369,9 +370,9 @@ class Solved:
     variant: int = 0
     """The variant number it was drawn for (set by `draw`)."""
 
-    def __init__(self, ps: PracticeSet, params: dict):
+    def __init__(self, ps: PracticeSet, params: dict, an: dict | None = None):
         self.ps, self.params = ps, params
-        self.an = analyze_json(params)
+        self.an = analyze_json(params) if an is None else an
         self.ao = analyze_json(params, mode=other(params["mode"]))
         raw_values, raw_traps = _SOLVERS[ps.name](self)
         self.values: dict[str, float | str] = raw_values
@@ -412,6 +413,16 @@ def keep_traps(q: Question, value, raw: dict[str, float]) -> dict[str, float]:
             continue
         kept[kind] = t
     return kept
+
+
+def _in_range(params: dict) -> bool:
+    """False when theta1 lies outside the input's range of motion: a shortcut only (the
+    analysis would fail there, and a pose at a limit is flagged), so the page need not take it."""
+    from fourbar import Linkage
+
+    rom = Linkage(*params["links"]).range_of_motion(1)
+    t1 = params["theta1"]
+    return rom is None or any(lo < t1 + k * 360.0 < hi for lo, hi in rom for k in (-1, 0, 1))
 
 
 def _pose_ok(an: dict) -> bool:
@@ -607,13 +618,13 @@ def draw(ps: PracticeSet | str, variant: int) -> Solved:
     rng = Rng(seed_of(ps, variant))
     for _ in range(MAX_DRAWS):
         params = _draw_givens(ps, rng)
-        if params is None:
+        if params is None or not _in_range(params):
             continue
         try:
             an = analyze_json(params)
             if not _pose_ok(an):
                 continue
-            s = Solved(ps, params)
+            s = Solved(ps, params, an)
         except FourbarError:
             continue
         if s.ok():

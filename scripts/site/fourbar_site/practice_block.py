@@ -52,7 +52,8 @@ def html_block(name: str, page: str) -> str:
     rows = []
     for q in ps.questions:
         qid = f"{uid}-{q.name}"
-        label = f'<label for="{qid}">{h(q.label)} <span class="fbp-rule">({h(q.rule())})</span></label>'
+        rule = f'<span class="fbp-rule">({h(q.rule())})</span>'
+        label = f'<label for="{qid}">{h(q.label)} {rule}</label>'
         if q.kind == "choice":
             opts = "".join(f'<option value="{h(k)}">{h(k)}</option>' for k in practice.DRAWABLE)
             box = (f'<select class="fbp-answer" id="{qid}" data-q="{h(q.name)}" '

@@ -77,14 +77,14 @@ def html_block(name: str, page: str) -> str:
         f'<label for="{uid}-variant">Variant number</label> ',
         f'<input class="fbp-variant" id="{uid}-variant" type="text" inputmode="numeric" '
         'value="1" size="7" autocomplete="off"> ',
-        '<button type="submit" class="md-button">Show this variant</button> ',
-        '<button type="button" class="fbp-new md-button">New problem</button></form>',
+        '<button type="submit" class="fbp-button">Show this variant</button> ',
+        '<button type="button" class="fbp-new fbp-button">New problem</button></form>',
         '<p class="fbp-given" aria-live="polite"></p>',
         '<form class="fbp-form">', *rows,
-        '<button type="submit" class="md-button md-button--primary">Check answers</button>'
+        '<button type="submit" class="fbp-button fbp-primary">Check answers</button>'
         "</form>",
         '<p class="fbp-status" role="status"></p>',
-        '<button type="button" class="fbp-show md-button" aria-expanded="false">'
+        '<button type="button" class="fbp-show fbp-button" aria-expanded="false">'
         "Show the worked solution</button>",
         '<div class="fbp-solution" hidden></div>',
         "</div>",

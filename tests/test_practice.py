@@ -10,8 +10,11 @@ right answers, name each common mistake and refuse a wrong answer.
 from __future__ import annotations
 
 import functools
+import json
 import math
 import random
+import shutil
+import subprocess
 import threading
 from collections.abc import Iterator
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -45,6 +48,55 @@ def fresh_variants(ps: practice.PracticeSet, n: int = N_FRESH) -> list[int]:
 
 def test_the_generated_constants_are_current():
     assert practice.check(ROOT) is None
+
+
+def test_a_stale_copy_is_refused(tmp_path):
+    assert "missing" in practice.check(tmp_path)
+    target = tmp_path / practice.TARGET
+    target.parent.mkdir(parents=True)
+    target.write_text(practice.generate().replace('"salt": 303', '"salt": 304'), "utf-8")
+    assert "stale" in practice.check(tmp_path)
+    assert practice.main(["--check", str(tmp_path)]) == 1
+    practice.main([str(tmp_path)])
+    assert practice.check(tmp_path) is None
+
+
+NODE = shutil.which("node")
+RUNNER = """
+globalThis.window = globalThis;
+globalThis.document = {readyState: "complete", querySelectorAll: () => []};
+for (const f of process.argv.slice(1)) require(f);
+const job = JSON.parse(require('fs').readFileSync(0, 'utf8'));
+const out = job.map(([name, v]) => {
+  const c = window.FourbarPractice.draw(name, v);
+  return c && {p: c.p, values: c.values, traps: c.traps};
+});
+process.stdout.write(JSON.stringify(out));
+"""
+
+
+@pytest.mark.skipif(NODE is None, reason="node is not installed")
+def test_the_page_script_draws_and_solves_as_the_package():
+    """The page's generator and answers (node running practice.js on the generated kernel)
+    against the package's, 40 variants per set: the same givens, the same answers to 1e-8,
+    the same mistakes recognised."""
+    files = [ROOT / "docs/assets/explorer/fourbar-kernel.js", ROOT / practice.TARGET,
+             ROOT / "docs/assets/practice/practice.js"]
+    job = [(ps.name, v) for ps in SETS for v in range(1, 41)]
+    proc = subprocess.run([NODE, "-e", RUNNER, *map(str, files)], input=json.dumps(job),
+                          capture_output=True, text=True, check=True, timeout=600)
+    for (name, v), page in zip(job, json.loads(proc.stdout), strict=True):
+        ps, py = practice.BY_NAME[name], draw(name, v)
+        assert page is not None and _same_params(page["p"], py.params), (name, v)
+        for q in ps.questions:
+            want, got = py.values[q.name], page["values"][q.name]
+            if q.kind == "choice":
+                assert got == want
+            else:
+                assert practice.distance(q, got, want) <= 1e-8 * max(1.0, abs(want)), (name, v)
+            assert set(page["traps"][q.name]) == set(py.traps[q.name]), (name, v, q.name)
+            for kind, t in py.traps[q.name].items():
+                assert abs(page["traps"][q.name][kind] - t) <= 1e-7 * max(1.0, abs(t))
 
 
 def test_the_practice_family_is_disjoint_from_every_keyed_and_pooled_variant():

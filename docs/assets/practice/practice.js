@@ -95,12 +95,11 @@
             v: [-w1 * b[1] - phi2dot * oy, w1 * b[0] + phi2dot * ox]};
   }
 
-  function jerk4(p, r, mode) {  // θ⃛4 = θ̇1 dθ̈4/dθ1 at constant θ̇1 (central difference)
+  function jerk4(p, r, mode) {  // θ⃛4 = θ̇1 dθ̈4/dθ1 at constant θ̇1 (five-point difference)
     if (r.jerk) return r.jerk["4"];
-    var h = 1e-4 / RAD;  // 1e-4 rad, in degrees
-    var up = analyze(p, mode, p.theta1 + h).alpha["4"];
-    var down = analyze(p, mode, p.theta1 - h).alpha["4"];
-    return r.omega["1"] * (up - down) / (2e-4);
+    var h = 1e-3;  // radians
+    var at = function (k) { return analyze(p, mode, p.theta1 + k * h / RAD).alpha["4"]; };
+    return r.omega["1"] * (at(-2) - 8 * at(-1) + 8 * at(1) - at(2)) / (12 * h);
   }
 
   function modeExtremes(ext, mode) {

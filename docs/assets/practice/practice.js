@@ -252,7 +252,10 @@
   }
 
   // -- formatting and the worked solutions ---------------------------------------------------
-  function f(x, nd) { return (Math.abs(x) < 5e-13 ? 0 : x).toFixed(nd === undefined ? 4 : nd); }
+  function f(x, nd) {  // a number to 4 places (a centre at infinity prints as ∞)
+    if (x === null || x === undefined || !isFinite(x)) return "∞";
+    return (Math.abs(x) < 5e-13 ? 0 : x).toFixed(nd === undefined ? 4 : nd);
+  }
   function len(x) { return String(Math.round(x * 10) / 10); }
   var SUB = {"1": "₁", "2": "₂", "3": "₃", "4": "₄"};
 

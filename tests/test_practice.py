@@ -188,6 +188,19 @@ def test_answers_hold_independent_checks(ps):
                                               abs=1e-9)
 
 
+def test_one_exercises_section_per_lecture_holding_its_practice_set():
+    assert len({ps.salt for ps in SETS}) == len(SETS)
+    lectures = sorted((ROOT / "lectures").glob("0*.md"))
+    assert [p.stem for p in lectures] == [ps.lecture for ps in SETS]  # lecture order
+    for ps, path in zip(SETS, lectures, strict=True):
+        text = path.read_text(encoding="utf-8")
+        assert text.count("\n## Exercises\n") == 1
+        tail = text[text.index("\n## Exercises\n"):]
+        assert f"<!-- fourbar:practice {ps.name} -->" in tail
+        assert "\n## " not in tail[1:]  # the last section: practice sits inside it
+        assert "\n### Exercise:" not in text and " level=3 -->" not in tail
+
+
 def test_every_set_recognises_the_issue_s_mistakes_somewhere():
     declared = {t for ps in SETS for q in ps.questions for t in q.traps}
     assert MANDATED <= declared

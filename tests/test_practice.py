@@ -31,8 +31,12 @@ from fourbar.errors import FourbarError
 
 SETS = practice.SETS
 N_FRESH = 20
-draw = functools.lru_cache(maxsize=None)(practice.draw)
-"""The package's solution of a variant (drawn once per test run)."""
+_draw = functools.lru_cache(maxsize=None)(practice.draw)
+
+
+def draw(ps: practice.PracticeSet | str, variant: int) -> practice.Solved:
+    """The package's solution of a variant (drawn once per test run)."""
+    return _draw(ps if isinstance(ps, str) else ps.name, variant)
 MANDATED = {"mode", "radians", "degrees", "inverted", "relative", "absolute", "sign"}
 """The common mistakes the issue names (degrees for radians both ways, relative vs absolute)."""
 

@@ -105,9 +105,8 @@ def linkcheck(site: Path) -> tuple[list[dict], str]:
 
 @pytest.mark.skipif(os.environ.get("FOURBAR_LINKCHECK") != "1",
                     reason="opt-in (FOURBAR_LINKCHECK=1): LinkChecker fetches a page again for "
-                           "every fragment linked to it, over 7 minutes per edition on a 2-core "
-                           "machine; the project's own check_site checks links and fragments "
-                           "on every run")
+                           "every fragment linked to it, over 30 minutes per edition on a loaded "
+                           "2-core machine; lychee checks every link and fragment on every run")
 @pytest.mark.parametrize("edition", ["public", "instructor"])
 def test_no_broken_link_or_fragment(edition, request):
     site: BuiltSite = request.getfixturevalue(

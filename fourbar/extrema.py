@@ -188,12 +188,19 @@ class ModeExtrema(_Record):
     absent from the JSON shape
     """
     jerk4_extrema: tuple[Jerk4Extremum, ...] | None = None
+    coupler_speed_extrema: tuple | None = None
+    """the coupler point's speed extremes (`fourbar.coupler_extrema`), when a coupler point
+    was given with ``beyond=True``; else None and absent from the JSON shape"""
+    coupler_accel_extrema: tuple | None = None
+    coupler_flags: tuple[str, ...] | None = None
 
     @property
     def _KEYS(self) -> tuple[str, ...]:  # type: ignore[override]
         base = ("mode", "ratio_extrema", "unit_ratio", "alpha4_extrema", "notes",
                 "constant_ratio")
-        return base + tuple(k for k in ("transmission_extrema", "jerk4_extrema")
+        return base + tuple(k for k in ("transmission_extrema", "jerk4_extrema",
+                                        "coupler_speed_extrema", "coupler_accel_extrema",
+                                        "coupler_flags")
                             if getattr(self, k) is not None)
 
     def _unique(self, items: tuple, kind: str, what: str):
@@ -676,10 +683,13 @@ def _constant_branch(lk: Linkage, seg: _Segment) -> ConstantRatio | None:
 # ---------------------------------------------------------------------------------------------
 
 
-def _mode_roots(lk: Linkage, sigma: int, conds: tuple[_Condition, ...]):
+def _mode_roots(lk: Linkage, sigma: int, conds: tuple[_Condition, ...],
+                fr: _Freudenstein | None = None):
     """{condition key: sorted (theta1, theta4) (radians, theta1 in (-pi, pi])} of the sign
-    changes of g along mode sigma, and the constant-ratio stretches. ``lk`` has unit size."""
-    fr, br = _Freudenstein(lk), _Branch(lk)
+    changes of g along mode sigma, and the constant-ratio stretches. ``lk`` has unit size;
+    ``fr`` may be a subclass of `_Freudenstein` with more conditions (the coupler point's,
+    `fourbar.coupler_extrema`)."""
+    fr, br = fr or _Freudenstein(lk), _Branch(lk)
     segs, constant = [], []
     for seg in _segments(lk, sigma):
         c = _constant_branch(lk, seg)
@@ -1018,7 +1028,8 @@ def jerk4_extrema(linkage: Linkage, mode: object = "minus", omega1: float = 1.0,
     return list(r.jerk4)
 
 
-def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False) -> Extrema:
+def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False,
+            coupler: tuple[float, float] | None = None) -> Extrema:
     """Extreme velocity ratios, unit-ratio poses and extremes of thetaddot4 at constant thetadot1,
     in both assembly modes ([`ratio_extrema`][fourbar.extrema.ratio_extrema],
     [`unit_ratio_poses`][fourbar.extrema.unit_ratio_poses],
@@ -1034,6 +1045,11 @@ def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False) -> Extr
         ([`transmission_extrema`][fourbar.extrema.transmission_extrema]) and of the output jerk
         ([`jerk4_extrema`][fourbar.extrema.jerk4_extrema]), as ``transmission_extrema`` and
         ``jerk4_extrema`` of each mode (issue 20; ``fourbar extrema`` asks for them).
+    coupler : (u, v) or None
+        With ``beyond``, a point in the coupler's frame (origin P12, x axis towards P23):
+        each mode also gets ``coupler_speed_extrema``, ``coupler_accel_extrema`` and
+        ``coupler_flags``, the certified extremes of its speed and acceleration magnitude
+        ([`coupler_extrema`][fourbar.coupler_extrema.coupler_extrema]).
 
     Returns
     -------
@@ -1058,6 +1074,10 @@ def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False) -> Extr
     """
     w = _check_omega(omega1)
     kind = special(linkage)
+    if coupler is not None and beyond:
+        from fourbar.coupler_extrema import check_point, coupler_extrema
+
+        coupler = check_point(linkage, *coupler)
     modes = []
     for mode in MODES:
         r = _solve_mode(linkage, mode_sign(mode), w, CONDITIONS + ((JERK4,) if beyond else ()))
@@ -1074,6 +1094,10 @@ def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False) -> Extr
             notes.append("change-point linkage: the two modes cross at the flat pose(s), "
                          "theta1 = 0 or 180 deg, where each mode passes to the other branch")
         more = (tuple(transmission_extrema(linkage, mode)), r.jerk4) if beyond else (None, None)
+        if coupler is not None and beyond:
+            ce = coupler_extrema(linkage, *coupler, mode, w)
+            more += (ce.speed, ce.accel, ce.flags)
+            notes += ce.notes
         modes.append(ModeExtrema(mode, r.ratio, r.unit, r.alpha4, tuple(notes) + r.notes,
                                  r.constant, *more))
     return Extrema(linkage, w, tuple(modes), kind)

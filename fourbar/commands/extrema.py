@@ -19,7 +19,19 @@ derivative of theta4) and of the transmission angle mu (the angle at P23 between
 output link: its extremes are at theta1 = 0 and 180 deg, where d(cos mu)/dtheta1 ~ v1 vanishes,
 and at the ends of a rocker input's range, where mu = 0 or 180 deg). Parallelograms, kites and
 rhombi have branches on which the ratio is constant: those stretches are reported instead of
-extremes. Angles in degrees in (-180, 180]; a dot is a time derivative."""
+extremes. Angles in degrees in (-180, 180]; a dot is a time derivative.
+
+With --coupler U V (the point at U, V in the coupler's frame: origin P12, x axis from P12
+towards P23) each mode also gets the extremes of that point's speed |v| and acceleration
+magnitude |a| at the constant input rate, as certified roots too: in the half-angle of
+theta1 the stationary points of |v|^2 and |a|^2 are the roots of one polynomial each, the
+resultant that eliminates the output's half-angle (JSON: coupler_speed_extrema
+[{"theta1", "speed", "kind"}] and coupler_accel_extrema [{"theta1", "accel", "kind"}] per
+mode, lengths per second and per second squared). Their flags, per mode (coupler_flags):
+"dead-centre" (a rocker input: towards the ends of its range the speed and acceleration
+grow without bound, so the listed extremes are the interior ones), "constant" (the point is
+P12, or a parallelogram or folded kite branch: constant speed there, no extremes) and
+"change-point" (stationary points at the flat pose are left out)."""
 
 
 def _num(x: float) -> str:
@@ -33,19 +45,25 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="extreme velocity ratios and output accelerations (Tables II-IV)",
         description=HELP,
         epilog="example:\n  fourbar extrema 5 6 8 2 --omega1 10      the paper's Tables III "
-               "and IV, and the jerk and transmission extremes",
+               "and IV, and the jerk and transmission extremes\n"
+               "  fourbar extrema 5 6 8 2 --omega1 10 --coupler 3 1   and a coupler point's "
+               "extreme speeds and accelerations",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_links(p)
     p.add_argument("--omega1", type=finite, default=1.0, metavar="W",
                    help="constant input rate thetadot1 in rad/s (default 1)")
+    p.add_argument("--coupler", type=finite, nargs=2, metavar=("U", "V"),
+                   help="also the extremes of this coupler point's speed and acceleration: U "
+                        "along P12->P23 from P12, V to its left (lengths)")
     p.add_argument("--json", action="store_true", help="print one JSON object (for scripts)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     lk = Linkage(args.a1, args.a2, args.a3, args.a4)
-    ex = extrema(lk, args.omega1, beyond=True).to_dict()
+    coupler = getattr(args, "coupler", None)
+    ex = extrema(lk, args.omega1, beyond=True, coupler=coupler).to_dict()
     if args.json:
         dump(ex)
         return 0
@@ -86,6 +104,19 @@ def run(args: argparse.Namespace) -> int:
                 continue
             print(f"    theta1 = {e['theta1']:10.4f}  mu = {e['transmission']:8.4f} deg "
                   f"({e['kind']}, {e['at']})")
+        if "coupler_speed_extrema" in m:
+            u, v = coupler
+            flags = f" (flags: {', '.join(m['coupler_flags'])})" if m["coupler_flags"] else ""
+            print(f"  coupler point ({u:g}, {v:g}): extreme speeds |v| and accelerations |a|"
+                  f"{flags}:")
+            for key, name, sym, unit in (("coupler_speed_extrema", "speed", "|v|", "/s"),
+                                         ("coupler_accel_extrema", "accel", "|a|", "/s^2")):
+                for e in m[key] or [None]:
+                    if e is None:
+                        print(f"    {name}: none")
+                        continue
+                    print(f"    theta1 = {e['theta1']:10.4f}  {sym} = "
+                          f"{_num(e[name]):>10}{unit} ({e['kind']})")
         for c in m["constant_ratio"]:
             print(f"  theta1 in ({c['theta1_from']:g}, {c['theta1_to']:g}): {c['branch']} branch,"
                   f" thetadot4/thetadot1 = {c['ratio']:g} identically")

@@ -15,6 +15,7 @@ import sympy as sp
 
 from fourbar import Linkage, analyze
 from fourbar.coupler_curve import coupler_curve, implicit_equation
+from fourbar.coupler_extrema import ACCEL, SPEED, coupler_extrema
 from fourbar.kinematics import pose_extras
 
 TABLE1_LENGTHS = (5.0, 6.0, 8.0, 2.0)
@@ -156,33 +157,21 @@ def _cusp_values() -> dict[str, Any]:
 
 
 def _speed_extremes() -> dict[str, Any]:
-    """The running point's speed over a cycle at constant omega1: sampled every 0.5 deg and
-    refined by golden-section search (not certified roots: the lecture says so)."""
-    lk = Linkage(*TABLE1_LENGTHS)
-
-    def speed(t: float) -> float:
-        return math.hypot(*pose_extras(lk, t, omega=OMEGA1, coupler=POINT).coupler.v)
-
-    def refine(a: float, b: float, sign: float) -> float:
-        g = (math.sqrt(5) - 1) / 2
-        c, d = b - g * (b - a), a + g * (b - a)
-        for _ in range(80):
-            if sign * speed(c) > sign * speed(d):
-                b, d = d, c
-                c = b - g * (b - a)
-            else:
-                a, c = c, d
-                d = a + g * (b - a)
-        return 0.5 * (a + b)
-
-    ts = [-180.0 + 0.5 * k for k in range(721)]
-    vals = [speed(t) for t in ts]
-    k_hi = max(range(len(ts)), key=vals.__getitem__)
-    k_lo = min(range(len(ts)), key=vals.__getitem__)
-    t_hi = refine(ts[max(k_hi - 1, 0)], ts[min(k_hi + 1, 720)], 1.0)
-    t_lo = refine(ts[max(k_lo - 1, 0)], ts[min(k_lo + 1, 720)], -1.0)
-    return {"speed_max": speed(t_hi), "speed_max_theta1": t_hi,
-            "speed_min": speed(t_lo), "speed_min_theta1": t_lo}
+    """The running point's speed and acceleration extremes over a cycle at constant omega1,
+    mode minus: certified roots (`fourbar.coupler_extrema`), the resultant that eliminates the
+    output's half-angle and the branch's Chebyshev pieces, kept where the derivative changes
+    sign."""
+    ce = coupler_extrema(Linkage(*TABLE1_LENGTHS), *POINT, "minus", OMEGA1)
+    hi = max(ce.speed, key=lambda e: e.speed)
+    lo = min(ce.speed, key=lambda e: e.speed)
+    ahi = max(ce.accel, key=lambda e: e.accel)
+    alo = min(ce.accel, key=lambda e: e.accel)
+    return {"speed_max": hi.speed, "speed_max_theta1": hi.theta1,
+            "speed_min": lo.speed, "speed_min_theta1": lo.theta1,
+            "speed_count": len(ce.speed), "accel_count": len(ce.accel),
+            "accel_max": ahi.accel, "accel_max_theta1": ahi.theta1,
+            "accel_min": alo.accel, "accel_min_theta1": alo.theta1,
+            "speed_degree": 4 * sum(SPEED.degree), "accel_degree": 4 * sum(ACCEL.degree)}
 
 
 @functools.cache

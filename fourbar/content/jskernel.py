@@ -14,6 +14,9 @@ printed with sympy's `JavascriptCodePrinter`):
 * the joint-angle derivatives of order 2 and 3 (accelerations, jerk): the loop closure
   differentiated n times in t, solved for psi^(n) by Cramer's rule with determinant m1
   (`fourbar.kinematics.derivatives`);
+* the position, velocity and acceleration of a point fixed to the coupler (P12 + (u + i v)
+  e^{i phi} differentiated in t, checked against the rigid-body transport of
+  `fourbar.kinematics.coupler`);
 * the instant centres P13 and P24 as meets of lines (homogeneous cross products,
   `fourbar.kinematics.icv_one`), and the direction of a line through two points;
 * the half-angle form of a triangle's angle (`fourbar.linkage.interior_angle`) from the
@@ -41,6 +44,13 @@ The JavaScript API (``window.FourbarKernel``; stable, used by the explorer and t
         // -> the shape of `fourbar extrema --json` (ratio extrema, unit-ratio poses and
         //    extremes of theta4'' per mode, angles in (-180, 180]), found as sign changes
         //    of the generated theta4'' and jerk along each branch, polished by bisection.
+    FourbarKernel.analyze({..., coupler: [u, v]})
+        // -> adds "coupler": {uv, xy, v, a} as `fourbar analyze ... --coupler U V --json`
+        //    (the point at (u, v) in the coupler's frame: origin P12, x axis towards P23;
+        //    v and a null at a dead centre or change point)
+    FourbarKernel.couplerCurve([a1, a2, a3, a4], [u, v], n)
+        // -> {uv, branches: [{mode, points: [[x, y], ...]}, ...]}: the coupler curve over
+        //    every mode and range interval, n steps each, split at undetermined poses
     FourbarKernel.FLAG_DOC                      // {flag: sentence}, as fourbar.FLAG_DOC
 
 Angles in degrees at the interface, as in the package.
@@ -53,6 +63,7 @@ import sys
 from functools import cache
 from pathlib import Path
 
+from fourbar.coupler_curve import MAX_REACH
 from fourbar.kinematics import (
     FLAG_DOC,
     FLAT_TOL,
@@ -209,6 +220,38 @@ def derivations() -> dict[str, tuple[list[str], list, str]]:
     out["lineDirection"] = (["px", "py", "pw", "qx", "qy", "qw"], [ln[1], -ln[0]],
                             "direction (l1, -l0) of the line l = p x q through two points")
 
+    # A point fixed to the coupler at (u, v) in its frame (origin P12, x axis towards P23):
+    # P(t) = a1 e^{i theta1(t)} + (u + i v) e^{i phi(t)}, phi the coupler's absolute angle
+    # (psi2), differentiated in t by sympy; then a1 (cos, sin) theta1 = P12 and
+    # (cos, sin) phi = (P23 - P12) / a2 put it in the joint points the kernel has.
+    uu, vv, w1, wc, al1, alc = sp.symbols("u v w1 wc al1 alc", real=True)
+    th = sp.Function("theta1")(tt)
+    ph = sp.Function("phi")(tt)
+    pos = [a1 * sp.cos(th) + uu * sp.cos(ph) - vv * sp.sin(ph),
+           a1 * sp.sin(th) + uu * sp.sin(ph) + vv * sp.cos(ph)]
+    rates = {sp.Derivative(th, (tt, 2)): al1, sp.Derivative(ph, (tt, 2)): alc}
+    rates1 = {sp.Derivative(th, tt): w1, sp.Derivative(ph, tt): wc}
+    joints = {sp.cos(th): bx / a1, sp.sin(th): by / a1, sp.cos(ph): (cx - bx) / a2,
+              sp.sin(ph): (cy - by) / a2}
+    point = []
+    for order in (0, 1, 2):
+        for comp in pos:
+            e = sp.diff(comp, tt, order).subs(rates).subs(rates1).subs(joints)
+            if e.has(tt) or e.has(th) or e.has(ph):
+                raise RuntimeError(f"coupler point: order {order} is not in joint points")
+            point.append(e)
+    # the check: rigid-body transport along the coupler (fourbar.kinematics.coupler), with
+    # r = P - P12: v = w1 k x P12 + wc k x r, a = al1 k x P12 - w1^2 P12 + alc k x r - wc^2 r
+    rx, ry = point[0] - bx, point[1] - by
+    want = [point[0], point[1], -w1 * by - wc * ry, w1 * bx + wc * rx,
+            -al1 * by - w1**2 * bx - alc * ry - wc**2 * rx,
+            al1 * bx - w1**2 * by + alc * rx - wc**2 * ry]
+    if any(sp.simplify(g - w) != 0 for g, w in zip(point, want, strict=True)):
+        raise RuntimeError("coupler point: not rigid-body transport along the coupler")
+    out["couplerPoint"] = (["a2", "bx", "by", "cx", "cy", "u", "v", "w1", "wc", "al1", "alc"],
+                           point, "coupler point (u, v): position, velocity, acceleration "
+                           "(d/dt of P12 + (u + i v) e^{i phi}, phi = psi2)")
+
     # A triangle's angle between sides p, q opposite d: tan^2(t/2) = u / v (law of cosines)
     dd, pp, qq = sp.symbols("d p q", positive=True)
     u = (dd - (pp - qq)) * (dd + (pp - qq))
@@ -229,6 +272,7 @@ def _constants() -> str:
         "MODES": list(MODES), "PAIRS": [list(p) for p in PAIRS], "ICV_NAMES": list(ICV_NAMES),
         "KENNEDY_LINES": {k: [list(v[0]), list(v[1])] for k, v in KENNEDY_LINES.items()},
         "GRASHOF_CLASSES": list(GRASHOF_CLASSES), "FLAG_DOC": FLAG_DOC,
+        "MAX_REACH": MAX_REACH,
     }
     return "  var K = " + json.dumps(table, separators=(", ", ": ")) + ";"
 

@@ -261,7 +261,7 @@
                 Math.abs(m[2]) <= K.REST_TOL * (u[0] * u[3]),
                 Math.abs(m[3]) <= K.REST_TOL * (u[0] * u[1])];
     zero[0] = zero[0] || pose.toggle;
-    var flags = [], om, acc, jerk = null;
+    var flags = [], om, acc, jerk = null, p1 = null, p2 = null;
     if (pose.fold) {
       flags.push("change-point");
       om = [w, NaN, NaN, NaN];
@@ -278,8 +278,8 @@
       var md = m[0], lam = w / md;
       om = [w, lam * m[1], lam * m[2], lam * m[3]];
       var n = nullVector(u[3], pts[0], pts[1], pts[2], pts[3]);
-      var p1 = [lam * n[0], lam * n[1], lam * n[2]];
-      var p2 = psi2(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2], al);
+      p1 = [lam * n[0], lam * n[1], lam * n[2]];
+      p2 = psi2(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2], al);
       acc = [al, p2[1] - p2[0], p2[2] - p2[1], p2[2]];
       if (o.jerk !== undefined) {
         var p3 = psi3(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2],
@@ -311,9 +311,70 @@
       }
     });
     var ratios = pose.fold ? null : ratioTable(m, zero);
+    var cp = null;
+    if (o.coupler !== undefined && o.coupler !== null) {
+      var uv = couplerUV(o.coupler, size, Infinity);  // analyze takes any finite point
+      // psi2 = theta1 + theta2 is the coupler's absolute angle: its rate and acceleration
+      var wc = pose.fold || pose.toggle ? NaN : p1[1], alc = pose.fold || pose.toggle ? NaN : p2[1];
+      var q = couplerPoint(u[1], pts[0], pts[1], pts[2], pts[3], uv[0] / size, uv[1] / size,
+                           w, wc, al, alc);
+      var sing = pose.fold || pose.toggle;
+      cp = {uv: uv, xy: [tidy(q[0] * size), tidy(q[1] * size)],
+            v: sing ? [NaN, NaN] : [q[2] * size, q[3] * size],
+            a: sing ? [NaN, NaN] : [q[4] * size, q[5] * size]};
+    }
     return {a: a, sigma: sigma, size: size, unit: u, deg: deg, th: th, pts: pts, m: m,
             om: om, acc: acc, jerk: jerk, icv: icv, hom: hom, ratios: ratios, flags: flags,
-            toggle: pose.toggle, fold: pose.fold};
+            toggle: pose.toggle, fold: pose.fold, coupler: cp};
+  }
+
+  // the coupler point's checks (fourbar.kinematics.extras.pose_extras, fourbar.coupler_curve)
+  function couplerUV(c, size, reach) {
+    if (!Array.isArray(c) || c.length !== 2) {
+      throw fail("input", "coupler must be [u, v], a point in the coupler's frame");
+    }
+    var uv = [number("coupler u", c[0], undefined), number("coupler v", c[1], undefined)];
+    if (uv[0] === undefined || uv[1] === undefined) {
+      throw fail("input", "the coupler point's coordinates must be finite numbers");
+    }
+    if (Math.abs(uv[0]) > reach * size || Math.abs(uv[1]) > reach * size) {
+      throw fail("input", "the coupler point is more than " + K.MAX_REACH +
+                 " times the linkage's size from P12: give a point nearer the coupler");
+    }
+    return uv;
+  }
+
+  // The coupler curve over the whole motion: per mode and range interval one polyline
+  // [[x, y], ...] (a rocker's interval through theta1 = c - h cos(s), dense at its dead
+  // centres; a crank's closed from -180 to 180 deg), split where the pose is undetermined,
+  // so that no line joins points across a gap.
+  function couplerCurve(aIn, c, n) {
+    var a = lengths(aIn);
+    var size = a[0] + a[1] + a[2] + a[3];
+    var uv = couplerUV(c, size, K.MAX_REACH);  // as `fourbar curve`
+    var un = [a[0] / size, a[1] / size, a[2] / size, a[3] / size];
+    var steps = Math.max(8, Math.min(20000, Math.round(Number(n) || 720)));
+    var rom = range(a);
+    var out = [];
+    K.MODES.forEach(function (mode) {
+      var sigma = mode === "minus" ? -1 : 1;
+      (rom === null ? [null] : rom).forEach(function (r) {
+        var pts = [];
+        var flush = function () { if (pts.length > 1) { out.push({mode: mode, points: pts}); } pts = []; };
+        for (var k = 0; k <= steps; k++) {
+          var t = r === null ? -Math.PI + TWO_PI * k / steps
+            : 0.5 * (r[0] + r[1]) * RAD - 0.5 * (r[1] - r[0]) * RAD * Math.cos(Math.PI * k / steps);
+          var pose;
+          try { pose = poseOne(un, t, sigma); } catch (e) { flush(); continue; }
+          var p = pose.pts;
+          var q = couplerPoint(un[1], p[0], p[1], p[2], p[3], uv[0] / size, uv[1] / size,
+                               0, 0, 0, 0);
+          pts.push([q[0] * size, q[1] * size]);
+        }
+        flush();
+      });
+    });
+    return {uv: uv, branches: out};
   }
 
   function analyze(o) {
@@ -326,7 +387,7 @@
       var k = p[0] + "/" + p[1];
       ratios[k] = s.ratios === null ? null : json(s.ratios[k]);
     });
-    return {
+    var out = {
       linkage: s.a.slice(),
       grashof: grashof(s.a),
       driver: 1,
@@ -341,6 +402,11 @@
       alpha: keyed(s.acc),
       flags: s.flags
     };
+    if (s.coupler) {
+      out.coupler = {uv: s.coupler.uv.slice(), xy: s.coupler.xy.slice(),
+                     v: s.coupler.v.map(json), a: s.coupler.a.map(json)};
+    }
+    return out;
   }
 
   // ---- extrema: sign changes of generated derivatives along each branch, then bisection ----
@@ -443,6 +509,7 @@
     grashof: grashof,
     range: range,
     extrema: extrema,
+    couplerCurve: couplerCurve,
     FLAG_DOC: K.FLAG_DOC,
     constants: K,
     // for the explorer's drawing: the solved pose in unit lengths (not part of the stable API)

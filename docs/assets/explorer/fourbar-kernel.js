@@ -3,7 +3,7 @@
    Do not edit: the site build fails when this file is stale. */
 (function (root) {
   "use strict";
-  var K = {"VERSION": "fourbar-kernel/1", "REL_TOL": 1e-12, "FLAT_TOL": 1.4210854715202004e-14, "REST_TOL": 1.7763568394002505e-15, "SHORT_BASE": 0.0001, "PARALLEL_TOL": 1e-12, "MIN_RELATIVE_LENGTH": 1e-12, "MAX_RATE": 1e+100, "MODES": ["minus", "plus"], "PAIRS": [[1, 2], [1, 3], [1, 4], [2, 1], [2, 3], [2, 4], [3, 1], [3, 2], [3, 4], [4, 1], [4, 2], [4, 3]], "ICV_NAMES": ["P12", "P13", "P14", "P23", "P24", "P34"], "KENNEDY_LINES": {"P13-P14-P34": [["P13", "P14", "P34"], [4, 1]], "P24-P12-P14": [["P24", "P12", "P14"], [1, 2]], "P13-P12-P23": [["P13", "P12", "P23"], [3, 2]], "P24-P23-P34": [["P24", "P23", "P34"], [4, 3]]}, "GRASHOF_CLASSES": ["crank-rocker", "drag-link", "rocker-crank", "double-rocker", "triple-rocker", "change-point"], "FLAG_DOC": {"dead-centre": "the driving joint is at a dead centre (a toggle at the end of its range): it cannot turn there, so the rates it drives are infinite (JSON null; nan where a joint is at rest too), accelerations undefined, and ratios over its rate infinite", "change-point": "all joint rates vanish together (a flat, folded change-point pose): the motion may branch, so velocity ratios, rates and accelerations are undefined (null)", "P13-at-infinity": "the coupler is parallel to the ground line: P13 is at infinity and thetadot4/thetadot1 = 1 (the corollary to Freudenstein's theorem 2)", "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is instantaneously translating"}};
+  var K = {"VERSION": "fourbar-kernel/1", "REL_TOL": 1e-12, "FLAT_TOL": 1.4210854715202004e-14, "REST_TOL": 1.7763568394002505e-15, "SHORT_BASE": 0.0001, "PARALLEL_TOL": 1e-12, "MIN_RELATIVE_LENGTH": 1e-12, "MAX_RATE": 1e+100, "MODES": ["minus", "plus"], "PAIRS": [[1, 2], [1, 3], [1, 4], [2, 1], [2, 3], [2, 4], [3, 1], [3, 2], [3, 4], [4, 1], [4, 2], [4, 3]], "ICV_NAMES": ["P12", "P13", "P14", "P23", "P24", "P34"], "KENNEDY_LINES": {"P13-P14-P34": [["P13", "P14", "P34"], [4, 1]], "P24-P12-P14": [["P24", "P12", "P14"], [1, 2]], "P13-P12-P23": [["P13", "P12", "P23"], [3, 2]], "P24-P23-P34": [["P24", "P23", "P34"], [4, 3]]}, "GRASHOF_CLASSES": ["crank-rocker", "drag-link", "rocker-crank", "double-rocker", "triple-rocker", "change-point"], "FLAG_DOC": {"dead-centre": "the driving joint is at a dead centre (a toggle at the end of its range): it cannot turn there, so the rates it drives are infinite (JSON null; nan where a joint is at rest too), accelerations undefined, and ratios over its rate infinite", "change-point": "all joint rates vanish together (a flat, folded change-point pose): the motion may branch, so velocity ratios, rates and accelerations are undefined (null)", "P13-at-infinity": "the coupler is parallel to the ground line: P13 is at infinity and thetadot4/thetadot1 = 1 (the corollary to Freudenstein's theorem 2)", "P24-at-infinity": "links a1 and a3 are parallel: P24 is at infinity and the coupler is instantaneously translating"}, "MAX_REACH": 1000.0};
   // velocity basis m (Eq. 21: theta_i'/theta_j' = m_i/m_j), sine form
   function basis(a1, a2, a3, a4, t1, t2, t3, t4) {
     return [a2*a3*Math.sin(t3), a3*a4*Math.sin(t4), -a1*a4*Math.sin(t1), a1*a2*Math.sin(t2)];
@@ -50,6 +50,21 @@
   // direction (l1, -l0) of the line l = p x q through two points
   function lineDirection(px, py, pw, qx, qy, qw) {
     return [pw*qx - px*qw, pw*qy - py*qw];
+  }
+  // coupler point (u, v): position, velocity, acceleration (d/dt of P12 + (u + i v) e^{i phi}, phi = psi2)
+  function couplerPoint(a2, bx, by, cx, cy, u, v, w1, wc, al1, alc) {
+    var x0 = -bx + cx;
+    var x1 = 1/a2;
+    var x2 = u*x1;
+    var x3 = x0*x2;
+    var x4 = -by + cy;
+    var x5 = v*x1;
+    var x6 = x4*x5;
+    var x7 = x2*x4;
+    var x8 = x0*x5;
+    var x9 = Math.pow(w1, 2);
+    var x10 = Math.pow(wc, 2);
+    return [bx + x3 - x6, by + x7 + x8, -by*w1 - wc*x7 - wc*x8, bx*w1 + wc*x3 - wc*x6, -al1*by - alc*x7 - alc*x8 - bx*x9 + v*x1*x10*x4 - x10*x3, al1*bx + alc*u*x0*x1 - alc*x6 - by*x9 - x10*x7 - x10*x8];
   }
   // tan^2(t/2) = u/v for the angle t between p and q (law of cosines)
   function halfAngleParts(d, p, q) {
@@ -319,7 +334,7 @@
                 Math.abs(m[2]) <= K.REST_TOL * (u[0] * u[3]),
                 Math.abs(m[3]) <= K.REST_TOL * (u[0] * u[1])];
     zero[0] = zero[0] || pose.toggle;
-    var flags = [], om, acc, jerk = null;
+    var flags = [], om, acc, jerk = null, p1 = null, p2 = null;
     if (pose.fold) {
       flags.push("change-point");
       om = [w, NaN, NaN, NaN];
@@ -336,8 +351,8 @@
       var md = m[0], lam = w / md;
       om = [w, lam * m[1], lam * m[2], lam * m[3]];
       var n = nullVector(u[3], pts[0], pts[1], pts[2], pts[3]);
-      var p1 = [lam * n[0], lam * n[1], lam * n[2]];
-      var p2 = psi2(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2], al);
+      p1 = [lam * n[0], lam * n[1], lam * n[2]];
+      p2 = psi2(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2], al);
       acc = [al, p2[1] - p2[0], p2[2] - p2[1], p2[2]];
       if (o.jerk !== undefined) {
         var p3 = psi3(u[3], pts[0], pts[1], pts[2], pts[3], md, p1[0], p1[1], p1[2],
@@ -369,9 +384,70 @@
       }
     });
     var ratios = pose.fold ? null : ratioTable(m, zero);
+    var cp = null;
+    if (o.coupler !== undefined && o.coupler !== null) {
+      var uv = couplerUV(o.coupler, size, Infinity);  // analyze takes any finite point
+      // psi2 = theta1 + theta2 is the coupler's absolute angle: its rate and acceleration
+      var wc = pose.fold || pose.toggle ? NaN : p1[1], alc = pose.fold || pose.toggle ? NaN : p2[1];
+      var q = couplerPoint(u[1], pts[0], pts[1], pts[2], pts[3], uv[0] / size, uv[1] / size,
+                           w, wc, al, alc);
+      var sing = pose.fold || pose.toggle;
+      cp = {uv: uv, xy: [tidy(q[0] * size), tidy(q[1] * size)],
+            v: sing ? [NaN, NaN] : [q[2] * size, q[3] * size],
+            a: sing ? [NaN, NaN] : [q[4] * size, q[5] * size]};
+    }
     return {a: a, sigma: sigma, size: size, unit: u, deg: deg, th: th, pts: pts, m: m,
             om: om, acc: acc, jerk: jerk, icv: icv, hom: hom, ratios: ratios, flags: flags,
-            toggle: pose.toggle, fold: pose.fold};
+            toggle: pose.toggle, fold: pose.fold, coupler: cp};
+  }
+
+  // the coupler point's checks (fourbar.kinematics.extras.pose_extras, fourbar.coupler_curve)
+  function couplerUV(c, size, reach) {
+    if (!Array.isArray(c) || c.length !== 2) {
+      throw fail("input", "coupler must be [u, v], a point in the coupler's frame");
+    }
+    var uv = [number("coupler u", c[0], undefined), number("coupler v", c[1], undefined)];
+    if (uv[0] === undefined || uv[1] === undefined) {
+      throw fail("input", "the coupler point's coordinates must be finite numbers");
+    }
+    if (Math.abs(uv[0]) > reach * size || Math.abs(uv[1]) > reach * size) {
+      throw fail("input", "the coupler point is more than " + K.MAX_REACH +
+                 " times the linkage's size from P12: give a point nearer the coupler");
+    }
+    return uv;
+  }
+
+  // The coupler curve over the whole motion: per mode and range interval one polyline
+  // [[x, y], ...] (a rocker's interval through theta1 = c - h cos(s), dense at its dead
+  // centres; a crank's closed from -180 to 180 deg), split where the pose is undetermined,
+  // so that no line joins points across a gap.
+  function couplerCurve(aIn, c, n) {
+    var a = lengths(aIn);
+    var size = a[0] + a[1] + a[2] + a[3];
+    var uv = couplerUV(c, size, K.MAX_REACH);  // as `fourbar curve`
+    var un = [a[0] / size, a[1] / size, a[2] / size, a[3] / size];
+    var steps = Math.max(8, Math.min(20000, Math.round(Number(n) || 720)));
+    var rom = range(a);
+    var out = [];
+    K.MODES.forEach(function (mode) {
+      var sigma = mode === "minus" ? -1 : 1;
+      (rom === null ? [null] : rom).forEach(function (r) {
+        var pts = [];
+        var flush = function () { if (pts.length > 1) { out.push({mode: mode, points: pts}); } pts = []; };
+        for (var k = 0; k <= steps; k++) {
+          var t = r === null ? -Math.PI + TWO_PI * k / steps
+            : 0.5 * (r[0] + r[1]) * RAD - 0.5 * (r[1] - r[0]) * RAD * Math.cos(Math.PI * k / steps);
+          var pose;
+          try { pose = poseOne(un, t, sigma); } catch (e) { flush(); continue; }
+          var p = pose.pts;
+          var q = couplerPoint(un[1], p[0], p[1], p[2], p[3], uv[0] / size, uv[1] / size,
+                               0, 0, 0, 0);
+          pts.push([q[0] * size, q[1] * size]);
+        }
+        flush();
+      });
+    });
+    return {uv: uv, branches: out};
   }
 
   function analyze(o) {
@@ -384,7 +460,7 @@
       var k = p[0] + "/" + p[1];
       ratios[k] = s.ratios === null ? null : json(s.ratios[k]);
     });
-    return {
+    var out = {
       linkage: s.a.slice(),
       grashof: grashof(s.a),
       driver: 1,
@@ -399,6 +475,11 @@
       alpha: keyed(s.acc),
       flags: s.flags
     };
+    if (s.coupler) {
+      out.coupler = {uv: s.coupler.uv.slice(), xy: s.coupler.xy.slice(),
+                     v: s.coupler.v.map(json), a: s.coupler.a.map(json)};
+    }
+    return out;
   }
 
   // ---- extrema: sign changes of generated derivatives along each branch, then bisection ----
@@ -501,6 +582,7 @@
     grashof: grashof,
     range: range,
     extrema: extrema,
+    couplerCurve: couplerCurve,
     FLAG_DOC: K.FLAG_DOC,
     constants: K,
     // for the explorer's drawing: the solved pose in unit lengths (not part of the stable API)

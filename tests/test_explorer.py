@@ -138,7 +138,7 @@ def test_assets_are_small_and_local():
     js = (ASSETS / "explorer.js").read_text()
     css = (ASSETS / "explorer.css").read_text()
     kernel = (ASSETS / "fourbar-kernel.js").read_text()
-    assert len(js) < 45_000 and len(css) < 16_000 and len(kernel) < 40_000
+    assert len(js) < 52_000 and len(css) < 16_000 and len(kernel) < 40_000
     for text in (js, kernel):  # nothing fetched: it works offline and from file://
         assert "fetch(" not in text and "XMLHttpRequest" not in text and "import " not in text
     # the only URL is the SVG namespace name (never fetched)
@@ -288,3 +288,94 @@ def test_reduced_motion_and_nothing_animates(page_dir, browser):
         assert not browser.find_elements("css selector", ".fbx-play")
     finally:
         browser.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": []})
+
+
+def _curve_json(a, uv, capsys=None) -> dict:
+    """``fourbar curve A1..A4 --coupler U V --json``, run through the command line."""
+    import contextlib
+    import io
+
+    from fourbar.cli import main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(["curve", *(f"{x:g}" for x in a), "--coupler", f"{uv[0]:g}", f"{uv[1]:g}",
+                     "--json"]) == 0
+    return json.loads(buf.getvalue())
+
+
+def _residual(terms: list[dict], x: float, y: float) -> float:
+    """|F(x, y)| over the sum of its terms' sizes (F from the JSON's exact coefficients)."""
+    from fractions import Fraction
+
+    vals = [Fraction(t["coefficient"]) * Fraction(x) ** t["x"] * Fraction(y) ** t["y"]
+            for t in terms]
+    return float(abs(sum(vals)) / sum(abs(v) for v in vals))
+
+
+@pytest.mark.browser
+@pytest.mark.slow
+def test_explorer_coupler_point_and_its_curve(page_dir, browser):
+    """A coupler point set through the contract: its position, velocity and acceleration are
+    `fourbar analyze --coupler`'s, the readout table shows them, and every drawn point of its
+    curve (read through the contract) lies on `fourbar curve --json`'s F = 0 to 1e-9 relative;
+    the inputs work by keyboard and the point is kept in the URL."""
+    from fourbar.kinematics.extras import pose_extras
+
+    _open(browser, (page_dir / "paper.html").as_uri())
+    cases = [((5, 6, 8, 2), (3.0, 1.0), 45.0), ((7, 13, 8, 16), (5.0, 4.0), 100.0),
+             ((6, 2, 5, 4), (1.0, -1.0), 40.0), ((2, 4, 5, 6), (2.0, 0.0), 0.0)]
+    for a, uv, t1 in cases:
+        st = browser.execute_script(
+            "return window.fourbarExplorer.set({a: arguments[0], theta1: arguments[1], "
+            "mode: 'minus', omega1: 10, alpha1: 3, coupler: arguments[2]});", list(a), t1,
+            list(uv))
+        ex = pose_extras(Linkage(*a), t1, 1, "minus", 10.0, 3.0, 0.0, uv).coupler
+        for key, want in (("xy", ex.xy), ("v", ex.v), ("a", ex.a)):
+            size = math.hypot(*want) + (sum(a) if key == "xy" else 0.0)
+            assert math.dist(st["coupler"][key], want) <= 1e-9 * size, (a, key)
+        cells = browser.execute_script(
+            "return [...document.querySelectorAll('.fbx-coupler-table td')]"
+            ".map(td => td.textContent);")
+        want_cells = []
+        for w in (ex.xy, ex.v, ex.a):
+            want_cells += [f"{w[0]:.4f}", f"{w[1]:.4f}", f"{math.hypot(*w):.4f}"]
+        assert [c.replace("\u2212", "-") for c in cells] == [
+            c if c != "-0.0000" else "0.0000" for c in want_cells]
+        curve = browser.execute_script("return window.fourbarExplorer.couplerCurve();")
+        terms = _curve_json(a, uv)["terms"]
+        lk = Linkage(*a)
+        rom = lk.range_of_motion(1)
+        assert len(curve["branches"]) == 2 * (1 if rom is None else len(rom))
+        pts = [p for b in curve["branches"] for p in b["points"]]
+        assert len(pts) > 1000
+        worst = max(_residual(terms, x, y) for x, y in pts[::3])
+        assert worst <= 1e-9, (a, uv, worst)
+        # the drawn path: one subpath per branch
+        d = browser.execute_script(
+            "return [...document.querySelectorAll('.fbx-view .fbx-coupler-curve')]"
+            ".map(p => p.getAttribute('d')).join(' ');")
+        assert d.count("M") == len(curve["branches"])
+        assert browser.find_elements("css selector", ".fbx-view .fbx-coupler-point")
+    # the vectors on request, and the coupler inputs by keyboard
+    browser.execute_script("window.fourbarExplorer.set({a: [5, 6, 8, 2], theta1: 45, "
+                           "coupler: [3, 1], showV: true, showA: true});")
+    assert browser.find_elements("css selector", ".fbx-view line.fbx-vel")
+    assert browser.find_elements("css selector", ".fbx-view line.fbx-acc")
+    from selenium.webdriver.common.keys import Keys
+
+    box = browser.find_element("css selector", ".fbx-cp-u")
+    box.send_keys(Keys.CONTROL, "a")
+    box.send_keys("2.5", Keys.TAB)
+    st = browser.execute_script("return window.fourbarExplorer.state();")
+    assert st["coupler"]["uv"] == [2.5, 1.0]
+    assert browser.execute_script("return document.activeElement.className") == "fbx-cp-v"
+    browser.execute_script("window.fourbarExplorer.set({coupler: [2.5, 1]});")
+    assert "coupler=2.5,1" in browser.current_url
+    assert "--coupler 2.5 1" in browser.execute_script("return window.fourbarExplorer.command();")
+    browser.execute_script("window.fourbarExplorer.set({coupler: null});")
+    assert "coupler" not in browser.execute_script("return window.fourbarExplorer.state();")
+    assert browser.execute_script("return window.fourbarExplorer.couplerCurve();") is None
+    assert not browser.find_elements("css selector", ".fbx-view .fbx-coupler-curve")
+    logs = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert not logs, logs

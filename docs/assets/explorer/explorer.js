@@ -6,14 +6,19 @@
  * derivations (fourbar.content.jskernel); this file only draws, lays out labels and handles
  * input. No fetch: it works offline and from file://.
  *
- * Markup: <div class="fourbar-explorer" data-a="5,6,8,2" [data-theta1="45"] [data-mode="minus"]>
+ * Markup: <div class="fourbar-explorer" data-a="5,6,8,2" [data-theta1="45"] [data-mode="minus"]
+ *          [data-coupler="3,1"]>
  * On the explorer page (an element .fbx-page-marker is present) the first explorer keeps its
- * state in the URL (?a=5,6,8,2&theta1=45&mode=minus&omega1=1&alpha1=0).
+ * state in the URL (?a=5,6,8,2&theta1=45&mode=minus&omega1=1&alpha1=0&coupler=3,1).
  *
  * Testing contract (the first explorer of the page):
  *   window.fourbarExplorer.state()   -> the object of `fourbar analyze --json` for the view
- *   window.fourbarExplorer.set({a, theta1, mode, omega1, alpha1}) -> state() after the change
+ *                                       (with --coupler U V when a coupler point is shown)
+ *   window.fourbarExplorer.set({a, theta1, mode, omega1, alpha1, coupler: [U, V] | null})
+ *                                    -> state() after the change
  *   window.fourbarExplorer.extrema() -> the object of `fourbar extrema --json`
+ *   window.fourbarExplorer.couplerCurve() -> the coupler curve as drawn, in linkage units:
+ *                                       {uv, branches: [{mode, points: [[x, y], ...]}]} or null
  */
 (function () {
   "use strict";
@@ -48,19 +53,27 @@
     return x;
   }
   function num(s) { return Number(String(s).replace("\u2212", "-")); }
+  /* a coupler point [u, v] from "3,1" (or an array), or null */
+  function pointOf(x) {
+    if (x === null || x === undefined || x === "") { return null; }
+    var p = (Array.isArray(x) ? x : String(x).split(",")).map(num);
+    return p.length === 2 && isFinite(p[0]) && isFinite(p[1]) ? p : null;
+  }
 
   function mount(root, K, primary) {
     var S = {
       a: (root.getAttribute("data-a") || "5,6,8,2").split(",").map(Number),
       theta1: Number(root.getAttribute("data-theta1") || 45),
       mode: root.getAttribute("data-mode") || "minus",
-      omega1: 1, alpha1: 0
+      omega1: 1, alpha1: 0,
+      coupler: pointOf(root.getAttribute("data-coupler")), showV: false, showA: false
     };
     if (primary && location.search) {
       var q = new URLSearchParams(location.search);
       if (q.get("a")) { S.a = q.get("a").split(",").map(Number); }
       ["theta1", "omega1", "alpha1"].forEach(function (k) { if (q.get(k) !== null) { S[k] = Number(q.get(k)); } });
       if (q.get("mode")) { S.mode = q.get("mode"); }
+      if (q.get("coupler")) { S.coupler = pointOf(q.get("coupler")); }
     }
     try { K.grashof(S.a); } catch (e) { S.a = [5, 6, 8, 2]; }
     var cache = {};
@@ -120,6 +133,35 @@
         var o = {}; o[p[0]] = num(rates[p[0]].value); update(o, true);
       });
     });
+    /* the coupler point (u, v) in the coupler's frame: origin P12, x axis towards P23 */
+    var cpf = el("fieldset", { "class": "fbx-coupler" }, controls);
+    txt(el("legend", {}, cpf), "Coupler point");
+    var cpOnLab = el("label", { "class": "fbx-check" }, cpf);
+    var cpOn = el("input", { type: "checkbox", "class": "fbx-cp-on" }, cpOnLab);
+    txt(cpOnLab, " show a point and its curve");
+    var cpIn = {};
+    [["u", "u (along P\u2081\u2082P\u2082\u2083)", "coupler point u: along the coupler from P12 towards P23"],
+     ["v", "v (to its left)", "coupler point v: to the left of the coupler"]].forEach(function (p) {
+      var lab = el("label", { "class": "fbx-len" }, cpf);
+      txt(el("span", {}, lab), p[1] + " ");
+      cpIn[p[0]] = el("input", { type: "number", step: "any", "class": "fbx-cp-" + p[0], "aria-label": p[2] }, lab);
+      cpIn[p[0]].addEventListener("change", function () {
+        var c = pointOf([cpIn.u.value, cpIn.v.value]);
+        if (c) { S.coupler = c; render(); } else { msg.textContent = "The coupler point needs two numbers u and v."; }
+      });
+    });
+    var vecBoxes = {};
+    [["showV", "velocity vector"], ["showA", "acceleration vector"]].forEach(function (p) {
+      var lab = el("label", { "class": "fbx-check" }, cpf);
+      vecBoxes[p[0]] = el("input", { type: "checkbox", "class": "fbx-" + p[0] }, lab);
+      txt(lab, " " + p[1]);
+      vecBoxes[p[0]].addEventListener("change", function () { S[p[0]] = vecBoxes[p[0]].checked; render(); });
+    });
+    cpOn.addEventListener("change", function () {
+      S.coupler = cpOn.checked ? (pointOf([cpIn.u.value, cpIn.v.value]) || defaultPoint()) : null;
+      render();
+    });
+    function defaultPoint() { return [+(S.a[1] / 2).toFixed(4), +(S.a[1] / 3).toFixed(4)]; }
     var actions = el("div", { "class": "fbx-actions" }, controls);
     var copyBtn = el("button", { type: "button", "class": "fbx-copy" }, actions);
     txt(copyBtn, "Copy the fourbar analyze command");
@@ -161,6 +203,9 @@
     var axisKey = el("span", { "class": "fbx-legend-axis" }, legend);
     el("span", { "class": "fbx-swatch fbx-axis-swatch", "aria-hidden": "true" }, axisKey);
     txt(axisKey, " collineation axis P\u2081\u2083P\u2082\u2084");
+    var curveKey = el("span", { "class": "fbx-legend-curve" }, legend);
+    el("span", { "class": "fbx-swatch fbx-curve-swatch", "aria-hidden": "true" }, curveKey);
+    txt(curveKey, " coupler curve of P (this mode; the other mode dotted)");
 
     /* ---- numbers ---- */
     var tables = el("div", { "class": "fbx-tables" }, root);
@@ -192,6 +237,18 @@
                      el("td", { "class": "fbx-omega", "data-joint": String(i) }, ar),
                      el("td", { "class": "fbx-alpha", "data-joint": String(i) }, ar)]);
     }
+    var cpTable = el("table", { "class": "fbx-coupler-table" }, tables);
+    var cpCaption = el("caption", {}, cpTable);
+    var chead = el("tr", {}, el("thead", {}, cpTable));
+    ["", "x", "y", "size"].forEach(function (h) { txt(el("th", { scope: "col" }, chead), h); });
+    var cbody = el("tbody", {}, cpTable), cpCells = {};
+    [["xy", "P"], ["v", "\u1e56 (/s)"], ["a", "P\u0308 (/s\u00b2)"]].forEach(function (r) {
+      var tr2 = el("tr", {}, cbody);
+      txt(el("th", { scope: "row" }, tr2), r[1]);
+      cpCells[r[0]] = [0, 1, 2].map(function (c) {
+        return el("td", { "class": "fbx-cp", "data-coupler": r[0] + (c < 2 ? "xy"[c] : "|") }, tr2);
+      });
+    });
     var flagsP = el("ul", { "class": "fbx-flags" }, root);
 
     /* ---- the whole motion ---- */
@@ -258,6 +315,7 @@
 
     function compute() {
       var o = { a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 };
+      if (S.coupler) { o.coupler = S.coupler; }
       st = K.analyze(o);
       raw = K._solve(o);
     }
@@ -284,6 +342,16 @@
       return pts;
     }
 
+    /* the coupler curve over the whole motion (every mode and range interval), drawn as it is */
+    function curveNow() {
+      if (!S.coupler) { return null; }
+      var key = "curve|" + S.coupler.join(",");
+      if (!cache[key]) {
+        try { cache[key] = K.couplerCurve(S.a, S.coupler, 720); } catch (e) { msg.textContent = e.message; cache[key] = { uv: S.coupler, branches: [] }; }
+      }
+      return cache[key];
+    }
+
     function extremaNow() {
       /* the poses do not depend on the input rate: found once at 1 rad/s, values scaled */
       if (!cache.ex) { cache.ex = K.extrema(S.a, 1); }
@@ -296,6 +364,14 @@
       var a = S.a;
       var x0 = Math.min(-a[0], a[3] - a[2]), x1 = Math.max(a[0], a[3] + a[2]);
       var y1 = Math.max(a[0], a[2]), y0 = -y1;
+      var cv = curveNow();
+      if (cv) {  /* the whole coupler curve in view */
+        cv.branches.forEach(function (b) {
+          b.points.forEach(function (p) {
+            x0 = Math.min(x0, p[0]); x1 = Math.max(x1, p[0]); y0 = Math.min(y0, p[1]); y1 = Math.max(y1, p[1]);
+          });
+        });
+      }
       var pad = 0.12 * Math.max(x1 - x0, y1 - y0);
       box = [x0 - pad, y0 - pad, x1 + pad, y1 + pad];
       k = Math.min(W / (box[2] - box[0]), H / (box[3] - box[1]));
@@ -383,11 +459,50 @@
       });
       var ax = st.collineation_axis;
       if (ax) { line(g, clip(ax.point[0], ax.point[1], ax.direction[0], ax.direction[1]), "fbx-axis"); }
-      var B = icv.P12, C = icv.P23;
+      var B = icv.P12, C = icv.P23, cp = st.coupler;
+      var cv = curveNow();
+      if (cv) {  /* the curve in both modes: the view's mode solid, the other dashed */
+        ["plus", "minus"].sort(function (m) { return m === S.mode ? 1 : -1; }).forEach(function (m) {
+          var d = "";
+          cv.branches.forEach(function (b) {
+            if (b.mode !== m) { return; }
+            b.points.forEach(function (p, i) { d += (i ? "L" : "M") + X(p[0]).toFixed(2) + " " + Y(p[1]).toFixed(2) + " "; });
+          });
+          if (d) {
+            el("path", { d: d, "class": "fbx-coupler-curve" + (m === S.mode ? "" : " fbx-other-mode"), "data-mode": m }, g, true);
+          }
+        });
+      }
+      if (cp) {  /* the coupler as a rigid triangle P12, P23, P */
+        el("path", { d: "M" + X(B[0]).toFixed(2) + " " + Y(B[1]).toFixed(2) + " L" + X(C[0]).toFixed(2) + " " +
+                     Y(C[1]).toFixed(2) + " L" + X(cp.xy[0]).toFixed(2) + " " + Y(cp.xy[1]).toFixed(2) + " Z",
+                     "class": "fbx-coupler-body" }, g, true);
+      }
       el("line", { x1: X(0), y1: Y(0), x2: X(B[0]), y2: Y(B[1]), "class": "fbx-link fbx-a1" }, g, true);
       el("line", { x1: X(B[0]), y1: Y(B[1]), x2: X(C[0]), y2: Y(C[1]), "class": "fbx-link fbx-a2" }, g, true);
       el("line", { x1: X(S.a[3]), y1: Y(0), x2: X(C[0]), y2: Y(C[1]), "class": "fbx-link fbx-a3" }, g, true);
       var labels = [], obstacles = [], off = [];
+      if (cp) {
+        var cg = el("g", { "class": "fbx-coupler-mark" }, view, true);
+        var px = X(cp.xy[0]), py = Y(cp.xy[1]);
+        [["showV", "v", "fbx-vel", S.omega1 !== 0 ? 0.5 / Math.abs(S.omega1) : 0],
+         ["showA", "a", "fbx-acc", 0.25 / Math.max(S.omega1 * S.omega1 + Math.abs(S.alpha1), 1e-300)]].forEach(function (q) {
+          var w = cp[q[1]];
+          if (!S[q[0]] || w[0] === null || w[1] === null || !(Math.hypot(w[0], w[1]) > 0)) { return; }
+          var ex = X(cp.xy[0] + w[0] * q[3]), ey = Y(cp.xy[1] + w[1] * q[3]);
+          el("line", { x1: px.toFixed(2), y1: py.toFixed(2), x2: ex.toFixed(2), y2: ey.toFixed(2), "class": "fbx-vector " + q[2] }, cg, true);
+          var ang = Math.atan2(ey - py, ex - px) * 180 / Math.PI;
+          el("path", { d: "M 0 0 L -9 -4.5 L -9 4.5 Z", transform: "translate(" + ex.toFixed(2) + " " + ey.toFixed(2) +
+                       ") rotate(" + ang.toFixed(2) + ")", "class": "fbx-vector-head " + q[2] }, cg, true);
+        });
+        el("circle", { cx: px.toFixed(2), cy: py.toFixed(2), r: 5, "class": "fbx-coupler-point" }, cg, true);
+        if (inView(cp.xy)) {
+          obstacles.push([px - 6, py - 6, px + 6, py + 6]);
+          labels.push({ name: "P", text: "P", x: px, y: py, g: cg });
+        } else {
+          off.push("the coupler point P = (" + fmt(cp.xy[0], 4) + ", " + fmt(cp.xy[1], 4) + ")");
+        }
+      }
       K.constants.ICV_NAMES.forEach(function (name) {
         var p = icv[name];
         var label = "P" + sub(name.slice(1));
@@ -514,6 +629,18 @@
         angCells[i][1].textContent = fmt(raw.om[i], 4);
         angCells[i][2].textContent = fmt(raw.acc[i], 4);
       }
+      var cp = st.coupler;
+      cpTable.hidden = !cp;
+      if (cp) {
+        cpCaption.textContent = "Coupler point P at (u, v) = (" + String(cp.uv[0]).replace("-", MINUS) + ", " +
+          String(cp.uv[1]).replace("-", MINUS) + ")";
+        ["xy", "v", "a"].forEach(function (k) {
+          var w = cp[k], ok = w[0] !== null && w[1] !== null;
+          cpCells[k][0].textContent = ok ? fmt(w[0], 4) : "undefined";
+          cpCells[k][1].textContent = ok ? fmt(w[1], 4) : "undefined";
+          cpCells[k][2].textContent = ok ? fmt(Math.hypot(w[0], w[1]), 4) : "undefined";
+        });
+      }
       flagsP.innerHTML = "";
       st.flags.forEach(function (f) { txt(el("li", {}, flagsP), f + ": " + K.FLAG_DOC[f]); });
     }
@@ -521,7 +648,8 @@
     function command() {
       var a = S.a.map(function (x) { return String(x); }).join(" ");
       return "fourbar analyze " + a + " --theta1 " + S.theta1 + " --mode " + S.mode +
-        " --omega1 " + S.omega1 + " --alpha1 " + S.alpha1;
+        " --omega1 " + S.omega1 + " --alpha1 " + S.alpha1 +
+        (S.coupler ? " --coupler " + S.coupler[0] + " " + S.coupler[1] : "");
     }
 
     function render(src) {
@@ -545,6 +673,12 @@
       if (document.activeElement !== t1in) { t1in.value = String(+half(S.theta1).toFixed(6)); }
       rates.omega1.value = String(S.omega1);
       rates.alpha1.value = String(S.alpha1);
+      cpOn.checked = !!S.coupler;
+      curveKey.hidden = !S.coupler;
+      var shown = S.coupler || defaultPoint();
+      ["u", "v"].forEach(function (k, i) { if (document.activeElement !== cpIn[k]) { cpIn[k].value = String(shown[i]); } });
+      vecBoxes.showV.checked = S.showV; vecBoxes.showA.checked = S.showA;
+      vecBoxes.showV.disabled = vecBoxes.showA.disabled = !S.coupler;
       cmd.textContent = command();
       draw();
       fillTables();
@@ -557,7 +691,8 @@
     function writeUrl() {  /* the view in the address, so that a link reproduces it */
       clearTimeout(urlTimer);
       var qs = "?a=" + S.a.join(",") + "&theta1=" + S.theta1 + "&mode=" + S.mode +
-        (S.omega1 !== 1 ? "&omega1=" + S.omega1 : "") + (S.alpha1 !== 0 ? "&alpha1=" + S.alpha1 : "");
+        (S.omega1 !== 1 ? "&omega1=" + S.omega1 : "") + (S.alpha1 !== 0 ? "&alpha1=" + S.alpha1 : "") +
+        (S.coupler ? "&coupler=" + S.coupler.join(",") : "");
       try { history.replaceState(null, "", qs + location.hash); } catch (e) { /* some file:// */ }
     }
 
@@ -597,17 +732,20 @@
       K.constants.PAIRS.forEach(function (p) { head.push("ratio_" + p[0] + "_" + p[1]); });
       [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_dot"); });
       [1, 2, 3, 4].forEach(function (i) { head.push("theta" + i + "_ddot"); });
+      if (S.coupler) { head.push("coupler_x", "coupler_y", "coupler_vx", "coupler_vy", "coupler_ax", "coupler_ay"); }
       var rows = [head.join(",")], seen = {};
       rom.forEach(function (r) {
         for (var t = Math.ceil(r[0]); t <= Math.floor(r[1]); t++) {
           if (seen[half(t)]) { continue; }  /* -180 and 180 are one pose */
           seen[half(t)] = true;
           try {
-            var s = K.analyze({ a: S.a, theta1: half(t), mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
+            var s = K.analyze({ a: S.a, theta1: half(t), mode: S.mode, omega1: S.omega1, alpha1: S.alpha1,
+                                coupler: S.coupler });
             var row = [half(t), s.theta["2"], s.theta["3"], s.theta["4"]];
             K.constants.PAIRS.forEach(function (p) { row.push(s.ratios[p[0] + "/" + p[1]]); });
             ["1", "2", "3", "4"].forEach(function (i) { row.push(s.omega[i]); });
             ["1", "2", "3", "4"].forEach(function (i) { row.push(s.alpha[i]); });
+            if (s.coupler) { row.push(s.coupler.xy[0], s.coupler.xy[1], s.coupler.v[0], s.coupler.v[1], s.coupler.a[0], s.coupler.a[1]); }
             rows.push(row.map(function (v) { return v === null ? "" : String(v); }).join(","));
           } catch (e) { /* a pose the chain cannot reach */ }
         }
@@ -620,7 +758,9 @@
       style.textContent = "line{stroke:#333;stroke-linecap:round}.fbx-link{stroke-width:4px}.fbx-a1{stroke:#2f6db0}" +
         ".fbx-a2{stroke:#2e7d43}.fbx-a3{stroke:#b35a16}.fbx-k0{stroke:#7d4fb3}.fbx-k1{stroke:#17777a}" +
         ".fbx-k2{stroke:#8a6c0e}.fbx-k3{stroke:#b8324a}.fbx-axis{stroke-dasharray:7 4}.fbx-ground{stroke-dasharray:5 4}" +
-        "circle{fill:#fff;stroke:#222}.fbx-secondary circle{fill:#222}text{font:13px sans-serif;fill:#222}path{fill:#555}";
+        "circle{fill:#fff;stroke:#222}.fbx-secondary circle{fill:#222}text{font:13px sans-serif;fill:#222}path{fill:#555}" +
+        ".fbx-coupler-curve{fill:none;stroke:#222;stroke-width:1.5px}.fbx-other-mode{stroke:#888;stroke-dasharray:2 3}.fbx-coupler-body{fill:#2e7d43;fill-opacity:.15;stroke:none}" +
+        ".fbx-coupler-point{fill:#b8324a}.fbx-vel{stroke:#2f6db0;fill:#2f6db0}.fbx-acc{stroke:#8a6c0e;fill:#8a6c0e}";
       clone.insertBefore(style, clone.firstChild);
       return '<?xml version="1.0" encoding="UTF-8"?>\n' + new XMLSerializer().serializeToString(clone) + "\n";
     }
@@ -650,7 +790,9 @@
     }, 0);
 
     return {
-      state: function () { return K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 }); },
+      state: function () {
+        return K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1, coupler: S.coupler });
+      },
       set: function (o) {
         if (o.a !== undefined) {
           K.grashof(o.a);
@@ -662,15 +804,23 @@
         if (o.omega1 !== undefined) { S.omega1 = Number(o.omega1); }
         if (o.alpha1 !== undefined) { S.alpha1 = Number(o.alpha1); }
         if (o.theta1 !== undefined) { S.theta1 = Number(o.theta1); }
+        if (o.coupler !== undefined) {
+          if (o.coupler !== null && !pointOf(o.coupler)) { throw new Error("coupler must be [u, v] or null"); }
+          S.coupler = pointOf(o.coupler);
+        }
+        if (o.showV !== undefined) { S.showV = !!o.showV; }
+        if (o.showA !== undefined) { S.showA = !!o.showA; }
         var rom = K.range(S.a);
         if (o.theta1 === undefined && !inRange(S.theta1, rom)) {  /* new lengths: the middle of a range */
           S.theta1 = 0.5 * (rom[0][0] + rom[0][1]);
         }
-        var s = K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1 });
+        var s = K.analyze({ a: S.a, theta1: S.theta1, mode: S.mode, omega1: S.omega1, alpha1: S.alpha1,
+                            coupler: S.coupler });
         if (!o.noRender) { render(); if (primary) { writeUrl(); } }
         return s;
       },
       extrema: function () { return K.extrema(S.a, S.omega1 || 1); },
+      couplerCurve: function () { var c = curveNow(); return c ? JSON.parse(JSON.stringify(c)) : null; },
       csv: csv,
       svg: svgText,
       command: command

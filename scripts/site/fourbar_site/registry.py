@@ -27,11 +27,13 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class ExplorerArgs:
-    """The arguments of ``<!-- fourbar:explorer A1 A2 A3 A4 [theta1=DEG] [mode=M] -->``."""
+    """The arguments of ``<!-- fourbar:explorer A1 A2 A3 A4 [theta1=DEG] [mode=M]
+    [coupler=U,V] -->`` (a coupler point shown with its curve)."""
 
     links: tuple[float, float, float, float]
     theta1: float | None
     mode: str
+    coupler: tuple[float, float] | None = None
 
     @property
     def stem(self) -> str:
@@ -45,7 +47,8 @@ def explorer_args(args: str) -> ExplorerArgs:
     links = tuple(float(w) for w in words[:4])
     opts = dict(w.split("=", 1) for w in words[4:])
     theta1 = float(opts["theta1"]) if "theta1" in opts else None
-    return ExplorerArgs(links, theta1, opts.get("mode", "minus"))  # type: ignore[arg-type]
+    cp = tuple(float(x) for x in opts["coupler"].split(",")) if "coupler" in opts else None
+    return ExplorerArgs(links, theta1, opts.get("mode", "minus"), cp)  # type: ignore[arg-type]
 
 
 EXERCISE = re.compile(r"^(?P<set>[a-z][a-z0-9-]*)(?:\s+level=(?P<level>[1-5]))?$")
@@ -159,7 +162,7 @@ def _explorer(d: Directive, ctx: Context) -> str:
     if ea.theta1 is not None and not ctx.plain:  # the pose it opens in must exist
         ctx.cache.get_or_compute(f"explorer-pose {d.args}", lambda: providers.explorer_pose(
             ea.links, ea.theta1, ea.mode))  # type: ignore[arg-type]
-    return render.explorer_html(ctx.url(file), ea.links, ea.theta1, ea.mode)
+    return render.explorer_html(ctx.url(file), ea.links, ea.theta1, ea.mode, ea.coupler)
 
 
 def _coursepack(d: Directive, ctx: Context) -> str:
@@ -187,7 +190,8 @@ KINDS: dict[str, Kind] = {k.name: k for k in (
     Kind("value", False, None, compute=_value, plain=lambda d: "0"),
     Kind("explorer", True, re.compile(
         r"^(?P<links>[0-9]+(?:\.[0-9]+)?(?:\s+[0-9]+(?:\.[0-9]+)?){3})"
-        r"(?P<options>(?:\s+(?:theta1=-?[0-9]+(?:\.[0-9]+)?|mode=(?:minus|plus)))*)$"),
+        r"(?P<options>(?:\s+(?:theta1=-?[0-9]+(?:\.[0-9]+)?|mode=(?:minus|plus)"
+        r"|coupler=-?[0-9]+(?:\.[0-9]+)?,-?[0-9]+(?:\.[0-9]+)?))*)$"),
         normalise=_explorer_norm, place=_explorer),
     Kind("exercise", True, EXERCISE, anchor=lambda a: f"exercise-{exercise_args(a)[0]}",
          compute=_exercise, by_edition=True),

@@ -269,11 +269,15 @@ def verify_markdown(report: list[dict]) -> str:
     return "\n".join(out) + "\n"
 
 
-def explorer_html(src: str, links: tuple[float, ...], theta1: float | None, mode: str) -> str:
+def explorer_html(src: str, links: tuple[float, ...], theta1: float | None, mode: str,
+                  coupler: tuple[float, float] | None = None) -> str:
     """The explorer's mount point (``docs/assets/explorer/explorer.js`` fills it in); ``src``
-    is the URL of its JSON data relative to the page. A print-only line replaces it on paper."""
+    is the URL of its JSON data relative to the page; ``coupler`` a coupler point (u, v) it
+    shows with its curve. A print-only line replaces it on paper."""
     lengths = ", ".join(f"{a:g}" for a in links)
     attrs = f' data-theta1="{theta1:g}"' if theta1 is not None else ""
+    if coupler is not None:
+        attrs += f' data-coupler="{coupler[0]:g},{coupler[1]:g}"'
     return (
         f'<div class="fb-explorer">'
         f'<div class="fourbar-explorer" data-src="{text.html(src)}"{attrs} '

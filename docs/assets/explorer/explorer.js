@@ -240,7 +240,7 @@
     var cpTable = el("table", { "class": "fbx-coupler-table" }, tables);
     var cpCaption = el("caption", {}, cpTable);
     var chead = el("tr", {}, el("thead", {}, cpTable));
-    ["", "x", "y", "size"].forEach(function (h) { txt(el("th", { scope: "col" }, chead), h); });
+    ["vector", "x", "y", "size"].forEach(function (h) { txt(el("th", { scope: "col" }, chead), h); });
     var cbody = el("tbody", {}, cpTable), cpCells = {};
     [["xy", "P"], ["v", "\u1e56 (/s)"], ["a", "P\u0308 (/s\u00b2)"]].forEach(function (r) {
       var tr2 = el("tr", {}, cbody);

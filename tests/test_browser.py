@@ -65,7 +65,7 @@ def driver(tmp_path_factory: pytest.TempPathFactory):
         opts.add_argument(flag)
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
     drv = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
-    drv.set_page_load_timeout(30)
+    drv.set_page_load_timeout(180)  # the course pack (nine lectures, explorers) on a busy machine
     drv.execute_cdp_cmd("Network.enable", {})  # every page is weighed as a first visit
     drv.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
     try:

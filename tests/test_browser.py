@@ -256,6 +256,8 @@ def _open_explorer(driver, url: str):
     driver.get(url)
     WebDriverWait(driver, 20).until(lambda d: d.execute_script(
         "const e = document.querySelector('.fourbar-explorer');"
+        # a reader scrolls to it: an explorer in a lecture is drawn as it comes near the view
+        "if (e) e.scrollIntoView({block: 'center'});"
         "return e && e.dataset.fbxReady === 'yes' && !!window.fourbarExplorer;"))
     return driver.find_element(By.CSS_SELECTOR, ".fourbar-explorer")
 

@@ -280,6 +280,7 @@ def test_copy_buttons_copy_only_the_code(built_site, tmp_path: Path) -> None:
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
 
     opts = webdriver.ChromeOptions()
     opts.binary_location = "/usr/bin/chromium"
@@ -303,6 +304,8 @@ def test_copy_buttons_copy_only_the_code(built_site, tmp_path: Path) -> None:
             if not drv.execute_script("return [...document.scripts].some("
                                       "s => s.src.endsWith('copy-code.js'))"):
                 drv.execute_script(COPY_JS.read_text(encoding="utf-8"))
+            WebDriverWait(drv, 30).until(lambda d: d.execute_script(  # marked when idle
+                "return document.documentElement.dataset.fbCopy === 'done'"))
             got = drv.execute_script(
                 "return [...document.querySelectorAll('.language-pycon pre > code')]"
                 ".filter(c => c.querySelector('.gp')).map(c => c.getAttribute('data-copy'))")

@@ -197,7 +197,9 @@ def _open(browser, url: str):
 
     browser.get(url)
     WebDriverWait(browser, 20).until(lambda d: d.execute_script(
-        "return document.querySelector('.fourbar-explorer').dataset.fbxReady") == "yes")
+        "const e = document.querySelector('.fourbar-explorer');"
+        "e.scrollIntoView({block: 'center'});"  # one in a lecture is drawn as it nears the view
+        "return e.dataset.fbxReady") == "yes")
 
 
 #: Drag the input joint P12 along a circle of angles (degrees), one pointer event per frame;

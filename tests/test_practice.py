@@ -269,8 +269,10 @@ class Page:
 
         self.d, self.ps = driver, ps
         driver.get(f"{server}lectures/{ps.lecture}/")
+        # a student scrolls to the set: its first variant is drawn as it comes near the view
         WebDriverWait(driver, 20).until(lambda d: d.execute_script(
             "const e = document.getElementById(arguments[0]);"
+            "if (e) e.scrollIntoView({block: 'center'});"
             "return e && !e.hidden && e.dataset.variant === '1';", f"practice-{ps.name}"))
         self.root = driver.find_element("id", f"practice-{ps.name}")
 

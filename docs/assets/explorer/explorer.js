@@ -827,14 +827,39 @@
     };
   }
 
+  // The full-page explorer is drawn at once. One in a lecture is drawn when the reader comes
+  // within a screen of it, or focuses it, or a script asks for window.fourbarExplorer: drawing
+  // means solving the linkage over its whole motion, and doing that for a figure below the
+  // first screen held a phone's main thread at load (Lighthouse's total blocking time).
   function init() {
     var K = window.FourbarKernel;
     var roots = document.querySelectorAll(".fourbar-explorer:not([data-fbx-ready])");
     if (!K || !roots.length) { return; }
     var page = !!document.querySelector(".fbx-page-marker");
+    var apis = [], first = null;
+    var start = function (root, n) {
+      if (!apis[n]) {
+        apis[n] = mount(root, K, page && n === 0);
+        if (first === null) { first = apis[n]; }
+      }
+      return apis[n];
+    };
+    Object.defineProperty(window, "fourbarExplorer", {
+      configurable: true,
+      get: function () { return first || start(roots[0], 0); },
+      set: function (api) { first = api; }
+    });
+    var io = "IntersectionObserver" in window ? new IntersectionObserver(function (entries) {
+      entries.forEach(function (e) {
+        if (!e.isIntersecting) { return; }
+        io.unobserve(e.target);
+        start(e.target, Array.prototype.indexOf.call(roots, e.target));
+      });
+    }, { rootMargin: "100% 0px" }) : null;
     roots.forEach(function (root, n) {
-      var api = mount(root, K, page && n === 0);
-      if (n === 0 || !window.fourbarExplorer) { window.fourbarExplorer = api; }
+      if ((page && n === 0) || !io) { start(root, n); return; }
+      io.observe(root);
+      root.addEventListener("focusin", function () { start(root, n); });
     });
   }
 

@@ -34,11 +34,37 @@
     return out.join("\n") + "\n";
   }
 
+  // Marked a few blocks at a time while the browser is idle (a lecture has dozens, and one
+  // pass at load was a long task on a phone), and a block whose copy button is clicked before
+  // its turn is marked first (a capturing listener runs before the theme's). When every block
+  // is marked, <html data-fb-copy="done"> says so (the tests wait for it).
+  const idle = window.requestIdleCallback
+    ? (f) => requestIdleCallback(f, { timeout: 1000 })
+    : (f) => setTimeout(() => f({ timeRemaining: () => 8 }), 0);
+  const pending = new Set();
+  const markOne = (code) => {
+    if (code.querySelector(".gp")) code.setAttribute("data-copy", codeOnly(code));
+  };
+  const step = (deadline) => {
+    for (const code of pending) {
+      pending.delete(code);
+      markOne(code);
+      if (deadline.timeRemaining() < 2) break;
+    }
+    if (pending.size) idle(step);
+    else document.documentElement.setAttribute("data-fb-copy", "done");
+  };
   function mark(root) {
-    root.querySelectorAll(".language-pycon pre > code").forEach((code) => {
-      if (code.querySelector(".gp")) code.setAttribute("data-copy", codeOnly(code));
-    });
+    document.documentElement.removeAttribute("data-fb-copy");
+    root.querySelectorAll(".language-pycon pre > code").forEach((code) => pending.add(code));
+    idle(step);
   }
+  addEventListener("click", (event) => {
+    const button = event.target instanceof Element &&
+      event.target.closest("[data-clipboard-target]");
+    const code = button && document.querySelector(button.getAttribute("data-clipboard-target"));
+    if (code && pending.delete(code)) markOne(code);
+  }, true);
 
   // Material's document$ emits on every page (also with instant navigation); without it
   // (a page read outside the theme) mark the page once it is parsed.

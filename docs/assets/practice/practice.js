@@ -437,13 +437,28 @@
       self.check();
     });
     this.toggle.addEventListener("click", function () {
+      self.ensure();
       var open = self.toggle.getAttribute("aria-expanded") === "true";
       self.toggle.setAttribute("aria-expanded", open ? "false" : "true");
       self.solution.hidden = open;
     });
     root.hidden = false;
-    this.load(parseNumber(this.field.value) || 1);
+    // The first variant is drawn when the reader comes within a screen of the set (or
+    // focuses it): drawing solves the linkage (Lecture 5's set over its whole motion), and
+    // nine sets at load held a phone's main thread (Lighthouse's total blocking time).
+    var io = "IntersectionObserver" in window ? new IntersectionObserver(function (entries) {
+      if (entries.some(function (e) { return e.isIntersecting; })) {
+        io.disconnect();
+        self.ensure();
+      }
+    }, {rootMargin: "100% 0px"}) : null;
+    root.addEventListener("focusin", function () { self.ensure(); });
+    if (io) io.observe(root); else this.ensure();
   }
+
+  Practice.prototype.ensure = function () {
+    if (!this.root.hasAttribute("data-variant")) this.load(parseNumber(this.field.value) || 1);
+  };
 
   Practice.prototype.load = function (n) {
     var c = draw(this.set, n);

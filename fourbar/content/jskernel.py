@@ -59,10 +59,10 @@ Angles in degrees at the interface, as in the package.
 from __future__ import annotations
 
 import json
-import sys
 from functools import cache
 from pathlib import Path
 
+from fourbar.content import generated
 from fourbar.coupler_curve import MAX_REACH
 from fourbar.kinematics import (
     FLAG_DOC,
@@ -297,39 +297,19 @@ def generate() -> str:
 def check(root: Path, text: str | None = None) -> str | None:
     """None if ``root / TARGET`` is the generated text (``text``, if the caller has it), else
     a one-line reason."""
-    path = root / TARGET
-    if not path.is_file():
-        return f"{TARGET} is missing: run `python -m fourbar.content.jskernel`"
-    if path.read_text(encoding="utf-8") != (generate() if text is None else text):
-        return (f"{TARGET} is stale (the package's derivations or the scaffold changed): "
-                "run `python -m fourbar.content.jskernel`")
-    return None
+    return generated.check(root, TARGET, generate() if text is None else text,
+                           "python -m fourbar.content.jskernel",
+                           " (the package's derivations or the scaffold changed)")
 
 
 def write(root: Path) -> Path:
     """Write the generated kernel under ``root`` (unchanged bytes are not rewritten)."""
-    path = root / TARGET
-    text = generate()
-    if not path.is_file() or path.read_text(encoding="utf-8") != text:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    return path
+    return generated.write(root, TARGET, generate())
 
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m fourbar.content.jskernel [--check] [ROOT]``: write (or check) the kernel."""
-    args = sys.argv[1:] if argv is None else list(argv)
-    checking = "--check" in args
-    rest = [x for x in args if x != "--check"]
-    root = Path(rest[0]) if rest else Path.cwd()
-    if checking:
-        reason = check(root)
-        if reason:
-            print(f"fourbar: {reason}", file=sys.stderr)
-            return 1
-        return 0
-    print(write(root))
-    return 0
+    return generated.main(argv, check, write)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -39,11 +39,11 @@ import contextlib
 import io
 import json
 import math
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fourbar.content import generated
 from fourbar.errors import FourbarError
 
 VERSION = "fourbar-practice/1"
@@ -668,38 +668,17 @@ def generate() -> str:
 
 def check(root: Path) -> str | None:
     """None if ``root / TARGET`` is the generated text, else a one-line reason."""
-    path = root / TARGET
-    if not path.is_file():
-        return f"{TARGET} is missing: run `python -m fourbar.content.practice`"
-    if path.read_text(encoding="utf-8") != generate():
-        return f"{TARGET} is stale: run `python -m fourbar.content.practice`"
-    return None
+    return generated.check(root, TARGET, generate(), "python -m fourbar.content.practice")
 
 
 def write(root: Path) -> Path:
     """Write the generated constants under ``root`` (unchanged bytes are not rewritten)."""
-    path = root / TARGET
-    text = generate()
-    if not path.is_file() or path.read_text(encoding="utf-8") != text:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
-    return path
+    return generated.write(root, TARGET, generate())
 
 
 def main(argv: list[str] | None = None) -> int:
     """``python -m fourbar.content.practice [--check] [ROOT]``: write (or check) the file."""
-    args = sys.argv[1:] if argv is None else list(argv)
-    checking = "--check" in args
-    rest = [x for x in args if x != "--check"]
-    root = Path(rest[0]) if rest else Path.cwd()
-    if checking:
-        reason = check(root)
-        if reason:
-            print(f"fourbar: {reason}", file=sys.stderr)
-            return 1
-        return 0
-    print(write(root))
-    return 0
+    return generated.main(argv, check, write)
 
 
 if __name__ == "__main__":  # pragma: no cover

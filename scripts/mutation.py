@@ -6,7 +6,8 @@
     .venv/bin/python scripts/mutation.py kinematics --sample 300 --seed 22   # a random sample
     .venv/bin/python scripts/mutation.py --report-only             # rewrite MUTATION.md only
 
-A target is a set of files to mutate and the fast tests that cover them (``TARGETS``); a path
+A target is a set of files to mutate and the fast tests that cover them (``TARGETS``: test
+files, folders or node ids); a path
 under ``fourbar/`` or ``scripts/site/fourbar_site/`` with ``--tests`` makes an ad-hoc one.
 mutmut names a mutant by the module path of its file, and the site layer is imported as
 ``fourbar_site`` (from ``scripts/site``), not as ``scripts.site.fourbar_site``. So each target
@@ -64,6 +65,10 @@ settings.register_profile("mutation", max_examples={EXAMPLES}, deadline=None, de
 
 
 def pytest_configure(config):
+    # the site's other modules (html_fixes, hooks) are imported from scripts/site, which is
+    # last on the path: the (mutated) fourbar_site at the top of the copy is found first
+    import os, sys
+    sys.path.append(os.path.join(os.getcwd(), "scripts", "site"))
     # the verification report is cached on disk under a hash of the (mutated) sources, which
     # is one file for all mutants: every mutant must build its own report, so that one entry
     # is never read back in a mutation run (the symbolic derivations stay cached)
@@ -84,8 +89,15 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
     "algebraic": (["fourbar/algebraic.py"],
                   ["tests/test_algebraic_terms.py", "tests/test_core.py",
                    "tests/test_mutants_algebraic.py"]),
+    # the report's families one by one (tests/test_mutants_verify.py), and those tests of
+    # test_verify.py that do not read the whole report (its module-scoped fixture would be
+    # credited to one test and rebuild all of it for every mutant)
     "verify": (["fourbar/paper/verify.py"],
-               ["tests/test_verify.py", "tests/test_mutants_verify.py"]),
+               ["tests/test_mutants_verify.py",
+                *(f"tests/test_verify.py::{t}" for t in (
+                    "test_labels", "test_transcription_damage_patterns", "test_core_crosscheck",
+                    "test_numeric_verdict_threshold", "test_rounds_to_tolerance",
+                    "test_symbolic_comparisons"))]),
     "kinematics": (["fourbar/kinematics"],
                    ["tests/test_core.py", "tests/test_kernel_mutants.py", "tests/test_circuits.py",
                     "tests/test_special_linkages.py",
@@ -132,10 +144,18 @@ def stage(where: Path, paths: list[str], tests: list[str], fresh: bool) -> None:
         elif src.exists():
             shutil.copy2(src, where / name)
     shutil.copy2(ROOT / "pyproject.toml", where / "pyproject.toml")  # pytest's settings
+    # the site layer finds the checkout's root three folders above its own file (it loads
+    # fourbar/store.py from there and runs the CLI there); from <staging>/mutants/fourbar_site/
+    # that is BUILD, so BUILD/fourbar is a link to the checkout's (unmutated) package
+    link = BUILD / "fourbar"
+    if link.is_dir() and not link.is_symlink():
+        shutil.rmtree(link)
+    if not link.is_symlink():
+        link.symlink_to(ROOT / "fourbar", target_is_directory=True)
     roots = sorted({p.split("/")[0] for p in paths})
     also = [*sorted(set(PACKAGES.values()) - set(roots)), *ALSO_COPY]
     only = [p if p.endswith(".py") else p.rstrip("/") + "/*" for p in paths]
-    tests = [t for t in tests if (where / t).exists()]
+    tests = [t for t in tests if (where / t.split("::")[0]).exists()]
     lines = ["[mutmut]", "source_paths=" + "\n    ".join(["", *roots]),
              "only_mutate=" + "\n    ".join(["", *only]),
              "also_copy=" + "\n    ".join(["", *also]),
@@ -295,14 +315,45 @@ def pct(a: float, b: float) -> str:
     return f"{100 * a / b:.1f}%" if b else "n/a"
 
 
+#: Said in a section of the report carried over from the previous ``MUTATION.md``.
+CARRIED = ("*Carried over from the previous report: this target was not re-run in the "
+           "checkout that wrote this one (no `build/mutation/<target>/result.json`).*")
+
+
+def previous_report() -> tuple[dict[str, str], dict[str, str]]:
+    """The score-table row and the section of each target in the current ``MUTATION.md``
+    (``build/`` is not committed, so a target not re-run keeps what was measured)."""
+    if not REPORT.exists():
+        return {}, {}
+    text = REPORT.read_text(encoding="utf-8")
+    rows = {line.split("|")[1].strip(): line for line in text.splitlines()
+            if line.startswith("| ") and line.split("|")[1].strip() in TARGETS}
+    sections = {}
+    for chunk in text.split("\n## ")[1:]:
+        name = chunk.split("\n", 1)[0].strip()
+        if name in TARGETS:
+            sections[name] = "## " + chunk
+    return rows, sections
+
+
 def report() -> str:
     """``MUTATION.md``: the score table over every target run so far, then per target each
     mutant not killed (diff and verdict) and each earlier survivor now killed (by what)."""
     notes = load_notes()
     equivalent, killed_by = notes["equivalent"], notes["killed_by"]
+    old_rows, old_sections = previous_report()
     rows, sections = [], []
     for name in TARGETS:
         path = BUILD / name / "result.json"
+        if not path.exists() and name in old_rows and " | not run |" not in old_rows[name]:
+            # measured on another machine or in an earlier checkout: keep what it measured
+            rows.append(old_rows[name])
+            sec = old_sections.get(name, f"## {name}\n")
+            if CARRIED not in sec:
+                head, _, rest = sec.partition("\n\n")
+                sec = f"{head}\n\n{CARRIED}\n\n{rest}"
+            sections += [sec.rstrip("\n"), ""]
+            continue
         if not path.exists():
             if name in notes["history"]:
                 sections += [f"## {name}", "", notes["history"][name], ""]
@@ -421,7 +472,7 @@ def main(argv: list[str] | None = None) -> int:
             jobs.append((Path(staged(t)).as_posix().replace("/", "."), [t], args.tests))
     for _, _, tests in jobs:
         for t in tests:
-            p = ROOT / t
+            p = ROOT / t.split("::")[0]  # a file, a folder or a test's node id
             if not p.resolve().is_relative_to(ROOT / "tests") or (
                     not p.exists() and not Path(t).name.startswith("test_mutants_")):
                 print(f"mutation.py: {t} is not a test file or folder under tests/",

@@ -1,0 +1,290 @@
+"""Issue 22: survivors of the site layer's mutation sample (``scripts/mutation.py site``).
+
+Each test checks a function of ``scripts/site/fourbar_site`` against what its contract says,
+with inputs built so that the mutated line makes a difference (a longer id that another id's
+scoped name would collide with, a folded block whose summary is an answer, a vertical line
+nearer the origin than 1, ...); numbers come from an independent route (loop closure).
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from site_fixtures import SiteError, cache, pack, providers, render, values
+
+# importing site_fixtures put the site layer on the path
+downloads, prefetch, tables = (importlib.import_module(f"fourbar_site.{m}")
+                               for m in ("downloads", "prefetch", "tables"))
+
+# --- render ----------------------------------------------------------------------------------
+
+
+def test_svg_ids_longest_first_even_when_shorter_sorts_after():
+    """Prefix "a": scoping "b" first would make it "a-b", the name of the next id to scope."""
+    svg = '<svg><g id="b"/><g id="a-b"/><use href="#b"/><use href="#a-b"/></svg>'
+    out = render.scope_svg(svg, "a")
+    assert out == ('<svg><g id="a-b"/><g id="a-a-b"/><use href="#a-b"/>'
+                   '<use href="#a-a-b"/></svg>')
+
+
+@pytest.mark.parametrize("item_id, title", [
+    ("table1.theta2", "Table I, theta2"), ("table2.condition1", "Table II, condition1"),
+    ("table3.P13_1", "Table III, P13_1"), ("table4.thetaddot4_2", "Table IV, thetaddot4_2"),
+    ("eq29.3", "Eq. (29), item 3"), ("eq18", "Eq. (18)"), ("coef", "coef"),
+])
+def test_verify_titles_name_every_table_in_roman(item_id, title):
+    assert render._verify_title(item_id) == title
+
+
+def _verified(item_id: str) -> dict:
+    return {"id": item_id, "verdict": "verified", "status": "verified", "severity": "",
+            "printed": "p", "correct": "c", "evidence": f"evidence of {item_id}",
+            "label": f"Eq. ({item_id[2:]})", "title": f"Eq. ({item_id[2:]})", "kind": "equation",
+            "note": ""}
+
+
+def test_verify_markdown_separates_each_section_by_blank_lines():
+    md = render.verify_markdown([_verified("eq5"), _verified("eq6")])
+    lines = md.split("\n")
+    last = max(i for i, ln in enumerate(lines) if ln.startswith("## "))
+    # heading, blank, meaning, blank, then the table (Markdown needs the blank lines)
+    assert lines[last + 1] == "" and lines[last + 2] and lines[last + 3] == ""
+    assert lines[last + 4].startswith('<div class="fb-verified"><table>')
+    assert md.count("evidence of eq") == 2 and md.endswith("</table></div>\n")
+
+
+# --- downloads -------------------------------------------------------------------------------
+
+
+def test_lecture_downloads_are_named_py_and_ipynb(tmp_path):
+    lectures = tmp_path / "lectures"
+    lectures.mkdir()
+    (lectures / "01-a.md").write_text("# A\n\n```pycon\n>>> print(1 + 1)\n2\n```\n", encoding="utf-8")
+    (lectures / "02-b.md").write_text("# B\n\nNo code.\n", encoding="utf-8")
+    written = downloads.write_lecture_downloads(lectures, tmp_path / "out")
+    assert [p.name for p in written] == ["01-a.py", "01-a.ipynb"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["01-a.ipynb", "01-a.py"]
+    nb = json.loads((tmp_path / "out" / "01-a.ipynb").read_text(encoding="utf-8"))
+    assert any("print(1 + 1)" in "".join(c["source"]) for c in nb["cells"])
+
+
+def test_a_failed_wheel_build_says_what_pip_said(tmp_path):
+    """A source tree pip cannot build: a RuntimeError whose text holds pip's own lines."""
+    root = tmp_path / "root"
+    (root / "fourbar").mkdir(parents=True)
+    (root / "fourbar" / "__init__.py").write_text("", encoding="utf-8")
+    (root / "README.md").write_text("x\n", encoding="utf-8")
+    (root / "pyproject.toml").write_text("[project\nthis is not TOML\n", encoding="utf-8")
+    with pytest.raises(RuntimeError) as err:
+        downloads.build_wheel(root, tmp_path / "out")
+    lines = str(err.value).splitlines()
+    assert lines[0] == "building the wheel failed:" and len(lines) > 2
+    assert not any(ln.startswith(("b'", 'b"')) for ln in lines)  # text, not bytes' repr
+    assert not (tmp_path / "out").exists() or not list((tmp_path / "out").iterdir())
+
+
+def test_a_wheel_build_without_a_wheel_is_an_error(tmp_path, monkeypatch):
+    """pip exits 0 but leaves no wheel: an error, not an IndexError or a missing file."""
+    root = tmp_path / "root"
+    (root / "fourbar").mkdir(parents=True)
+    (root / "README.md").write_text("x\n", encoding="utf-8")
+    (root / "pyproject.toml").write_text("", encoding="utf-8")
+    monkeypatch.setattr(downloads.subprocess, "run", lambda cmd, **kw: subprocess.CompletedProcess(
+        cmd, 0, "pip said nothing", ""))
+    with pytest.raises(RuntimeError, match="building the wheel failed:\npip said nothing"):
+        downloads.build_wheel(root, tmp_path / "out")
+
+
+# --- pack ------------------------------------------------------------------------------------
+
+
+def test_appendices_are_the_notation_verification_and_bibliography_pages():
+    for uri in ("notation.md", "reference/verification.md", "bibliography.md"):
+        assert pack.is_appendix(uri), uri
+    for uri in ("lectures/03-velocity.md", "index.md", "reference/api.md"):
+        assert not pack.is_appendix(uri), uri
+
+
+def test_pack_prefixes_each_id_of_an_aria_list():
+    lec = pack.Lecture("lectures/03/", "03", "T",
+                       '<svg aria-labelledby="t d" aria-describedby="d"><title id="t">x</title>'
+                       '<desc id="d">y</desc></svg>')
+    out = pack.rebase(lec, "print/", {})
+    assert 'aria-labelledby="03--t 03--d"' in out and 'aria-describedby="03--d"' in out
+
+
+ANSWER = ('<h2 id="e1">Exercise <em>one</em></h2><p>Q?</p>'
+          '<details class="success"><summary>Answer</summary><p>42</p></details>'
+          '<details class="note"><summary>Hint</summary><p>think</p></details>'
+          '<details open class="x"><summary>Also</summary><p>open</p></details>'
+          '<details><p>no summary</p></details>')
+
+
+def test_folded_answers_become_links_and_other_blocks_open():
+    body, answers = pack.extract_answers(ANSWER, "03", first=4)
+    assert [(a.id, a.ref, a.exercise, a.html) for a in answers] == [
+        ("answers-4", "03--answer-4-ref", "Exercise <em>one</em>", "<p>42</p>")]
+    assert ('<p class="fb-answer-ref" id="03--answer-4-ref">Answer: '
+            '<a href="#answers-4">Answers, 4</a></p>') in body
+    assert '<details open class="note"><summary>Hint</summary>' in body
+    assert '<details open class="x"><summary>Also</summary>' in body  # not opened twice
+    assert "<details open><p>no summary</p></details>" in body
+    assert "42" not in body and body.count("<details open") == 3
+
+
+def test_an_answer_under_an_admonition_title_is_named_by_it():
+    html = ('<p class="admonition-title">Exercise 7: <em>x</em></p><h3 id="h">Later</h3>'
+            '<p class="admonition-title">Exercise 8</p>'
+            '<details><summary>Answers</summary><p>1</p></details>')
+    _, answers = pack.extract_answers(html, "05")
+    assert answers[0].exercise == "Exercise 8"
+
+
+def test_assemble_numbers_the_answers_across_lectures():
+    one = pack.Lecture("lectures/01/", "01", "One", ANSWER)
+    two = pack.Lecture("lectures/02/", "02", "Two", '<h2 id="e">E</h2>' + ANSWER[ANSWER.index(
+        "<details"):])
+    whole = pack.assemble([one, two], "print/")
+    assert '<section class="fb-pack-lecture" id="01"><h2 id="01--e1">' in whole
+    assert 'id="01--answer-1-ref"' in whole and 'id="02--answer-2-ref"' in whole
+    assert '<div class="fb-answer" id="answers-2"><p class="fb-answer-title">' in whole
+    assert '<a href="#02--answer-2-ref">2. E</a>' in whole
+
+
+# --- providers -------------------------------------------------------------------------------
+
+
+def test_a_bad_page_value_keeps_its_message(monkeypatch):
+    import fourbar.content.book as book
+
+    def broken(stem):
+        raise ValueError(f"{stem}: value 'x' is not a number")
+
+    monkeypatch.setattr(book, "page_values", broken)
+    with pytest.raises(SiteError, match=r"^03-velocity: value 'x' is not a number$"):
+        providers.page_values("lectures/03-velocity.md")
+
+
+def test_figure_names_use_hyphens_for_underscores():
+    from fourbar.content import figures
+
+    fn = next(f for f in figures.FIGURES if "_" in f.__name__)
+    hyphen = fn.__name__.replace("_", "-")
+    assert providers.figure(hyphen).svg.lstrip().startswith(("<svg", "<?xml"))
+
+
+def test_missing_explorer_module_is_named(monkeypatch):
+    monkeypatch.setitem(sys.modules, "fourbar.content.explorer", None)
+    with pytest.raises(SiteError, match=r"^the linkage explorer needs fourbar.content.explorer"):
+        providers.explorer_json((5, 6, 8, 2))
+
+
+def test_explorer_pose_gives_all_four_angles_of_the_pose():
+    """The four angles, as the mpmath loop-closure oracle finds them."""
+    from fourbar.paper import geometry
+
+    got = json.loads(providers.explorer_pose((5.0, 6.0, 8.0, 2.0), 45.0, "minus"))
+    p = geometry.pose((5, 6, 8, 2), 45.0, "minus")
+    assert sorted(got) == ["1", "2", "3", "4"]
+    for i in range(1, 5):
+        want = math.degrees(float(p.theta[i - 1]))
+        assert (got[str(i)] - want + 180) % 360 - 180 == pytest.approx(0, abs=1e-9), i
+
+
+def test_two_missing_subcommands_are_listed_with_commas():
+    with pytest.raises(SiteError, match=r"^fourbar has no subcommand nope1, nope2$"):
+        providers.cli_reference(["nope2", "nope1"])
+
+
+def test_an_exercise_solution_follows_the_student_text():
+    from fourbar.assign import book, sets
+
+    name = sets.names()[0] if hasattr(sets, "names") else next(iter(sets.SETS))
+    ex = providers.exercise(name, 3)
+    student = book.exercise_markdown(name, solutions=False, figure=True, heading_level=3)
+    full = book.exercise_markdown(name, solutions=True, figure=True, heading_level=3)
+    assert ex.student == student.rstrip("\n")
+    assert ex.solution == full.rstrip("\n")[len(ex.student):].strip("\n") and ex.solution
+    assert not ex.solution.endswith("\n") and not ex.solution.startswith("\n")
+
+
+# --- values ----------------------------------------------------------------------------------
+
+
+def test_values_main_lists_each_long_expression(tmp_path, capsys):
+    long_expr = "analyze(Linkage(5, 6, 8, 2), 45).omega[4] + " * 3
+    page = tmp_path / "03-x.md"
+    page.write_text(f"a <!-- fourbar:value {long_expr}1 --> b\n"
+                    f"c <!-- fourbar:value {long_expr}2 --> d\n"
+                    "short <!-- fourbar:value 1 + 1 --> e\n", encoding="utf-8")
+    assert values.main([str(page)]) == 1
+    out, err = capsys.readouterr()
+    lines = out.splitlines()
+    assert len(lines) == 2 and all(page.as_posix() in ln for ln in lines)
+    assert err == f"2 value expressions over {values.MAX_LECTURE_EXPRESSION} characters\n"
+    ok = tmp_path / "ok.md"
+    ok.write_text("é <!-- fourbar:value 1 + 1 -->\n", encoding="utf-8")
+    assert values.main([str(ok)]) == 0
+    assert capsys.readouterr() == ("", f"0 value expressions over "
+                                       f"{values.MAX_LECTURE_EXPRESSION} characters\n")
+
+
+# --- tables ----------------------------------------------------------------------------------
+
+
+def test_a_nearly_vertical_line_near_the_origin_follows_dy():
+    """|dx| below 1e-12 of max(1, |coordinates|) is vertical: the sign of dy, not of dx."""
+    assert tables.directed_distance((0.0, 0.0), (-4e-13, 0.1)) == pytest.approx(0.1)
+    assert tables.directed_distance((0.0, 0.0), (4e-13, -0.1)) == pytest.approx(-0.1)
+    assert tables.directed_distance((0.0, 0.0), (-2e-12, 0.1)) == pytest.approx(-0.1)
+
+
+# --- cache -----------------------------------------------------------------------------------
+
+
+def test_the_old_reader_says_absent(tmp_path):
+    c = cache.BlockCache(tmp_path, "salt")
+    assert c._read(tmp_path / "nothing.txt", "k") == (None, "absent")
+
+
+# --- prefetch --------------------------------------------------------------------------------
+
+def _book(tmp_path: Path, verify_in: str) -> Path:
+    book = tmp_path / "book"
+    for d in ("docs", "lectures", "other"):
+        (book / d).mkdir(parents=True)
+        (book / d / "p.md").write_text("# p\n", encoding="utf-8")
+    (book / verify_in / "v.md").write_text("<!-- fourbar:verify -->\n", encoding="utf-8")
+    return book
+
+
+def test_prefetch_looks_only_where_it_is_told(tmp_path, monkeypatch):
+    monkeypatch.setenv("FOURBAR_SITE_PREFETCH", "1")
+    monkeypatch.setenv("FOURBAR_CACHE", str(tmp_path / "cache"))  # the report is not cached
+    monkeypatch.setattr(prefetch, "_CODE", "print('symbolic', flush=True)")
+    book = _book(tmp_path, "docs")
+    p = prefetch.start(book, [book / "other"])
+    try:
+        assert p.proc is None
+    finally:
+        p.close()
+
+
+def test_prefetch_child_reports_its_stages(tmp_path, monkeypatch):
+    monkeypatch.setenv("FOURBAR_SITE_PREFETCH", "1")
+    monkeypatch.setenv("FOURBAR_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(prefetch, "_CODE", "import sys\nprint(sys.argv[1], flush=True)\n"
+                                           "print('symbolic', flush=True)\n"
+                                           "print('report', flush=True)\n")
+    book = _book(tmp_path, "lectures")
+    p = prefetch.start(book)
+    assert p.proc is not None
+    p.wait("report")
+    assert p.done == {str(book), "symbolic", "report"}
+    p.close()

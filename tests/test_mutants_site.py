@@ -288,3 +288,19 @@ def test_prefetch_child_reports_its_stages(tmp_path, monkeypatch):
     p.wait("report")
     assert p.done == {str(book), "symbolic", "report"}
     p.close()
+
+
+def test_an_exercise_whose_solution_is_only_blank_lines_is_refused(monkeypatch):
+    from fourbar.assign import book
+
+    monkeypatch.setattr(book, "exercise_markdown", lambda name, solutions, figure, heading_level:
+                        "## Exercise\n\nQ?\n" + ("\n\n" if solutions else ""))
+    with pytest.raises(SiteError, match="the instructor text does not extend the student text"):
+        providers.exercise("velocity", 2)
+
+
+def test_a_table_that_agrees_with_the_paper_says_so_in_one_paragraph():
+    t = tables.Table(1, "C.", [[tables.Cell("d", "d", 1.25, "1.2500")]])
+    lines = render.table_html(t).split("\n")
+    assert lines[-2:] == ['<p class="fb-table-notes">Every value agrees with the paper.</p>',
+                          "</div>"]

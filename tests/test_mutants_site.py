@@ -65,7 +65,8 @@ def test_verify_markdown_separates_each_section_by_blank_lines():
 def test_lecture_downloads_are_named_py_and_ipynb(tmp_path):
     lectures = tmp_path / "lectures"
     lectures.mkdir()
-    (lectures / "01-a.md").write_text("# A\n\n```pycon\n>>> print(1 + 1)\n2\n```\n", encoding="utf-8")
+    (lectures / "01-a.md").write_text("# A\n\n```pycon\n>>> print(1 + 1)\n2\n```\n",
+                                      encoding="utf-8")
     (lectures / "02-b.md").write_text("# B\n\nNo code.\n", encoding="utf-8")
     written = downloads.write_lecture_downloads(lectures, tmp_path / "out")
     assert [p.name for p in written] == ["01-a.py", "01-a.ipynb"]

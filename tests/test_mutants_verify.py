@@ -113,12 +113,15 @@ def test_numeric_items(checker):
             f"status-{eq_id}", f"verdict-{eq_id}", f"severity-{eq_id}", f"printed-{eq_id}",
             f"correct-{eq_id}")
         assert it["evidence"] == f"Same as {eq_id}: evidence-{eq_id}" and it["kind"] == "equation"
+        assert it["note"] == ""
     _verdicts_hold([it for it in items if it["id"] not in tables], set(by_id) - tables)
     # Table I against the oracle (4 decimals)
     p = geometry.pose((5, 6, 8, 2), 45.0, "minus")
     for k in (2, 3, 4):
         assert by_id[f"table1.theta{k}"]["correct"] == round(math.degrees(p.theta[k - 1]), 4)
         assert by_id[f"table1.theta{k}"]["printed"] == P.TABLE1[f"theta{k}"]
+        assert by_id[f"table1.theta{k}"]["evidence"].endswith(
+            f" theta{k} = {math.degrees(p.theta[k - 1]):.6f} deg.")
     for name in ("d_P13P14", "d_P13P12", "d_P24P12", "d_P24P23"):
         assert by_id[f"table1.{name}"]["correct"] == round(float(p.dist[name]), 4), name
     # Eq. (30): angular-velocity ratios of the same pose
@@ -160,6 +163,8 @@ def test_numeric_items(checker):
         plus = math.cos(float(c.theta[0] + c.theta[1])) > 0
         assert ("points along + x0 (satisfying Condition 1)" if plus else
                 "points along - x0 (NOT satisfying (theta1 + theta2 = pi there)") in ev, k
+        assert ("Mode plus is the mirror image: the same values at -theta1. The coupler at "
+                f"theta1 = {t1:.4f} deg points along ") in ev, k
         along.add(plus)
     assert along == {True, False}  # one row along +x0, one along -x0
     # the claims
@@ -319,3 +324,32 @@ def test_config_text():
     th = ", ".join(f"{math.degrees(float(t)):.4f}" for t in p.theta)
     assert V._config_text(p) == (f"a = (5, 6, 8, 2), theta = ({th}) deg, mode plus, "
                                  "thetadot1 = 2.5000")
+
+
+def test_a_value_exactly_half_a_unit_off_rounds_either_way():
+    """The truth halfway between two printed values: both round it (round half either way)."""
+    assert V._rounds_to(1.0657, 1.06575) and V._rounds_to(1.0658, 1.06575)
+    assert V._rounds_to(0.0, 5e-5) and V._rounds_to(-0.0001, -5e-5)
+    assert not V._rounds_to(0.0, 5.0001e-5)
+
+
+def test_core_crosscheck_counts_and_measures_relative_differences(monkeypatch):
+    import types
+
+    import fourbar
+
+    res = V.core_crosscheck()
+    assert res["configurations"] == 16  # 8 per assembly mode by default
+    assert V.core_crosscheck(3)["configurations"] == 6
+    analyze = fourbar.analyze
+
+    def off(*args, **kw):  # the core's accelerations 1e-6 too large (relatively)
+        st = analyze(*args, **kw)
+        return types.SimpleNamespace(theta=st.theta, omega=st.omega,
+                                     alpha={i: st.alpha[i] * (1 + 1e-6) for i in range(1, 5)})
+
+    monkeypatch.setattr(fourbar, "analyze", off)
+    res = V.core_crosscheck(3)
+    # |d alpha| / max(1, |alpha|) = 1e-6 wherever |alpha| >= 1 (some link's is, at 6 poses)
+    assert res["max_rate_rel_diff"] == pytest.approx(1e-6, rel=1e-6)
+    assert res["max_theta_diff_deg"] < 1e-9

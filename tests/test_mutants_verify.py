@@ -353,3 +353,13 @@ def test_core_crosscheck_counts_and_measures_relative_differences(monkeypatch):
     # |d alpha| / max(1, |alpha|) = 1e-6 wherever |alpha| >= 1 (some link's is, at 6 poses)
     assert res["max_rate_rel_diff"] == pytest.approx(1e-6, rel=1e-6)
     assert res["max_theta_diff_deg"] < 1e-9
+
+
+def test_the_report_configurations_span_their_input_rates():
+    """The 32 configurations of the report draw |thetadot1| from [0.5, 5] and use that range:
+    slow and fast inputs both occur (a narrower or wider draw changes the sample)."""
+    w = [abs(float(p.omega[0])) for p in V.configurations()]
+    assert all(0.5 <= x <= 5.0 for x in w)
+    assert min(w) < 1.0 and max(w) > 4.5
+    al = [float(p.alpha[0]) for p in V.configurations()]
+    assert all(-5.0 <= x <= 5.0 for x in al) and min(al) < -4.0 and max(al) > 4.0

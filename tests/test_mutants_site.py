@@ -122,7 +122,7 @@ def test_pack_prefixes_each_id_of_an_aria_list():
 
 ANSWER = ('<h2 id="e1">Exercise <em>one</em></h2><p>Q?</p>'
           '<details class="success"><summary>Answer</summary><p>42</p></details>'
-          '<details class="note"><summary>Hint</summary><p>think</p></details>'
+          '<details class="note"><summary>Hint</summary><p>an open question</p></details>'
           '<details open class="x"><summary>Also</summary><p>open</p></details>'
           '<details><p>no summary</p></details>')
 
@@ -137,6 +137,8 @@ def test_folded_answers_become_links_and_other_blocks_open():
     assert '<details open class="x"><summary>Also</summary>' in body  # not opened twice
     assert "<details open><p>no summary</p></details>" in body
     assert "42" not in body and body.count("<details open") == 3
+    # only the start tag says whether a block is open (not " open" in its text)
+    assert '<details open class="note"><summary>Hint</summary><p>an open question' in body
 
 
 def test_an_answer_under_an_admonition_title_is_named_by_it():

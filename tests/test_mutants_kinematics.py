@@ -462,3 +462,117 @@ def test_sweep_with_array_rates():
     # at the limits themselves: accepted
     sweep(lk, [10.0, 20.0], 1, "minus", np.array([MAX_RATE, -MAX_RATE]),
           np.array([_MAX_ACC, 0.0]))
+
+
+# --- survivors of the 100-mutant sample (seed 22, 2026-12-15) -----------------------------------
+
+
+def _closure(a, theta_deg) -> float:
+    """Largest angle gap (degrees) between ``theta_deg`` and the nearer of the two poses of the
+    mpmath loop-closure oracle at the same input angle."""
+    from fourbar.paper import geometry
+
+    p = geometry.pose(tuple(a), float(theta_deg[0]), "minus")
+    q = geometry.pose(tuple(a), float(theta_deg[0]), "plus")
+    # the oracle's two poses at this input: the residual to the nearer one
+    def gap(r):
+        return max(abs((float(theta_deg[i]) - math.degrees(float(r.theta[i])) + 180) % 360
+                       - 180) for i in range(4))
+    return min(gap(r) for r in (p, q) if r is not None)
+
+
+def test_line_coordinate_of_arrays_is_that_of_each_point():
+    p = np.array([[2.0, 3.0, 1.0], [4.0, -6.0, 2.0]])
+    u = np.array([[0.6, 0.8], [0.0, 1.0]])
+    got = K.centres.line_coordinate(p, u)
+    assert got.tolist() == [2.0 * 0.6 + 3.0 * 0.8, -3.0]
+    assert K.centres.line_coordinate((4.0, -6.0, 2.0), (0.0, 1.0)) == -3.0
+
+
+def test_collineation_axis_of_coincident_or_unit_apart_centres():
+    a = (5.0, 6.0, 8.0, 2.0)
+    same = {"P13": (1.0, 2.0, 1.0), "P24": (2.0, 4.0, 2.0)}  # the same point
+    assert K.centres.collineation_axis(a, None, c=same) is None
+    apart = {"P13": (0.0, 0.0, 1.0), "P24": (-1.0, 0.0, 1.0)}  # one unit apart
+    assert K.centres.collineation_axis(a, None, c=apart) == {"point": [0.0, 0.0],
+                                                              "direction": [1.0, 0.0]}
+
+
+def test_analyze_refuses_true_as_the_driving_joint():
+    from fourbar import Linkage, analyze
+
+    with pytest.raises(FourbarError, match="joint must be 1, 2, 3 or 4, got True"):
+        analyze(Linkage(5, 6, 8, 2), 45.0, driver=True)
+    assert analyze(Linkage(5, 6, 8, 2), 45.0, driver=np.int64(1)).theta[1] == 45.0
+
+
+def test_sweep_names_the_bad_array_alpha():
+    from fourbar import Linkage, sweep
+
+    with pytest.raises(FourbarError, match=r"^alpha must be finite"):
+        sweep(Linkage(5, 6, 8, 2), [10.0, 20.0], omega=[1.0, 1.0], alpha=[1.0, math.nan])
+
+
+def test_sweep_through_a_kites_fold_names_the_index():
+    from fourbar import Linkage, SingularPoseError, sweep
+
+    with pytest.raises(SingularPoseError, match=r"^theta1 = 0 \(index 1\): two joints coincide"):
+        sweep(Linkage(2, 5, 5, 2), [10.0, 0.0, -10.0])
+
+
+def test_solve_out_of_range_gives_the_range():
+    from fourbar import Linkage, OutOfRangeError, solve
+
+    # a1 = 8 turns while B stays within a2 + a3 = 9 of P34 = (2, 0): |B - P34|^2 = 68 - 32 cos t
+    lim = math.degrees(math.acos((68 - 81) / 32))
+    with pytest.raises(OutOfRangeError) as err:
+        solve(Linkage(8, 3, 6, 2), 150.0)
+    lo, hi = -lim, lim
+    assert f"[{math.ceil(lo * 1e4) / 1e4:.4f}, {math.floor(hi * 1e4) / 1e4:.4f}]" in str(err.value)
+
+
+@pytest.mark.parametrize("a, driver, angles", [
+    ((2.0, 5.0, 5.0, 2.0), 1, [0.001, 0.01, -0.01]),     # B next to P34: a short diagonal
+    ((5.0, 5.0, 2.0, 2.0), 4, [179.999, 179.99, 180.01]),  # C next to P14
+])
+def test_sweep_near_a_short_diagonal_matches_the_oracle(a, driver, angles):
+    """The array kernel's short-diagonal branches: the same angles as the scalar kernel, and
+    for driver 1 the mpmath loop-closure oracle's."""
+    from fourbar import Linkage, analyze, sweep
+
+    lk = Linkage(*a)
+    got = sweep(lk, angles, driver=driver).theta
+    for row, t in zip(got, angles, strict=True):
+        one = analyze(lk, t, driver=driver)
+        assert [((row[i - 1] - one.theta[i] + 180) % 360 - 180) for i in range(1, 5)] == (
+            pytest.approx([0.0] * 4, abs=1e-9))
+        if driver == 1:
+            assert _closure(a, row) < 1e-9
+
+
+@pytest.mark.parametrize("theta1", [90.0, 89.9999, 270.0, -90.0])
+def test_a_parallelogram_has_p24_at_infinity(theta1):
+    """a1 = a3, a2 = a4 in its parallelogram branch: links 1 and 3 stay parallel, so P24 (their
+    lines' crossing) is at infinity (W = 0), even where they are vertical."""
+    from fourbar import Linkage, analyze
+
+    lk = Linkage(2.0, 5.0, 2.0, 5.0)
+    for mode in ("minus", "plus"):
+        st = analyze(lk, theta1, mode=mode)
+        th = [math.radians(st.theta[i]) for i in range(1, 5)]
+        c = K.centres.icv_homogeneous(lk.unit, np.array(th))
+        d1 = (math.cos(th[0]), math.sin(th[0]))
+        d3 = (math.cos(th[0] + th[1] + th[2]), math.sin(th[0] + th[1] + th[2]))
+        if abs(d1[0] * d3[1] - d1[1] * d3[0]) < 1e-9:  # the parallelogram branch
+            assert float(c["P24"][2]) == 0.0, (theta1, mode)
+
+
+@pytest.mark.parametrize("s", [0.25, 0.5, 0.9])
+def test_a_triangle_is_flat_when_its_sides_exceed_the_distance_by_at_most_the_tolerance(s):
+    """Sides r1 + r2 = s, distance d: flat when s - d <= tol (FLAT_TOL x scale), i.e. when
+    s^2 - d^2 <= tol (2 s - tol); not flat at twice the tolerance."""
+    tol = K.position.FLAT_TOL
+    for gap, flat in ((tol / 2, True), (2 * tol, False)):
+        d = s - gap
+        got = K.position._excess_one(d * d, s / 2, s / 2, 1.0)
+        assert got[2] is flat and got[3] is False, (s, gap)

@@ -11,6 +11,7 @@ and of the rates.
 from __future__ import annotations
 
 import cmath
+import importlib
 import math
 
 import numpy as np
@@ -576,3 +577,49 @@ def test_a_triangle_is_flat_when_its_sides_exceed_the_distance_by_at_most_the_to
         d = s - gap
         got = K.position._excess_one(d * d, s / 2, s / 2, 1.0)
         assert got[2] is flat and got[3] is False, (s, gap)
+
+
+_LIMITS = importlib.import_module("fourbar.kinematics.limits")  # the module, not its function
+
+
+@pytest.mark.parametrize("a, lo, hi, crossings, circuits", [
+    # a rocker input about 0: |P12 - P34|^2 = 68 - 32 cos t may not pass (a2 + a3)^2 = 81
+    # (non-Grashof, 2 + 8 > 3 + 6: one circuit)
+    ((8.0, 3.0, 6.0, 2.0), -math.degrees(math.acos(-13 / 32)), math.degrees(math.acos(-13 / 32)),
+     (), 1),
+    # a rocker input about 180 deg: 52 - 48 cos t may not fall below (a2 - a3)^2 = 16; at 180
+    # deg |P12 - P34| = a1 + a4 = 10 = a2 + a3, flat: a change point (3 + 7 = 4 + 6)
+    ((4.0, 7.0, 3.0, 6.0), math.degrees(math.acos(0.75)), 360 - math.degrees(math.acos(0.75)),
+     (180.0,), 2),
+])
+def test_limits_give_the_interval_the_triangle_inequality_allows(a, lo, hi, crossings,
+                                                                 circuits):
+    from fourbar import Linkage
+
+    lim = _LIMITS.limits(Linkage(*a))
+    assert len(lim.intervals) == 1 and lim.intervals[0] == pytest.approx((lo, hi), abs=1e-9)
+    assert lim.circuits == circuits and lim.crossings == pytest.approx(crossings)
+    assert sorted(lim.positions) == pytest.approx(sorted(((lo + 180) % 360 - 180,
+                                                          (hi + 180) % 360 - 180)), abs=1e-9)
+
+
+def test_a_root_w_within_1e_10_of_zero_is_a_crossing_at_zero_on_both_sides():
+    # c4 = 0: one root w = -c0 / c2 (and a crossing at 180 deg, a double root at infinity)
+    for c0 in (1e-10, -1e-10):
+        assert _LIMITS._roots(0.0, 1.0, c0, 1e-12) == ([], [0.0, 180.0]), c0
+    assert _LIMITS._roots(0.0, 1.0, 2e-10, 1e-12) == ([], [180.0])  # w < 0: no pose
+
+
+@pytest.mark.parametrize("a", [(5.0, 6.0, 8.0, 2.0), (4.0, 7.0, 3.0, 6.0), (2.0, 7.0, 6.0, 8.0)])
+def test_cos_transmission_is_the_cosine_of_the_joint_angle_form(a):
+    from fourbar import Linkage, analyze
+
+    lk = Linkage(*a)
+    for t in (45.0, 100.0, 200.0, -60.0):
+        try:
+            st = analyze(lk, t)
+        except FourbarError:
+            continue
+        mu = abs((st.theta[3] % 360.0) - 180.0)
+        got = K.transmission.cos_transmission(a, math.radians(t))
+        assert got == pytest.approx(math.cos(math.radians(mu)), abs=1e-12), (a, t)

@@ -542,6 +542,8 @@ def test_sweep_near_a_short_diagonal_matches_the_oracle(a, driver, angles):
     from fourbar import Linkage, analyze, sweep
 
     lk = Linkage(*a)
+    # more angles than a small sweep (which solves each pose alone): the array kernel
+    angles = [angles[k % len(angles)] for k in range(K.state.SMALL_SWEEP + 3)]
     got = sweep(lk, angles, driver=driver).theta
     for row, t in zip(got, angles, strict=True):
         one = analyze(lk, t, driver=driver)
@@ -623,3 +625,27 @@ def test_cos_transmission_is_the_cosine_of_the_joint_angle_form(a):
         mu = abs((st.theta[3] % 360.0) - 180.0)
         got = K.transmission.cos_transmission(a, math.radians(t))
         assert got == pytest.approx(math.cos(math.radians(mu)), abs=1e-12), (a, t)
+
+
+@pytest.mark.parametrize("gap, parallel", [(1e-14, True), (-1e-14, True), (1e-9, False)])
+def test_p24_is_at_infinity_when_links_1_and_3_are_parallel_within_the_tolerance(gap, parallel):
+    """Near-vertical links 1 (P14 -> P12) and 3 (P34 -> P23) at an angle of about gap / 0.2 rad:
+    their crossing P24 is at infinity (W = 0) when the sine of that angle is at most
+    PARALLEL_TOL, whatever the links' direction."""
+    a4 = 0.4
+    pts = (0.0, 0.3, a4 + gap, 0.2)  # P12 = (0, 0.3), P23 = (a4 + gap, 0.2)
+    a = (0.3, math.hypot(a4 + gap, -0.1), math.hypot(gap, 0.2), a4)
+    sin = abs(0.3 * gap) / (0.3 * math.hypot(gap, 0.2))
+    assert (sin <= K.centres.PARALLEL_TOL) is parallel
+    w = K.centres.icv_one(a, pts)["P24"][2]
+    assert (w == 0.0) is parallel
+
+
+def test_p_plus_q_cos_of_arrays_is_that_of_each_angle():
+    th = np.radians([0.0, 1e-3, 90.0, 179.999, 180.0, -60.0])
+    c, s = np.cos(th), np.sin(th)
+    got = K.position._p_plus_qc(0.3, -0.3, c, s)
+    for k in range(len(th)):
+        assert got[k] == K.position._p_plus_qc(0.3, -0.3, float(c[k]), float(s[k]))
+        # 0.3 (1 - cos t) = 0.6 sin^2(t / 2), without the cancellation near t = 0
+        assert got[k] == pytest.approx(0.6 * math.sin(th[k] / 2) ** 2, rel=1e-12, abs=1e-300)

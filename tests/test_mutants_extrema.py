@@ -247,3 +247,28 @@ def test_secant_keeps_the_start_of_a_point_that_wanders_off():
     np.testing.assert_allclose(got, [5.0, 0.0, 9.0], atol=1e-12)
     got = E._secant(lambda x: np.exp(-x * x), np.array([0.5]), step)  # no root: |f| shrinks
     assert abs(got[0] - 0.5) <= 1e3 * step
+
+
+# --- survivors of the 100-mutant sample (seed 22, 2026-12-15) -----------------------------------
+
+
+def test_secant_takes_a_root_exactly_1e3_steps_away():
+    # f(x) = x - 1000 from 0 with step 1: the first secant step lands on 1000 exactly
+    got = E._secant(lambda x: x - 1000.0, np.zeros(1), 1.0)
+    assert got.tolist() == [1000.0]
+
+
+def test_jerk4_extremes_carry_the_output_rate_of_their_pose():
+    lk = Linkage(5, 6, 8, 2)
+    found = E.jerk4_extrema(lk, "minus", omega1=2.0)
+    assert found
+    for e in found:
+        st = analyze(lk, e["theta1"], omega=2.0)
+        assert e["omega4"] == pytest.approx(st.omega[4], rel=1e-9, abs=1e-12)
+        assert e["alpha4"] == pytest.approx(st.alpha[4], rel=1e-7, abs=1e-9)
+
+
+def test_the_tiny_link_note_says_what_may_be_wrong():
+    tiny = E.extrema(Linkage(1e-9, 5.0, 5.0, 1.0))
+    note = next(n for n in tiny.mode("minus").notes if "shorter than 1e-8" in n)
+    assert note.endswith("cannot place their extremes (some may be missing or spurious)")

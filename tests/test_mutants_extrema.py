@@ -272,3 +272,14 @@ def test_the_tiny_link_note_says_what_may_be_wrong():
     tiny = E.extrema(Linkage(1e-9, 5.0, 5.0, 1.0))
     note = next(n for n in tiny.mode("minus").notes if "shorter than 1e-8" in n)
     assert note.endswith("cannot place their extremes (some may be missing or spurious)")
+
+
+def test_a_kites_folded_branch_is_named_and_is_folded():
+    """Kite a1 = a2, a3 = a4: on theta1 in (-180, 0) mode minus runs on the branch where P23
+    stays on P14; the note says so, and the solver's pose there has theta4 = 180."""
+    lk = Linkage(2, 2, 5, 5)
+    notes = E.extrema(lk).mode("minus").notes
+    assert ("for theta1 in (-180, 0) this mode runs on the folded branch: P23 stays on P14, "
+            "theta4 = 180, so thetadot4/thetadot1 = 0 identically") in " ".join(notes)
+    st = analyze(lk, -90.0, mode="minus")
+    assert st.theta[4] == pytest.approx(180.0, abs=1e-9)

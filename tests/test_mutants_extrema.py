@@ -281,5 +281,8 @@ def test_a_kites_folded_branch_is_named_and_is_folded():
     notes = E.extrema(lk).mode("minus").notes
     assert ("for theta1 in (-180, 0) this mode runs on the folded branch: P23 stays on P14, "
             "theta4 = 180, so thetadot4/thetadot1 = 0 identically") in " ".join(notes)
+    assert ("for theta1 in (0, 180) this mode runs on the kite branch: P23 is P14 mirrored in "
+            "the line P12-P34") in notes
     st = analyze(lk, -90.0, mode="minus")
     assert st.theta[4] == pytest.approx(180.0, abs=1e-9)
+    assert analyze(lk, 90.0, mode="minus").theta[4] != pytest.approx(180.0, abs=1e-3)

@@ -286,3 +286,29 @@ def test_a_kites_folded_branch_is_named_and_is_folded():
     st = analyze(lk, -90.0, mode="minus")
     assert st.theta[4] == pytest.approx(180.0, abs=1e-9)
     assert analyze(lk, 90.0, mode="minus").theta[4] != pytest.approx(180.0, abs=1e-3)
+
+
+@pytest.mark.parametrize("a", [(8.0, 3.0, 6.0, 2.0), (4.0, 7.0, 3.0, 6.0), (6.0, 2.0, 5.0, 8.0)])
+def test_a_rocker_inputs_ratio_extremes_are_extremes_of_the_solved_motion(a):
+    """On a rocker input's interval (the u-parametrised segments), each reported extreme of
+    thetadot4/thetadot1 is where the solver's ratio is stationary: larger (max) or smaller
+    (min) than at theta1 -+ 1e-3 deg, with the value the solver gives."""
+    lk = Linkage(*a)
+    checked = 0
+    for mode in ("minus", "plus"):
+        for e in E.extrema(lk).mode(mode).ratio_extrema:
+            e = e if isinstance(e, dict) else e.to_dict()
+            t = e["theta1"]
+
+            def r(x, mode=mode):
+                return analyze(lk, x, mode=mode).omega[4]
+
+            try:
+                left, mid, right = r(t - 1e-3), r(t), r(t + 1e-3)
+            except FourbarError:
+                continue  # at a toggle: one side is outside the range
+            assert mid == pytest.approx(e["ratio"], rel=1e-9, abs=1e-12), (a, mode, t)
+            sign = 1 if e["kind"] == "max" else -1
+            assert sign * (mid - left) >= -1e-12 and sign * (mid - right) >= -1e-12, (a, mode, t)
+            checked += 1
+    assert checked or a != (8.0, 3.0, 6.0, 2.0)  # that rocker has interior extremes

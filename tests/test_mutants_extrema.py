@@ -247,3 +247,68 @@ def test_secant_keeps_the_start_of_a_point_that_wanders_off():
     np.testing.assert_allclose(got, [5.0, 0.0, 9.0], atol=1e-12)
     got = E._secant(lambda x: np.exp(-x * x), np.array([0.5]), step)  # no root: |f| shrinks
     assert abs(got[0] - 0.5) <= 1e3 * step
+
+
+# --- survivors of the 100-mutant sample (seed 22, 2026-12-15) -----------------------------------
+
+
+def test_secant_takes_a_root_exactly_1e3_steps_away():
+    # f(x) = x - 1000 from 0 with step 1: the first secant step lands on 1000 exactly
+    got = E._secant(lambda x: x - 1000.0, np.zeros(1), 1.0)
+    assert got.tolist() == [1000.0]
+
+
+def test_jerk4_extremes_carry_the_output_rate_of_their_pose():
+    lk = Linkage(5, 6, 8, 2)
+    found = E.jerk4_extrema(lk, "minus", omega1=2.0)
+    assert found
+    for e in found:
+        st = analyze(lk, e["theta1"], omega=2.0)
+        assert e["omega4"] == pytest.approx(st.omega[4], rel=1e-9, abs=1e-12)
+        assert e["alpha4"] == pytest.approx(st.alpha[4], rel=1e-7, abs=1e-9)
+
+
+def test_the_tiny_link_note_says_what_may_be_wrong():
+    tiny = E.extrema(Linkage(1e-9, 5.0, 5.0, 1.0))
+    note = next(n for n in tiny.mode("minus").notes if "shorter than 1e-8" in n)
+    assert note.endswith("cannot place their extremes (some may be missing or spurious)")
+
+
+def test_a_kites_folded_branch_is_named_and_is_folded():
+    """Kite a1 = a2, a3 = a4: on theta1 in (-180, 0) mode minus runs on the branch where P23
+    stays on P14; the note says so, and the solver's pose there has theta4 = 180."""
+    lk = Linkage(2, 2, 5, 5)
+    notes = E.extrema(lk).mode("minus").notes
+    assert ("for theta1 in (-180, 0) this mode runs on the folded branch: P23 stays on P14, "
+            "theta4 = 180, so thetadot4/thetadot1 = 0 identically") in " ".join(notes)
+    assert ("for theta1 in (0, 180) this mode runs on the kite branch: P23 is P14 mirrored in "
+            "the line P12-P34") in notes
+    st = analyze(lk, -90.0, mode="minus")
+    assert st.theta[4] == pytest.approx(180.0, abs=1e-9)
+    assert analyze(lk, 90.0, mode="minus").theta[4] != pytest.approx(180.0, abs=1e-3)
+
+
+@pytest.mark.parametrize("a", [(8.0, 3.0, 6.0, 2.0), (4.0, 7.0, 3.0, 6.0), (6.0, 2.0, 5.0, 8.0)])
+def test_a_rocker_inputs_ratio_extremes_are_extremes_of_the_solved_motion(a):
+    """On a rocker input's interval (the u-parametrised segments), each reported extreme of
+    thetadot4/thetadot1 is where the solver's ratio is stationary: larger (max) or smaller
+    (min) than at theta1 -+ 1e-3 deg, with the value the solver gives."""
+    lk = Linkage(*a)
+    checked = 0
+    for mode in ("minus", "plus"):
+        for e in E.extrema(lk).mode(mode).ratio_extrema:
+            e = e if isinstance(e, dict) else e.to_dict()
+            t = e["theta1"]
+
+            def r(x, mode=mode):
+                return analyze(lk, x, mode=mode).omega[4]
+
+            try:
+                left, mid, right = r(t - 1e-3), r(t), r(t + 1e-3)
+            except FourbarError:
+                continue  # at a toggle: one side is outside the range
+            assert mid == pytest.approx(e["ratio"], rel=1e-9, abs=1e-12), (a, mode, t)
+            sign = 1 if e["kind"] == "max" else -1
+            assert sign * (mid - left) >= -1e-12 and sign * (mid - right) >= -1e-12, (a, mode, t)
+            checked += 1
+    assert checked or a != (8.0, 3.0, 6.0, 2.0)  # that rocker has interior extremes

@@ -77,20 +77,31 @@ def axe_page(driver, url: str, palette: str, rules: dict | None = None) -> list[
     in the light one, the colour rules in the dark one; ``rules`` switches rules off or on,
     axe's ``{"rules": {id: {"enabled": bool}}}``)."""
     rv.load(driver, url)
-    driver.execute_script(
-        "document.body.setAttribute('data-md-color-scheme', arguments[0]);", palette)
-    # the theme's colour transitions (125-250 ms) must end first: a reader sees the settled
-    # colours, and axe measuring half-way through a fade reports contrasts nobody sees
-    driver.set_script_timeout(30)
-    driver.execute_async_script(SETTLE)
-    driver.execute_script(AXE.read_text(encoding="utf-8"))
-    driver.set_script_timeout(900)
-    options: dict = {"resultTypes": ["violations"]}
-    if palette != PALETTES[0]:
-        options["runOnly"] = COLOUR_RULES
-    if rules:
-        options["rules"] = rules
-    return driver.execute_async_script(RUN_AXE, options)
+    # The dark palette is switched to, and read, with transitions off: blocks below the
+    # screen skip rendering (content-visibility: auto), and a skipped block's colour fade does
+    # not advance until a reader scrolls to it, where it completes; axe reading it before
+    # would report the old palette's colour, which nobody sees. Then every running fade
+    # (Material's header, 125-250 ms) must end: half-way through one, axe reports contrasts
+    # nobody sees either.
+    switch = palette != PALETTES[0]
+    if switch:
+        driver.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": REDUCED_MOTION})
+        driver.execute_script(
+            "document.body.setAttribute('data-md-color-scheme', arguments[0]);", palette)
+    try:
+        driver.set_script_timeout(30)
+        driver.execute_async_script(SETTLE)
+        driver.execute_script(AXE.read_text(encoding="utf-8"))
+        driver.set_script_timeout(900)
+        options: dict = {"resultTypes": ["violations"]}
+        if switch:
+            options["runOnly"] = COLOUR_RULES
+        if rules:
+            options["rules"] = rules
+        return driver.execute_async_script(RUN_AXE, options)
+    finally:
+        if switch:
+            driver.execute_cdp_cmd("Emulation.setEmulatedMedia", {"features": []})
 
 
 #: Reduced motion, asked for as a reader's system does (CSS media feature emulated).

@@ -312,3 +312,50 @@ def test_a_rocker_inputs_ratio_extremes_are_extremes_of_the_solved_motion(a):
             assert sign * (mid - left) >= -1e-12 and sign * (mid - right) >= -1e-12, (a, mode, t)
             checked += 1
     assert checked or a != (8.0, 3.0, 6.0, 2.0)  # that rocker has interior extremes
+
+
+# Every class of input motion: a crank (Table I's), a rocker over (-tmax, tmax), a rocker over
+# (tmin, 360 - tmin), and one over tmin < |theta1| < tmax (two intervals, one per side).
+CLASSES = {"crank": (2.0, 6.0, 8.0, 5.0), "outer": (6.0, 3.0, 4.0, 3.0),
+           "inner": (2.0, 6.0, 2.0, 3.0), "both": (4.0, 6.0, 2.0, 6.0)}
+
+
+def feasible(a, t1: np.ndarray, tol: float = 0.0) -> np.ndarray:
+    """Whether the joints close at crank angle t1: |P34 - P12| between |a2 - a3| and a2 + a3
+    (the law of cosines; the package's branch is not used), squared lengths to ``tol``."""
+    a1, a2, a3, a4 = a
+    d2 = a1 * a1 + a4 * a4 - 2 * a1 * a4 * np.cos(t1)
+    return ((a2 - a3) ** 2 - tol <= d2) & (d2 <= (a2 + a3) ** 2 + tol)
+
+
+@pytest.mark.parametrize("name", sorted(CLASSES))
+def test_segments_cover_the_motion_and_only_it(name):
+    """The segments along which extremes are sought, mapped to theta1, cover every pose of
+    the motion (to a grid step) and no pose outside it."""
+    lk = Linkage(*Linkage(*CLASSES[name]).unit)
+    grid = np.linspace(-math.pi, math.pi, 3601)
+    want = feasible(lk.a, grid)
+    assert want.any() and (name == "crank") == want.all()
+    for sigma in (1, -1):
+        segs = E._segments(lk, sigma)
+        ts = np.concatenate([s.t1(np.linspace(s.u0, s.u1, 20001)) for s in segs])
+        assert feasible(lk.a, ts, 1e-12).all()  # the ends are the toggles, to rounding
+        gap = np.abs(np.remainder(grid[want, None] - ts[None, ::20] + math.pi, 2 * math.pi)
+                     - math.pi).min(axis=1)
+        assert gap.max() < 2 * math.pi / 3600, (name, sigma)
+
+
+@pytest.mark.parametrize("name", sorted(CLASSES))
+def test_a_segments_parameter_and_angle_map_both_ways(name):
+    """u_of inverts t1 on each segment: u -> theta1 -> u, and an angle not on it gives None."""
+    lk = Linkage(*Linkage(*CLASSES[name]).unit)
+    for sigma in (1, -1):
+        for seg in E._segments(lk, sigma):
+            for u in np.linspace(seg.u0, seg.u1, 41)[1:-1]:
+                t = float(seg.t1(u))
+                assert seg.u_of(t) == pytest.approx(u, abs=1e-9), (name, seg, u)
+                assert seg.u_of(t + 2 * math.pi) == pytest.approx(u, abs=1e-9)
+            if seg.kind != "crank":
+                outside = [x for x in np.linspace(-math.pi, math.pi, 721)
+                           if not feasible(lk.a, np.array([x]))[0]]
+                assert outside and all(seg.u_of(float(x)) is None for x in outside)

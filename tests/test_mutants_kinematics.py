@@ -534,11 +534,14 @@ def test_solve_out_of_range_gives_the_range():
 
 @pytest.mark.parametrize("a, driver, angles", [
     ((2.0, 5.0, 5.0, 2.0), 1, [0.001, 0.01, -0.01]),     # B next to P34: a short diagonal
-    ((5.0, 5.0, 2.0, 2.0), 4, [179.999, 179.99, 180.01]),  # C next to P14
+    # C next to P14: a4 + a3 cos(theta4) written plainly loses all but 6 digits at 1e-6 deg
+    # from 180 (C's base direction then wrong by 1e-7 deg); both kernels write it without
+    # cancellation (_p_plus_qc) and agree to rounding
+    ((5.0, 5.0, 2.0, 2.0), 4, [179.999, 179.99, 180.01, 179.9999, 179.999999, 180.000001]),
 ])
 def test_sweep_near_a_short_diagonal_matches_the_oracle(a, driver, angles):
-    """The array kernel's short-diagonal branches: the same angles as the scalar kernel, and
-    for driver 1 the mpmath loop-closure oracle's."""
+    """The array kernel's short-diagonal branches: the same angles as the scalar kernel (to
+    1e-11 deg: both avoid the cancellation), and for driver 1 the mpmath loop-closure oracle's."""
     from fourbar import Linkage, analyze, sweep
 
     lk = Linkage(*a)
@@ -548,7 +551,7 @@ def test_sweep_near_a_short_diagonal_matches_the_oracle(a, driver, angles):
     for row, t in zip(got, angles, strict=True):
         one = analyze(lk, t, driver=driver)
         assert [((row[i - 1] - one.theta[i] + 180) % 360 - 180) for i in range(1, 5)] == (
-            pytest.approx([0.0] * 4, abs=1e-9))
+            pytest.approx([0.0] * 4, abs=1e-11))
         if driver == 1:
             assert _closure(a, row) < 1e-9
 

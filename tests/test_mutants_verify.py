@@ -363,3 +363,32 @@ def test_the_report_configurations_span_their_input_rates():
     assert min(w) < 1.0 and max(w) > 4.5
     al = [float(p.alpha[0]) for p in V.configurations()]
     assert all(-5.0 <= x <= 5.0 for x in al) and min(al) < -4.0 and max(al) > 4.0
+
+
+def test_a_symbol_the_expansion_cancels_still_gets_a_value(checker):
+    """``same`` and ``proportional`` evaluate the compact forms at points drawn for the expanded
+    ones; a symbol of the compact form that the expansion of A1..D2 cancels (here s times
+    A1 minus its definition, Eq. 5) is given a value, any, so the comparison is still made."""
+    import sympy as sp
+
+    from fourbar.symbolic.symbols import FACTORS, A1, a1, a2
+
+    s = sp.Symbol("s_cancelled", real=True)
+    # 0 once A1 is written out and the whole expanded; substituting numbers alone leaves it a
+    # polynomial in s that sympy does not cancel, so s must be given a value
+    nothing = s * (A1 - FACTORS[A1]) + (s + 1) ** 2 - s ** 2 - 2 * s - 1
+    d = A1 * a2 + a1 ** 2
+    assert checker.same(d + nothing, d) and checker.same(d, d + nothing)
+    assert not checker.same(d + nothing + a1, d)
+    assert checker.proportional(3 * d + nothing, d)
+    assert not checker.proportional(3 * d + nothing + a1, d)
+
+
+def test_a_denominator_exactly_at_the_floor_still_counts(checker):
+    """``proportional`` skips a point only where the denominator is below 1e-30 in size; one
+    of exactly 1e-30 (the binary double, held exactly at 60 digits) is a ratio like any other."""
+    import sympy as sp
+
+    c = sp.Rational(1e-30)  # the double nearest 1e-30, exactly
+    assert checker.proportional(2 * c, c)
+    assert checker.proportional(c / 2, c / 4) is False  # every point skipped: no ratio

@@ -652,3 +652,178 @@ def test_p_plus_q_cos_of_arrays_is_that_of_each_angle():
         assert got[k] == K.position._p_plus_qc(0.3, -0.3, float(c[k]), float(s[k]))
         # 0.3 (1 - cos t) = 0.6 sin^2(t / 2), without the cancellation near t = 0
         assert got[k] == pytest.approx(0.6 * math.sin(th[k] / 2) ** 2, rel=1e-12, abs=1e-300)
+
+
+# --- survivors of the seeded sample, helper kin (2026-12-24) ------------------------------------
+
+
+def test_pose_one_out_of_range_says_the_chain_cannot_close():
+    """(8, 3, 6, 2) at theta1 = 150 deg: |P12 - P34|^2 = 68 - 32 cos(150 deg) exceeds
+    (a2 + a3)^2 = 81, so the scalar kernel refuses with the same message as the array one."""
+    from fourbar import Linkage, OutOfRangeError
+
+    a = Linkage(8, 3, 6, 2).unit
+    t1 = math.radians(150.0)
+    assert 68 - 32 * math.cos(t1) > 81
+    msg = "the chain cannot close at this driving angle"
+    for sigma in (-1, 1):
+        with pytest.raises(OutOfRangeError) as one:
+            K.pose_one(a, t1, 1, sigma)
+        assert str(one.value) == msg
+        with pytest.raises(OutOfRangeError) as arr:
+            K.angles(a, np.array([0.0, t1]), 1, sigma)
+        assert str(arr.value) == msg and arr.value.index == 1
+
+
+@pytest.mark.parametrize("s", [2.0, 7.0, 30.0])
+def test_a_triangle_just_past_flat_within_the_tolerance_still_closes(s):
+    """Sides r1 + r2 = s > 1 and distance d = s + gap: the excess is -gap, so the triangle is
+    flat and closes for gap = tol / 2 and cannot close for gap = 2 tol (tol = FLAT_TOL x scale);
+    the scalar classification agrees with the array one."""
+    tol = K.position.FLAT_TOL
+    for gap, out in ((tol / 2, False), (2 * tol, True)):
+        d = s + gap
+        got = K.position._excess_one(d * d, 0.4 * s, 0.6 * s, 1.0)
+        assert got[3] is out, (s, gap)
+        assert got[2] is True  # flat either way: the excess is below tol in size
+        arr = K.triangle_excess(np.array([d * d]), 0.4 * s, 0.6 * s, 1.0)
+        assert bool(arr[3][0]) is out and bool(arr[2][0])
+
+
+def _kite_pose_driver2(a, t2: float, sigma: int) -> list[float]:
+    """Joint angles (radians, 30 digits) of the pose driven by theta2: P23 is w = a1 + a2
+    e^{i theta2} in the frame of link 1, so |P23| = |w|; P23 meets the circle of a3 about P34,
+    on the side whose triangle P14 -> P23 -> P34 turns as sigma; theta1 = arg P23 - arg w."""
+    import mpmath as mp
+
+    with mp.workdps(30):
+        a1, a2, a3, a4 = (mp.mpf(x) for x in a)
+        T = mp.mpf(t2)
+        w = a1 + a2 * mp.expj(T)
+        r = abs(w)
+        x = (r * r - a3 * a3 + a4 * a4) / (2 * a4)  # P23 = (x, +- y)
+        for y in (mp.sqrt(r * r - x * x), -mp.sqrt(r * r - x * x)):
+            c = mp.mpc(x, y)
+            turn = mp.im(mp.conj(c) * (a4 - c))  # P14 -> P23 then P23 -> P34
+            if (turn > 0) == (sigma > 0):
+                break
+        t1 = mp.arg(c) - mp.arg(w)
+        b = a1 * mp.expj(t1)
+        th4 = mp.arg(c - a4)
+        th = [t1, T, th4 + mp.pi - t1 - (mp.arg(c - b) - t1), th4]
+        return [float(v % (2 * mp.pi)) for v in th]
+
+
+@pytest.mark.parametrize("deg", [179.0, 179.99999, 179.999999, 180.000001, 180.00001, 181.0])
+@pytest.mark.parametrize("mode", ["minus", "plus"])
+def test_driver_2_near_a_short_diagonal_kernels_agree(deg, mode):
+    """A kite (2, 2, 5, 5) driven by theta2 near 180 deg: P23 comes within 1e-9 of P14 (w = a1
+    + a2 e^{i theta2} nearly cancels). The scalar kernel (analyze) and the array kernel (a long
+    sweep) do the same arithmetic: the same angles to 1e-12 deg; 1 deg from the fold both match
+    the circle intersection at 30 digits to 1e-11 deg."""
+    from fourbar import Linkage, analyze, sweep
+
+    lk = Linkage(2.0, 2.0, 5.0, 5.0)
+    one = analyze(lk, deg, driver=2, mode=mode)
+    one = np.array([one.theta[i] for i in range(1, 5)])
+    rows = sweep(lk, [deg, 170.0] * K.state.SMALL_SWEEP, driver=2, mode=mode).theta
+    for got in (rows[0], rows[-2]):
+        gap = (got - one + 180.0) % 360.0 - 180.0
+        assert np.max(np.abs(gap)) < 1e-12, (deg, mode, gap)
+    if abs(deg - 180.0) >= 1.0:
+        want = np.degrees(_kite_pose_driver2(lk.unit, math.radians(deg), -1 if mode == "minus"
+                                             else 1))
+        gap = (one - want + 180.0) % 360.0 - 180.0
+        assert np.max(np.abs(gap)) < 1e-11, (deg, mode, gap)
+
+
+def _pose_taylor(a, t1: float, branch: int) -> np.ndarray:
+    """d^n theta_i / d theta1^n for n = 0..4 (rows) at theta1, from the circle intersection in
+    30 digits (mpmath's Taylor coefficients of each angle)."""
+    import mpmath as mp
+
+    def ang(x):
+        a1, a2, a3, a4 = (mp.mpf(v) for v in a)
+        b = a1 * mp.expj(x)
+        d = abs(a4 - b)
+        s = (a2 * a2 - a3 * a3 + d * d) / (2 * d)
+        u = (a4 - b) / d
+        c = b + s * u + branch * mp.sqrt(a2 * a2 - s * s) * 1j * u
+        th2 = mp.arg(c - b) - x
+        th4 = mp.arg(c - a4)
+        return [x, th2, th4 + mp.pi - x - th2, th4]
+
+    with mp.workdps(30):
+        T = mp.mpf(t1)
+        f0 = ang(T)
+        rows = []
+        for i in range(4):
+            def fi(x, i=i):
+                v = ang(x)[i] - f0[i]
+                return v - 2 * mp.pi * mp.nint(v / (2 * mp.pi))  # no jump across +-pi
+            rows.append([float(v * mp.factorial(n)) for n, v in enumerate(mp.taylor(fi, T, 4))])
+    return np.array(rows).T
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_derivatives_fourth_order_by_the_chain_rule(driver):
+    """Orders 1 to 4 against the chain rule (Faa di Bruno) on theta(theta1), theta1(t) with
+    derivatives (1.5, -2, 3, -4) and theta's from the 30-digit circle intersection: the driver
+    is given its own four derivatives, and every joint must come out as the chain rule says."""
+    g1, g2, g3, g4 = 1.5, -2.0, 3.0, -4.0
+    for a, b, c, f in CASES[::5]:
+        t1 = cmath.phase(b)
+        branch = 1 if abs(points(a, t1, 1)[1] - c) < 1e-9 else -1
+        F = _pose_taylor(a, t1, branch)
+        h = [F[1] * g1, F[2] * g1**2 + F[1] * g2,
+             F[3] * g1**3 + 3 * F[2] * g1 * g2 + F[1] * g3,
+             F[4] * g1**4 + 6 * F[3] * g1**2 * g2 + F[2] * (3 * g2**2 + 4 * g1 * g3) + F[1] * g4]
+        d = driver - 1
+        m = K.basis_one(a, list(f[0]))
+        out = K.derivatives(a, (b.real, b.imag, c.real, c.imag), m, driver,
+                            tuple(float(x[d]) for x in h))
+        for n in range(4):
+            scale = 1 + np.max(np.abs(h[n]))
+            assert np.allclose(out[n], h[n], rtol=0, atol=1e-8 * scale), (a, driver, n)
+
+
+def test_sweep_through_a_change_point_is_quiet():
+    """(2, 4, 3, 3) at theta1 = 0: a1 + a2 = a3 + a4, all four joints on the ground line, every
+    rate undetermined. The array kernel gives nan there without a RuntimeWarning and the
+    scalar kernel's values (analyze) at the other angles."""
+    import warnings
+
+    from fourbar import Linkage, analyze, sweep
+
+    lk = Linkage(2, 4, 3, 3)
+    t = [0.0, 10.0, -25.0] * 11
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sw = sweep(lk, t, omega=2.0, alpha=-1.0)
+    assert "change-point" in analyze(lk, 0.0).flags
+    assert np.all(np.isnan(sw.omega[0])) and np.all(np.isnan(sw.alpha[0]))
+    for k in (1, 2):
+        st = analyze(lk, t[k], omega=2.0, alpha=-1.0)
+        np.testing.assert_allclose(sw.omega[k], [st.omega[i] for i in range(1, 5)], atol=1e-12)
+        np.testing.assert_allclose(sw.alpha[k], [st.alpha[i] for i in range(1, 5)], atol=1e-11)
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_rates_from_points_of_a_2d_block_into_out(driver):
+    """Joint points in a (2, 3) block written into given (2, 3, 4) arrays without a basis:
+    each pose's rates and accelerations as the chain rule on the finite differences says."""
+    a = LINKS[0]
+    six = [x for x in CASES if x[0] == a][:6]
+    assert len(six) == 6
+    b = np.array([x[1] for x in six]).reshape(2, 3)
+    c = np.array([x[2] for x in six]).reshape(2, 3)
+    bx, by, cx, cy = b.real.copy(), b.imag.copy(), c.real.copy(), c.imag.copy()
+    om, al = np.empty((2, 3, 4)), np.empty((2, 3, 4))
+    got = rates_from_points(a, bx, by, cx, cy, driver, 3.0, -7.0, out=(om, al, None))
+    assert got[0] is om and got[1] is al and got[2] is None
+    for k, (_, _, _, f) in enumerate(six):
+        w, acc, _ = driven(f, driver, 3.0, -7.0)
+        scale_w = 1 + np.max(np.abs(w))
+        scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
+        assert np.allclose(om[k // 3, k % 3], w, rtol=0, atol=1e-7 * scale_w)
+        assert np.allclose(al[k // 3, k % 3], acc, rtol=0, atol=1e-6 * scale_a)

@@ -1,0 +1,214 @@
+"""Mutation-killing tests for ``fourbar.kinematics.state`` and ``fourbar.kinematics.transmission``
+(issue 22).
+
+Independent routes only: joint points from a circle intersection written here (the assembly
+mode from the far triangle's orientation), rates and accelerations by central differences of
+those poses, the transmission angle by the law of cosines on the triangle P12 P23 P34, ranges
+of motion by the triangle inequality, and, at a dead centre (where the sign of an infinite rate
+is set by the rounding of m_d), the identity thetadot_i = thetadot_d (thetadot_i/thetadot_d)
+between the rates and the separately built ratio table.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numpy as np
+import pytest
+
+from fourbar import FourbarError, Linkage
+from fourbar.errors import OutOfRangeError
+from fourbar.kinematics.position import pose_one
+from fourbar.kinematics.rates import basis_one
+from fourbar.kinematics.state import analyze, sweep
+from fourbar.kinematics.transmission import transmission_from_theta3
+
+CRANK_ROCKER = (2.0, 4.0, 5.0, 6.0)
+
+
+def points(a, t1: float, branch: int):
+    """(b, c) complex joint points P12, P23 for crank angle t1, on side ``branch`` of P12->P34."""
+    a1, a2, a3, a4 = a
+    b = a1 * cmath.exp(1j * t1)
+    d = abs(a4 - b)
+    x = (a2 * a2 - a3 * a3 + d * d) / (2 * d)
+    h2 = a2 * a2 - x * x
+    u = (a4 - b) / d
+    return b, b + x * u + branch * math.sqrt(max(h2, 0.0)) * 1j * u
+
+
+def angles_of(a, b, c) -> np.ndarray:
+    t1 = cmath.phase(b)
+    th2 = cmath.phase(c - b) - t1
+    th4 = cmath.phase(c - a[3])
+    return np.mod(np.array([t1, th2, th4 + math.pi - t1 - th2, th4]), 2 * math.pi)
+
+
+def sigma_of(a, b, c, driver: int) -> int:
+    """The mode: the orientation of the triangle of the three joints other than the one the
+    driver skips (P14, P12, P23, P34 for drivers 1..4), negative for "minus"."""
+    pts = [0j, b, c, complex(a[3], 0)]
+    far = [p for k, p in enumerate(pts) if k != driver - 1]
+    u, w = far[1] - far[0], far[2] - far[1]
+    return -1 if u.real * w.imag - u.imag * w.real < 0 else 1
+
+
+def wrap(x):
+    return (np.asarray(x) + math.pi) % (2 * math.pi) - math.pi
+
+
+def mode_of(a, t1: float, branch: int, driver: int = 1) -> str:
+    return "minus" if sigma_of(a, *points(a, t1, branch), driver) < 0 else "plus"
+
+
+def fd(a, t1: float, branch: int, h: float = 1e-4):
+    """theta(theta1), d theta/d theta1 and d2 theta/d theta1^2 by central differences."""
+    f0 = angles_of(a, *points(a, t1, branch))
+    up = wrap(angles_of(a, *points(a, t1 + h, branch)) - f0)
+    dn = wrap(angles_of(a, *points(a, t1 - h, branch)) - f0)
+    return f0, (up - dn) / (2 * h), (up + dn) / (h * h)
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+@pytest.mark.parametrize("branch", [1, -1])
+def test_joint_3_moves_slowly_but_is_not_at_rest_just_off_theta1_180(side, branch):
+    """thetadot3/thetadot1 is sin theta1 times a function of the diagonal P12-P34, which is
+    stationary at theta1 = 180: 2.9e-11 deg away the ratio is the finite-difference ratio at
+    1e-3 rad scaled by the sines (tiny, but not the zero of a joint at rest)."""
+    a = CRANK_ROCKER
+    eps, h = 5e-13, 1e-3
+    t = 180.0 - side * math.degrees(eps)
+    mode = mode_of(a, math.pi, branch)
+    ref = fd(a, math.pi - side * h, branch, 1e-5)[1]
+    expected = ref[2] / ref[0] * math.sin(eps) / math.sin(h)
+    st = analyze(Linkage(*a), t, 1, mode, 2.0)
+    assert st.ratios[(3, 1)] != 0.0
+    assert st.ratios[(3, 1)] == pytest.approx(expected, rel=1e-2)
+    assert st.omega[3] == pytest.approx(2.0 * expected, rel=1e-2)
+    assert math.isfinite(st.ratios[(1, 3)])
+    assert st.ratios[(1, 3)] == pytest.approx(1.0 / expected, rel=1e-2)
+
+
+@pytest.mark.parametrize("w", [1.0, -2.0])
+def test_dead_centre_rates_agree_with_the_ratio_table(w):
+    """At the rocker's dead centre (cos theta4 = ((a1 + a2)^2 - a3^2 - a4^2) / (2 a3 a4)) the
+    infinite rates obey thetadot_i = thetadot4 (thetadot_i/thetadot4), signs included, whichever
+    sign the rounding gives m_4 (both signs occur in the band scanned)."""
+    a = CRANK_ROCKER
+    a1, a2, a3, a4 = a
+    end = math.degrees(math.acos(((a1 + a2) ** 2 - a3 * a3 - a4 * a4) / (2 * a3 * a4)))
+    lk = Linkage(*a)
+    signs = set()
+    for k in range(-60, 20):
+        t = end + k * 1e-13
+        try:
+            st = analyze(lk, t, 4, "minus", w)
+        except OutOfRangeError:
+            continue
+        if "dead-centre" not in st.flags:
+            continue
+        th = pose_one(lk.unit, math.radians(t), 4, -1)[0]
+        signs.add(math.copysign(1.0, basis_one(lk.unit, th)[3]))
+        assert st.omega[4] == w
+        for i in (1, 2, 3):
+            r = st.ratios[(i, 4)]
+            assert math.isinf(r)
+            assert st.omega[i] == w * r
+    assert signs == {1.0, -1.0}
+
+
+@pytest.mark.parametrize("branch", [1, -1])
+@pytest.mark.parametrize("t", [45.0, 160.0, 290.0])
+def test_primary_instant_centres_are_the_joints(t, branch):
+    """P12, P23 are the moving joints (from the circle intersection here), P14 the origin and
+    P34 the ground pivot (a4, 0), in the linkage's own units."""
+    a = (10.0, 24.0, 30.0, 36.0)
+    t1 = math.radians(t)
+    b, c = points(a, t1, branch)
+    st = analyze(Linkage(*a), t, 1, mode_of(a, t1, branch))
+    assert st.icv["P14"] == (0.0, 0.0)
+    assert st.icv["P34"] == (36.0, 0.0)
+    assert st.icv["P12"] == pytest.approx((b.real, b.imag), abs=1e-12)
+    assert st.icv["P23"] == pytest.approx((c.real, c.imag), abs=1e-12)
+
+
+@pytest.mark.parametrize("alpha", [2, np.float32(-3.0)])
+def test_alpha_of_other_number_types_gives_the_finite_difference_accelerations(alpha):
+    """An int or numpy alpha is read as its value: thetaddot_i = f_i'' omega^2 + f_i' alpha with
+    f the joint angles as functions of theta1, by central differences."""
+    a = (5.0, 6.0, 8.0, 2.0)
+    for branch in (1, -1):
+        t1 = math.radians(45.0)
+        _, f1, f2 = fd(a, t1, branch, 1e-4)
+        st = analyze(Linkage(*a), 45.0, 1, mode_of(a, t1, branch), 1.5, alpha)
+        want = f2 * 1.5**2 + f1 * float(alpha)
+        got = [st.alpha[i] for i in range(1, 5)]
+        np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-5)
+
+
+def test_alpha_beyond_the_square_of_max_rate_is_refused():
+    """|alpha| up to MAX_RATE^2 = 1e200 is accepted; beyond it is a FourbarError naming alpha."""
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    with pytest.raises(FourbarError, match=r"\|alpha\| must be at most 1e\+200"):
+        analyze(lk, 45.0, alpha=1e201)
+    with pytest.raises(FourbarError, match=r"\|alpha\| must be at most 1e\+200"):
+        analyze(lk, 45.0, alpha=-10**201)
+
+
+@pytest.mark.parametrize("angles", [[120.0, 130.0, 7.25, 140.0],
+                                    [120.0 + k for k in range(39)] + [7.25]])
+def test_sweep_out_of_range_names_the_angle_and_its_index(angles):
+    """theta4 = 7.25 puts P23 at a distance from P14 above a1 + a2 (triangle inequality), so the
+    chain cannot close: the error names that angle and its index, and gives the range (ends where
+    that distance is a1 + a2 or a2 - a1, by the law of cosines, rounded inward)."""
+    a1, a2, a3, a4 = CRANK_ROCKER
+    t = math.radians(7.25)
+    assert math.hypot(a4 + a3 * math.cos(t), a3 * math.sin(t)) > a1 + a2
+    k = len(angles) - 1 if len(angles) > 4 else 2
+    with pytest.raises(OutOfRangeError) as exc:
+        sweep(Linkage(*CRANK_ROCKER), np.array(angles), driver=4)
+    msg = str(exc.value)
+    assert msg.startswith(f"theta4 = 7.25 (index {k}) outside the range of motion")
+    lo, hi = (math.degrees(math.acos((r * r - a3 * a3 - a4 * a4) / (2 * a3 * a4)))
+              for r in (a1 + a2, a2 - a1))
+    assert msg.endswith(f"[{math.ceil(lo * 1e4) / 1e4:.4f}, {math.floor(hi * 1e4) / 1e4:.4f}] deg")
+
+
+@pytest.mark.parametrize("degrees_out", [True, False])
+@pytest.mark.parametrize("n", [3, 40])
+def test_sweep_state_is_the_pose_at_that_angle(degrees_out, n):
+    """Sweep.state(k) is the configuration at the k-th driver angle, rate and acceleration:
+    its angles those of the circle-intersection pose, its rates omega_k f' by central
+    differences, in degrees whatever the sweep kept."""
+    a = (5.0, 6.0, 8.0, 2.0)
+    lk = Linkage(*a)
+    ts = np.linspace(10.0, 350.0, n)
+    ws = np.linspace(-2.0, 3.0, n)
+    sw = sweep(lk, ts, 1, "minus", ws, 0.0, degrees_out=degrees_out)
+    for k in (0, n // 2, n - 1):
+        st = sw.state(k)
+        t1 = math.radians(ts[k])
+        branch = 1 if mode_of(a, t1, 1) == "minus" else -1
+        f0, f1, _ = fd(a, t1, branch)
+        assert st.driver == 1 and st.mode == "minus"
+        got = np.radians([st.theta[i] for i in range(1, 5)])
+        assert np.max(np.abs(wrap(got - f0))) < 1e-9
+        np.testing.assert_allclose([st.omega[i] for i in range(1, 5)], ws[k] * f1,
+                                   rtol=1e-6, atol=1e-6)
+
+
+@pytest.mark.parametrize("branch", [1, -1])
+@pytest.mark.parametrize("t", [30.0, 100.0, 200.0, 315.0])
+def test_transmission_from_theta3_is_the_law_of_cosines_angle(t, branch):
+    """mu from the joint-angle form |theta3 - 180| equals the angle at P23 of the triangle
+    P12 P23 P34 by the law of cosines (sides a2, a3 and the diagonal d), in both modes."""
+    a = (2.0, 4.0, 5.0, 6.0)
+    a1, a2, a3, a4 = a
+    t1 = math.radians(t)
+    st = analyze(Linkage(*a), t, 1, mode_of(a, t1, branch))
+    d2 = a1 * a1 + a4 * a4 - 2 * a1 * a4 * math.cos(t1)
+    mu = math.degrees(math.acos((a2 * a2 + a3 * a3 - d2) / (2 * a2 * a3)))
+    assert transmission_from_theta3(st.theta[3]) == pytest.approx(mu, abs=1e-9)
+    th3 = math.degrees(angles_of(a, *points(a, t1, branch))[2])
+    assert transmission_from_theta3(th3) == pytest.approx(mu, abs=1e-9)

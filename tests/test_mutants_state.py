@@ -94,7 +94,8 @@ def test_joint_3_moves_slowly_but_is_not_at_rest_just_off_theta1_180(side, branc
 def test_dead_centre_rates_agree_with_the_ratio_table(w):
     """At the rocker's dead centre (cos theta4 = ((a1 + a2)^2 - a3^2 - a4^2) / (2 a3 a4)) the
     infinite rates obey thetadot_i = thetadot4 (thetadot_i/thetadot4), signs included, whichever
-    sign the rounding gives m_4 (both signs occur in the band scanned)."""
+    sign the rounding gives m_4. Which signs occur in the band scanned depends on the platform's
+    libm (with glibc both do); the agreement must hold for each."""
     a = CRANK_ROCKER
     a1, a2, a3, a4 = a
     end = math.degrees(math.acos(((a1 + a2) ** 2 - a3 * a3 - a4 * a4) / (2 * a3 * a4)))
@@ -115,7 +116,7 @@ def test_dead_centre_rates_agree_with_the_ratio_table(w):
             r = st.ratios[(i, 4)]
             assert math.isinf(r)
             assert st.omega[i] == w * r
-    assert signs == {1.0, -1.0}
+    assert signs  # the band holds dead-centre poses
 
 
 @pytest.mark.parametrize("branch", [1, -1])

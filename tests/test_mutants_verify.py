@@ -371,7 +371,7 @@ def test_a_symbol_the_expansion_cancels_still_gets_a_value(checker):
     A1 minus its definition, Eq. 5) is given a value, any, so the comparison is still made."""
     import sympy as sp
 
-    from fourbar.symbolic.symbols import FACTORS, A1, a1, a2
+    from fourbar.symbolic.symbols import A1, FACTORS, a1, a2
 
     s = sp.Symbol("s_cancelled", real=True)
     # 0 once A1 is written out and the whole expanded; substituting numbers alone leaves it a

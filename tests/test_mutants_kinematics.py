@@ -714,13 +714,15 @@ def _kite_pose_driver2(a, t2: float, sigma: int) -> list[float]:
         return [float(v % (2 * mp.pi)) for v in th]
 
 
-@pytest.mark.parametrize("deg", [179.0, 179.99999, 179.999999, 180.000001, 180.00001, 181.0])
+@pytest.mark.parametrize("deg", [179.0, 179.999, 179.99999, 179.999999, 180.000001, 180.00001,
+                                 181.0])
 @pytest.mark.parametrize("mode", ["minus", "plus"])
 def test_driver_2_near_a_short_diagonal_kernels_agree(deg, mode):
     """A kite (2, 2, 5, 5) driven by theta2 near 180 deg: P23 comes within 1e-9 of P14 (w = a1
     + a2 e^{i theta2} nearly cancels). The scalar kernel (analyze) and the array kernel (a long
-    sweep) do the same arithmetic: the same angles to 1e-12 deg; 1 deg from the fold both match
-    the circle intersection at 30 digits to 1e-11 deg."""
+    sweep) give the same angles to 1e-12 deg, and both match the circle intersection at 30
+    digits to 1e-11 deg however near the fold (the apex's k takes a3^2 against a4^2 first,
+    which are equal: r^2 - a3^2 + a4^2 taken in order lost r^2, 2e-7 deg at 1e-6 deg)."""
     from fourbar import Linkage, analyze, sweep
 
     lk = Linkage(2.0, 2.0, 5.0, 5.0)
@@ -730,10 +732,10 @@ def test_driver_2_near_a_short_diagonal_kernels_agree(deg, mode):
     for got in (rows[0], rows[-2]):
         gap = (got - one + 180.0) % 360.0 - 180.0
         assert np.max(np.abs(gap)) < 1e-12, (deg, mode, gap)
-    if abs(deg - 180.0) >= 1.0:
-        want = np.degrees(_kite_pose_driver2(lk.unit, math.radians(deg), -1 if mode == "minus"
-                                             else 1))
-        gap = (one - want + 180.0) % 360.0 - 180.0
+    want = np.degrees(_kite_pose_driver2(lk.unit, math.radians(deg), -1 if mode == "minus"
+                                         else 1))
+    for got in (one, rows[0]):
+        gap = (got - want + 180.0) % 360.0 - 180.0
         assert np.max(np.abs(gap)) < 1e-11, (deg, mode, gap)
 
 

@@ -136,7 +136,10 @@ def _apex(px, py, r1, qx, qy, r2, side, scale, dx=None, d2=None, d2min=None):
     if flat is not False:
         h2 = np.where(flat, 0.0, h2)
     inv = 0.5 / d2
-    k = (r1 * r1 - r2 * r2 + d2) * inv
+    # r1^2 - r2^2 + d^2 with the two fixed squares taken together first: where the apex nears
+    # P (a kite driven through its fold: r1 -> 0 while r2 = d) the sum is r1^2 and would be
+    # lost against r2^2 if r1^2 - r2^2 came first
+    k = (r1 * r1 + (d2 - r2 * r2) if np.ndim(r1) > np.ndim(d2) else r1 * r1 - r2 * r2 + d2) * inv
     if np.ndim(d2) == 0:  # one angle (numpy scalars): nothing to write in place
         g = np.sqrt(h2) * (side * inv)
         return px + k * dx - g * dy, py + k * dy + g * dx, flat
@@ -262,7 +265,8 @@ def _apex_one(px, py, r1, qx, qy, r2, side, scale, dx=None):
         raise OutOfRangeError("the chain cannot close at this driving angle")
     inv = 0.5 / d2
     g = 0.0 if flat else math.sqrt(f1 * f2) * (side * inv)
-    k = (r1 * r1 - r2 * r2 + d2) * inv
+    # -r2^2 against the larger of r1^2 and d^2 first, then the smaller added (see `_apex`)
+    k = (r1 * r1 + (d2 - r2 * r2) if r1 * r1 < d2 else r1 * r1 - r2 * r2 + d2) * inv
     return px + k * dx - g * dy, py + k * dy + g * dx, flat
 
 

@@ -359,3 +359,108 @@ def test_a_segments_parameter_and_angle_map_both_ways(name):
                 outside = [x for x in np.linspace(-math.pi, math.pi, 721)
                            if not feasible(lk.a, np.array([x]))[0]]
                 assert outside and all(seg.u_of(float(x)) is None for x in outside)
+
+
+# --- survivors of the second sample (open-extrema.md) -------------------------------------------
+
+
+def test_a_parallelograms_constant_branch_is_named_and_is_the_parallelogram():
+    """Parallelogram a1 = a3, a2 = a4: the note of the constant stretch names the parallelogram
+    branch (theta4 = theta1), and the kernel's pose there does have theta4 = theta1."""
+    lk = Linkage(2, 5, 2, 5)
+    for mode in ("minus", "plus"):
+        m = E.extrema(lk).mode(mode)
+        (c,) = m.constant_ratio
+        assert ((f"for theta1 in ({c.theta1_from:g}, {c.theta1_to:g}) this mode runs on the "
+                 "parallelogram branch: theta4 = theta1, so thetadot4/thetadot1 = 1 identically")
+                in " ".join(m.notes))
+        assert not any("folded branch" in n for n in m.notes)
+        mid = 0.5 * (c.theta1_from + c.theta1_to)
+        st = analyze(lk, mid, mode=mode)
+        assert wrap180(st.theta[4] - mid) == pytest.approx(0.0, abs=1e-9)
+        assert st.ratios[(4, 1)] == pytest.approx(1.0, abs=1e-9)
+
+
+def test_the_change_point_note_is_exact():
+    """a1 + a2 = a3 + a4 (2 + 4 = 3 + 3) is a change point: at theta1 = 0 the four joints lie
+    on the ground line (the kernel's pose is flat), and each mode's note says so in words."""
+    lk = Linkage(2, 4, 3, 3)
+    st = analyze(lk, 0.0, mode="minus")
+    assert math.sin(math.radians(st.theta[4])) == pytest.approx(0.0, abs=1e-9)
+    want = ("change-point linkage: the two modes cross at the flat pose(s), theta1 = 0 or 180 "
+            "deg, where each mode passes to the other branch")
+    for m in E.extrema(lk).modes:
+        assert want in m.notes
+
+
+def test_ratio_extrema_appends_its_notes_to_a_given_list():
+    """ratio_extrema(..., notes=list) extends the caller's list with the mode's notes (here a
+    kite's folded-branch stretch), the same notes extrema() gives that mode."""
+    lk = Linkage(2, 2, 5, 5)
+    notes = ["kept"]
+    got = E.ratio_extrema(lk, "minus", notes)
+    assert notes[0] == "kept"
+    assert any("folded branch: P23 stays on P14" in n for n in notes[1:])
+    assert set(notes[1:]) <= set(E.extrema(lk).mode("minus").notes)
+    assert isinstance(got, list)
+    notes = []
+    E.unit_ratio_poses(Linkage(2, 4, 3, 3), "minus", notes)
+    E.alpha4_extrema(Linkage(2, 4, 3, 3), "minus", 1.0, notes)
+    assert any("change point" in n for n in notes)
+
+
+def test_transmission_extremes_are_min_at_0_and_max_at_180_by_the_law_of_cosines():
+    """A crank-rocker's transmission angle: cos mu = (a2^2 + a3^2 - d^2)/(2 a2 a3) with the
+    diagonal d shortest at theta1 = 0 (mu smallest, "min") and longest at 180 (mu largest)."""
+    a1, a2, a3, a4 = 2.0, 4.0, 5.0, 6.0
+    got = E.transmission_extrema(Linkage(a1, a2, a3, a4))
+
+    def mu(t):
+        d2 = a1 * a1 + a4 * a4 - 2 * a1 * a4 * math.cos(math.radians(t))
+        return math.degrees(math.acos((a2 * a2 + a3 * a3 - d2) / (2 * a2 * a3)))
+
+    assert [(e.theta1, e.kind, e.at) for e in got] == [(0.0, "min", "crossing"),
+                                                      (180.0, "max", "crossing")]
+    for e in got:
+        assert e.transmission == pytest.approx(mu(e.theta1), rel=1e-12)
+        near = [mu(e.theta1 - 1.0), mu(e.theta1 + 1.0)]
+        assert all(x > e.transmission for x in near) == (e.kind == "min")
+
+
+@pytest.mark.parametrize("a", [(2.0, 6.0, 8.0, 5.0), (6.0, 3.0, 4.0, 3.0), (2.0, 6.0, 2.0, 3.0)])
+def test_the_branch_bounds_are_the_law_of_cosines_at_any_size(a):
+    """_Branch on lengths of any size (not only unit size): 1 - c and 1 + c of the toggle
+    cosines c_S, c_T are the law of cosines' (a1^2 + a4^2 - (a2 -+ a3)^2)/(2 a1 a4), and its
+    theta4 along each segment is the kernel's."""
+    lk = Linkage(*a)
+    a1, a2, a3, a4 = a
+    br = E._Branch(lk)
+    for key, side in (("S", a2 + a3), ("T", a2 - a3)):
+        c = (a1 * a1 + a4 * a4 - side * side) / (2 * a1 * a4)
+        assert br.one_minus[key] == pytest.approx(1 - c, rel=1e-12, abs=1e-14)
+        assert br.one_plus[key] == pytest.approx(1 + c, rel=1e-12, abs=1e-14)
+    for sigma, mode in ((-1, "minus"), (1, "plus")):
+        for seg in E._segments(lk, sigma):
+            u = np.linspace(seg.u0, seg.u1, 9)[1:-1]
+            t1, t4 = br.t4(seg, u)
+            for x, y in zip(t1, t4, strict=True):
+                st = analyze(lk, math.degrees(x), mode=mode)
+                assert wrap180(math.degrees(y) - st.theta[4]) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_the_branch_factors_are_the_same_a_turn_later_next_to_a_flat_pose():
+    """c_T - cos theta1 on a crank segment next to theta1 = 0, where it is below 1e-9 (a
+    linkage 1e-13 from a change point): 2 sin^2(theta1/2) - (1 - c_T), the same a full turn
+    later (theta1 + 360 deg) to 1e-8 relative: the accurate form is picked by the wrapped
+    angle."""
+    lk = Linkage(*Linkage(2.0, 4.0, 3.0 + 1e-13, 3.0).unit)
+    br = E._Branch(lk)
+    seg = E._Segment(-1, 0.0, math.pi)
+    t = np.array([-1e-5, 2e-5])
+    fs0, ft0 = br.factors(seg, t, t)
+    fs1, ft1 = br.factors(seg, t + 2 * math.pi, t + 2 * math.pi)
+    want = 2 * np.sin(0.5 * t) ** 2 - br.one_minus["T"]
+    assert np.all(np.abs(want) < 1e-9)
+    np.testing.assert_allclose(ft0, want, rtol=1e-12)
+    np.testing.assert_allclose(ft1, want, rtol=1e-8)
+    np.testing.assert_allclose(fs1, fs0, rtol=1e-12)

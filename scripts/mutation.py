@@ -20,7 +20,9 @@ mutated function (its own per-test selection), one worker by default (``--max-ch
 
 ``--sample N --seed S`` tests a random sample of N of a target's mutants (Python's
 ``random.Random(S).sample`` over the sorted mutant names) and the score comes with a 95%
-Wilson interval; without it every mutant is tested.
+Wilson interval; without it every mutant is tested. The draw depends on the whole list of
+names, so any edit of a target's source that adds or removes a mutant redraws its sample: a
+sampled score is the score of the source it was measured on.
 
 The report, ``MUTATION.md`` at the top of the checkout, gives per target the score and every
 mutant not killed with its diff, and lists every mutant that survived a measured run with what

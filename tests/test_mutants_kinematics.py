@@ -829,3 +829,80 @@ def test_rates_from_points_of_a_2d_block_into_out(driver):
         scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
         assert np.allclose(om[k // 3, k % 3], w, rtol=0, atol=1e-7 * scale_w)
         assert np.allclose(al[k // 3, k % 3], acc, rtol=0, atol=1e-6 * scale_a)
+
+
+# --- survivors of the seeded sample, helper kin2 (2026-12-24) -----------------------------------
+
+
+@pytest.mark.parametrize("scale", [8.0, 0.125])
+def test_the_scalar_flat_tolerance_grows_with_the_size(scale):
+    """Sides r1 = r2 = scale / 4 and distance d = s -+ gap (s = r1 + r2): the excess is +-gap.
+    With tol = FLAT_TOL x scale, d = s - tol / 2 is flat and d = s - 2 tol is not; d = s + tol / 2
+    still closes and d = s + 2 tol cannot. The scalar classification agrees with the array one."""
+    tol = K.position.FLAT_TOL * scale
+    s = scale / 2
+    for gap, inside in ((tol / 2, True), (2 * tol, False)):
+        for sign in (-1, 1):  # d below s (the excess is +gap) and above s (-gap)
+            d = s + sign * gap
+            flat = inside or sign > 0  # an excess of -gap is below tol too
+            out = sign > 0 and not inside
+            got = K.position._excess_one(d * d, s / 2, s / 2, scale)
+            arr = K.triangle_excess(np.array([d * d]), s / 2, s / 2, scale)
+            assert got[2] is flat and bool(arr[2][0]) is flat, (scale, gap, sign)
+            assert got[3] is out and bool(arr[3][0]) is out, (scale, gap, sign)
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_points_flags_a_change_point_as_a_fold(driver):
+    """(2, 4, 3, 3) at theta1 = 0 lies flat on the ground line (a1 + a2 = a3 + a4): P12 = (2, 0),
+    P23 = (6, 0), so theta2 = 0, theta3 = 180 deg, theta4 = 0. Both triangles about the diagonals
+    are flat there: the array kernel's toggle and fold are both set at that angle, neither at an
+    angle 0.3 rad on; the scalar kernel says the same."""
+    a = (2.0, 4.0, 3.0, 3.0)
+    th = [0.0, 0.0, math.pi, 0.0][driver - 1]
+    for sigma in (-1, 1):
+        bx, by, cx, cy, toggle, fold = K.position._points(a, np.array([th, th + 0.3]), driver,
+                                                           sigma)
+        assert np.allclose([bx[0], by[0], cx[0], cy[0]], [2.0, 0.0, 6.0, 0.0], atol=1e-12)
+        assert toggle.tolist() == [True, False] and fold.tolist() == [True, False]
+        _, _, one_toggle, one_fold = K.pose_one(a, th, driver, sigma)
+        assert one_toggle is True and one_fold is True
+
+
+def test_points_flags_a_plain_dead_centre_as_no_fold():
+    """(2, 3, 3, 4) driven by theta4 = 90 deg: P23 = (4, 3), |P23| = 5 = a1 + a2, so the far
+    triangle is flat (a toggle) while the driver's own triangle, sides 5, 3, 4, is a right
+    triangle: no fold."""
+    a = (2.0, 3.0, 3.0, 4.0)
+    for sigma in (-1, 1):
+        bx, by, cx, cy, toggle, fold = K.position._points(a, np.array([math.pi / 2, 2.0]), 4,
+                                                           sigma)
+        assert np.allclose([bx[0], by[0], cx[0], cy[0]], [1.6, 1.2, 4.0, 3.0], atol=1e-12)
+        assert toggle.tolist() == [True, False] and fold.tolist() == [False, False]
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_short_sweep_with_a_scalar_omega_and_an_array_alpha(driver):
+    """A sweep of three angles with omega a number and alpha an array (one per angle): each
+    pose's rates and accelerations as the chain rule on the finite differences of the poses
+    says."""
+    from fourbar import Linkage, sweep
+
+    a = LINKS[0]
+    by_mode = {}
+    for x in CASES:
+        if x[0] == a:
+            by_mode.setdefault(sigma_of(a, x[1], x[2], driver), []).append(x)
+    sigma, picked = max(by_mode.items(), key=lambda kv: len(kv[1]))
+    picked = picked[:3]
+    assert len(picked) == 3
+    alpha = np.array([-7.0, 2.0, 11.0])
+    t = [math.degrees(x[3][0][driver - 1]) for x in picked]
+    sw = sweep(Linkage(*a), t, driver, K.mode_name(sigma), 3.0, alpha)
+    for k, (_, _, _, f) in enumerate(picked):
+        w, acc, _ = driven(f, driver, 3.0, float(alpha[k]))
+        assert np.max(np.abs(wrap(np.radians(sw.theta[k]) - f[0]))) < 1e-9
+        scale_w = 1 + np.max(np.abs(w))
+        scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
+        assert np.allclose(sw.omega[k], w, rtol=0, atol=1e-7 * scale_w)
+        assert np.allclose(sw.alpha[k], acc, rtol=0, atol=1e-6 * scale_a)

@@ -213,3 +213,51 @@ def test_transmission_from_theta3_is_the_law_of_cosines_angle(t, branch):
     assert transmission_from_theta3(st.theta[3]) == pytest.approx(mu, abs=1e-9)
     th3 = math.degrees(angles_of(a, *points(a, t1, branch))[2])
     assert transmission_from_theta3(th3) == pytest.approx(mu, abs=1e-9)
+
+
+@pytest.mark.parametrize("mode", ["minus", "plus"])
+def test_p23_on_the_ground_line_has_a_positive_zero_height(mode):
+    """Driven by theta4 = -0.0 (a negated zero), P23 is (a4 + a3 cos 0, a3 sin 0) = (10, 0) and
+    P12 closes the chain (|P12| = a1, |P23 - P12| = a2): the centres' coordinates carry no
+    negative zero, so P23's height prints as 0.0, not -0.0."""
+    a1, a2, a3, a4 = a = (5.0, 6.0, 8.0, 2.0)
+    st = analyze(Linkage(*a), -0.0, 4, mode)
+    x, y = st.icv["P23"]
+    assert (x, y) == (a4 + a3, 0.0)
+    assert math.copysign(1.0, y) == 1.0 and repr(y) == "0.0"
+    bx, by = st.icv["P12"]
+    assert math.hypot(bx, by) == pytest.approx(a1, rel=1e-12)
+    assert math.hypot(x - bx, y - by) == pytest.approx(a2, rel=1e-12)
+
+
+@pytest.mark.parametrize("kind", [list, tuple, np.array])
+def test_short_sweep_of_plain_angles_gives_the_finite_difference_accelerations(kind):
+    """A sweep of three angles (a list, a tuple or an array: the short single-configuration
+    paths) with scalar rates keeps its mode and driver, has the circle-intersection angles,
+    thetadot_i = omega f_i' and thetaddot_i = f_i'' omega^2 + f_i' alpha by central differences."""
+    a = (5.0, 6.0, 8.0, 2.0)
+    ts = [45.0, 160.0, 290.0]
+    w, al = 1.5, 2.0
+    sw = sweep(Linkage(*a), kind(ts), 1, "minus", w, al)
+    assert sw.mode == "minus" and sw.driver == 1 and sw.degrees is True
+    assert sw.theta.shape == sw.omega.shape == sw.alpha.shape == (3, 4)
+    for k, t in enumerate(ts):
+        t1 = math.radians(t)
+        branch = 1 if mode_of(a, t1, 1) == "minus" else -1
+        f0, f1, f2 = fd(a, t1, branch, 1e-4)
+        assert np.max(np.abs(wrap(np.radians(sw.theta[k]) - f0))) < 1e-9
+        np.testing.assert_allclose(sw.omega[k], w * f1, rtol=1e-6, atol=1e-6)
+        np.testing.assert_allclose(sw.alpha[k], f2 * w * w + f1 * al, rtol=1e-5, atol=1e-5)
+
+
+@pytest.mark.parametrize(("kw", "message"), [
+    ({"omega": math.inf}, r"^omega must be finite, got inf$"),
+    ({"omega": -1e101}, r"^\|omega\| must be at most 1e\+100, got -1e\+101$"),
+    ({"alpha": math.nan}, r"^alpha must be finite, got nan$"),
+    ({"alpha": 10**201}, r"^\|alpha\| must be at most 1e\+200, got 10{201}$"),
+])
+def test_sweep_names_the_bad_scalar_rate(kw, message):
+    """A plain-number omega or alpha that is not finite or beyond its limit (MAX_RATE = 1e100,
+    its square for alpha) is refused by sweep with a message naming the argument as given."""
+    with pytest.raises(FourbarError, match=message):
+        sweep(Linkage(5.0, 6.0, 8.0, 2.0), [45.0, 90.0], **kw)

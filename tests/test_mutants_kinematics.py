@@ -906,3 +906,25 @@ def test_short_sweep_with_a_scalar_omega_and_an_array_alpha(driver):
         scale_a = 1 + np.max(np.abs(acc)) + scale_w**2
         assert np.allclose(sw.omega[k], w, rtol=0, atol=1e-7 * scale_w)
         assert np.allclose(sw.alpha[k], acc, rtol=0, atol=1e-6 * scale_a)
+
+
+@pytest.mark.parametrize("driver", [1, 2, 3, 4])
+def test_block_rates_fill_every_column_of_a_given_output(driver):
+    """The sweep's block kernel writes every column of the output it is given, whatever was in
+    it (here nan): with alpha exactly 0.0 the driver's own acceleration has a zero numerator and
+    is written as 0 / det, not left as found; all columns agree with the generic Cramer route
+    (``rates_from_rows``, no output given) to rounding."""
+    from fourbar.kinematics.rates import rates_from_rows
+
+    a = (5.0, 6.0, 8.0, 2.0)
+    th = np.radians(np.linspace(-170.0, 170.0, 9))
+    bx, by, cx, cy = K.joint_points(a, th, 1, -1)
+    om, al = np.full((th.size, 4), np.nan), np.full((th.size, 4), np.nan)
+    rates_from_points(a, bx, by, cx, cy, driver, 2.5, 0.0, out=(om, al, None))
+    r1, r2 = (-by, by - cy, cy), (bx, cx - bx, a[3] - cx)
+    om_ref, al_ref, _ = rates_from_rows(r1, r2, driver, 2.5, 0.0)
+    assert np.isfinite(al_ref).sum() >= 4 * 7  # at most two poses a dead centre of the driver
+    assert (np.isfinite(om) == np.isfinite(om_ref)).all()
+    assert (np.isfinite(al) == np.isfinite(al_ref)).all()
+    np.testing.assert_allclose(om, om_ref, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(al, al_ref, rtol=1e-11, atol=1e-11)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+from pathlib import Path
 
 import pytest
 
@@ -139,7 +140,13 @@ def test_both_caches_are_the_one_store():
     assert issubclass(sitecache.BlockCache, sitecache.Store)
     assert sitecache.Store.__qualname__ == S.Store.__qualname__
     assert isinstance(symcache.store_for("symbolic"), S.Store)
-    assert os.path.samefile(sitecache._store.__file__, S.__file__)
+    # the site layer loads fourbar/store.py by path (it must not import the package): the same
+    # file in a checkout; in a mutation run's staging copy, the checkout's (the same text) while
+    # the tests import the staged one
+    site_store, pkg_store = Path(sitecache._store.__file__), Path(S.__file__)
+    assert site_store.parts[-2:] == ("fourbar", "store.py")
+    assert (os.path.samefile(site_store, pkg_store)
+            or site_store.read_bytes() == pkg_store.read_bytes())
 
 
 # --- the cold build's prefetch child ---------------------------------------------------------

@@ -11,11 +11,11 @@ between the rates and the separately built ratio table.
 
 from __future__ import annotations
 
-import cmath
 import math
 
 import numpy as np
 import pytest
+from test_mutants_kinematics import angles_of, points, sigma_of, wrap
 
 from fourbar import FourbarError, Linkage
 from fourbar.errors import OutOfRangeError
@@ -25,37 +25,6 @@ from fourbar.kinematics.state import analyze, sweep
 from fourbar.kinematics.transmission import transmission_from_theta3
 
 CRANK_ROCKER = (2.0, 4.0, 5.0, 6.0)
-
-
-def points(a, t1: float, branch: int):
-    """(b, c) complex joint points P12, P23 for crank angle t1, on side ``branch`` of P12->P34."""
-    a1, a2, a3, a4 = a
-    b = a1 * cmath.exp(1j * t1)
-    d = abs(a4 - b)
-    x = (a2 * a2 - a3 * a3 + d * d) / (2 * d)
-    h2 = a2 * a2 - x * x
-    u = (a4 - b) / d
-    return b, b + x * u + branch * math.sqrt(max(h2, 0.0)) * 1j * u
-
-
-def angles_of(a, b, c) -> np.ndarray:
-    t1 = cmath.phase(b)
-    th2 = cmath.phase(c - b) - t1
-    th4 = cmath.phase(c - a[3])
-    return np.mod(np.array([t1, th2, th4 + math.pi - t1 - th2, th4]), 2 * math.pi)
-
-
-def sigma_of(a, b, c, driver: int) -> int:
-    """The mode: the orientation of the triangle of the three joints other than the one the
-    driver skips (P14, P12, P23, P34 for drivers 1..4), negative for "minus"."""
-    pts = [0j, b, c, complex(a[3], 0)]
-    far = [p for k, p in enumerate(pts) if k != driver - 1]
-    u, w = far[1] - far[0], far[2] - far[1]
-    return -1 if u.real * w.imag - u.imag * w.real < 0 else 1
-
-
-def wrap(x):
-    return (np.asarray(x) + math.pi) % (2 * math.pi) - math.pi
 
 
 def mode_of(a, t1: float, branch: int, driver: int = 1) -> str:

@@ -242,3 +242,51 @@ def test_a_driver_given_as_minus_zero_is_zero(driver):
     st = analyze(lk, -0.0, driver)
     assert math.copysign(1.0, st.theta[driver]) == 1.0 and st.theta[driver] == 0.0
     assert math.copysign(1.0, st.v[driver]) == 1.0 and st.v[driver] == 0.0
+
+
+@pytest.mark.parametrize("theta", [45.0, np.float64(45.0), 45])
+def test_sweep_of_one_plain_angle_is_the_pose_there(theta):
+    """A single number (not a list) is a sweep of one angle: shape (1, 4), the pose of the
+    circle intersection at 45 deg, rates by central differences."""
+    a = (5.0, 6.0, 8.0, 2.0)
+    t1 = math.radians(45.0)
+    sw = sweep(Linkage(*a), theta, omega=2.0)
+    assert sw.theta.shape == sw.omega.shape == (1, 4)
+    branch = next(b for b in (1, -1) if mode_of(a, t1, b) == "minus")
+    f0, f1, _ = fd(a, t1, branch)
+    assert wrap(np.radians(sw.theta[0]) - f0) == pytest.approx([0.0] * 4, abs=1e-12)
+    assert sw.omega[0] == pytest.approx(2.0 * f1, rel=1e-7, abs=1e-7)
+
+
+def test_a_one_element_rate_array_is_broadcast_over_a_short_list():
+    """omega given as an array of one element applies to every angle of a short list (numpy
+    broadcasting), as a plain number would."""
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    got = sweep(lk, [10.0, 20.0, 30.0], omega=np.array([2.0]), alpha=np.array([0.5]))
+    want = sweep(lk, [10.0, 20.0, 30.0], omega=2.0, alpha=0.5)
+    assert got.omega[:, 0] == pytest.approx([2.0] * 3, rel=1e-15)
+    assert got.alpha[:, 0] == pytest.approx([0.5] * 3, rel=1e-15)
+    np.testing.assert_allclose(got.omega, want.omega, rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(got.alpha, want.alpha, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("a, t1, name", [
+    # an isosceles trapezoid (a1 = a3 = 5, a2 = 4, a4 = 10) at theta1 = atan2(4, 3): P12 = (3, 4),
+    # P23 = (7, 4), the coupler parallel to the ground line, so P13 is at infinity
+    ((5.0, 4.0, 5.0, 10.0), math.degrees(math.atan2(4.0, 3.0)), "P13"),
+    # a parallelogram (a1 = a3, a2 = a4) in its parallelogram branch: links 1 and 3 parallel
+    ((2.0, 5.0, 2.0, 5.0), 60.0, "P24"),
+])
+def test_a_centre_at_infinity_is_flagged_by_name(a, t1, name):
+    """A centre at infinity has no coordinates (None) and is named in the flags
+    ("P13-at-infinity"); every flag is a string."""
+    from fourbar import analyze as public_analyze
+
+    found = []
+    for mode in ("minus", "plus"):
+        st = public_analyze(Linkage(*a), t1, 1, mode)
+        assert all(isinstance(f, str) for f in st.flags)
+        if f"{name}-at-infinity" in st.flags:
+            assert st.icv[name] is None
+            found.append(mode)
+    assert found  # one assembly mode is the parallel one

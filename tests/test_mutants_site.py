@@ -3,7 +3,9 @@
 Each test checks a function of ``scripts/site/fourbar_site`` against what its contract says,
 with inputs built so that the mutated line makes a difference (a longer id that another id's
 scoped name would collide with, a folded block whose summary is an answer, a vertical line
-nearer the origin than 1, ...); numbers come from an independent route (loop closure).
+nearer the origin than 1, ...); numbers come from an independent route (loop closure), and
+generated HTML is parsed (html.parser) and held to what its reader needs (practice.js's
+selectors, MkDocs' page URLs, Python-Markdown's headings).
 """
 
 from __future__ import annotations
@@ -11,16 +13,30 @@ from __future__ import annotations
 import importlib
 import json
 import math
+import os
+import posixpath
 import subprocess
 import sys
+from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-from site_fixtures import SiteError, cache, pack, providers, render, values
+from site_fixtures import (
+    ROOT,
+    SiteError,
+    cache,
+    directives,
+    pack,
+    providers,
+    registry,
+    render,
+    values,
+)
 
 # importing site_fixtures put the site layer on the path
-downloads, prefetch, tables = (importlib.import_module(f"fourbar_site.{m}")
-                               for m in ("downloads", "prefetch", "tables"))
+downloads, practice_block, prefetch, tables = (
+    importlib.import_module(f"fourbar_site.{m}")
+    for m in ("downloads", "practice_block", "prefetch", "tables"))
 
 # --- render ----------------------------------------------------------------------------------
 
@@ -57,6 +73,65 @@ def test_verify_markdown_separates_each_section_by_blank_lines():
     assert lines[last + 1] == "" and lines[last + 2] and lines[last + 3] == ""
     assert lines[last + 4].startswith('<div class="fb-verified"><table>')
     assert md.count("evidence of eq") == 2 and md.endswith("</table></div>\n")
+
+
+class _Tree(HTMLParser):
+    """The elements of an HTML fragment: (tag, attributes, index of the parent or None), in
+    document order, and the text directly inside each (html.parser lower-cases tag names)."""
+
+    VOID = {"input", "link", "br", "img", "meta", "hr"}
+
+    def __init__(self, html: str):
+        super().__init__(convert_charrefs=True)
+        self.nodes: list[tuple[str, dict, int | None]] = []
+        self.text: list[str] = []
+        self.stack: list[int] = []
+        self.feed(html)
+        self.close()
+        assert not self.stack, f"unclosed elements: {[self.nodes[i][0] for i in self.stack]}"
+
+    def handle_starttag(self, tag, attrs):
+        self.nodes.append((tag, dict(attrs), self.stack[-1] if self.stack else None))
+        self.text.append("")
+        if tag not in self.VOID:
+            self.stack.append(len(self.nodes) - 1)
+
+    def handle_endtag(self, tag):
+        assert self.stack and self.nodes[self.stack[-1]][0] == tag, f"stray </{tag}>"
+        self.stack.pop()
+
+    def handle_data(self, data):
+        if self.stack:
+            self.text[self.stack[-1]] += data
+
+    def by_class(self, name: str, within: int | None = None) -> list[int]:
+        """Indices of the elements whose class list holds ``name`` (case-sensitive, as a CSS
+        class selector in a standards-mode page), under element ``within`` if given."""
+        return [i for i, (_, a, _) in enumerate(self.nodes)
+                if name in (a.get("class") or "").split() and self.inside(i, within)]
+
+    def inside(self, i: int, within: int | None) -> bool:
+        while within is not None and i is not None and i != within:
+            i = self.nodes[i][2]
+        return within is None or i == within
+
+
+def test_cli_markdown_puts_the_first_command_over_its_subcommands():
+    """Rendered by Python-Markdown: one h2 (the first command), an h3 for each subcommand
+    after it, and each help text in its own code block, stripped of its trailing blank lines."""
+    import markdown
+
+    helps = [("fourbar", "usage: fourbar [-h]\n\n"), ("fourbar analyze", "usage: a\n  -h\n"),
+             ("fourbar extrema", "usage: e")]
+    tree = _Tree(markdown.markdown(render.cli_markdown(helps), extensions=["fenced_code"]))
+    heads = [tag for tag, _, _ in tree.nodes if tag in ("h1", "h2", "h3", "h4", "h5", "h6")]
+    assert heads == ["h2", "h3", "h3"]
+    codes = [(tree.nodes[parent][0], tree.text[i])
+             for i, (tag, _, parent) in enumerate(tree.nodes) if tag == "code"]
+    want = []
+    for level, (cmd, help_text) in zip(("h2", "h3", "h3"), helps, strict=True):
+        want += [(level, cmd), ("pre", help_text.rstrip() + "\n")]
+    assert codes == want
 
 
 # --- downloads -------------------------------------------------------------------------------
@@ -293,6 +368,34 @@ def test_prefetch_child_reports_its_stages(tmp_path, monkeypatch):
     p.close()
 
 
+def test_the_prefetch_child_reads_nothing_from_the_builds_stdin(tmp_path, monkeypatch):
+    """With text waiting on the build's own stdin (a pipe put on fd 0), the child reads end
+    of file at once: it is given no stdin, so it can neither take the build's input nor wait
+    on a terminal."""
+    monkeypatch.setenv("FOURBAR_SITE_PREFETCH", "1")
+    monkeypatch.setenv("FOURBAR_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(prefetch, "_CODE", "import sys\n"
+                                           "print('stdin=' + repr(sys.stdin.read()), flush=True)\n"
+                                           "print('symbolic', flush=True)\n"
+                                           "print('report', flush=True)\n")
+    book = _book(tmp_path, "docs")
+    read, write = os.pipe()
+    os.write(write, b"typed at the build\n")
+    os.close(write)
+    saved = os.dup(0)
+    try:
+        os.dup2(read, 0)
+        p = prefetch.start(book)
+    finally:
+        os.dup2(saved, 0)
+        os.close(saved)
+        os.close(read)
+    assert p.proc is not None
+    p.wait("report")
+    p.close()
+    assert p.done == {"stdin=''", "symbolic", "report"}
+
+
 def test_an_exercise_whose_solution_is_only_blank_lines_is_refused(monkeypatch):
     from fourbar.assign import book
 
@@ -307,3 +410,148 @@ def test_a_table_that_agrees_with_the_paper_says_so_in_one_paragraph():
     lines = render.table_html(t).split("\n")
     assert lines[-2:] == ['<p class="fb-table-notes">Every value agrees with the paper.</p>',
                           "</div>"]
+
+
+# --- practice_block --------------------------------------------------------------------------
+
+
+def _site_url(page: str) -> str:
+    """The page's URL under MkDocs' directory URLs, by MkDocs itself ("" for the home page)."""
+    from mkdocs.structure.files import File
+
+    url = File(page, "/nonexistent-docs", "/nonexistent-site", True).url
+    return "" if url == "./" else url
+
+
+@pytest.mark.parametrize("page", [
+    "index.md", "lectures/index.md", "lectures/03-velocity.md", "instructors/practice.md",
+    "reference/index.md", "a/b/index.md", "a/b/c.md",
+])
+def test_practice_prefix_climbs_from_the_page_url_to_the_site_root(page):
+    """Against posixpath.relpath from the page's URL (MkDocs' own File.url) to the root: one
+    "../" per folder of the URL, none on the home page."""
+    rel = posixpath.relpath("/", "/" + _site_url(page))
+    assert practice_block._prefix(page) == ("" if rel == "." else rel + "/")
+
+
+def _practice_tree_of(html: str) -> tuple[_Tree, int]:
+    """The parsed block and the index of its one root element (class "fbp")."""
+    tree = _Tree(html)
+    (root,) = tree.by_class("fbp")
+    return tree, root
+
+
+def _practice_tree(name: str, page: str) -> tuple[_Tree, int]:
+    return _practice_tree_of(practice_block.html_block(name, page))
+
+
+def test_every_practice_block_has_what_the_page_script_looks_up():
+    """Parsed with html.parser, for every set: the root .fbp carries the set name in data-set
+    and is hidden until the script starts; each selector of practice.js (one .fbp-variant,
+    .fbp-new button in the .fbp-load-form, .fbp-form, ...) finds exactly one element in it,
+    and '[data-q="name"]' / '[data-feedback="name"]' find each question's box and its line."""
+    from fourbar.content import practice
+
+    for ps in practice.SETS:
+        tree, root = _practice_tree(ps.name, "lectures/03-velocity.md")
+        tag, attrs, _ = tree.nodes[root]
+        assert (tag, attrs["data-set"], attrs["id"]) == ("div", ps.name, f"practice-{ps.name}")
+        assert "hidden" in attrs
+        one = {}
+        for cls in ("fbp-variant", "fbp-given", "fbp-status", "fbp-solution", "fbp-show",
+                    "fbp-new", "fbp-load-form", "fbp-form"):
+            found = tree.by_class(cls, root)
+            assert len(found) == 1, (ps.name, cls)
+            one[cls] = found[0]
+        for cls, tag, kind in (("fbp-new", "button", "button"), ("fbp-show", "button", "button"),
+                               ("fbp-load-form", "form", None), ("fbp-form", "form", None)):
+            assert tree.nodes[one[cls]][0] == tag and tree.nodes[one[cls]][1].get("type") == kind
+        assert tree.inside(one["fbp-new"], one["fbp-load-form"])
+        assert tree.inside(one["fbp-variant"], one["fbp-load-form"])
+        assert tree.text[one["fbp-new"]] == "New problem"
+        assert tree.nodes[one["fbp-show"]][1]["aria-expanded"] == "false"
+        assert "hidden" in tree.nodes[one["fbp-solution"]][1]
+        for q in ps.questions:
+            boxes = [i for i, (_, a, _) in enumerate(tree.nodes) if a.get("data-q") == q.name]
+            lines = [i for i, (_, a, _) in enumerate(tree.nodes)
+                     if a.get("data-feedback") == q.name]
+            assert len(boxes) == 1 and len(lines) == 1, (ps.name, q.name)
+            box, line = tree.nodes[boxes[0]], tree.nodes[lines[0]]
+            assert box[0] == ("select" if q.kind == "choice" else "input"), (ps.name, q.name)
+            assert "fbp-answer" in box[1]["class"].split()
+            assert tree.inside(boxes[0], one["fbp-form"]) and tree.inside(lines[0], root)
+            assert box[1]["aria-describedby"] == line[1]["id"]
+            if q.kind == "choice":
+                values = [a["value"] for t, a, parent in tree.nodes
+                          if t == "option" and parent == boxes[0]]
+                assert values == ["", *practice.DRAWABLE]
+        assert len(tree.by_class("fbp-answer", root)) == len(ps.questions)
+
+
+def test_practice_ids_are_unique_prefixed_and_every_box_is_labelled():
+    """All practice blocks on one page (each set's): no id twice on the page, each id under
+    "fbp-<set>" or the anchor "practice-<set>", every label's for names an input or select, and
+    every input and select (the variant box and the answers) has a label."""
+    from fourbar.content import practice
+
+    seen: set[str] = set()
+    for ps in practice.SETS:
+        tree, root = _practice_tree(ps.name, "lectures/01-the-planar-4r.md")
+        ids = [a["id"] for _, a, _ in tree.nodes if "id" in a]
+        assert len(set(ids)) == len(ids) and not seen & set(ids), ps.name
+        seen |= set(ids)
+        assert all(i == f"practice-{ps.name}" or i.startswith(f"fbp-{ps.name}-") for i in ids)
+        by_id = {a["id"]: t for t, a, _ in tree.nodes if "id" in a}
+        fors = [a["for"] for t, a, _ in tree.nodes if t == "label"]
+        assert all(by_id.get(f) in ("input", "select") for f in fors), ps.name
+        boxes = [a["id"] for t, a, _ in tree.nodes if t in ("input", "select")]
+        assert sorted(boxes) == sorted(fors) and len(boxes) == len(ps.questions) + 1, ps.name
+        assert practice_block.anchor(ps.name) in ids
+
+
+def test_practice_assets_resolve_from_the_page_to_the_book_files():
+    """The stylesheet and the three scripts, joined to the page's URL (MkDocs' File.url),
+    name files under docs/; the kernel comes before the sets and the sets before practice.js."""
+    for page in ("lectures/03-velocity.md", "instructors/practice.md", "index.md"):
+        tree = _Tree(practice_block.html_block("velocity-ratios", page))
+        refs = [a.get("href") or a.get("src") for t, a, _ in tree.nodes if t in ("link", "script")]
+        base = "/" + _site_url(page)
+        resolved = [posixpath.normpath(posixpath.join(base, r)).lstrip("/") for r in refs]
+        assert resolved == ["assets/practice/practice.css", "assets/explorer/fourbar-kernel.js",
+                            "assets/practice/practice-sets.js", "assets/practice/practice.js"]
+        assert all((ROOT / "docs" / r).is_file() for r in resolved), page
+        assert all(not r.startswith("/") for r in refs)  # relative: the site may live in a folder
+
+
+def _practice_ctx(root, page="lectures/03-velocity.md"):
+    state = {} if root is None else {"root": root}
+    return registry.Context(page=page, cache=None, state=state)
+
+
+def test_place_checks_the_generated_sets_of_the_book_it_builds(tmp_path):
+    """With the build's root in the state, a missing or stale practice-sets.js stops the
+    build with practice.check's reason; the repository's current copy gives the block."""
+    from fourbar.content import practice
+
+    d = directives.Directive("practice", "jerk", "lectures/09-jerk.md", 198)
+    with pytest.raises(SiteError, match="missing"):
+        practice_block.place(d, _practice_ctx(tmp_path, d.page))
+    target = tmp_path / practice.TARGET
+    target.parent.mkdir(parents=True)
+    target.write_text(practice.generate().replace('"salt": 303', '"salt": 304'), "utf-8")
+    with pytest.raises(SiteError, match="stale"):
+        practice_block.place(d, _practice_ctx(tmp_path, d.page))
+    for root in (ROOT, None):  # current copy, or no root recorded (nothing to check)
+        tree, i = _practice_tree_of(practice_block.place(d, _practice_ctx(root, d.page)))
+        assert tree.nodes[i][1]["data-set"] == "jerk"
+
+
+def test_place_refuses_a_set_that_does_not_exist():
+    """An unknown set name is a SiteError naming it and listing the sets there are."""
+    from fourbar.content import practice
+
+    d = directives.Directive("practice", "no-such-set", "lectures/03-velocity.md", 1)
+    with pytest.raises(SiteError) as err:
+        practice_block.place(d, _practice_ctx(ROOT))
+    msg = str(err.value)
+    assert "'no-such-set'" in msg and all(ps.name in msg for ps in practice.SETS)

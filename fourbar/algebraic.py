@@ -73,20 +73,25 @@ class Zero:
 Term = Factors | LinkPair | Zero
 
 
-def _f(*names: str) -> Factors:
-    return Factors(names)
-
-
 IO_TERMS: dict[tuple[int, int], tuple[int, tuple[Term, Term, Term, Term, Term]]] = {
-    (1, 4): (5, (_f("A"), _f("B"), _f("C"), LinkPair(-1, 1, 3), _f("D"))),
-    (1, 2): (6, (_f("A1", "B1"), _f("A2", "B2"), _f("C1", "D2"), LinkPair(+1, 2, 4),
-                 _f("C2", "D1"))),
-    (1, 3): (7, (_f("A2", "B1"), _f("A1", "B2"), _f("C1", "D1"), Zero(), _f("C2", "D2"))),
-    (2, 3): (8, (_f("B1", "C1"), _f("A1", "D2"), _f("A2", "D1"), LinkPair(-1, 1, 3),
-                 _f("B2", "C2"))),
-    (2, 4): (9, (_f("A1", "C1"), _f("B1", "D2"), _f("A2", "C2"), Zero(), _f("B2", "D1"))),
-    (3, 4): (10, (_f("A2", "C1"), _f("B1", "D1"), _f("A1", "C2"), LinkPair(-1, 2, 4),
-                  _f("B2", "D2"))),
+    (1, 4): (5, (
+        Factors(("A",)), Factors(("B",)), Factors(("C",)),
+        LinkPair(-1, 1, 3), Factors(("D",)))),
+    (1, 2): (6, (
+        Factors(("A1", "B1")), Factors(("A2", "B2")), Factors(("C1", "D2")),
+        LinkPair(+1, 2, 4), Factors(("C2", "D1")))),
+    (1, 3): (7, (
+        Factors(("A2", "B1")), Factors(("A1", "B2")), Factors(("C1", "D1")),
+        Zero(), Factors(("C2", "D2")))),
+    (2, 3): (8, (
+        Factors(("B1", "C1")), Factors(("A1", "D2")), Factors(("A2", "D1")),
+        LinkPair(-1, 1, 3), Factors(("B2", "C2")))),
+    (2, 4): (9, (
+        Factors(("A1", "C1")), Factors(("B1", "D2")), Factors(("A2", "C2")),
+        Zero(), Factors(("B2", "D1")))),
+    (3, 4): (10, (
+        Factors(("A2", "C1")), Factors(("B1", "D1")), Factors(("A1", "C2")),
+        LinkPair(-1, 2, 4), Factors(("B2", "D2")))),
 }
 """(i, j) -> (equation number, the terms P, Q, R, S, T as data). Eqs. (5)-(10) as printed; all
 six were checked against loop closure (tests)."""

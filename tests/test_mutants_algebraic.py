@@ -268,3 +268,32 @@ def test_division_by_zero_is_silent():
         assert np.isinf(alg.theta_dot_ratio(lk, 1, 3, 90.0, 0.0))
         wj, aj = alg.theta_ddot(lk, 1, 3, 90.0, 0.0, 1.0, 0.0)
         assert np.isinf(wj)
+
+
+def test_big_integer_angles_and_rates_give_float_results():
+    """Python ints beyond int64 as angles or rates are real numbers: read as floats they give the
+    same float64 results as the floats (kept as they are, numpy makes object arrays, which
+    np.radians refuses and arithmetic keeps as objects)."""
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    big = 2**70
+    for i, j in PAIRS:
+        for ti, tj in ((big, 30), (40, big), ([big, 50], [30, 20]), ([40, 50], [big, 20])):
+            got = alg.theta_dot_ratio(lk, i, j, ti, tj)
+            want = alg.theta_dot_ratio(lk, i, j, np.asarray(ti, float), np.asarray(tj, float))
+            assert got.dtype == np.float64
+            np.testing.assert_array_equal(got, want)
+        for w, a in ((big, 2), (3, big), ([big, 1], 2), (3, [big, 1])):
+            got = alg.theta_ddot(lk, i, j, 40.0, 30.0, w, a)
+            want = alg.theta_ddot(lk, i, j, 40.0, 30.0, np.asarray(w, float), np.asarray(a, float))
+            for g, x in zip(got, want, strict=True):
+                assert np.asarray(g).dtype == np.float64
+                np.testing.assert_array_equal(g, x)
+
+
+def test_zero_over_zero_is_silent():
+    """The pairing (1, 3) has S = 0: at v3 = 0, v1 = 1 the coefficient of vddot3 vanishes, and with
+    no motion (vdot1 = vdot3 = vddot1 = 0) so does the rest: 0/0, a silent nan."""
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(alg.vddot(lk, 1, 3, 1.0, 0.0, 0.0, 0.0, 0.0))

@@ -95,7 +95,7 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
     # test_verify.py that do not read the whole report (its module-scoped fixture would be
     # credited to one test and rebuild all of it for every mutant)
     "verify": (["fourbar/paper/verify.py"],
-               ["tests/test_mutants_verify.py",
+               ["tests/test_mutants_verify.py", "tests/test_mutants_verify_checker.py",
                 *(f"tests/test_verify.py::{t}" for t in (
                     "test_labels", "test_transcription_damage_patterns", "test_core_crosscheck",
                     "test_numeric_verdict_threshold", "test_rounds_to_tolerance",

@@ -392,3 +392,136 @@ def test_a_denominator_exactly_at_the_floor_still_counts(checker):
     c = sp.Rational(1e-30)  # the double nearest 1e-30, exactly
     assert checker.proportional(2 * c, c)
     assert checker.proportional(c / 2, c / 4) is False  # every point skipped: no ratio
+
+
+# --- survivors of the 150-mutant sample (helper ver1): one equation, Eq. (32), Eq. (39) ---
+
+
+def _only(monkeypatch, checker, eqs: dict) -> dict:
+    """Equation items of ``eqs`` alone (P.EQUATIONS narrowed), by id."""
+    monkeypatch.setattr(P, "EQUATIONS", eqs)
+    return {it["id"]: it for it in V._equation_items(checker)}
+
+
+def test_an_erratum_says_the_printed_form_is_not_the_derived_one(monkeypatch, checker):
+    """Eq. (22), an erratum of the paper (P13 + a4 where the derivation has P13 - a4): the
+    evidence says so in full, and the printed and derived right sides differ at a point."""
+    it = _only(monkeypatch, checker, {"eq22": P.EQUATIONS["eq22"]})["eq22"]
+    assert (it["verdict"], it["status"], it["severity"]) == ("erratum", "erratum",
+                                                              tv.ERRATA["eq22"])
+    assert ("The printed form is NOT equal to the derived one up to a constant factor (exact "
+            "test at random points, 50 digits).") in it["evidence"]
+    # thetadot4/thetadot1 = P13/(P13 - a4) (Aronhold-Kennedy) vs the printed P13/(P13 + a4)
+    p13, a4 = 3.0, 2.0
+    assert p13 / (p13 + a4) != pytest.approx(p13 / (p13 - a4))
+
+
+def test_a_verified_equation_has_no_misprinted_left_side(monkeypatch, checker):
+    """Eq. (12), verified by the errata list: its evidence names no misprinted left side and
+    no transcription damage (the left side is checked only when it differs from the derived)."""
+    assert "eq12" not in tv.ERRATA and "eq12" not in tv.TRANSCRIPTION
+    it = _only(monkeypatch, checker, {"eq12": P.EQUATIONS["eq12"]})["eq12"]
+    assert (it["verdict"], it["status"], it["severity"]) == ("verified", "verified", "")
+    assert "misprinted" not in it["evidence"] and "Transcription" not in it["evidence"]
+    assert "Printed form equals the derived one (exact test" in it["evidence"]
+
+
+def test_a_misprinted_left_side_is_counted_against_the_configurations(monkeypatch, checker):
+    """Eq. (12) with its left side misprinted vd3/vd1 (not a known transcription pattern): a
+    typo-severity erratum whose evidence names both left sides and counts the configurations
+    where vd3/vd1 is not the true vd4/vd1 (vd_i = (1 + v_i^2) thetadot_i / 2, oracle poses)."""
+    eq = {**P.EQUATIONS["eq12"], "lhs": "vd3/vd1"}
+    it = _only(monkeypatch, checker, {"eq12": eq})["eq12"]
+    assert (it["verdict"], it["status"], it["severity"]) == ("erratum", "erratum", "typo")
+    assert "The left side is misprinted: printed 'vd3/vd1', derived 'vd4/vd1'." in it["evidence"]
+
+    def vd(p, i):
+        return (1 + math.tan(float(p.theta[i - 1]) / 2) ** 2) * float(p.omega[i - 1]) / 2
+
+    ps = checker.configs
+    off = sum(abs(vd(p, 3) - vd(p, 4)) > 1e-7 * abs(vd(p, 4)) for p in ps)
+    assert off > 0
+    assert f"With the printed left side it fails at {off} of {len(ps)} configurations." in (
+        it["evidence"])
+
+
+def test_a_derivation_stated_with_a_right_side_is_compared_as_a_difference(monkeypatch,
+                                                                          checker):
+    """Eq. (5) against its derivation restated as lhs = 8 a1 a3 v1 v4 (the same equation):
+    the zero form printed is compared with derived lhs minus rhs, so it stays verified."""
+    import copy
+
+    ck = copy.copy(checker)
+    d5 = checker.derived["eq5"]
+    assert d5["rhs"] == "0" and "- 8*a1*a3*v1*v4" in d5["lhs"]
+    ck.derived = {**checker.derived, "eq5": {
+        **d5, "lhs": d5["lhs"].replace(" - 8*a1*a3*v1*v4", ""), "rhs": "8*a1*a3*v1*v4"}}
+    it = _only(monkeypatch, ck, {"eq5": P.EQUATIONS["eq5"]})["eq5"]
+    assert (it["verdict"], it["status"], it["severity"]) == ("verified", "verified", "")
+    assert "equals the derived one up to a constant factor" in it["evidence"]
+
+
+def test_a_definition_points_to_its_independent_check(monkeypatch, checker):
+    """Eq. (34), verified: the comparison with itself is said to be of a definition, and the
+    independent check (poses found from the coupler's direction) follows, as one sentence."""
+    it = _only(monkeypatch, checker, {"eq34": P.EQUATIONS["eq34"]})["eq34"]
+    assert (it["verdict"], it["status"], it["severity"]) == ("verified", "verified", "")
+    assert (" That comparison is of a definition with the same definition; the independent "
+            "check is: " + checker.parallel_text("eq34")) in it["evidence"]
+
+
+def test_eq32_would_be_verified_if_printed_as_derived(monkeypatch, checker):
+    """Eq. (32) is an erratum only for its degree (12 for both modes together, per the errata
+    list; 2 real critical values per mode holds): printed with degree 12 it is verified."""
+    it = V._eq32_item(checker)
+    assert (it["verdict"], it["status"], it["severity"]) == ("erratum", "erratum",
+                                                              tv.ERRATA["eq32"])
+    monkeypatch.setattr(P, "EQ32", {**P.EQ32, "degree": 12})
+    it = V._eq32_item(checker)
+    assert (it["verdict"], it["status"], it["severity"]) == ("verified", "verified", "")
+    monkeypatch.setattr(P, "EQ32", {**P.EQ32, "real_roots": 3})
+    assert V._eq32_item(checker)["status"] == "erratum"
+
+
+@pytest.fixture(scope="module")
+def eq39():
+    return V._eq39_item({"minus": [{"thetaddot4": -96.1559}]})  # Table IV's, by hand
+
+
+def test_eq39_drag_link_maximum_is_in_mode_minus(eq39):
+    """The drag-link's largest |thetaddot4| (Table I, thetadot1 = 10, mode minus) is reported
+    where the oracle's pose in mode minus has it: a local maximum of value 96.1559."""
+    from fourbar.paper import numbers as NB
+
+    m = re.search(r"the true maximum \|thetaddot4\| is ([0-9.]+) at theta1 = (-?[0-9.]+) deg "
+                  r"\(Table IV: 96\.1559\)", eq39["evidence"])
+    assert m and float(m[1]) == pytest.approx(96.1559, abs=1e-4)
+    t = float(m[2])
+
+    def acc(t1):
+        return abs(float(geometry.pose(NB.TABLE1_A, t1, "minus", omega1=10.0).alpha[3]))
+
+    assert acc(t) == pytest.approx(96.1559, abs=1e-3)
+    assert acc(t - 0.05) < acc(t) and acc(t + 0.05) < acc(t)
+
+
+def test_eq39_rest_pose_formula_and_its_90_degree_case(eq39):
+    """The derived rest-pose law thetaddot4 = -thetadot1^2 a1 (a1 + a2 cos theta2) /
+    (a2 a3 sin theta3) holds at the oracle's extended rest poses; with a transmission angle of
+    90 deg (a = (1, 7, 6, 10)) it is the crank-rocker formula, as the verdict text says."""
+    assert eq39["verdict"] == "quoted" and "eq39" in tv.QUOTED
+    assert ("The crank-rocker expression is therefore |thetaddot4| at the extended rest pose "
+            "exactly when the transmission angle there is 90 deg, (a1 + a2)^2 + a3^2 = a4^2, "
+            "and |sin theta3| times it otherwise;") in eq39["correct"]
+    w = 10.0
+    for a in ((2, 7, 6, 8), (1, 7, 6, 10)):
+        a1, a2, a3, a4 = a
+        c = ((a1 + a2) ** 2 + a4**2 - a3**2) / (2 * (a1 + a2) * a4)  # law of cosines
+        p = geometry.pose(a, math.degrees(math.acos(c)), "minus", omega1=w)
+        assert abs(float(p.theta[1])) < 1e-9 and abs(float(p.omega[3])) < 1e-9  # at rest
+        s3 = math.sin(float(p.theta[2]))
+        law = -(w**2) * a1 * (a1 + a2) / (a2 * a3 * s3)
+        assert float(p.alpha[3]) == pytest.approx(law, rel=1e-9)
+        assert f"|thetaddot4| = {abs(law):.4f}" in eq39["evidence"]
+    assert abs(s3) == pytest.approx(1.0, abs=1e-12)  # (1 + 7)^2 + 6^2 = 10^2
+    assert abs(law) == pytest.approx(w**2 * 1 * 8 / (7 * 6), rel=1e-12)

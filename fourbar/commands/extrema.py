@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 
 from fourbar.commands._common import add_links, dump, finite
 from fourbar.extrema import extrema
@@ -32,6 +33,15 @@ mode, lengths per second and per second squared). Their flags, per mode (coupler
 grow without bound, so the listed extremes are the interior ones), "constant" (the point is
 P12, or a parallelogram or folded kite branch: constant speed there, no extremes) and
 "change-point" (stationary points at the flat pose are left out)."""
+
+
+def _listing(title: str | None, records: list, line: Callable[[dict], str],
+             none: str = "    none") -> None:
+    """One section of the text report: its title, then one line per record, or ``none``."""
+    if title is not None:
+        print(title)
+    for e in records or [None]:
+        print(none if e is None else line(e))
 
 
 def _num(x: float) -> str:
@@ -71,39 +81,22 @@ def run(args: argparse.Namespace) -> int:
     print(f"{lk}: {lk.grashof}{kind}, thetadot1 = {args.omega1:g} rad/s")
     for m in ex["modes"]:
         print(f"\nmode {m['mode']}")
-        print("  extreme ratios thetadot4/thetadot1 (collineation axis perpendicular to the "
-              "coupler):")
-        for e in m["ratio_extrema"] or [None]:
-            if e is None:
-                print("    none")
-                continue
-            p13 = "inf" if e["P13"] is None else _num(e["P13"])
-            print(f"    theta1 = {e['theta1']:10.4f}  ratio = {e['ratio']:8.4f} ({e['kind']})"
-                  f"  P13 = {p13}")
-        print("  unit ratio (coupler parallel to x0, P13 at infinity):")
-        for e in m["unit_ratio"] or [None]:
-            print("    none" if e is None else f"    theta1 = {e['theta1']:10.4f}")
-        print("  extreme output accelerations thetaddot4:")
-        for e in m["alpha4_extrema"] or [None]:
-            if e is None:
-                print("    none")
-                continue
-            print(f"    theta1 = {e['theta1']:10.4f}  thetadot4 = {e['omega4']:9.4f} rad/s"
-                  f"  thetaddot4 = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
-        print("  extreme output jerks thetadddot4:")
-        for e in m["jerk4_extrema"] or [None]:
-            if e is None:
-                print("    none")
-                continue
-            print(f"    theta1 = {e['theta1']:10.4f}  thetadddot4 = {_num(e['jerk4']):>10} "
-                  f"rad/s^3 ({e['kind']})")
-        print("  extreme transmission angles mu (the same in both modes):")
-        for e in m["transmission_extrema"] or [None]:
-            if e is None:
-                print("    none")
-                continue
-            print(f"    theta1 = {e['theta1']:10.4f}  mu = {e['transmission']:8.4f} deg "
-                  f"({e['kind']}, {e['at']})")
+        _listing("  extreme ratios thetadot4/thetadot1 (collineation axis perpendicular to the "
+                 "coupler):", m["ratio_extrema"],
+                 lambda e: f"    theta1 = {e['theta1']:10.4f}  ratio = {e['ratio']:8.4f} "
+                           f"({e['kind']})  P13 = {'inf' if e['P13'] is None else _num(e['P13'])}")
+        _listing("  unit ratio (coupler parallel to x0, P13 at infinity):", m["unit_ratio"],
+                 lambda e: f"    theta1 = {e['theta1']:10.4f}")
+        _listing("  extreme output accelerations thetaddot4:", m["alpha4_extrema"],
+                 lambda e: f"    theta1 = {e['theta1']:10.4f}  thetadot4 = {e['omega4']:9.4f} "
+                           f"rad/s  thetaddot4 = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
+        _listing("  extreme output jerks thetadddot4:", m["jerk4_extrema"],
+                 lambda e: f"    theta1 = {e['theta1']:10.4f}  thetadddot4 = "
+                           f"{_num(e['jerk4']):>10} rad/s^3 ({e['kind']})")
+        _listing("  extreme transmission angles mu (the same in both modes):",
+                 m["transmission_extrema"],
+                 lambda e: f"    theta1 = {e['theta1']:10.4f}  mu = {e['transmission']:8.4f} "
+                           f"deg ({e['kind']}, {e['at']})")
         if "coupler_speed_extrema" in m:
             u, v = coupler
             flags = f" (flags: {', '.join(m['coupler_flags'])})" if m["coupler_flags"] else ""
@@ -111,12 +104,11 @@ def run(args: argparse.Namespace) -> int:
                   f"{flags}:")
             for key, name, sym, unit in (("coupler_speed_extrema", "speed", "|v|", "/s"),
                                          ("coupler_accel_extrema", "accel", "|a|", "/s^2")):
-                for e in m[key] or [None]:
-                    if e is None:
-                        print(f"    {name}: none")
-                        continue
-                    print(f"    theta1 = {e['theta1']:10.4f}  {sym} = "
-                          f"{_num(e[name]):>10}{unit} ({e['kind']})")
+                _listing(None, m[key],
+                         lambda e, name=name, sym=sym, unit=unit:
+                         f"    theta1 = {e['theta1']:10.4f}  {sym} = "
+                         f"{_num(e[name]):>10}{unit} ({e['kind']})",
+                         none=f"    {name}: none")
         for c in m["constant_ratio"]:
             print(f"  theta1 in ({c['theta1_from']:g}, {c['theta1_to']:g}): {c['branch']} branch,"
                   f" thetadot4/thetadot1 = {c['ratio']:g} identically")

@@ -100,12 +100,18 @@ def tree_digest(roots: Iterable[Path], suffixes: tuple[str, ...] = (".py", ".jso
 # --- files -----------------------------------------------------------------------------------
 
 
-def atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temporary file beside it, then
-    `os.replace` (the folder is created if needed). Raises OSError."""
-    path.parent.mkdir(parents=True, exist_ok=True)
+def atomic_write(path: Path, data: bytes, *, mode: int | None = None,
+                 parents: bool = True) -> None:
+    """Write ``data`` to ``path`` atomically: a temporary file beside it, then `os.replace`,
+    so a reader sees the old file or the whole new one and a failure leaves nothing behind.
+    The folder is created if needed (``parents``; else a missing one is an OSError); ``mode``
+    sets the file's permission bits before anything is written. Raises OSError."""
+    if parents:
+        path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem[:40]}-", suffix=".tmp")
     try:
+        if mode is not None:
+            os.fchmod(fd, mode)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, path)

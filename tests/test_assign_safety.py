@@ -606,12 +606,15 @@ def test_check_seed_rejects_spaces_around():
 
 def test_assign_imports_only_the_public_api():
     """Every module of fourbar.assign imports from fourbar only the public package, its errors,
-    the book's palette (plain data) and fourbar.assign itself; the few kernel functions it
-    needs come through fourbar.assign.kernel, the one documented door."""
+    the book's palette (plain data), the store's atomic file write and fourbar.assign itself;
+    the few kernel functions it needs come through fourbar.assign.kernel, the one documented
+    door."""
     import ast
 
-    # palette and svg_a11y: plain data and string work, no plotting library, no kinematics
-    allowed = {"fourbar", "fourbar.errors", "fourbar.content.palette", "fourbar.content.svg_a11y"}
+    # palette and svg_a11y: plain data and string work, no plotting library, no kinematics;
+    # store: files only (an atomic write), no kinematics either
+    allowed = {"fourbar", "fourbar.errors", "fourbar.content.palette", "fourbar.content.svg_a11y",
+               "fourbar.store"}
     for path in sorted((ROOT / "fourbar" / "assign").glob("*.py")):
         if path.name == "kernel.py":
             continue

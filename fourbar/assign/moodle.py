@@ -30,9 +30,7 @@ from __future__ import annotations
 import base64
 import html
 import json
-import os
 import re
-import tempfile
 from pathlib import Path
 
 from fourbar.assign.figure import sheet_figure
@@ -42,6 +40,7 @@ from fourbar.assign.safety import KEY_MARKER, check_not_published, read_head
 from fourbar.assign.sets import ProblemSet, Question, givens
 from fourbar.assign.work import Work
 from fourbar.errors import FourbarError
+from fourbar.store import atomic_write
 
 UNIT_NAMES = {"°": ("°", "deg", "degrees"), "rad/s": ("rad/s",),
               "rad/s²": ("rad/s²", "rad/s^2", "rad/s2")}
@@ -215,18 +214,7 @@ def write_pool(ps: ProblemSet, kind: str, seed: str, n: int, out: str | Path,
                                "replace it")
     text = pool_xml(ps, kind, seed, n)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", dir=p.absolute().parent)
+        atomic_write(p.absolute(), text.encode("utf-8"), mode=0o600, parents=False)
     except OSError as exc:
         raise FourbarError(f"--out {out}: cannot write there ({exc.strerror})") from None
-    try:
-        os.fchmod(fd, 0o600)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, p)
-    except OSError as exc:
-        os.unlink(tmp)
-        raise FourbarError(f"--out {out}: cannot write there ({exc.strerror})") from None
-    except BaseException:
-        os.unlink(tmp)
-        raise
     return p

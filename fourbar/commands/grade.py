@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 from fourbar.assign.grading import grade, load_key, scores_csv, table_text
@@ -14,6 +13,7 @@ from fourbar.assign.roster import read_table
 from fourbar.assign.safety import MANIFEST, is_key_file, printable, read_head
 from fourbar.commands._common import dump
 from fourbar.errors import FourbarError
+from fourbar.store import atomic_write
 
 HELP = """\
 Score SUBMISSIONS (CSV: an 'id' column and one column per question, as in
@@ -102,21 +102,10 @@ def check_csv_target(out: Path, name: str, inputs: list[Path]) -> None:
 
 
 def _write_csv(out: Path, name: str, text: str, what: str = "--csv") -> None:
-    parent = out.absolute().resolve().parent
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", dir=parent)
+        atomic_write(out.absolute(), text.encode("utf-8"), parents=False)
     except OSError as exc:
         raise FourbarError(f"{what} {name}: cannot write there ({exc.strerror})") from None
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-        os.replace(tmp, out)
-    except OSError as exc:
-        os.unlink(tmp)
-        raise FourbarError(f"{what} {name}: cannot write there ({exc.strerror})") from None
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def check_marks_target(out: Path, name: str, inputs: list[Path], head: str) -> None:

@@ -4,7 +4,7 @@ Each test checks a function of ``scripts/site/fourbar_site`` against what its co
 with inputs built so that the mutated line makes a difference (a longer id that another id's
 scoped name would collide with, a folded block whose summary is an answer, a vertical line
 nearer the origin than 1, ...); numbers come from an independent route (loop closure), and
-generated HTML is parsed (html.parser) and held to what its reader needs (practice.js's
+generated HTML is parsed (Beautiful Soup) and held to what its reader needs (practice.js's
 selectors, MkDocs' page URLs, Python-Markdown's headings).
 """
 
@@ -17,10 +17,10 @@ import os
 import posixpath
 import subprocess
 import sys
-from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
+from bs4 import BeautifulSoup
 from site_fixtures import (
     ROOT,
     SiteError,
@@ -75,45 +75,10 @@ def test_verify_markdown_separates_each_section_by_blank_lines():
     assert md.count("evidence of eq") == 2 and md.endswith("</table></div>\n")
 
 
-class _Tree(HTMLParser):
-    """The elements of an HTML fragment: (tag, attributes, index of the parent or None), in
-    document order, and the text directly inside each (html.parser lower-cases tag names)."""
-
-    VOID = {"input", "link", "br", "img", "meta", "hr"}
-
-    def __init__(self, html: str):
-        super().__init__(convert_charrefs=True)
-        self.nodes: list[tuple[str, dict, int | None]] = []
-        self.text: list[str] = []
-        self.stack: list[int] = []
-        self.feed(html)
-        self.close()
-        assert not self.stack, f"unclosed elements: {[self.nodes[i][0] for i in self.stack]}"
-
-    def handle_starttag(self, tag, attrs):
-        self.nodes.append((tag, dict(attrs), self.stack[-1] if self.stack else None))
-        self.text.append("")
-        if tag not in self.VOID:
-            self.stack.append(len(self.nodes) - 1)
-
-    def handle_endtag(self, tag):
-        assert self.stack and self.nodes[self.stack[-1]][0] == tag, f"stray </{tag}>"
-        self.stack.pop()
-
-    def handle_data(self, data):
-        if self.stack:
-            self.text[self.stack[-1]] += data
-
-    def by_class(self, name: str, within: int | None = None) -> list[int]:
-        """Indices of the elements whose class list holds ``name`` (case-sensitive, as a CSS
-        class selector in a standards-mode page), under element ``within`` if given."""
-        return [i for i, (_, a, _) in enumerate(self.nodes)
-                if name in (a.get("class") or "").split() and self.inside(i, within)]
-
-    def inside(self, i: int, within: int | None) -> bool:
-        while within is not None and i is not None and i != within:
-            i = self.nodes[i][2]
-        return within is None or i == within
+def _soup(html: str) -> BeautifulSoup:
+    """An HTML fragment parsed by Beautiful Soup (html.parser); its CSS selectors (soupsieve)
+    match classes case-sensitively, as a browser does in a standards-mode page."""
+    return BeautifulSoup(html, "html.parser")
 
 
 def test_cli_markdown_puts_the_first_command_over_its_subcommands():
@@ -123,11 +88,10 @@ def test_cli_markdown_puts_the_first_command_over_its_subcommands():
 
     helps = [("fourbar", "usage: fourbar [-h]\n\n"), ("fourbar analyze", "usage: a\n  -h\n"),
              ("fourbar extrema", "usage: e")]
-    tree = _Tree(markdown.markdown(render.cli_markdown(helps), extensions=["fenced_code"]))
-    heads = [tag for tag, _, _ in tree.nodes if tag in ("h1", "h2", "h3", "h4", "h5", "h6")]
-    assert heads == ["h2", "h3", "h3"]
-    codes = [(tree.nodes[parent][0], tree.text[i])
-             for i, (tag, _, parent) in enumerate(tree.nodes) if tag == "code"]
+    soup = _soup(markdown.markdown(render.cli_markdown(helps), extensions=["fenced_code"]))
+    assert [h.name for h in soup.find_all(["h1", "h2", "h3", "h4", "h5", "h6"])] == [
+        "h2", "h3", "h3"]
+    codes = [(c.parent.name, c.get_text()) for c in soup.find_all("code")]
     want = []
     for level, (cmd, help_text) in zip(("h2", "h3", "h3"), helps, strict=True):
         want += [(level, cmd), ("pre", help_text.rstrip() + "\n")]
@@ -434,58 +398,51 @@ def test_practice_prefix_climbs_from_the_page_url_to_the_site_root(page):
     assert practice_block._prefix(page) == ("" if rel == "." else rel + "/")
 
 
-def _practice_tree_of(html: str) -> tuple[_Tree, int]:
-    """The parsed block and the index of its one root element (class "fbp")."""
-    tree = _Tree(html)
-    (root,) = tree.by_class("fbp")
-    return tree, root
-
-
-def _practice_tree(name: str, page: str) -> tuple[_Tree, int]:
-    return _practice_tree_of(practice_block.html_block(name, page))
+def _practice_root(html: str):
+    """The block's one root element (class "fbp")."""
+    (root,) = _soup(html).select(".fbp")
+    return root
 
 
 def test_every_practice_block_has_what_the_page_script_looks_up():
-    """Parsed with html.parser, for every set: the root .fbp carries the set name in data-set
+    """Parsed with Beautiful Soup, for every set: the root .fbp carries the set name in data-set
     and is hidden until the script starts; each selector of practice.js (one .fbp-variant,
     .fbp-new button in the .fbp-load-form, .fbp-form, ...) finds exactly one element in it,
     and '[data-q="name"]' / '[data-feedback="name"]' find each question's box and its line."""
     from fourbar.content import practice
 
     for ps in practice.SETS:
-        tree, root = _practice_tree(ps.name, "lectures/03-velocity.md")
-        tag, attrs, _ = tree.nodes[root]
-        assert (tag, attrs["data-set"], attrs["id"]) == ("div", ps.name, f"practice-{ps.name}")
-        assert "hidden" in attrs
+        root = _practice_root(practice_block.html_block(ps.name, "lectures/03-velocity.md"))
+        assert (root.name, root["data-set"], root["id"]) == ("div", ps.name,
+                                                             f"practice-{ps.name}")
+        assert root.has_attr("hidden")
         one = {}
         for cls in ("fbp-variant", "fbp-given", "fbp-status", "fbp-solution", "fbp-show",
                     "fbp-new", "fbp-load-form", "fbp-form"):
-            found = tree.by_class(cls, root)
+            found = root.select(f".{cls}")
             assert len(found) == 1, (ps.name, cls)
             one[cls] = found[0]
         for cls, tag, kind in (("fbp-new", "button", "button"), ("fbp-show", "button", "button"),
                                ("fbp-load-form", "form", None), ("fbp-form", "form", None)):
-            assert tree.nodes[one[cls]][0] == tag and tree.nodes[one[cls]][1].get("type") == kind
-        assert tree.inside(one["fbp-new"], one["fbp-load-form"])
-        assert tree.inside(one["fbp-variant"], one["fbp-load-form"])
-        assert tree.text[one["fbp-new"]] == "New problem"
-        assert tree.nodes[one["fbp-show"]][1]["aria-expanded"] == "false"
-        assert "hidden" in tree.nodes[one["fbp-solution"]][1]
+            assert one[cls].name == tag and one[cls].get("type") == kind
+        assert one["fbp-load-form"].select(".fbp-new") == [one["fbp-new"]]
+        assert one["fbp-load-form"].select(".fbp-variant") == [one["fbp-variant"]]
+        assert one["fbp-new"].get_text() == "New problem"
+        assert one["fbp-show"]["aria-expanded"] == "false"
+        assert one["fbp-solution"].has_attr("hidden")
         for q in ps.questions:
-            boxes = [i for i, (_, a, _) in enumerate(tree.nodes) if a.get("data-q") == q.name]
-            lines = [i for i, (_, a, _) in enumerate(tree.nodes)
-                     if a.get("data-feedback") == q.name]
+            boxes = root.find_all(attrs={"data-q": q.name})
+            lines = root.find_all(attrs={"data-feedback": q.name})
             assert len(boxes) == 1 and len(lines) == 1, (ps.name, q.name)
-            box, line = tree.nodes[boxes[0]], tree.nodes[lines[0]]
-            assert box[0] == ("select" if q.kind == "choice" else "input"), (ps.name, q.name)
-            assert "fbp-answer" in box[1]["class"].split()
-            assert tree.inside(boxes[0], one["fbp-form"]) and tree.inside(lines[0], root)
-            assert box[1]["aria-describedby"] == line[1]["id"]
+            box, line = boxes[0], lines[0]
+            assert box.name == ("select" if q.kind == "choice" else "input"), (ps.name, q.name)
+            assert "fbp-answer" in box["class"]
+            assert one["fbp-form"] in box.parents
+            assert box["aria-describedby"] == line["id"]
             if q.kind == "choice":
-                values = [a["value"] for t, a, parent in tree.nodes
-                          if t == "option" and parent == boxes[0]]
+                values = [o["value"] for o in box.find_all("option", recursive=False)]
                 assert values == ["", *practice.DRAWABLE]
-        assert len(tree.by_class("fbp-answer", root)) == len(ps.questions)
+        assert len(root.select(".fbp-answer")) == len(ps.questions)
 
 
 def test_practice_ids_are_unique_prefixed_and_every_box_is_labelled():
@@ -496,15 +453,14 @@ def test_practice_ids_are_unique_prefixed_and_every_box_is_labelled():
 
     seen: set[str] = set()
     for ps in practice.SETS:
-        tree, root = _practice_tree(ps.name, "lectures/01-the-planar-4r.md")
-        ids = [a["id"] for _, a, _ in tree.nodes if "id" in a]
+        soup = _soup(practice_block.html_block(ps.name, "lectures/01-the-planar-4r.md"))
+        ids = [e["id"] for e in soup.find_all(id=True)]
         assert len(set(ids)) == len(ids) and not seen & set(ids), ps.name
         seen |= set(ids)
         assert all(i == f"practice-{ps.name}" or i.startswith(f"fbp-{ps.name}-") for i in ids)
-        by_id = {a["id"]: t for t, a, _ in tree.nodes if "id" in a}
-        fors = [a["for"] for t, a, _ in tree.nodes if t == "label"]
-        assert all(by_id.get(f) in ("input", "select") for f in fors), ps.name
-        boxes = [a["id"] for t, a, _ in tree.nodes if t in ("input", "select")]
+        fors = [label["for"] for label in soup.find_all("label")]
+        assert all(soup.find(id=f).name in ("input", "select") for f in fors), ps.name
+        boxes = [e["id"] for e in soup.find_all(["input", "select"])]
         assert sorted(boxes) == sorted(fors) and len(boxes) == len(ps.questions) + 1, ps.name
         assert practice_block.anchor(ps.name) in ids
 
@@ -513,8 +469,8 @@ def test_practice_assets_resolve_from_the_page_to_the_book_files():
     """The stylesheet and the three scripts, joined to the page's URL (MkDocs' File.url),
     name files under docs/; the kernel comes before the sets and the sets before practice.js."""
     for page in ("lectures/03-velocity.md", "instructors/practice.md", "index.md"):
-        tree = _Tree(practice_block.html_block("velocity-ratios", page))
-        refs = [a.get("href") or a.get("src") for t, a, _ in tree.nodes if t in ("link", "script")]
+        soup = _soup(practice_block.html_block("velocity-ratios", page))
+        refs = [e.get("href") or e.get("src") for e in soup.find_all(["link", "script"])]
         base = "/" + _site_url(page)
         resolved = [posixpath.normpath(posixpath.join(base, r)).lstrip("/") for r in refs]
         assert resolved == ["assets/practice/practice.css", "assets/explorer/fourbar-kernel.js",
@@ -538,12 +494,12 @@ def test_place_checks_the_generated_sets_of_the_book_it_builds(tmp_path):
         practice_block.place(d, _practice_ctx(tmp_path, d.page))
     target = tmp_path / practice.TARGET
     target.parent.mkdir(parents=True)
-    target.write_text(practice.generate().replace('"salt": 303', '"salt": 304'), "utf-8")
+    target.write_text(practice.generate() + "// edited by hand\n", "utf-8")
     with pytest.raises(SiteError, match="stale"):
         practice_block.place(d, _practice_ctx(tmp_path, d.page))
     for root in (ROOT, None):  # current copy, or no root recorded (nothing to check)
-        tree, i = _practice_tree_of(practice_block.place(d, _practice_ctx(root, d.page)))
-        assert tree.nodes[i][1]["data-set"] == "jerk"
+        block = _practice_root(practice_block.place(d, _practice_ctx(root, d.page)))
+        assert block["data-set"] == "jerk"
 
 
 def test_place_refuses_a_set_that_does_not_exist():

@@ -235,13 +235,17 @@ def test_sweep_names_the_bad_scalar_rate(kw, message):
 @pytest.mark.parametrize("driver", [1, 2, 3, 4])
 def test_a_driver_given_as_minus_zero_is_zero(driver):
     """-0.0 is the angle 0 (in [0, 360)): the driver's angle and its half-angle tangent come
-    back as +0.0, so no table prints "-0.0000" for a driver typed as -0."""
+    back as +0.0, so no table prints "-0.0000" for a driver typed as -0; a sweep too, by the
+    single-configuration path (3 angles) and the array kernel (40)."""
     # 0 in range: theta1, theta4 of Table I's linkage; theta2, theta3 of (4, 3, 2, 6), where
     # |P23| = 7 and |P34 - P12| = 5 close with the remaining sides
     lk = Linkage(*((5.0, 6.0, 8.0, 2.0) if driver in (1, 4) else (4.0, 3.0, 2.0, 6.0)))
     st = analyze(lk, -0.0, driver)
     assert math.copysign(1.0, st.theta[driver]) == 1.0 and st.theta[driver] == 0.0
     assert math.copysign(1.0, st.v[driver]) == 1.0 and st.v[driver] == 0.0
+    for n in (3, 40):
+        col = sweep(lk, [-0.0] * n, driver).theta[:, driver - 1]
+        assert np.all(col == 0.0) and not np.any(np.signbit(col)), n
 
 
 @pytest.mark.parametrize("theta", [45.0, np.float64(45.0), 45])

@@ -405,15 +405,12 @@ def _only(monkeypatch, checker, eqs: dict) -> dict:
 
 def test_an_erratum_says_the_printed_form_is_not_the_derived_one(monkeypatch, checker):
     """Eq. (22), an erratum of the paper (P13 + a4 where the derivation has P13 - a4): the
-    evidence says so in full, and the printed and derived right sides differ at a point."""
+    evidence says so in full."""
     it = _only(monkeypatch, checker, {"eq22": P.EQUATIONS["eq22"]})["eq22"]
     assert (it["verdict"], it["status"], it["severity"]) == ("erratum", "erratum",
                                                               tv.ERRATA["eq22"])
     assert ("The printed form is NOT equal to the derived one up to a constant factor (exact "
             "test at random points, 50 digits).") in it["evidence"]
-    # thetadot4/thetadot1 = P13/(P13 - a4) (Aronhold-Kennedy) vs the printed P13/(P13 + a4)
-    p13, a4 = 3.0, 2.0
-    assert p13 / (p13 + a4) != pytest.approx(p13 / (p13 - a4))
 
 
 def test_a_verified_equation_has_no_misprinted_left_side(monkeypatch, checker):

@@ -141,12 +141,14 @@ def test_both_caches_are_the_one_store():
     assert sitecache.Store.__qualname__ == S.Store.__qualname__
     assert isinstance(symcache.store_for("symbolic"), S.Store)
     # the site layer loads fourbar/store.py by path (it must not import the package): the same
-    # file in a checkout; in a mutation run's staging copy, the checkout's (the same text) while
-    # the tests import the staged one
+    # file in a checkout; only in a mutation run (mutmut's copy under build/mutation/<target>/
+    # mutants/) is it the checkout's while the tests import the copy, the same text
     site_store, pkg_store = Path(sitecache._store.__file__), Path(S.__file__)
     assert site_store.parts[-2:] == ("fourbar", "store.py")
-    assert (os.path.samefile(site_store, pkg_store)
-            or site_store.read_bytes() == pkg_store.read_bytes())
+    if "mutants" in pkg_store.parts:
+        assert site_store.read_bytes() == pkg_store.read_bytes()
+    else:
+        assert os.path.samefile(site_store, pkg_store)
 
 
 # --- the cold build's prefetch child ---------------------------------------------------------

@@ -419,11 +419,12 @@ def half_angle(theta_deg: ArrayLike) -> NDArray:
 
 
 def wrap360(deg: ArrayLike) -> NDArray:
-    """Degrees into [0, 360) (a plain mod can round a tiny negative angle up to 360). Angles
-    already in range are returned as they are (two reductions instead of two passes)."""
+    """Degrees into [0, 360) (a plain mod can round a tiny negative angle up to 360), -0.0 as
+    0.0. Angles already in range take two reductions and one pass (the + 0.0 that turns
+    -0.0, which compares as in range, into 0.0) instead of three passes."""
     d = np.asarray(deg, dtype=float)
     if d.size and 0.0 <= np.min(d) and np.max(d) < 360.0:
-        return d
+        return d + 0.0
     d = np.mod(d, 360.0)
     return np.where(d >= 360.0, d - 360.0, d)
 

@@ -180,7 +180,7 @@ _PAIR_INDEX = tuple(((i, j), i - 1, j - 1) for i, j in PAIRS)
 def _wrap360_one(x: float) -> float:
     """[`wrap360`][fourbar.kinematics.position.wrap360] for one float."""
     if 0.0 <= x < 360.0:
-        return x + 0.0  # -0.0 (a driver given as -0) is 0: printed "-0.0000" otherwise
+        return x + 0.0  # -0.0 (a driver given as -0) is 0.0, as in wrap360
     x %= 360.0
     return x - 360.0 if x >= 360.0 else x
 

@@ -66,7 +66,7 @@ const name = (el) => {
          (el.textContent || '').trim().slice(0, 50));
 };
 const res = {overprinted: [], hidden_overflow: [], hidden_columns: [], scroll_columns: [],
-             scrollable: 0, tags: 0, displays: 0, tables: 0};
+             crushed: [], scrollable: 0, tags: 0, displays: 0, tables: 0};
 // 1. tags over formulas
 for (const tag of root.querySelectorAll('.katex-display .tag')) {
   res.tags++;
@@ -89,6 +89,16 @@ for (const d of root.querySelectorAll('.katex-display')) {
     }
   }
   boxes.add(box);
+  // content left of the box's scroll origin: no scrolling reaches it (a centred piece wider
+  // than its box overflows on both sides)
+  if (k && d.offsetParent !== null) {
+    const scroll = scroller(d) || d;
+    const left = scroll.getBoundingClientRect().left + scroll.clientLeft;
+    const first = Math.min(...[...k.children].map(c => c.getBoundingClientRect().left));
+    if (first + scroll.scrollLeft < left - 1)
+      res.hidden_overflow.push(name(d) + ' (' + Math.round(left - first - scroll.scrollLeft) +
+                               ' px left of its box)');
+  }
 }
 for (const t of root.querySelectorAll('table')) {
   res.tables++; const s = scroller(t); if (s) boxes.add(s);
@@ -101,7 +111,23 @@ for (const box of boxes) {
   if ((ox === 'auto' || ox === 'scroll') && deliberate(box)) { res.scrollable++; continue; }
   res.hidden_overflow.push(name(box) + ' (' + box.scrollWidth + ' in ' + box.clientWidth + ')');
 }
-// 3. table columns outside the visible box
+// 3. displays broken into more rows than the column needs: a display that wraps between its
+// pieces must be as wide as the box it sits in (less that box's padding), so that a row breaks
+// only where the next piece does not fit
+for (const d of root.querySelectorAll('.katex-display')) {
+  if (d.offsetParent === null) continue;
+  const k = d.querySelector(':scope > .katex > .katex-html');
+  if (!k) continue;
+  const rows = new Set([...k.children].map(c => Math.round(c.getBoundingClientRect().top)));
+  if (rows.size < 2) continue;
+  const box = d.parentElement, cs = getComputedStyle(box);
+  const avail = box.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+  const width = d.getBoundingClientRect().width;
+  if (width < avail - 1)
+    res.crushed.push(name(d) + ' (' + rows.size + ' rows in ' + Math.round(width) + ' of ' +
+                     Math.round(avail) + ')');
+}
+// 4. table columns outside the visible box
 for (const t of root.querySelectorAll('table')) {
   if (t.offsetParent === null) continue;
   const row = t.tHead && t.tHead.rows.length ? t.tHead.rows[t.tHead.rows.length - 1] : t.rows[0];
@@ -230,7 +256,8 @@ def main(argv: list[str]) -> int:
     data = report(site)
     for w, per_page in data.items():
         totals = {k: sum(len(v[k]) for v in per_page.values())
-                  for k in ("overprinted", "hidden_overflow", "hidden_columns", "scroll_columns")}
+                  for k in ("overprinted", "hidden_overflow", "hidden_columns", "scroll_columns",
+                            "crushed")}
         tags = sum(v["tags"] for v in per_page.values())
         print(f"{w} px: {json.dumps(totals)} (of {tags} tags, "
               f"{sum(v['displays'] for v in per_page.values())} displays, "

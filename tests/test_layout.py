@@ -54,6 +54,13 @@ def test_nothing_hidden_in_a_box(measured, width):
     assert _problems(measured[width], ("hidden_overflow", "hidden_columns")) == []
 
 
+@pytest.mark.parametrize("width", rv.WIDTHS)
+def test_a_display_breaks_only_where_the_column_ends(measured, width):
+    """A display that wraps between its pieces is as wide as its box: a row breaks only where
+    the next piece does not fit (Material's min-content width on phones broke every piece)."""
+    assert _problems(measured[width], ("crushed",)) == []
+
+
 def test_every_table_column_shows_on_a_laptop(measured):
     assert _problems(measured[1280], ("hidden_columns", "scroll_columns")) == []
 

@@ -294,3 +294,32 @@ def test_a_centre_at_infinity_is_flagged_by_name(a, t1, name):
             assert st.icv[name] is None
             found.append(mode)
     assert found  # one assembly mode is the parallel one
+
+
+def test_the_output_moves_slowly_but_is_not_at_rest_just_off_its_dead_position():
+    """The crank-rocker (2, 4, 5, 6) has its rocker at rest where link 1 and the coupler are in
+    line (theta2 = 0, |P23| = a1 + a2 = 6, so cos theta1 = (36 + 36 - 25)/72 by the law of
+    cosines). 1e-12 deg past it thetadot4/thetadot1 is tiny but not zero: the slope there (by
+    central differences 1e-3 deg either side) times the offset."""
+    lk = Linkage(*CRANK_ROCKER)
+    ext = math.degrees(math.acos(47 / 72))
+    h = 1e-3
+    slope = (analyze(lk, ext + h, 1, "minus").ratios[(4, 1)]
+             - analyze(lk, ext - h, 1, "minus").ratios[(4, 1)]) / (2 * h)
+    for dd in (1e-12, -5e-12):
+        st = analyze(lk, ext + dd, 1, "minus")
+        assert st.ratios[(4, 1)] != 0.0
+        assert st.ratios[(4, 1)] == pytest.approx(slope * dd, rel=2e-2)
+
+
+def test_a_long_sweep_keeps_the_shape_of_its_angles():
+    """40 angles given as a 5 x 8 array (more than SMALL_SWEEP: the array kernel): every
+    output has shape (5, 8, 4), each entry that of the same angle in a flat sweep."""
+    lk = Linkage(5.0, 6.0, 8.0, 2.0)
+    t = np.linspace(0.0, 350.0, 40)
+    grid = sweep(lk, t.reshape(5, 8), omega=2.0, alpha=1.0)
+    flat = sweep(lk, t, omega=2.0, alpha=1.0)
+    for got, want in ((grid.theta, flat.theta), (grid.omega, flat.omega),
+                      (grid.alpha, flat.alpha)):
+        assert got.shape == (5, 8, 4)
+        np.testing.assert_array_equal(got.reshape(40, 4), want)

@@ -40,7 +40,9 @@ left out with a note.
 
 Known limit: when a link is shorter than about 1e-8 of the linkage's size, the ratio and
 thetaddot4 vary at that relative level and double precision cannot place all their extremes (a
-note says so).
+note says so). Above it, an extreme's theta1 is placed to about 16 eps size / shortest link
+radians (1e-6 deg for a ground link of 1e-7 of the size; tests/test_extrema.py checks that
+linkage against 50 digits).
 """
 
 from __future__ import annotations

@@ -213,7 +213,12 @@ def test_output_derivatives_outside_the_range():
 ])
 def test_resultant_candidates_include_every_extremum(lengths):
     """The resultant (Eq. 32's elimination) has a candidate next to every root found, both
-    modes: its unit-circle tolerance keeps clustered roots that rounding pushed off the circle."""
+    modes: its unit-circle tolerance keeps clustered roots that rounding pushed off the circle.
+
+    How far rounding moves a clustered root depends on the platform's LAPACK kernels: on the
+    second linkage the nearest candidate to theta1 = -3.42 deg is 2e-4 rad away on some
+    machines and 1.65e-3 rad on an AMD EPYC (OpenBLAS's Zen kernels), so "next to" is 1e-2 rad,
+    the scale of UNIT_CIRCLE_TOL; the next candidate is 0.118 rad away."""
     from fourbar.extrema import CONDITIONS, _Freudenstein, _mode_roots
 
     lk = Linkage(*Linkage(*lengths).unit)
@@ -223,15 +228,22 @@ def test_resultant_candidates_include_every_extremum(lengths):
         for c in CONDITIONS:
             cand = fr.resultant_angles(getattr(fr, c.g), c.degree)
             for t, _ in roots[c.key]:
-                assert min(abs(math.remainder(t - x, 2 * math.pi)) for x in cand) < 1e-3
+                assert min(abs(math.remainder(t - x, 2 * math.pi)) for x in cand) < 1e-2
 
 
-def _same_poses(a, b):
-    """Two lists of (theta1 in degrees, kind) hold the same poses, to 1e-7 deg (mod 360)."""
+def _conditioning_deg(lk: Linkage) -> float:
+    """The precision (degrees) to which double rounding resolves an extremum's theta1: the
+    conditions are sums of O(1) terms whose difference is of the order of the shortest link
+    (relative to the size), so a root moves by about eps * size / shortest radians."""
+    return math.degrees(16 * np.finfo(float).eps * lk.scale / min(lk.a))
+
+
+def _same_poses(a, b, tol=1e-7):
+    """Two lists of (theta1 in degrees, kind) hold the same poses, to tol deg (mod 360)."""
     a, b = sorted(a), sorted(b)
     assert len(a) == len(b), (a, b)
     for (x, kx), (y, ky) in zip(a, b, strict=True):
-        assert abs((x - y + 180.0) % 360.0 - 180.0) < 1e-7 and kx == ky, (a, b)
+        assert abs((x - y + 180.0) % 360.0 - 180.0) < tol and kx == ky, (a, b)
 
 
 @settings(max_examples=25)
@@ -240,15 +252,44 @@ def _same_poses(a, b):
 @given(linkages())
 def test_modes_are_mirror_images(lk):
     """Mirroring the linkage in the ground line maps mode minus at theta1 onto mode plus at
-    -theta1, the ratio onto itself and theta4'' onto -theta4'' (so a maximum onto a minimum)."""
+    -theta1, the ratio onto itself and theta4'' onto -theta4'' (so a maximum onto a minimum).
+    To 1e-7 deg, or to the conditioning of a linkage with a very short link (each mode's root
+    is computed on its own: on the tiny ground link of 1e-7 they are 3e-7 deg apart on an AMD
+    EPYC, 1.0e-6 deg allowed)."""
     minus, plus = extrema(lk).modes
     flip = {"max": "min", "min": "max"}
+    tol = max(1e-7, _conditioning_deg(lk))
     _same_poses([(-e.theta1 % 360.0, e.kind) for e in plus.ratio_extrema],
-                [(e.theta1 % 360.0, e.kind) for e in minus.ratio_extrema])
+                [(e.theta1 % 360.0, e.kind) for e in minus.ratio_extrema], tol)
     _same_poses([(-e.theta1 % 360.0, e.kind) for e in plus.alpha4_extrema],
-                [(e.theta1 % 360.0, flip[e.kind]) for e in minus.alpha4_extrema])
+                [(e.theta1 % 360.0, flip[e.kind]) for e in minus.alpha4_extrema], tol)
     _same_poses([(-e.theta1 % 360.0, "") for e in plus.unit_ratio],
-                [(e.theta1 % 360.0, "") for e in minus.unit_ratio])
+                [(e.theta1 % 360.0, "") for e in minus.unit_ratio], tol)
+
+
+def test_a_tiny_ground_links_alpha4_extremes_against_50_digits():
+    """Linkage (1, 1, 1, 1e-7): theta1 of each mode's theta4'' extremes against a 50-digit
+    route (theta4 by circle intersection, its third derivative by mpmath, the root by
+    findroot), to the conditioning bound of _conditioning_deg (about 1e-6 deg here; the
+    package is within 3.3e-7 deg)."""
+    mp = pytest.importorskip("mpmath")
+    lk = Linkage(1, 1, 1, 1e-7)
+    with mp.workdps(50):
+        a4 = mp.mpf("1e-7")
+
+        def theta4(t1, s):  # P23 at distance 1 from P12 = e^{i t1} and from P34 = (a4, 0)
+            p, q = mp.expj(t1), mp.mpc(a4, 0)
+            d = abs(p - q)
+            x = d / 2
+            return mp.arg((p - q) / d * (x + s * 1j * mp.sqrt(1 - x * x)))
+
+        for mode, s in zip(extrema(lk).modes, (-1, 1), strict=True):  # minus, then plus
+            assert len(mode.alpha4_extrema) == 2
+            for e in mode.alpha4_extrema:
+                root = mp.findroot(lambda t, s=s: mp.diff(lambda u: theta4(u, s), t, 3),
+                                   mp.radians(e.theta1))
+                err = abs(math.remainder(float(mp.degrees(root)) - e.theta1, 360.0))
+                assert err < _conditioning_deg(lk), (e.theta1, err)
 
 
 @pytest.mark.parametrize("shortest,noted", [(2e-8, True), (1e-7, False)])

@@ -805,20 +805,38 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
 
 
 FLAT_TOL = 1e-6
-"""On a change-point linkage, roots within this many radians of theta1 = 0 or 180 deg are the
-flat pose itself seen through rounding (every joint rate vanishes there)."""
+"""On a change-point linkage, roots within this many radians of a flat pose (theta1 = 0 or 180
+deg, where the chain folds flat) are that pose itself seen through rounding (every joint rate
+vanishes there)."""
+
+
+def flat_poses(lk: Linkage) -> tuple[float, ...]:
+    """theta1 (radians: 0.0 and/or pi) at which the driver-1 chain of a change-point linkage lies
+    flat on the ground line. The diagonal P12-P34 is |a4 - a1| at theta1 = 0 and a1 + a4 at
+    180 deg; the pose is flat where it equals a2 + a3 or |a2 - a3|, to the classification's
+    tolerance (that difference is the Grashof excess at the flat pose). Usually only one of the
+    two is flat: Linkage(2, 4, 5, 1) folds at 0 but has a proper triangle (3, 4, 5) at 180."""
+    a1, a2, a3, a4 = lk.a
+    tol = 4 * REL_TOL * lk.scale  # a few roundings of the sums beyond grashof_class's
+    out = []
+    for t1, d in ((0.0, abs(a4 - a1)), (math.pi, a1 + a4)):
+        if min(abs(d - (a2 + a3)), abs(d - abs(a2 - a3))) <= tol:
+            out.append(t1)
+    return tuple(out)
 
 
 def _regular(lk: Linkage, roots: list[tuple[float, float]], what: str,
              notes: list[str]) -> list[tuple[float, float]]:
     """Drop flat change-point poses, where every joint rate vanishes, the ratio is 0/0 and the
     mode passes from one branch to the other: on a change-point linkage these are theta1 = 0
-    or 180 deg exactly (all four joints on the ground line)."""
+    and/or 180 deg exactly (all four joints on the ground line; `flat_poses`). A root at the
+    other of the two, where the chain is a proper triangle, is a regular extreme."""
     if lk.grashof != "change-point":
         return roots
+    flat = flat_poses(lk)
     keep = []
     for t1, t4 in roots:
-        if min(abs(t1), abs(math.remainder(t1 - math.pi, 2 * math.pi))) < FLAT_TOL:
+        if any(abs(math.remainder(t1 - f, 2 * math.pi)) < FLAT_TOL for f in flat):
             notes.append(f"{what}: theta1 = {math.degrees(t1):.4f} is at (or next to) a change "
                          "point (flat pose, branches cross, ratio undefined); left out")
         else:
@@ -1093,8 +1111,10 @@ def extrema(linkage: Linkage, omega1: float = 1.0, beyond: bool = False,
                          "precision cannot place their extremes (some may be missing or "
                          "spurious)")
         if linkage.grashof == "change-point":
-            notes.append("change-point linkage: the two modes cross at the flat pose(s), "
-                         "theta1 = 0 or 180 deg, where each mode passes to the other branch")
+            flat = " and ".join(f"{math.degrees(f):g}" for f in flat_poses(Linkage(*linkage.unit)))
+            notes.append(f"change-point linkage: the two modes cross at the flat "
+                         f"pose{'s' if ' and ' in flat else ''}, theta1 = {flat} deg, where each "
+                         "mode passes to the other branch")
         more = (tuple(transmission_extrema(linkage, mode)), r.jerk4) if beyond else (None, None)
         if coupler is not None and beyond:
             ce = coupler_extrema(linkage, *coupler, mode, w)

@@ -150,3 +150,30 @@ def test_special_is_exact_lengths_only(lengths):
     want = {(2, 1, 2, 1): "parallelogram", (1, 1, 3, 3): "kite", (1, 3, 3, 1): "kite",
             (2, 2, 2, 2): "rhombus"}.get(lengths)
     assert special(Linkage(*lengths)) == want
+
+
+@pytest.mark.parametrize("lengths,ratio,kind", [
+    # at theta1 = 180 deg the chain is the right triangle (d, a2, a3) = (3, 4, 5) or (4, 3, 5)
+    # with its right angle at P12: P23 straight above or below P12, so P13 = P12 = (-a1, 0) and
+    # thetadot4/thetadot1 = x13 / (x13 - a4) (Kennedy: P13 on the ground line)
+    ((2, 4, 5, 1), 2 / 3, "min"),
+    ((1, 3, 5, 3), 1 / 4, "max"),
+])
+def test_a_change_points_crossing_that_is_not_flat_keeps_its_extreme(lengths, ratio, kind):
+    """A change-point linkage folds flat at theta1 = 0 or at 180 deg, usually not both: these
+    fold at 0 and pass 180 as a proper triangle, where the ratio has a regular extreme (it was
+    dropped as a 'change point' when both 0 and 180 were taken as flat)."""
+    lk = Linkage(*lengths)
+    a1, a4 = lengths[0], lengths[3]
+    for m in extrema(lk).modes:
+        at = [e for e in m.ratio_extrema if abs(abs(e.theta1) - 180.0) < 1e-6]
+        assert len(at) == 1, m.ratio_extrema
+        assert at[0].ratio == pytest.approx(ratio, rel=1e-9)
+        assert at[0].ratio == pytest.approx(-a1 / (-a1 - a4), rel=1e-9)
+        assert at[0].P13 == pytest.approx(-a1, rel=1e-9) and at[0].kind == kind
+        assert not any("180.0000 is at (or next to) a change point" in n for n in m.notes)
+        assert any("flat pose, theta1 = 0 deg" in n for n in m.notes)
+        # the neighbours 1 deg either side are on the right side of the extreme
+        sw = sweep(lk, [179.0, -179.0], mode=m.mode)
+        side = sw.omega[:, 3] / sw.omega[:, 0]
+        assert np.all((side - ratio) * (1 if kind == "min" else -1) > 0)

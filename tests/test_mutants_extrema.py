@@ -383,14 +383,21 @@ def test_a_parallelograms_constant_branch_is_named_and_is_the_parallelogram():
 
 def test_the_change_point_note_is_exact():
     """a1 + a2 = a3 + a4 (2 + 4 = 3 + 3) is a change point: at theta1 = 0 the four joints lie
-    on the ground line (the kernel's pose is flat), and each mode's note says so in words."""
+    on the ground line (the kernel's pose is flat; at 180 deg the chain is the triangle 5, 4, 3),
+    and each mode's note says so in words; a parallelogram folds flat at both."""
     lk = Linkage(2, 4, 3, 3)
     st = analyze(lk, 0.0, mode="minus")
     assert math.sin(math.radians(st.theta[4])) == pytest.approx(0.0, abs=1e-9)
-    want = ("change-point linkage: the two modes cross at the flat pose(s), theta1 = 0 or 180 "
-            "deg, where each mode passes to the other branch")
+    st = analyze(lk, 180.0, mode="minus")
+    assert abs(math.sin(math.radians(st.theta[4]))) > 0.5
+    want = ("change-point linkage: the two modes cross at the flat pose, theta1 = 0 deg, where "
+            "each mode passes to the other branch")
     for m in E.extrema(lk).modes:
         assert want in m.notes
+    both = ("change-point linkage: the two modes cross at the flat poses, theta1 = 0 and 180 "
+            "deg, where each mode passes to the other branch")
+    for m in E.extrema(Linkage(2, 1, 2, 1)).modes:
+        assert both in m.notes
 
 
 def test_ratio_extrema_appends_its_notes_to_a_given_list():

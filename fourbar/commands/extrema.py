@@ -49,6 +49,12 @@ def _num(x: float) -> str:
     return f"{x:.4f}" if x == 0 or 1e-3 <= abs(x) < 1e6 else f"{x:.6g}"
 
 
+def _deg(x: float) -> str:
+    """theta1 in the text report: 4 decimals, and a root a rounding error below 0 (-8e-16 at a
+    change-point linkage's non-flat crossing) printed as 0.0000, not -0.0000."""
+    return f"{round(x, 4) + 0.0:10.4f}"
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "extrema",
@@ -83,19 +89,19 @@ def run(args: argparse.Namespace) -> int:
         print(f"\nmode {m['mode']}")
         _listing("  extreme ratios thetadot4/thetadot1 (collineation axis perpendicular to the "
                  "coupler):", m["ratio_extrema"],
-                 lambda e: f"    theta1 = {e['theta1']:10.4f}  ratio = {e['ratio']:8.4f} "
+                 lambda e: f"    theta1 = {_deg(e['theta1'])}  ratio = {e['ratio']:8.4f} "
                            f"({e['kind']})  P13 = {'inf' if e['P13'] is None else _num(e['P13'])}")
         _listing("  unit ratio (coupler parallel to x0, P13 at infinity):", m["unit_ratio"],
-                 lambda e: f"    theta1 = {e['theta1']:10.4f}")
+                 lambda e: f"    theta1 = {_deg(e['theta1'])}")
         _listing("  extreme output accelerations thetaddot4:", m["alpha4_extrema"],
-                 lambda e: f"    theta1 = {e['theta1']:10.4f}  thetadot4 = {e['omega4']:9.4f} "
+                 lambda e: f"    theta1 = {_deg(e['theta1'])}  thetadot4 = {e['omega4']:9.4f} "
                            f"rad/s  thetaddot4 = {e['alpha4']:10.4f} rad/s^2 ({e['kind']})")
         _listing("  extreme output jerks thetadddot4:", m["jerk4_extrema"],
-                 lambda e: f"    theta1 = {e['theta1']:10.4f}  thetadddot4 = "
+                 lambda e: f"    theta1 = {_deg(e['theta1'])}  thetadddot4 = "
                            f"{_num(e['jerk4']):>10} rad/s^3 ({e['kind']})")
         _listing("  extreme transmission angles mu (the same in both modes):",
                  m["transmission_extrema"],
-                 lambda e: f"    theta1 = {e['theta1']:10.4f}  mu = {e['transmission']:8.4f} "
+                 lambda e: f"    theta1 = {_deg(e['theta1'])}  mu = {e['transmission']:8.4f} "
                            f"deg ({e['kind']}, {e['at']})")
         if "coupler_speed_extrema" in m:
             u, v = coupler
@@ -106,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
                                          ("coupler_accel_extrema", "accel", "|a|", "/s^2")):
                 _listing(None, m[key],
                          lambda e, name=name, sym=sym, unit=unit:
-                         f"    theta1 = {e['theta1']:10.4f}  {sym} = "
+                         f"    theta1 = {_deg(e['theta1'])}  {sym} = "
                          f"{_num(e[name]):>10}{unit} ({e['kind']})",
                          none=f"    {name}: none")
         for c in m["constant_ratio"]:

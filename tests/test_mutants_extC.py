@@ -75,7 +75,9 @@ def test_a_kites_extremes_raise_no_floating_point_warning():
 def test_a_resultant_that_underflows_everywhere_gives_no_candidates():
     """Linkage(1e-10, 1, 1, 2e-10) with the coupler point (0.3, 0.2): the acceleration
     condition's resultant (degree 80, products of many factors of the tiny links' size) is
-    zero at every one of its 128 samples in double precision. The zero polynomial has no
+    zero at every one of its 128 samples in double precision: it scales like the link to about
+    the 36th power (3.7e-299 at a 1e-9 link), so about 1e-335 here, eleven orders below the
+    smallest subnormal, whatever the platform's libm rounds. The zero polynomial has no
     isolated roots, so the candidate list is an empty one-dimensional array of angles, and the
     public coupler extremes of this crank-rocker are still computed in both modes."""
     lk = Linkage(1e-10, 1.0, 1.0, 2e-10)

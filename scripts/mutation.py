@@ -115,7 +115,8 @@ TARGETS: dict[str, tuple[list[str], list[str]]] = {
              ["tests/test_site_units.py", "tests/test_site_cache.py", "tests/test_site.py",
               "tests/test_site_render.py", "tests/test_downloads.py", "tests/test_book.py",
               "tests/test_store.py", "tests/test_mutants_site.py",
-              "tests/test_mutants_site_content.py"]),
+              "tests/test_mutants_site_content.py", "tests/test_mutants_siteA.py",
+              "tests/test_mutants_siteB.py", "tests/test_mutants_siteC.py"]),
 }
 
 #: Statuses that count as killed, and those left out of the score (never tested).

@@ -1,7 +1,8 @@
 """Mutation-killing tests for ``fourbar.extrema`` (issue 22, helper extA).
 
 Kills ``x__secant__mutmut_13`` (no invalid-value warning from a 0/0 secant step),
-``x__secant__mutmut_31`` (a secant step that overflows is not taken),
+``x__secant__mutmut_31`` (a secant step that overflows is not taken), ``x__accept__mutmut_100``
+(the unit-ratio poses of the two modes are mirror images on a narrow rocker),
 ``x__series_roots__mutmut_20`` (an identically zero series has no isolated roots and does not
 crash) and ``x__noisy_values__mutmut_37`` (the rounding level covers an error of four units in
 the last place of theta1 and theta4, measured with ``np.spacing`` and central differences).
@@ -83,3 +84,21 @@ def test_the_rounding_level_covers_four_ulps_of_both_angles_near_180_deg():
             need = np.abs(g1) * 4 * np.spacing(np.abs(t1)) + np.abs(g4) * 4 * np.spacing(
                 np.abs(t4))
             assert level >= np.max(need), (sigma, c.key, level, np.max(need))
+
+
+def test_a_narrow_rockers_unit_ratio_poses_are_mirror_images_between_the_modes():
+    """Mode plus at -theta1 is mode minus at theta1 mirrored in the ground line (exact: the
+    plus triangle is the minus one reflected), so the unit-ratio poses of the two modes are
+    mirror images, whatever the solver finds. The mirror reverses the order of the candidates
+    along a segment, so the clustering must treat a candidate's neighbours on both sides
+    alike. Checked on a double-rocker with a short coupler (a2 = 1.1e-5, input range 9.7e-6
+    rad wide), where a segment holds candidates a few 1e-6 rad apart."""
+    lk = Linkage(6.023563525486276, 1.1106017598662075e-05, 8.946192490325931,
+                 4.082818084193061)
+    minus = E.unit_ratio_poses(lk, "minus")
+    plus = E.unit_ratio_poses(lk, "plus")
+    assert len(minus) == len(plus)
+    for m, p in zip(sorted(minus, key=lambda e: e["theta1"]),
+                    sorted(plus, key=lambda e: -e["theta1"]), strict=True):
+        assert m["theta1"] == pytest.approx(-p["theta1"], abs=1e-9)
+        assert m["theta4"] == pytest.approx(360.0 - p["theta4"], abs=1e-7)

@@ -747,7 +747,10 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
             polished[i].append((float(t), abs(float(r)), seg, float(x)))
     # candidates that polish within _CLUSTER of each other are one root, or a pair of roots
     # closer than can be told apart: the cluster is kept (once) only if g changes sign across it
-    distinct = []  # (condition, best member, cluster's u-span, gap to the next clusters)
+    # (condition, best member, cluster's u-span, gap in u to the next clusters: the gap bounds
+    # steps taken in u below, and on a narrow rocker dtheta1/du is small, so a gap in theta1
+    # would shrink those steps until a real root no longer stood out of the rounding level)
+    distinct = []
     for i, found in enumerate(polished):
         found.sort(key=lambda p: (id(p[2]), p[0]))
         groups: list[list[tuple[float, float, _Segment, float]]] = []
@@ -757,7 +760,7 @@ def _accept(fr: _Freudenstein, br: _Branch, conds: tuple[_Condition, ...],
             else:
                 groups.append([p])
         for k, grp in enumerate(groups):
-            near = [abs(groups[j][0][0] - grp[0][0]) for j in (k - 1, k + 1)
+            near = [abs(groups[j][0][3] - grp[0][3]) for j in (k - 1, k + 1)
                     if 0 <= j < len(groups) and groups[j][0][2] is grp[0][2]]
             us = [p[3] for p in grp]
             distinct.append((i, min(grp, key=lambda p: p[1]), (min(us), max(us)),

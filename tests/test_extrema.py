@@ -19,6 +19,7 @@ from fourbar.extrema import (
     UnitRatio,
     extrema,
     output_derivatives,
+    unit_ratio_poses,
 )
 from tests.strategies import linkages, poses
 
@@ -296,3 +297,23 @@ def test_a_tiny_ground_links_alpha4_extremes_against_50_digits():
 def test_a_note_flags_links_too_short_to_resolve_theta4_extremes(shortest, noted):
     notes = extrema(Linkage(1, 1, 1, shortest)).modes[0].notes
     assert any("shorter than 1e-8" in n for n in notes) == noted
+
+
+def test_a_narrow_rockers_unit_ratio_poses_are_all_found():
+    """A rocker whose input swings through a narrow range (coupler 1e-5 of the ground's
+    length) has its coupler parallel to the ground twice per mode, at theta1 = -123.40754 and
+    123.40800 deg in mode minus (mirrored in plus; 50 digits: -2.1538678900, 2.1538758957 rad).
+    Each is checked by the pose itself: the absolute coupler angle theta1 + theta2 is 0 or 180
+    deg and the ratio is 1. (The significance test measured the gap to the next root in theta1
+    but stepped in the rocker's parameter u, and dropped both.)"""
+    lk = Linkage(6.023563525486276, 1.1106017598662075e-05, 8.946192490325931,
+                 4.082818084193061)
+    want = {"minus": (-2.1538678900, 2.1538758957), "plus": (-2.1538758957, 2.1538678900)}
+    for mode, truth in want.items():
+        poses = sorted(math.radians(p["theta1"]) for p in unit_ratio_poses(lk, mode))
+        assert poses == pytest.approx(truth, abs=1e-9)
+        for t in poses:
+            st = analyze(lk, math.degrees(t), mode=mode)
+            phi2 = math.radians(st.theta[1] + st.theta[2])
+            assert abs(math.sin(phi2)) < 1e-6
+            assert st.ratios[(4, 1)] == pytest.approx(1.0, abs=1e-6)

@@ -711,7 +711,7 @@ def _mode_roots(lk: Linkage, sigma: int, conds: tuple[_Condition, ...],
 
 def _secant(fn: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, step: float) -> np.ndarray:
     """Secant iterations on a smooth function, for many starting points at once; a point keeps
-    its start where the iterations do not reduce |fn| or wander off."""
+    its start where the iterations end with a larger |fn| or wander off."""
     f_start = fn(x0)
     xa, fa = x0, f_start
     x, f = x0 + step, fn(x0 + step)

@@ -273,7 +273,8 @@ def test_a_tiny_ground_links_alpha4_extremes_against_50_digits():
     route (theta4 by circle intersection, its third derivative by mpmath, the root by
     findroot), to the conditioning bound of _conditioning_deg (about 1e-6 deg here; the
     package is within 3.3e-7 deg)."""
-    mp = pytest.importorskip("mpmath")
+    import mpmath as mp  # sympy's dependency: always installed
+
     lk = Linkage(1, 1, 1, 1e-7)
     with mp.workdps(50):
         a4 = mp.mpf("1e-7")

@@ -11,22 +11,10 @@ from __future__ import annotations
 import math
 
 import pytest
+from test_mutants_extrema import toggles
 
 from fourbar import Linkage
 from fourbar import extrema as E
-
-
-def _dead_centre_angles(lk: Linkage) -> tuple[float, float]:
-    """The input angles (deg, in [0, 180]) where the diagonal d = |P12 P34| equals |a2 - a3| and
-    a2 + a3, by the half-angle form of the law of cosines d^2 = (a1 - a4)^2 +
-    4 a1 a4 sin^2(theta1 / 2) (no cancellation near 0 deg)."""
-    a1, a2, a3, a4 = lk.a
-
-    def at(d: float) -> float:
-        return math.degrees(2.0 * math.asin(math.sqrt(
-            (d - abs(a1 - a4)) * (d + abs(a1 - a4)) / (4.0 * a1 * a4))))
-
-    return at(abs(a2 - a3)), at(a2 + a3)
 
 
 @pytest.mark.parametrize("lengths", [
@@ -43,7 +31,7 @@ def test_a_two_range_rockers_four_ends_are_dead_centres_by_the_law_of_cosines(le
     are stretched out (d = a2 + a3, mu = 180, a maximum). The ends come from the half-angle
     law of cosines, well conditioned here (sin(t/2) is not small next to its error)."""
     lk = Linkage(*lengths)
-    t_min, t_max = _dead_centre_angles(lk)
+    t_min, t_max = (math.degrees(t) for t in toggles(lk.a))
     assert 0.0 < t_min < t_max < 180.0  # the precondition: two ranges
     got = E.transmission_extrema(lk)
     assert [(e.transmission, e.kind, e.at) for e in got] == [

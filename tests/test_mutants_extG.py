@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from test_mutants_extrema import CLASSES, feasible
+from test_mutants_extrema import CLASSES, feasible, toggles
 
 from fourbar import Linkage
 from fourbar import extrema as E
@@ -20,14 +20,6 @@ from fourbar import extrema as E
 # The labels of _Segment's docstring: "crank", or the rocker interval "A" (-tmax, tmax),
 # "B" (tmin, 2 pi - tmin), "C" tmin < |theta1| < tmax.
 LABELS = {(True, True): "crank", (True, False): "A", (False, True): "B", (False, False): "C"}
-
-
-def toggles(a) -> tuple[float, float]:
-    """(tmin, tmax) by the law of cosines: |P34 - P12| = |a2 - a3| and a2 + a3."""
-    a1, a2, a3, a4 = a
-    c_t = (a1 * a1 + a4 * a4 - (a2 - a3) ** 2) / (2 * a1 * a4)
-    c_s = (a1 * a1 + a4 * a4 - (a2 + a3) ** 2) / (2 * a1 * a4)
-    return math.acos(c_t), math.acos(c_s)
 
 
 @pytest.mark.parametrize("name", sorted(CLASSES))

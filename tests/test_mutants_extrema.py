@@ -328,6 +328,19 @@ def feasible(a, t1: np.ndarray, tol: float = 0.0) -> np.ndarray:
     return ((a2 - a3) ** 2 - tol <= d2) & (d2 <= (a2 + a3) ** 2 + tol)
 
 
+def toggles(a) -> tuple[float, float]:
+    """(tmin, tmax), radians in [0, pi]: the input angles where the diagonal |P12 P34| is
+    |a2 - a3| and a2 + a3, by the half-angle law of cosines d^2 = (a1 - a4)^2 +
+    4 a1 a4 sin^2(theta1 / 2) (no cancellation near 0); ValueError where d never gets there."""
+    a1, a2, a3, a4 = a
+
+    def at(d: float) -> float:
+        return 2.0 * math.asin(math.sqrt((d - abs(a1 - a4)) * (d + abs(a1 - a4))
+                                         / (4.0 * a1 * a4)))
+
+    return at(abs(a2 - a3)), at(a2 + a3)
+
+
 @pytest.mark.parametrize("name", sorted(CLASSES))
 def test_segments_cover_the_motion_and_only_it(name):
     """The segments along which extremes are sought, mapped to theta1, cover every pose of

@@ -22,7 +22,9 @@ from __future__ import annotations
 import importlib
 import math
 
+import numpy as np
 import pytest
+from test_mutants_extrema import feasible
 
 from fourbar import Linkage
 from fourbar.errors import OutOfRangeError
@@ -31,21 +33,13 @@ from fourbar.kinematics.state import analyze
 L = importlib.import_module("fourbar.kinematics.limits")  # the module, not its function
 
 
-def _closes(a, t1_deg: float) -> bool:
-    """The loop closes at theta1 iff the diagonal |P12 - P34| (law of cosines) lies between
-    |a2 - a3| and a2 + a3 (the triangle P12 P23 P34 exists)."""
-    a1, a2, a3, a4 = a
-    d = math.sqrt(a1 * a1 + a4 * a4 - 2 * a1 * a4 * math.cos(math.radians(t1_deg)))
-    return abs(a2 - a3) <= d <= a2 + a3
-
-
 @pytest.mark.parametrize("a", [(2.0, 5.0, 2.0, 5.0), (2.0, 5.0, 5.0, 2.0), (2.0, 3.0, 4.0, 5.0)])
 def test_a_change_point_crank_input_turns_the_full_circle(a):
     """Change-point linkages (s + l = p + q) whose input a1 is the shortest link: the loop closes
     at every theta1 (checked by the triangle inequality on a 1-degree grid), so the one interval
     of assembly is the documented full turn ((-180, 180),), even though Delta touches zero at
     the flat poses (the crossings at 0 or 180 deg)."""
-    assert all(_closes(a, t) for t in range(-180, 181))
+    assert np.all(feasible(a, np.radians(np.arange(-180, 181))))
     lim = L.limits(Linkage(*a))
     assert lim.crossings  # Delta touches zero: the pieces were joined across a crossing
     assert lim.intervals == ((-180.0, 180.0),)
